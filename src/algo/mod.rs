@@ -1,0 +1,8 @@
+//! Algorithms on the kinematic model, as free functions `f(&robot, &mut workspace, ...)`.
+//! Each function's doc comment states its formula.
+
+pub mod fk;
+pub mod gravity;
+pub mod jacobian;
+pub mod linalg;
+pub mod statics;

@@ -1,0 +1,58 @@
+//! The built-in robots: the YAML files under robots/, embedded in the binary.
+
+use crate::error::Result;
+use crate::model::Robot;
+
+/// (name, YAML text) of every built-in robot.
+const BUILTINS: [(&str, &str); 6] = [
+    ("planar-3r", include_str!("../../robots/planar-3r.yaml")),
+    ("vertical-2r", include_str!("../../robots/vertical-2r.yaml")),
+    ("planar-pr", include_str!("../../robots/planar-pr.yaml")),
+    ("puma560", include_str!("../../robots/puma560.yaml")),
+    ("stanford", include_str!("../../robots/stanford.yaml")),
+    ("ur5", include_str!("../../robots/ur5.yaml")),
+];
+
+pub const NAMES: [&str; 6] = [
+    BUILTINS[0].0,
+    BUILTINS[1].0,
+    BUILTINS[2].0,
+    BUILTINS[3].0,
+    BUILTINS[4].0,
+    BUILTINS[5].0,
+];
+
+/// The YAML source of a built-in robot.
+pub fn source(name: &str) -> Option<&'static str> {
+    BUILTINS.iter().find(|(n, _)| *n == name).map(|(_, text)| *text)
+}
+
+/// Parses a built-in robot; `None` when no built-in has that name.
+pub fn try_load(name: &str) -> Option<Result<Robot>> {
+    source(name).map(|text| super::yaml::parse(text, &format!("builtin:{name}")))
+}
+
+/// Parses a built-in robot by name.
+pub fn load(name: &str) -> Result<Robot> {
+    try_load(name).unwrap_or_else(|| {
+        Err(crate::error::Error::UnknownRobot {
+            name: name.to_string(),
+            builtins: NAMES.join(", "),
+        })
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_builtin_parses_with_its_own_name() {
+        for name in NAMES {
+            let robot = load(name).unwrap();
+            assert_eq!(robot.name, name);
+            assert!(robot.description.is_some(), "{name} has no description");
+        }
+        assert!(try_load("nope").is_none());
+    }
+}

@@ -1,0 +1,71 @@
+//! Loaders: each turns one description format into the one kinematic model.
+//! `--robot` takes a built-in name or a file path; [`resolve`] decides which.
+
+pub mod builtin;
+pub mod yaml;
+
+use crate::error::{Error, Result};
+use crate::model::Robot;
+use std::io::Read;
+use std::path::Path;
+
+/// Largest description file read; real descriptions are a few kB, and a bound keeps a wrong
+/// path (a log, a disk image) from being read whole into memory.
+pub const MAX_FILE_BYTES: u64 = 8 * 1024 * 1024;
+
+/// A built-in robot by name, or a description file by path. A name with a path separator or
+/// a file extension is always a path.
+pub fn resolve(spec: &str) -> Result<Robot> {
+    let looks_like_path = spec.contains('/') || spec.contains('\\') || Path::new(spec).extension().is_some();
+    if !looks_like_path {
+        if let Some(robot) = builtin::try_load(spec) {
+            return robot;
+        }
+        if !Path::new(spec).exists() {
+            return Err(Error::UnknownRobot {
+                name: spec.to_string(),
+                builtins: builtin::NAMES.join(", "),
+            });
+        }
+    }
+    let text = read_text(Path::new(spec))?;
+    yaml::parse(&text, spec)
+}
+
+/// Reads a whole UTF-8 text file, refusing directories, huge files and binary content.
+pub fn read_text(path: &Path) -> Result<String> {
+    let shown = path.display().to_string();
+    let io = |reason: String| Error::Io {
+        path: shown.clone(),
+        reason,
+    };
+    let meta = std::fs::metadata(path).map_err(|e| io(describe_io(&e)))?;
+    if meta.is_dir() {
+        return Err(io("it is a directory".into()));
+    }
+    let file = std::fs::File::open(path).map_err(|e| io(describe_io(&e)))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| io(describe_io(&e)))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(io(format!(
+            "it is larger than {} MiB, far more than any robot description",
+            MAX_FILE_BYTES / (1024 * 1024)
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        io(format!(
+            "it is not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+fn describe_io(e: &std::io::Error) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound => "no such file".into(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".into(),
+        _ => e.to_string(),
+    }
+}

@@ -1,0 +1,360 @@
+//! The YAML robot description: a serde mirror of the file (the only module that touches
+//! serde_yaml) and its validating conversion into the kinematic model.
+//!
+//! Conventions, with q the joint variable (angles in degrees in the file):
+//! - `dh` (standard, Spong/Corke): link frame i = Rz(theta) Tz(d) Tx(a) Rx(alpha) after frame i-1;
+//!   revolute theta = q + offset, prismatic d = q + offset.
+//! - `mdh` (modified, Craig): Rx(alpha) Tx(a) Rz(theta) Tz(d), same joint variables.
+//! - `planar`: revolute Rz(q + offset) Tx(a); prismatic Rz(theta) Tx(q + offset).
+//!
+//! `com` is given in the link frame (after the joint's full transform); the model wants it
+//! in the joint's moving frame, so the fixed part after the motion is applied to it here.
+
+use crate::error::{Error, Result};
+use crate::model::transform::{placement, rot_x, rot_z, trans_x, trans_z};
+use crate::model::{unit_axis, Component, Joint, JointKind, Robot, TaskSpace};
+use nalgebra::{Isometry3, Vector3};
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RobotFile {
+    name: String,
+    #[serde(default)]
+    description: Option<String>,
+    convention: Convention,
+    #[serde(default)]
+    gravity: Option<[f64; 3]>,
+    #[serde(default)]
+    base: Option<PlacementFile>,
+    #[serde(default)]
+    tool: Option<PlacementFile>,
+    #[serde(default)]
+    task_space: Option<Vec<String>>,
+    joints: Vec<JointFile>,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+enum Convention {
+    Dh,
+    Mdh,
+    Planar,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlacementFile {
+    #[serde(default)]
+    xyz: [f64; 3],
+    /// Degrees.
+    #[serde(default)]
+    rpy: [f64; 3],
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+enum KindFile {
+    Revolute,
+    Prismatic,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct JointFile {
+    #[serde(default)]
+    name: Option<String>,
+    #[serde(rename = "type")]
+    kind: KindFile,
+    a: Option<f64>,
+    alpha: Option<f64>,
+    d: Option<f64>,
+    theta: Option<f64>,
+    offset: Option<f64>,
+    #[serde(default)]
+    mass: f64,
+    #[serde(default)]
+    com: [f64; 3],
+    #[serde(default)]
+    limits: Option<[f64; 2]>,
+    #[serde(default)]
+    tau_max: Option<f64>,
+}
+
+/// Parses and validates a YAML robot description. `source_name` (a path or `builtin:NAME`)
+/// prefixes every message; syntax, type and unknown-key errors carry `line:column`.
+pub fn parse(text: &str, source_name: &str) -> Result<Robot> {
+    let file: RobotFile = serde_yaml::from_str(text).map_err(|e| {
+        // A file of nothing but comments and blanks reads as null: say that, not "missing field".
+        if matches!(serde_yaml::from_str(text), Ok(serde_yaml::Value::Null)) {
+            return Error::Parse {
+                location: source_name.to_string(),
+                message: "the file is empty: a robot needs at least `name`, `convention` and `joints`".into(),
+            };
+        }
+        parse_error(&e, source_name)
+    })?;
+    let robot = build(file, source_name)?;
+    robot.validate(source_name)?;
+    Ok(robot)
+}
+
+fn parse_error(e: &serde_yaml::Error, source_name: &str) -> Error {
+    let mut message = e.to_string();
+    let location = match e.location() {
+        Some(loc) => {
+            // serde_yaml appends the position in words; it is already in the prefix.
+            if let Some(cut) = message.find(" at line ") {
+                message.truncate(cut);
+            }
+            format!("{source_name}:{}:{}", loc.line(), loc.column())
+        }
+        None => source_name.to_string(),
+    };
+    Error::Parse { location, message }
+}
+
+fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
+    let model_err = |message: String| Error::Model {
+        source_name: source_name.to_string(),
+        message,
+    };
+    let mut joints = Vec::with_capacity(file.joints.len());
+    // The fixed transform after the previous joint's motion, carried into the next placement.
+    let mut pending = Isometry3::identity();
+    for (i, jf) in file.joints.iter().enumerate() {
+        let name = jf.name.clone().unwrap_or_else(|| format!("j{}", i + 1));
+        let at = format!("joints[{i}] ({name})");
+        let kind = match jf.kind {
+            KindFile::Revolute => JointKind::Revolute,
+            KindFile::Prismatic => JointKind::Prismatic,
+        };
+        check_keys(file.convention, jf).map_err(|m| model_err(format!("{at}: {m}")))?;
+        let a = jf.a.unwrap_or(0.0);
+        let alpha = jf.alpha.unwrap_or(0.0).to_radians();
+        let d = jf.d.unwrap_or(0.0);
+        let theta = jf.theta.unwrap_or(0.0).to_radians();
+        let offset = jf.offset.unwrap_or(0.0);
+        let (offset_rot, offset_len) = match kind {
+            JointKind::Revolute => (offset.to_radians(), 0.0),
+            JointKind::Prismatic => (0.0, offset),
+        };
+        // (fixed part before the motion, motion axis, fixed part after it)
+        let (before, axis, after) = match (file.convention, kind) {
+            (Convention::Dh, JointKind::Revolute) => (
+                rot_z(offset_rot),
+                Vector3::z(),
+                trans_z(d) * trans_x(a) * rot_x(alpha),
+            ),
+            (Convention::Dh, JointKind::Prismatic) => (
+                rot_z(theta) * trans_z(offset_len),
+                Vector3::z(),
+                trans_x(a) * rot_x(alpha),
+            ),
+            (Convention::Mdh, JointKind::Revolute) => (
+                rot_x(alpha) * trans_x(a) * rot_z(offset_rot) * trans_z(d),
+                Vector3::z(),
+                Isometry3::identity(),
+            ),
+            (Convention::Mdh, JointKind::Prismatic) => (
+                rot_x(alpha) * trans_x(a) * rot_z(theta) * trans_z(offset_len),
+                Vector3::z(),
+                Isometry3::identity(),
+            ),
+            (Convention::Planar, JointKind::Revolute) => (rot_z(offset_rot), Vector3::z(), trans_x(a)),
+            (Convention::Planar, JointKind::Prismatic) => (
+                rot_z(theta) * trans_x(offset_len),
+                Vector3::x(),
+                Isometry3::identity(),
+            ),
+        };
+        let limits = jf.limits.map(|[lo, hi]| match kind {
+            JointKind::Revolute => (lo.to_radians(), hi.to_radians()),
+            JointKind::Prismatic => (lo, hi),
+        });
+        let com_link = nalgebra::Point3::from(Vector3::from(jf.com));
+        let axis = unit_axis(axis).ok_or_else(|| model_err(format!("{at}: zero-length axis")))?;
+        joints.push(Joint {
+            name,
+            kind,
+            placement: pending * before,
+            axis,
+            mass: jf.mass,
+            com: after.transform_point(&com_link).coords,
+            limits,
+            tau_max: jf.tau_max,
+        });
+        pending = after;
+    }
+    let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
+    let base = file.base.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
+    let tool = pending * file.tool.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
+    let planar = file.convention == Convention::Planar;
+    let task_space = match &file.task_space {
+        Some(names) => parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?,
+        None => default_task_space(planar, joints.len()),
+    };
+    Ok(Robot {
+        name: file.name,
+        convention: match file.convention {
+            Convention::Dh => "dh",
+            Convention::Mdh => "mdh",
+            Convention::Planar => "planar",
+        }
+        .to_string(),
+        description: file.description,
+        joints,
+        base,
+        tool,
+        gravity: Vector3::from(file.gravity.unwrap_or([0.0, 0.0, -9.81])),
+        task_space,
+        planar,
+    })
+}
+
+/// A key that the convention gives no meaning for this joint type is refused, because a
+/// silently ignored `theta` on a revolute joint is a wrong robot.
+fn check_keys(conv: Convention, jf: &JointFile) -> std::result::Result<(), String> {
+    let given = |v: Option<f64>| v.is_some();
+    let forbidden: &[(&str, bool, &str)] = match (conv, jf.kind) {
+        (Convention::Dh | Convention::Mdh, KindFile::Revolute) => &[(
+            "theta",
+            given(jf.theta),
+            "theta is the joint variable of a revolute joint; a fixed angle goes in `offset`",
+        )],
+        (Convention::Dh | Convention::Mdh, KindFile::Prismatic) => &[(
+            "d",
+            given(jf.d),
+            "d is the joint variable of a prismatic joint; a fixed length goes in `offset`",
+        )],
+        (Convention::Planar, KindFile::Revolute) => &[
+            ("alpha", given(jf.alpha), "planar joints all rotate about z"),
+            ("d", given(jf.d), "planar arms have no d"),
+            (
+                "theta",
+                given(jf.theta),
+                "theta is the joint variable of a revolute joint; a fixed angle goes in `offset`",
+            ),
+        ],
+        (Convention::Planar, KindFile::Prismatic) => &[
+            (
+                "alpha",
+                given(jf.alpha),
+                "planar joints all move in the x-y plane",
+            ),
+            ("d", given(jf.d), "planar arms have no d"),
+            (
+                "a",
+                given(jf.a),
+                "a planar prismatic joint's length is q + offset; a fixed length goes in `offset`",
+            ),
+        ],
+    };
+    for (key, present, why) in forbidden {
+        if *present {
+            return Err(format!("`{key}` is not allowed here: {why}"));
+        }
+    }
+    Ok(())
+}
+
+fn parse_task_space(names: &[String]) -> std::result::Result<TaskSpace, String> {
+    let mut comps = Vec::with_capacity(names.len());
+    for n in names {
+        let c = Component::from_name(n)
+            .ok_or_else(|| format!("unknown component '{n}' (valid: x, y, z, rx, ry, rz)"))?;
+        comps.push(c);
+    }
+    TaskSpace::new(&comps).ok_or_else(|| "must list at least one component, each at most once".to_string())
+}
+
+/// Planar arms with three or more joints control x, y and the tool angle; with fewer, only
+/// the position; spatial arms control all six components.
+fn default_task_space(planar: bool, joints: usize) -> TaskSpace {
+    let comps: &[Component] = match (planar, joints >= 3) {
+        (true, true) => &[Component::X, Component::Y, Component::Rz],
+        (true, false) => &[Component::X, Component::Y],
+        (false, _) => &Component::ALL,
+    };
+    TaskSpace::new(comps).unwrap_or_else(TaskSpace::full)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err(text: &str) -> String {
+        parse(text, "t.yaml").unwrap_err().to_string()
+    }
+
+    #[test]
+    fn unknown_key_names_key_and_line() {
+        let e = err("name: x\nconvention: planar\njoints:\n  - {type: revolute, a: 1, colour: red}\n");
+        assert!(e.starts_with("t.yaml:4:"), "{e}");
+        assert!(e.contains("unknown field `colour`"), "{e}");
+    }
+
+    #[test]
+    fn wrong_type_and_syntax_carry_positions() {
+        let e = err("name: x\nconvention: planar\njoints:\n  - {type: revolute, a: \"0.5\"}\n");
+        assert!(e.starts_with("t.yaml:4:") && e.contains("invalid type"), "{e}");
+        let e = err("name: x\nconvention: [planar\n");
+        assert!(e.starts_with("t.yaml:"), "{e}");
+    }
+
+    #[test]
+    fn integers_are_numbers_and_defaults_apply() {
+        let r = parse(
+            "name: x\nconvention: planar\njoints:\n  - {type: revolute, a: 1}\n",
+            "t",
+        )
+        .unwrap();
+        assert_eq!(r.joints[0].mass, 0.0);
+        assert_eq!(r.joints[0].name, "j1");
+        assert_eq!(r.gravity, Vector3::new(0.0, 0.0, -9.81));
+        assert_eq!(r.task_space.len(), 2);
+        // a = 1 ends up in the tool transform.
+        assert!((r.tool.translation.x - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn meaningless_keys_are_refused() {
+        let e = err("name: x\nconvention: dh\njoints:\n  - {type: revolute, theta: 30}\n");
+        assert!(e.contains("joints[0] (j1): `theta` is not allowed"), "{e}");
+        let e = err("name: x\nconvention: dh\njoints:\n  - {type: prismatic, d: 0.1}\n");
+        assert!(e.contains("`d` is not allowed"), "{e}");
+    }
+
+    #[test]
+    fn bad_numbers_are_refused() {
+        let e = err("name: x\nconvention: planar\njoints:\n  - {type: revolute, mass: -1}\n");
+        assert!(e.contains("mass -1 must be"), "{e}");
+        let e = err("name: x\nconvention: planar\njoints:\n  - {type: revolute, a: .nan}\n");
+        assert!(e.contains("not finite"), "{e}");
+        let e = err("name: x\nconvention: planar\njoints: []\n");
+        assert!(e.contains("no joints"), "{e}");
+        let e = err("name: x\nconvention: planar\ntask_space: [x, q]\njoints:\n  - {type: revolute}\n");
+        assert!(e.contains("unknown component 'q'"), "{e}");
+    }
+
+    #[test]
+    fn empty_file_says_so() {
+        assert!(err("").contains("empty"), "{}", err(""));
+    }
+
+    /// The same arm in dh and mdh: its tool point must agree (Craig's and Spong's frames differ,
+    /// the physical arm does not).
+    #[test]
+    fn dh_and_mdh_describe_the_same_arm() {
+        let dh = "name: a\nconvention: dh\njoints:\n  - {type: revolute, a: 0.3, alpha: 90, d: 0.2}\n  - {type: revolute, a: 0.25, alpha: 0, d: 0.05}\n";
+        let mdh = "name: a\nconvention: mdh\ntool: {xyz: [0.25, 0, 0]}\njoints:\n  - {type: revolute, a: 0, alpha: 0, d: 0.2}\n  - {type: revolute, a: 0.3, alpha: 90, d: 0.05}\n";
+        let (r1, r2) = (parse(dh, "dh").unwrap(), parse(mdh, "mdh").unwrap());
+        let mut w1 = crate::model::Workspace::new(&r1);
+        let mut w2 = crate::model::Workspace::new(&r2);
+        for q in [[0.0, 0.0], [0.7, -1.2], [2.0, 0.4]] {
+            let t1 = *crate::algo::fk::forward_kinematics(&r1, &mut w1, &q);
+            let t2 = *crate::algo::fk::forward_kinematics(&r2, &mut w2, &q);
+            assert!((t1.translation.vector - t2.translation.vector).norm() < 1e-12);
+        }
+    }
+}

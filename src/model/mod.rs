@@ -1,0 +1,160 @@
+//! The one kinematic model every loader produces: a serial chain of joints, each a fixed
+//! placement followed by a rotation about, or a translation along, a unit axis; link masses
+//! and centres of mass; a base and a tool transform. All maths runs on this model alone.
+//!
+//! Internal units are SI and radians throughout; degrees live only in loaders and the CLI.
+
+pub mod task;
+pub mod transform;
+mod workspace;
+
+pub use task::{Component, Frame, TaskSpace};
+pub use workspace::Workspace;
+
+use crate::error::{Error, Result};
+use nalgebra::{Isometry3, Unit, Vector3};
+
+/// Largest chain accepted; far beyond any real serial arm, it keeps a hostile file from
+/// making every query slow.
+pub const MAX_JOINTS: usize = 100;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the axis; q in radians, effort in N m.
+    Revolute,
+    /// Translation along the axis; q in metres, effort in N.
+    Prismatic,
+}
+
+impl JointKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+
+    /// Unit of the joint's effort (torque or force).
+    pub fn effort_unit(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "N m",
+            JointKind::Prismatic => "N",
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Joint {
+    pub name: String,
+    pub kind: JointKind,
+    /// From the previous joint's moving frame (or the base) to this joint's frame at q = 0.
+    pub placement: Isometry3<f64>,
+    /// Motion axis in this joint's frame; the rotation axis passes through the frame origin.
+    pub axis: Unit<Vector3<f64>>,
+    /// Mass of the link this joint moves, kg.
+    pub mass: f64,
+    /// Centre of mass of that link in this joint's moving frame, m.
+    pub com: Vector3<f64>,
+    /// Joint range in internal units (rad or m), if known.
+    pub limits: Option<(f64, f64)>,
+    /// Largest |effort| the joint can deliver (N m or N), if known.
+    pub tau_max: Option<f64>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Robot {
+    pub name: String,
+    /// Where the description came from, e.g. "dh" or "planar": for display only.
+    pub convention: String,
+    pub description: Option<String>,
+    pub joints: Vec<Joint>,
+    /// World pose of the chain's root.
+    pub base: Isometry3<f64>,
+    /// Tool point and axes in the last joint's moving frame.
+    pub tool: Isometry3<f64>,
+    /// Gravitational acceleration in world axes, m/s^2.
+    pub gravity: Vector3<f64>,
+    pub task_space: TaskSpace,
+    /// True for arms that move in the x-y plane: their orientation is reported as one angle phi.
+    pub planar: bool,
+}
+
+impl Robot {
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    pub fn total_mass(&self) -> f64 {
+        self.joints.iter().map(|j| j.mass).sum()
+    }
+
+    /// Checks what the types cannot: a usable chain with finite, physical numbers.
+    /// `source_name` names the description in messages.
+    pub fn validate(&self, source_name: &str) -> Result<()> {
+        let err = |message: String| Error::Model {
+            source_name: source_name.to_string(),
+            message,
+        };
+        if self.joints.is_empty() {
+            return Err(err("the robot has no joints".into()));
+        }
+        if self.joints.len() > MAX_JOINTS {
+            return Err(err(format!(
+                "the robot has {} joints; at most {MAX_JOINTS} are supported",
+                self.joints.len()
+            )));
+        }
+        if !all_finite(self.gravity.iter()) {
+            return Err(err(format!(
+                "gravity {:?} is not finite",
+                self.gravity.as_slice()
+            )));
+        }
+        for (what, iso) in [("base", &self.base), ("tool", &self.tool)] {
+            if !isometry_finite(iso) {
+                return Err(err(format!("{what} transform is not finite")));
+            }
+        }
+        for (i, j) in self.joints.iter().enumerate() {
+            let at = format!("joint {} ({})", i + 1, j.name);
+            if !j.mass.is_finite() || j.mass < 0.0 {
+                return Err(err(format!("{at}: mass {} must be a finite number >= 0", j.mass)));
+            }
+            if !all_finite(j.com.iter()) {
+                return Err(err(format!("{at}: com {:?} is not finite", j.com.as_slice())));
+            }
+            if !isometry_finite(&j.placement) || !all_finite(j.axis.iter()) {
+                return Err(err(format!("{at}: placement or axis is not finite")));
+            }
+            if let Some((lo, hi)) = j.limits {
+                if !lo.is_finite() || !hi.is_finite() || lo > hi {
+                    return Err(err(format!(
+                        "{at}: limits [{lo}, {hi}] must be finite with lower <= upper"
+                    )));
+                }
+            }
+            if let Some(t) = j.tau_max {
+                if !t.is_finite() || t <= 0.0 {
+                    return Err(err(format!("{at}: tau_max {t} must be a finite number > 0")));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+fn all_finite<'a>(mut it: impl Iterator<Item = &'a f64>) -> bool {
+    it.all(|v| v.is_finite())
+}
+
+fn isometry_finite(iso: &Isometry3<f64>) -> bool {
+    all_finite(iso.translation.vector.iter()) && all_finite(iso.rotation.coords.iter())
+}
+
+/// A unit axis from a direction, refusing one too short to normalise.
+pub fn unit_axis(v: Vector3<f64>) -> Option<Unit<Vector3<f64>>> {
+    if !all_finite(v.iter()) {
+        return None;
+    }
+    Unit::try_new(v, 1e-9)
+}

@@ -1,0 +1,42 @@
+//! Per-query scratch space: joint frames, Jacobians and results for one robot, allocated
+//! once and reused for every point of a sweep so that evaluating a point never allocates.
+
+use super::Robot;
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix6xX, Vector3};
+
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    /// World pose of each joint's moving frame (after its motion).
+    pub frames: Vec<Isometry3<f64>>,
+    /// World direction of each joint axis.
+    pub axes: Vec<Vector3<f64>>,
+    /// World position of each link's centre of mass.
+    pub coms: Vec<Vector3<f64>>,
+    /// World pose of the tool frame.
+    pub tool: Isometry3<f64>,
+    /// Geometric Jacobian of the tool point, rows vx vy vz wx wy wz, in world or tool axes
+    /// (see [`crate::algo::jacobian::tool_jacobian`]).
+    pub jacobian: Matrix6xX<f64>,
+    /// Rows of `jacobian` that make up the robot's task space.
+    pub task_jacobian: DMatrix<f64>,
+    /// Gravity torques G(q).
+    pub gravity: DVector<f64>,
+    /// Result of the last torque evaluation.
+    pub tau: DVector<f64>,
+}
+
+impl Workspace {
+    pub fn new(robot: &Robot) -> Workspace {
+        let n = robot.dof();
+        Workspace {
+            frames: vec![Isometry3::identity(); n],
+            axes: vec![Vector3::zeros(); n],
+            coms: vec![Vector3::zeros(); n],
+            tool: Isometry3::identity(),
+            jacobian: Matrix6xX::zeros(n),
+            task_jacobian: DMatrix::zeros(robot.task_space.len(), n),
+            gravity: DVector::zeros(n),
+            tau: DVector::zeros(n),
+        }
+    }
+}
