@@ -14,7 +14,7 @@ pub fn singular_values(a: &DMatrix<f64>) -> DVector<f64> {
 /// smallest is zero.
 pub fn condition_number(a: &DMatrix<f64>) -> f64 {
     let s = singular_values(a);
-    match (s.iter().next(), s.iter().last()) {
+    match (s.iter().next(), s.iter().next_back()) {
         (Some(&max), Some(&min)) if min > 0.0 => max / min,
         _ => f64::INFINITY,
     }
@@ -61,7 +61,9 @@ pub struct Solution {
 pub fn solve(a: &DMatrix<f64>, b: &DVector<f64>, pinv: bool) -> Result<Solution, f64> {
     let condition = condition_number(a);
     let square = a.nrows() == a.ncols();
-    if !pinv && (!square || !(condition < SINGULAR_CONDITION)) {
+    // NaN compares false, so a NaN condition number counts as singular.
+    let well_conditioned = condition < SINGULAR_CONDITION;
+    if !pinv && (!square || !well_conditioned) {
         return Err(condition);
     }
     let svd = a.clone().svd(true, true);
@@ -69,10 +71,9 @@ pub fn solve(a: &DMatrix<f64>, b: &DVector<f64>, pinv: bool) -> Result<Solution,
     let eps = smax * 1e-12 * a.nrows().max(a.ncols()) as f64;
     let x = svd.solve(b, eps).map_err(|_| condition)?;
     let residual = (a * &x - b).norm();
-    let rank_deficient = !(condition < SINGULAR_CONDITION);
-    let kind = if square && !rank_deficient {
+    let kind = if square && well_conditioned {
         SolveKind::Exact
-    } else if a.nrows() > a.ncols() && !rank_deficient {
+    } else if a.nrows() > a.ncols() && well_conditioned {
         SolveKind::LeastSquares
     } else {
         SolveKind::MinimumNorm

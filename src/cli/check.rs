@@ -1,0 +1,93 @@
+//! `statics check`: validate a description and summarise the model it produces.
+
+use super::{Format, OutputArgs, RobotArg};
+use crate::report::{json_number, table};
+use clap::Args;
+use statics::model::{JointKind, Robot};
+use statics::Result;
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    #[command(flatten)]
+    robot: RobotArg,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+fn limits_text(kind: JointKind, limits: Option<(f64, f64)>, p: usize) -> String {
+    match (kind, limits) {
+        (_, None) => "-".into(),
+        (JointKind::Revolute, Some((lo, hi))) => format!(
+            "[{}, {}] deg",
+            table::fixed(lo.to_degrees(), p),
+            table::fixed(hi.to_degrees(), p)
+        ),
+        (JointKind::Prismatic, Some((lo, hi))) => {
+            format!("[{}, {}] m", table::fixed(lo, p), table::fixed(hi, p))
+        }
+    }
+}
+
+fn json(robot: &Robot) -> serde_json::Value {
+    let joints: Vec<serde_json::Value> = robot
+        .joints
+        .iter()
+        .map(|j| {
+            serde_json::json!({
+                "name": j.name,
+                "type": j.kind.name(),
+                "mass": json_number(j.mass),
+                "limits": j.limits.map(|(lo, hi)| match j.kind {
+                    JointKind::Revolute => [lo.to_degrees(), hi.to_degrees()],
+                    JointKind::Prismatic => [lo, hi],
+                }),
+                "tau_max": j.tau_max,
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "name": robot.name,
+        "convention": robot.convention,
+        "dof": robot.dof(),
+        "task_space": robot.task_space.components().iter().map(|c| c.name()).collect::<Vec<_>>(),
+        "gravity": robot.gravity.as_slice(),
+        "total_mass": json_number(robot.total_mass()),
+        "joints": joints,
+    })
+}
+
+pub fn run(args: &CheckArgs) -> Result<String> {
+    let robot = args.robot.load()?;
+    let p = args.output.precision();
+    Ok(match args.output.format {
+        Format::Json | Format::Csv => format!("{}\n", json(&robot)),
+        Format::Table => {
+            let mut t = table::new(&["joint", "name", "type", "mass (kg)", "limits", "tau_max"], 3);
+            for (i, j) in robot.joints.iter().enumerate() {
+                t.add_row(vec![
+                    format!("{}", i + 1),
+                    j.name.clone(),
+                    j.kind.name().to_string(),
+                    table::fixed(j.mass, p),
+                    limits_text(j.kind, j.limits, p),
+                    j.tau_max.map_or("-".into(), |v| {
+                        format!("{} {}", table::fixed(v, p), j.kind.effort_unit())
+                    }),
+                ]);
+            }
+            let g = robot.gravity;
+            format!(
+                "{}: ok\n{}convention: {}, {} joints, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\n\n{t}\n",
+                robot.name,
+                robot.description.as_ref().map_or(String::new(), |d| format!("{d}\n")),
+                robot.convention,
+                robot.dof(),
+                robot.task_space,
+                g.x,
+                g.y,
+                g.z,
+                table::fixed(robot.total_mass(), p)
+            )
+        }
+    })
+}

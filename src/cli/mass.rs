@@ -1,0 +1,50 @@
+//! `statics estimate-mass`: weigh a held object from measured joint torques.
+
+use super::wrench::{measured_tau, report_solution, wrench_rows};
+use super::{render, tuple, JointArgs, JointValues, OutputArgs, RobotArg};
+use crate::report::{table, Record};
+use clap::Args;
+use statics::algo::statics::estimate_mass;
+use statics::model::Workspace;
+use statics::Result;
+
+#[derive(Debug, Args)]
+pub struct MassArgs {
+    #[command(flatten)]
+    robot: RobotArg,
+    #[command(flatten)]
+    joints: JointArgs,
+    /// Measured joint efforts while holding the object still: N m (revolute), N (prismatic)
+    #[arg(long, value_name = "T1,T2,..", allow_hyphen_values = true)]
+    tau: String,
+    /// Use the pseudo-inverse where J^T is not square or is singular (see `statics wrench`)
+    #[arg(long)]
+    pinv: bool,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+pub fn run(args: &MassArgs) -> Result<String> {
+    let robot = args.robot.load()?;
+    let JointValues {
+        user: q_user,
+        internal: q,
+    } = args.joints.resolve(&robot)?;
+    let tau = measured_tau(&robot, &args.tau)?;
+    let mut ws = Workspace::new(&robot);
+    let est = estimate_mass(&robot, &mut ws, &q, &tau, args.pinv)?;
+    report_solution(&est.wrench);
+    let p = args.output.precision();
+    let mut record = Record::new();
+    record.push("mass", est.mass);
+    let t = wrench_rows(&robot, est.wrench.x.as_slice(), &mut record, p);
+    render(&record, args.output.format, || {
+        format!(
+            "Object held by {} at q = {}, from tau = {}\nmass: {} kg\n\nWrench the tool exerts to hold it (world frame):\n\n{t}\n",
+            robot.name,
+            tuple(&q_user, p),
+            tuple(&tau, p),
+            table::fixed(est.mass, p)
+        )
+    })
+}

@@ -1,0 +1,71 @@
+//! `statics robots`: list the built-in robots, or print one's YAML description.
+
+use super::Format;
+use crate::report::table;
+use clap::Args;
+use statics::load::builtin;
+use statics::model::JointKind;
+use statics::{Error, Result};
+
+#[derive(Debug, Args)]
+pub struct RobotsArgs {
+    /// Print this built-in robot's YAML description (a starting point for your own file)
+    name: Option<String>,
+    /// Output format of the list
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+}
+
+pub fn run(args: &RobotsArgs) -> Result<String> {
+    if let Some(name) = &args.name {
+        return builtin::source(name)
+            .map(str::to_string)
+            .ok_or_else(|| Error::UnknownRobot {
+                name: name.clone(),
+                builtins: builtin::NAMES.join(", "),
+            });
+    }
+    let mut rows = Vec::new();
+    for name in builtin::NAMES {
+        let robot = builtin::load(name)?;
+        let joints: String = robot
+            .joints
+            .iter()
+            .map(|j| match j.kind {
+                JointKind::Revolute => 'R',
+                JointKind::Prismatic => 'P',
+            })
+            .collect();
+        rows.push((robot, joints));
+    }
+    Ok(match args.format {
+        Format::Table => {
+            let mut t = table::new(&["name", "joints", "convention", "description"], 4);
+            for (r, joints) in &rows {
+                t.add_row(vec![
+                    r.name.clone(),
+                    joints.clone(),
+                    r.convention.clone(),
+                    r.description.clone().unwrap_or_default(),
+                ]);
+            }
+            format!("{t}\n")
+        }
+        Format::Csv => {
+            let mut out = String::from("name,joints,convention\n");
+            for (r, joints) in &rows {
+                out.push_str(&format!("{},{},{}\n", r.name, joints, r.convention));
+            }
+            out
+        }
+        Format::Json => {
+            let list: Vec<serde_json::Value> = rows
+                .iter()
+                .map(|(r, joints)| {
+                    serde_json::json!({"name": r.name, "joints": joints, "convention": r.convention, "description": r.description})
+                })
+                .collect();
+            format!("{}\n", serde_json::Value::Array(list))
+        }
+    })
+}
