@@ -130,6 +130,7 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
             KindFile::Prismatic => JointKind::Prismatic,
         };
         check_keys(file.convention, jf).map_err(|m| model_err(format!("{at}: {m}")))?;
+        check_finite(jf).map_err(|m| model_err(format!("{at}: {m}")))?;
         let a = jf.a.unwrap_or(0.0);
         let alpha = jf.alpha.unwrap_or(0.0).to_radians();
         let d = jf.d.unwrap_or(0.0);
@@ -185,6 +186,16 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
             tau_max: jf.tau_max,
         });
         pending = after;
+    }
+    for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
+        if let Some(p) = p {
+            if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) {
+                return Err(model_err(format!(
+                    "{key}: xyz {:?} and rpy {:?} must be finite",
+                    p.xyz, p.rpy
+                )));
+            }
+        }
     }
     let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
     let base = file.base.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
@@ -254,6 +265,37 @@ fn check_keys(conv: Convention, jf: &JointFile) -> std::result::Result<(), Strin
         if *present {
             return Err(format!("`{key}` is not allowed here: {why}"));
         }
+    }
+    Ok(())
+}
+
+/// Every number in a joint must be finite; named here with the file's own key.
+fn check_finite(jf: &JointFile) -> std::result::Result<(), String> {
+    let scalars = [
+        ("a", jf.a),
+        ("alpha", jf.alpha),
+        ("d", jf.d),
+        ("theta", jf.theta),
+        ("offset", jf.offset),
+    ];
+    for (key, v) in scalars {
+        if let Some(v) = v.filter(|v| !v.is_finite()) {
+            return Err(format!("{key} {v} is not a finite number"));
+        }
+    }
+    if !jf.mass.is_finite() || jf.mass < 0.0 {
+        return Err(format!("mass {} must be a finite number >= 0", jf.mass));
+    }
+    if !jf.com.iter().all(|v| v.is_finite()) {
+        return Err(format!("com {:?} is not finite", jf.com));
+    }
+    if let Some([lo, hi]) = jf.limits {
+        if !lo.is_finite() || !hi.is_finite() || lo > hi {
+            return Err(format!("limits [{lo}, {hi}] must be finite with lower <= upper"));
+        }
+    }
+    if let Some(t) = jf.tau_max.filter(|t| !t.is_finite() || *t <= 0.0) {
+        return Err(format!("tau_max {t} must be a finite number > 0"));
     }
     Ok(())
 }
@@ -330,7 +372,7 @@ mod tests {
         let e = err("name: x\nconvention: planar\njoints:\n  - {type: revolute, mass: -1}\n");
         assert!(e.contains("mass -1 must be"), "{e}");
         let e = err("name: x\nconvention: planar\njoints:\n  - {type: revolute, a: .nan}\n");
-        assert!(e.contains("not finite"), "{e}");
+        assert!(e.contains("joints[0] (j1): a NaN is not a finite number"), "{e}");
         let e = err("name: x\nconvention: planar\njoints: []\n");
         assert!(e.contains("no joints"), "{e}");
         let e = err("name: x\nconvention: planar\ntask_space: [x, q]\njoints:\n  - {type: revolute}\n");

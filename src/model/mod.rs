@@ -158,3 +158,16 @@ pub fn unit_axis(v: Vector3<f64>) -> Option<Unit<Vector3<f64>>> {
     }
     Unit::try_new(v, 1e-9)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zero_and_non_finite_axes_are_refused() {
+        assert!(unit_axis(Vector3::zeros()).is_none());
+        assert!(unit_axis(Vector3::new(0.0, f64::NAN, 1.0)).is_none());
+        let a = unit_axis(Vector3::new(0.0, 0.0, 2.0)).unwrap();
+        assert_eq!(a.into_inner(), Vector3::z());
+    }
+}

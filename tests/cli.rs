@@ -1,0 +1,701 @@
+//! The binary on the textbook's worked examples in every format, and on bad inputs: each
+//! must give one `error: ...` line naming what is wrong, and the documented exit code.
+
+use assert_cmd::Command;
+use std::io::Write;
+
+const Q_A: &str = "61.9974,-105.0701,-46.9273";
+
+fn statics() -> Command {
+    Command::cargo_bin("statics").unwrap()
+}
+
+struct Out {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn run(args: &[&str]) -> Out {
+    let out = statics().args(args).output().unwrap();
+    Out {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8(out.stdout).unwrap(),
+        stderr: String::from_utf8(out.stderr).unwrap(),
+    }
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = run(args);
+    assert_eq!(out.code, 0, "{args:?}: {}", out.stderr);
+    serde_json::from_str(&out.stdout).unwrap()
+}
+
+fn field(v: &serde_json::Value, name: &str) -> f64 {
+    v[name]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no numeric field {name} in {v}"))
+}
+
+/// Runs a failing command and returns its single stderr line.
+fn error_line(args: &[&str], code: i32) -> String {
+    let out = run(args);
+    assert_eq!(
+        out.code, code,
+        "{args:?}: stdout {:?} stderr {:?}",
+        out.stdout, out.stderr
+    );
+    assert!(out.stdout.is_empty(), "{args:?} printed {:?}", out.stdout);
+    let lines: Vec<&str> = out.stderr.lines().collect();
+    assert!(lines[0].starts_with("error: "), "{args:?}: {:?}", out.stderr);
+    if code == 1 {
+        assert_eq!(lines.len(), 1, "{args:?}: {:?}", out.stderr);
+    }
+    assert!(!out.stderr.contains("panicked") && !out.stderr.contains("RUST_BACKTRACE"));
+    lines[0].to_string()
+}
+
+fn yaml_file(text: &str) -> tempfile::NamedTempFile {
+    let mut f = tempfile::Builder::new().suffix(".yaml").tempfile().unwrap();
+    f.write_all(text.as_bytes()).unwrap();
+    f
+}
+
+// ---- Example A (textbook example 6.1): planar 3R pushing a pin ----
+
+#[test]
+fn example_a_world_and_tool_frame_json() {
+    for args in [
+        ["--force", "fy=-10", "--frame", "world"],
+        ["--force", "fx=10", "--frame", "tool"],
+    ] {
+        let mut all = vec!["torques", "--robot", "planar-3r", "--q", Q_A, "--format", "json"];
+        all.extend(args);
+        let v = json(&all);
+        assert!((field(&v, "tau1") + 6.0).abs() < 1e-4, "{v}");
+        assert!((field(&v, "tau2") + 3.6524).abs() < 1e-4, "{v}");
+        assert!(field(&v, "tau3").abs() < 1e-9, "{v}");
+        assert_eq!(field(&v, "q2"), -105.0701, "q is echoed as given");
+    }
+}
+
+#[test]
+fn example_a_table_shows_four_decimals() {
+    let out = run(&["torques", "--robot", "planar-3r", "--q", Q_A, "--force", "fy=-10"]);
+    assert_eq!(out.code, 0);
+    for want in [
+        "-6.0000",
+        "-3.6524",
+        "| j3    | revolute |  -46.9273 deg |  0.0000 |  N m |",
+    ] {
+        assert!(out.stdout.contains(want), "missing {want:?} in\n{}", out.stdout);
+    }
+    let out = run(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--q",
+        Q_A,
+        "--force",
+        "fy=-10",
+        "--precision",
+        "2",
+    ]);
+    assert!(out.stdout.contains("-3.65 "), "{}", out.stdout);
+}
+
+#[test]
+fn example_a_csv_has_header_and_full_precision() {
+    let out = run(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--q",
+        Q_A,
+        "--force",
+        "fy=-10",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(out.code, 0);
+    let mut lines = out.stdout.lines();
+    assert_eq!(lines.next(), Some("q1,q2,q3,tau1,tau2,tau3,g1,g2,g3"));
+    let row: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert_eq!(row.len(), 9);
+    assert!((row[3] + 6.0).abs() < 1e-4 && (row[4] + 3.652438).abs() < 1e-5);
+    assert!(lines.next().is_none());
+}
+
+#[test]
+fn example_a_jacobian_transposes_in_both_frames() {
+    let world = json(&["jacobian", "--robot", "planar-3r", "--q", Q_A, "--format", "json"]);
+    let tool = json(&[
+        "jacobian",
+        "--robot",
+        "planar-3r",
+        "--q",
+        Q_A,
+        "--frame",
+        "tool",
+        "--format",
+        "json",
+    ]);
+    // The reference gives J^T (rows = joints, columns = x, y, phi).
+    let world_t = [[0.0, 0.6, 1.0], [0.4415, 0.3652, 1.0], [0.1, 0.0, 1.0]];
+    let tool_t = [[-0.6, 0.0, 1.0], [-0.3652, 0.4415, 1.0], [0.0, 0.1, 1.0]];
+    for (v, want) in [(world, world_t), (tool, tool_t)] {
+        assert_eq!(v["rows"], serde_json::json!(["x", "y", "rz"]));
+        for (joint, row) in want.iter().enumerate() {
+            for (comp, w) in row.iter().enumerate() {
+                let got = v["jacobian"][comp][joint].as_f64().unwrap();
+                assert!((got - w).abs() < 1e-4, "J[{comp}][{joint}] = {got}, want {w}");
+            }
+        }
+    }
+    let out = run(&["jacobian", "--robot", "planar-3r", "--q", Q_A]);
+    assert!(
+        out.stdout.contains("| j2    | 0.4415 | 0.3652 | 1.0000 |"),
+        "{}",
+        out.stdout
+    );
+    let out = run(&["jacobian", "--robot", "planar-3r", "--q", Q_A, "--format", "csv"]);
+    assert_eq!(out.stdout.lines().next(), Some("row,q1,q2,q3"));
+}
+
+#[test]
+fn example_a_fk_reaches_the_pin() {
+    let v = json(&["fk", "--robot", "planar-3r", "--q", Q_A, "--format", "json"]);
+    assert!((field(&v, "x") - 0.6).abs() < 1e-4 && field(&v, "y").abs() < 1e-4);
+    assert!((field(&v, "phi") + 90.0).abs() < 1e-3);
+    let v = json(&["fk", "--robot", "planar-3r", "--q", "0,0,0", "--format", "json"]);
+    assert!((field(&v, "x") - 1.1).abs() < 1e-12);
+}
+
+#[test]
+fn radians_are_accepted_and_echoed() {
+    let q = format!(
+        "{},{},{}",
+        61.9974_f64.to_radians(),
+        (-105.0701_f64).to_radians(),
+        (-46.9273_f64).to_radians()
+    );
+    let v = json(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--rad",
+        "--q",
+        &q,
+        "--force",
+        "fy=-10",
+        "--format",
+        "json",
+    ]);
+    assert!((field(&v, "tau1") + 6.0).abs() < 1e-4);
+    assert!((field(&v, "q1") - 61.9974_f64.to_radians()).abs() < 1e-15);
+}
+
+#[test]
+fn horizontal_arm_has_no_gravity_torque() {
+    let v = json(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--q",
+        "-10,20,30",
+        "--format",
+        "json",
+    ]);
+    for k in ["tau1", "tau2", "tau3"] {
+        assert_eq!(field(&v, k), 0.0);
+    }
+}
+
+// ---- Example B (textbook example 6.2): weighing a held object ----
+
+#[test]
+fn example_b_gravity_torques() {
+    let v = json(&[
+        "torques",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--format",
+        "json",
+    ]);
+    assert!((field(&v, "tau1") - 562.3142).abs() < 1e-4);
+    assert!((field(&v, "tau2") - 169.9142).abs() < 1e-4);
+    let v = json(&[
+        "torques",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--no-gravity",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(field(&v, "tau1"), 0.0);
+}
+
+#[test]
+fn example_b_wrench_and_mass_in_every_format() {
+    let v = json(&[
+        "wrench",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--tau",
+        "616,204",
+        "--format",
+        "json",
+    ]);
+    assert!((field(&v, "fx") - 0.0860).abs() < 1e-4 && (field(&v, "fy") - 49.1490).abs() < 1e-4);
+    let v = json(&[
+        "estimate-mass",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--tau",
+        "616,204",
+        "--format",
+        "json",
+    ]);
+    assert!((field(&v, "mass") - 5.0101).abs() < 1e-4);
+    assert!((field(&v, "fy") - 49.1490).abs() < 1e-4);
+    let v = json(&[
+        "estimate-mass",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--tau",
+        "615.9170,203.8970",
+        "--format",
+        "json",
+    ]);
+    assert!((field(&v, "mass") - 5.0).abs() < 1e-4 && field(&v, "fx").abs() < 1e-3);
+    assert!((field(&v, "fy") - 49.05).abs() < 1e-3);
+
+    let out = run(&[
+        "estimate-mass",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--tau",
+        "616,204",
+        "--format",
+        "csv",
+    ]);
+    let mut lines = out.stdout.lines();
+    assert_eq!(lines.next(), Some("mass,fx,fy"));
+    let row: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!((row[0] - 5.0101).abs() < 1e-4);
+    let out = run(&[
+        "estimate-mass",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--tau",
+        "616,204",
+    ]);
+    assert!(out.stdout.contains("mass: 5.0101 kg"), "{}", out.stdout);
+    assert!(
+        out.stdout.contains("| fy        | 49.1490 |    N |"),
+        "{}",
+        out.stdout
+    );
+    let out = run(&[
+        "wrench",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--tau",
+        "616,204",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(out.stdout.lines().next(), Some("fx,fy"));
+}
+
+/// The torques of a payload, fed back to `estimate-mass`, weigh that payload.
+#[test]
+fn payload_torques_weigh_back_to_the_payload() {
+    let v = json(&[
+        "torques",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--payload",
+        "5",
+        "--format",
+        "json",
+    ]);
+    let tau = format!("{},{}", field(&v, "tau1"), field(&v, "tau2"));
+    // The reference: a 5 kg object exactly reads tau = (615.9170, 203.8970).
+    assert!((field(&v, "tau1") - 615.9170).abs() < 1e-4 && (field(&v, "tau2") - 203.8970).abs() < 1e-4);
+    let m = json(&[
+        "estimate-mass",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--tau",
+        &tau,
+        "--format",
+        "json",
+    ]);
+    assert!((field(&m, "mass") - 5.0).abs() < 1e-9);
+}
+
+#[test]
+fn torques_fed_to_wrench_return_the_force() {
+    let v = json(&[
+        "torques",
+        "--robot",
+        "puma560",
+        "--q",
+        "10,40,-70,20,35,-15",
+        "--force",
+        "fx=3,fy=-4,fz=12,mz=0.5",
+        "--format",
+        "json",
+    ]);
+    let tau: Vec<String> = (1..=6)
+        .map(|i| field(&v, &format!("tau{i}")).to_string())
+        .collect();
+    let w = json(&[
+        "wrench",
+        "--robot",
+        "puma560",
+        "--q",
+        "10,40,-70,20,35,-15",
+        "--tau",
+        &tau.join(","),
+        "--format",
+        "json",
+    ]);
+    for (k, want) in [
+        ("fx", 3.0),
+        ("fy", -4.0),
+        ("fz", 12.0),
+        ("mx", 0.0),
+        ("my", 0.0),
+        ("mz", 0.5),
+    ] {
+        assert!((field(&w, k) - want).abs() < 1e-8, "{k}: {}", field(&w, k));
+    }
+}
+
+#[test]
+fn prismatic_joint_reports_a_force_in_newtons() {
+    let out = run(&["torques", "--robot", "planar-pr", "--q", "0.4,30"]);
+    assert_eq!(out.code, 0);
+    assert!(out.stdout.contains("prismatic |    0.4000 m"), "{}", out.stdout);
+    let v = json(&[
+        "torques",
+        "--robot",
+        "planar-pr",
+        "--q",
+        "0.4,30",
+        "--format",
+        "json",
+    ]);
+    // Lift carries carriage and link: (10 + 4) kg x 9.81 m/s^2.
+    assert!((field(&v, "tau1") - 14.0 * 9.81).abs() < 1e-9);
+    // Link: 4 kg at 0.25 m, horizontal lever 0.25 cos 30 deg.
+    assert!((field(&v, "tau2") - 4.0 * 9.81 * 0.25 * 30_f64.to_radians().cos()).abs() < 1e-9);
+}
+
+#[test]
+fn pinv_answers_with_a_warning() {
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/three-joint-2d-task.yaml");
+    let file = file.to_str().unwrap();
+    let e = error_line(
+        &["wrench", "--robot", file, "--q", "10,20,30", "--tau", "1,2,3"],
+        1,
+    );
+    assert!(
+        e.contains("3 joints but its task space [x, y] has 2 components") && e.contains("--pinv"),
+        "{e}"
+    );
+    let out = run(&[
+        "wrench", "--robot", file, "--q", "10,20,30", "--tau", "1,2,3", "--pinv", "--format", "json",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stderr.starts_with("warning: --pinv: least-squares"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn robots_lists_and_prints() {
+    let out = run(&["robots"]);
+    for name in [
+        "planar-3r",
+        "vertical-2r",
+        "planar-pr",
+        "puma560",
+        "stanford",
+        "ur5",
+    ] {
+        assert!(out.stdout.contains(name), "{name}");
+    }
+    let out = run(&["robots", "stanford"]);
+    assert!(out.stdout.contains("type: prismatic"));
+    let out = run(&["check", "--robot", "ur5"]);
+    assert!(out.stdout.starts_with("ur5: ok"), "{}", out.stdout);
+    assert!(
+        out.stdout.contains("total link mass 16.9939 kg"),
+        "{}",
+        out.stdout
+    );
+}
+
+#[test]
+fn a_robot_file_works_like_a_builtin() {
+    let f = yaml_file(
+        &statics::load::builtin::source("vertical-2r")
+            .unwrap()
+            .replace("name: vertical-2r", "name: mine"),
+    );
+    let v = json(&[
+        "torques",
+        "--robot",
+        f.path().to_str().unwrap(),
+        "--q",
+        "60,-90",
+        "--format",
+        "json",
+    ]);
+    assert!((field(&v, "tau1") - 562.3142).abs() < 1e-4);
+    let out = run(&["check", "--robot", f.path().to_str().unwrap()]);
+    assert!(out.stdout.starts_with("mine: ok"));
+}
+
+// ---- Bad inputs ----
+
+#[test]
+fn bad_command_line_values() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["torques", "--robot", "planar-3r", "--q", "10,20"], "error: --q: planar-3r has 3 joints, so it needs 3 joint values, but 2 were given"),
+        (&["torques", "--robot", "planar-3r", "--q", "10,abc,30"], "error: --q: value 2 'abc' is not a number"),
+        (&["torques", "--robot", "planar-3r", "--q", "10,NaN,30"], "error: --q: value 2 'NaN' is not a finite number"),
+        (&["torques", "--robot", "planar-3r", "--q", "10,inf,30"], "error: --q: value 2 'inf' is not a finite number"),
+        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--force", "fz=1"], "error: --force: 'fz' is not in the task space [x, y, rz] of planar-3r; valid components: fx, fy, mz"),
+        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--force", "push=1"], "error: --force: 'push' is not a wrench component; valid components: fx, fy, mz"),
+        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--force", "fy"], "error: --force: 'fy' needs a value: write it as name=value, e.g. fy=-10"),
+        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--force", "fy=inf"], "error: --force: 'fy' 'inf' is not a finite number"),
+        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--payload", "-2"], "error: --payload: mass -2 kg is negative"),
+        (&["wrench", "--robot", "vertical-2r", "--q", "60,-90", "--tau", "1,2,3"], "error: --tau: vertical-2r has 2 joints, so it needs 2 joint efforts, but 3 were given"),
+        (&["wrench", "--robot", "vertical-2r", "--q", "60,-90", "--tau", "1,x"], "error: --tau: value 2 'x' is not a number"),
+        (&["estimate-mass", "--robot", "planar-3r", "--q", "1,2,3", "--tau", "1,2,3"], "error: the mass is not observable: gravity [0.0, 0.0, -9.81] m/s^2 has no component in the task space [x, y, rz] of planar-3r (its joints do not feel the object's weight)"),
+        (&["torques", "--robot", "r2d2", "--q", "1"], "error: no built-in robot or file named 'r2d2' (built-in robots: planar-3r, vertical-2r, planar-pr, puma560, stanford, ur5)"),
+        (&["torques", "--robot", "missing/arm.yaml", "--q", "1"], "error: cannot read missing/arm.yaml: no such file"),
+        (&["torques", "--robot", "tests/", "--q", "1"], "error: cannot read tests/: it is a directory"),
+        (&["robots", "r2d2"], "error: no built-in robot or file named 'r2d2' (built-in robots: planar-3r, vertical-2r, planar-pr, puma560, stanford, ur5)"),
+    ];
+    for (args, want) in cases {
+        assert_eq!(&error_line(args, 1), want, "{args:?}");
+    }
+}
+
+#[test]
+fn singular_inversion_gives_the_condition_number() {
+    let e = error_line(
+        &["wrench", "--robot", "vertical-2r", "--q", "60,0", "--tau", "1,1"],
+        1,
+    );
+    assert!(
+        e.contains("singular") && e.contains("condition number") && e.contains("--pinv"),
+        "{e}"
+    );
+    let e = error_line(
+        &[
+            "estimate-mass",
+            "--robot",
+            "vertical-2r",
+            "--q",
+            "60,180",
+            "--tau",
+            "1,1",
+        ],
+        1,
+    );
+    assert!(e.contains("singular"), "{e}");
+    let out = run(&[
+        "wrench",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,0",
+        "--tau",
+        "1,1",
+        "--pinv",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.code, 0);
+    assert!(out.stderr.contains("minimum-norm"), "{}", out.stderr);
+    assert!(
+        !out.stdout.contains("NaN") && !out.stdout.contains("null"),
+        "{}",
+        out.stdout
+    );
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    for args in [
+        &["torques", "--robot", "planar-3r", "--frobnicate"][..],
+        &["torques", "--robot", "planar-3r"],
+        &[
+            "torques",
+            "--robot",
+            "planar-3r",
+            "--q",
+            "1,2,3",
+            "--format",
+            "xml",
+        ],
+        &[
+            "torques",
+            "--robot",
+            "planar-3r",
+            "--q",
+            "1,2,3",
+            "--frame",
+            "base",
+        ],
+        &[
+            "torques",
+            "--robot",
+            "planar-3r",
+            "--q",
+            "1,2,3",
+            "--no-gravity",
+            "--payload",
+            "1",
+        ],
+        &["launch"],
+    ] {
+        error_line(args, 2);
+    }
+}
+
+#[test]
+fn bad_robot_files_name_file_line_and_what() {
+    let base = "name: t\nconvention: planar\njoints:\n";
+    let cases: &[(String, &str)] = &[
+        (format!("{base}  - {{type: revolute, a: 1, lenght: 2}}\n"), ":4:"),
+        (
+            format!("{base}  - {{type: revolute, a: \"90\"}}\n"),
+            "invalid type: string \"90\", expected f64",
+        ),
+        (format!("{base}  - {{type: revolute, a: [1\n"), ":4:"),
+        (format!("{base}  - {{type: hinge}}\n"), "unknown variant `hinge`"),
+        (
+            format!("{base}  - {{type: revolute, mass: -3}}\n"),
+            "joints[0] (j1): mass -3 must be a finite number >= 0",
+        ),
+        (
+            format!("{base}  - {{type: revolute, mass: .nan}}\n"),
+            "mass NaN must be a finite number >= 0",
+        ),
+        (
+            format!("{base}  - {{type: revolute, com: [0, .inf, 0]}}\n"),
+            "com [0.0, inf, 0.0] is not finite",
+        ),
+        (
+            "name: t\nname: u\nconvention: planar\njoints: []\n".to_string(),
+            "duplicate",
+        ),
+        (format!("{base}  []\n"), "the robot has no joints"),
+        ("".to_string(), "the file is empty"),
+        ("# only a comment\n".to_string(), "the file is empty"),
+        (
+            "convention: planar\njoints:\n  - {type: revolute}\n".to_string(),
+            "missing field `name`",
+        ),
+        (
+            format!("{base}  - {{type: revolute, limits: [10, -10]}}\n"),
+            "lower <= upper",
+        ),
+    ];
+    for (text, want) in cases {
+        let f = yaml_file(text);
+        let path = f.path().to_str().unwrap();
+        let e = error_line(&["check", "--robot", path], 1);
+        assert!(e.starts_with(&format!("error: {path}")), "{e}");
+        assert!(e.contains(want), "{text:?}: {e}");
+    }
+    let e = error_line(
+        &[
+            "check",
+            "--robot",
+            yaml_file(&format!("{base}  - {{type: revolute, lenght: 2}}\n"))
+                .path()
+                .to_str()
+                .unwrap(),
+        ],
+        1,
+    );
+    assert!(e.contains("unknown field `lenght`"), "{e}");
+}
+
+#[test]
+fn binary_and_oversized_files_are_refused() {
+    let mut f = tempfile::Builder::new().suffix(".yaml").tempfile().unwrap();
+    f.write_all(&[0xff, 0xfe, 0x00, 0x13, 0x37]).unwrap();
+    let e = error_line(&["check", "--robot", f.path().to_str().unwrap()], 1);
+    assert!(e.contains("not UTF-8"), "{e}");
+    let mut f = tempfile::Builder::new().suffix(".yaml").tempfile().unwrap();
+    f.write_all(&vec![b'#'; 9 * 1024 * 1024]).unwrap();
+    let e = error_line(&["check", "--robot", f.path().to_str().unwrap()], 1);
+    assert!(e.contains("larger than 8 MiB"), "{e}");
+}
+
+#[test]
+fn negative_values_need_no_quotes() {
+    let v = json(&[
+        "torques",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "-10,-20",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(field(&v, "q1"), -10.0);
+    let v = json(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--q",
+        "0,0,0",
+        "--force",
+        "fy=-10,mz=-1",
+        "--format",
+        "json",
+    ]);
+    assert!((field(&v, "tau1") + 11.0 + 1.0).abs() < 1e-12, "{v}");
+}
