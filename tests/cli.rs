@@ -1,6 +1,8 @@
 //! The binary on the textbook's worked examples in every format, and on bad inputs: each
 //! must give one `error: ...` line naming what is wrong, and the documented exit code.
 
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
 use assert_cmd::Command;
 use std::io::Write;
 

@@ -2,6 +2,8 @@
 //! expected value comes from an independent route: finite differences of forward kinematics,
 //! the potential energy, a hand-written DH chain, or the textbook.
 
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
 use nalgebra::{DVector, Matrix4, UnitQuaternion, Vector3, Vector6};
 use statics::algo::fk::forward_kinematics;
 use statics::algo::gravity::gravity_torques;
@@ -270,15 +272,9 @@ fn puma560_gravity_matches_independent_potential_energy() {
     forward_kinematics(&robot, &mut ws, &[0.0; 6]);
     gravity_torques(&robot, &mut ws, 0.0);
     let published = [0.0, 37.4837, 0.2489, 0.0, 0.0, 0.0];
-    for i in 0..6 {
-        assert!(
-            (ws.gravity[i] - published[i]).abs() < 1e-4,
-            "joint {}: {}",
-            i + 1,
-            ws.gravity[i]
-        );
+    for (i, (got, want)) in ws.gravity.iter().zip(published).enumerate() {
+        assert!((got - want).abs() < 1e-4, "joint {}: {got}", i + 1);
     }
-}
 
 /// torques -> wrench returns the wrench, wherever J is square and well conditioned.
 #[test]
