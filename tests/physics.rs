@@ -275,6 +275,7 @@ fn puma560_gravity_matches_independent_potential_energy() {
     for (i, (got, want)) in ws.gravity.iter().zip(published).enumerate() {
         assert!((got - want).abs() < 1e-4, "joint {}: {got}", i + 1);
     }
+}
 
 /// torques -> wrench returns the wrench, wherever J is square and well conditioned.
 #[test]
