@@ -701,3 +701,49 @@ fn negative_values_need_no_quotes() {
     ]);
     assert!((field(&v, "tau1") + 11.0 + 1.0).abs() < 1e-12, "{v}");
 }
+
+#[test]
+fn check_csv_lists_joints_with_limits() {
+    let out = run(&["check", "--robot", "planar-pr", "--format", "csv"]);
+    assert_eq!(
+        out.stdout,
+        "joint,name,type,mass,lower,upper,tau_max\n1,lift,prismatic,10.0,0.0,1.2,800.0\n2,arm,revolute,4.0,-170.0,170.0,40.0\n"
+    );
+}
+
+#[test]
+fn negative_mass_is_reported_with_a_warning() {
+    // Joints reading less than the arm's own gravity torques: something pushes the tool up.
+    let out = run(&[
+        "estimate-mass",
+        "--robot",
+        "vertical-2r",
+        "--q",
+        "60,-90",
+        "--tau",
+        "500,150",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.code, 0);
+    assert!(
+        out.stderr.starts_with("warning: the estimated mass is negative"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn closed_pipe_is_not_an_error() {
+    use std::process::{Command as Std, Stdio};
+    let mut child = Std::new(assert_cmd::cargo::cargo_bin("statics"))
+        .args(["robots"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+}

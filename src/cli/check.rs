@@ -1,7 +1,7 @@
 //! `statics check`: validate a description and summarise the model it produces.
 
 use super::{Format, OutputArgs, RobotArg};
-use crate::report::{json_number, table};
+use crate::report::{json_number, number, table};
 use clap::Args;
 use statics::model::{JointKind, Robot};
 use statics::Result;
@@ -56,11 +56,33 @@ fn json(robot: &Robot) -> serde_json::Value {
     })
 }
 
+/// One row per joint; limits in degrees (revolute) or metres, empty cells where unknown.
+fn csv(robot: &Robot) -> String {
+    let mut out = String::from("joint,name,type,mass,lower,upper,tau_max\n");
+    for (i, j) in robot.joints.iter().enumerate() {
+        let (lo, hi) = match (j.kind, j.limits) {
+            (_, None) => (String::new(), String::new()),
+            (JointKind::Revolute, Some((lo, hi))) => (number(lo.to_degrees()), number(hi.to_degrees())),
+            (JointKind::Prismatic, Some((lo, hi))) => (number(lo), number(hi)),
+        };
+        let tau_max = j.tau_max.map(number).unwrap_or_default();
+        out.push_str(&format!(
+            "{},{},{},{},{lo},{hi},{tau_max}\n",
+            i + 1,
+            j.name,
+            j.kind.name(),
+            number(j.mass)
+        ));
+    }
+    out
+}
+
 pub fn run(args: &CheckArgs) -> Result<String> {
     let robot = args.robot.load()?;
     let p = args.output.precision();
     Ok(match args.output.format {
-        Format::Json | Format::Csv => format!("{}\n", json(&robot)),
+        Format::Json => format!("{}\n", json(&robot)),
+        Format::Csv => csv(&robot),
         Format::Table => {
             let mut t = table::new(&["joint", "name", "type", "mass (kg)", "limits", "tau_max"], 3);
             for (i, j) in robot.joints.iter().enumerate() {

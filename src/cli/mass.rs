@@ -34,6 +34,13 @@ pub fn run(args: &MassArgs) -> Result<String> {
     let mut ws = Workspace::new(&robot);
     let est = estimate_mass(&robot, &mut ws, &q, &tau, args.pinv)?;
     report_solution(&est.wrench);
+    if est.mass < 0.0 {
+        super::warn(&format!(
+            "the estimated mass is negative ({:.4} kg): the tool is pushed up by something other \
+             than a held object, or the robot model does not match the arm",
+            est.mass
+        ));
+    }
     let p = args.output.precision();
     let mut record = Record::new();
     record.push("mass", est.mass);

@@ -86,7 +86,7 @@ struct JointFile {
 pub fn parse(text: &str, source_name: &str) -> Result<Robot> {
     let file: RobotFile = serde_yaml::from_str(text).map_err(|e| {
         // A file of nothing but comments and blanks reads as null: say that, not "missing field".
-        if matches!(serde_yaml::from_str(text), Ok(serde_yaml::Value::Null)) {
+        if is_blank(text) {
             return Error::Parse {
                 location: source_name.to_string(),
                 message: "the file is empty: a robot needs at least `name`, `convention` and `joints`".into(),
@@ -97,6 +97,13 @@ pub fn parse(text: &str, source_name: &str) -> Result<Robot> {
     let robot = build(file, source_name)?;
     robot.validate(source_name)?;
     Ok(robot)
+}
+
+/// True when the text holds no YAML content: only blank lines, comments and document markers.
+fn is_blank(text: &str) -> bool {
+    text.lines()
+        .map(str::trim)
+        .all(|l| l.is_empty() || l.starts_with('#') || l == "---" || l == "...")
 }
 
 fn parse_error(e: &serde_yaml::Error, source_name: &str) -> Error {
