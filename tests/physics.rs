@@ -49,12 +49,37 @@ fn tool_pose(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> (Vector3<f64>, Uni
     (t.translation.vector, t.rotation)
 }
 
+const H: f64 = 1e-6;
+
+/// Tool twist (linear; angular, world axes) for joint rates `dq`, by a central difference of
+/// FK alone: `(p(q + h dq) - p(q - h dq)) / 2h` and `log(R(q + h dq) R(q - h dq)^T) / 2h`.
+fn fd_twist(robot: &Robot, ws: &mut Workspace, q: &[f64], dq: &[f64]) -> Vector6<f64> {
+    let qp: Vec<f64> = q.iter().zip(dq).map(|(a, b)| a + H * b).collect();
+    let qm: Vec<f64> = q.iter().zip(dq).map(|(a, b)| a - H * b).collect();
+    let (pp, rp) = tool_pose(robot, ws, &qp);
+    let (pm, rm) = tool_pose(robot, ws, &qm);
+    let v = (pp - pm) / (2.0 * H);
+    let w = (rp * rm.inverse()).scaled_axis() / (2.0 * H);
+    Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
+}
+
+/// Central difference of a scalar function of q along joint `i`.
+fn fd_partial(q: &[f64], i: usize, mut f: impl FnMut(&[f64]) -> f64) -> f64 {
+    let (mut qp, mut qm) = (q.to_vec(), q.to_vec());
+    qp[i] += H;
+    qm[i] -= H;
+    (f(&qp) - f(&qm)) / (2.0 * H)
+}
+
+fn unit(n: usize, i: usize) -> Vec<f64> {
+    (0..n).map(|k| if k == i { 1.0 } else { 0.0 }).collect()
+}
+
 /// Every column of the geometric Jacobian equals the central difference of FK: the linear
 /// rows from the tool position, the angular rows from `log(R(q+h) R(q-h)^T) / 2h`.
 #[test]
 fn jacobian_matches_finite_differences_of_fk_for_every_builtin() {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    let h = 1e-6;
     for name in builtin::NAMES {
         let robot = builtin::load(name).unwrap();
         let mut ws = Workspace::new(&robot);
@@ -64,14 +89,7 @@ fn jacobian_matches_finite_differences_of_fk_for_every_builtin() {
             tool_jacobian(&robot, &mut ws, Frame::World);
             let j = ws.jacobian.clone();
             for i in 0..robot.dof() {
-                let (mut qp, mut qm) = (q.clone(), q.clone());
-                qp[i] += h;
-                qm[i] -= h;
-                let (pp, rp) = tool_pose(&robot, &mut ws, &qp);
-                let (pm, rm) = tool_pose(&robot, &mut ws, &qm);
-                let v = (pp - pm) / (2.0 * h);
-                let w = (rp * rm.inverse()).scaled_axis() / (2.0 * h);
-                let fd = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
+                let fd = fd_twist(&robot, &mut ws, &q, &unit(robot.dof(), i));
                 let err = (j.column(i) - fd).amax();
                 assert!(err < 1e-6, "{name} q={q:?} column {i}: error {err}");
             }
@@ -118,7 +136,6 @@ fn world_and_tool_frames_give_the_same_torques() {
 #[test]
 fn virtual_work_balances() {
     let mut rng = Rng(7);
-    let h = 1e-6;
     for name in builtin::NAMES {
         let robot = builtin::load(name).unwrap();
         let comps = robot.task_space.components().to_vec();
@@ -139,13 +156,7 @@ fn virtual_work_balances() {
                 },
             )
             .clone();
-            let qp: Vec<f64> = q.iter().zip(&dq).map(|(a, b)| a + h * b).collect();
-            let qm: Vec<f64> = q.iter().zip(&dq).map(|(a, b)| a - h * b).collect();
-            let (pp, rp) = tool_pose(&robot, &mut ws, &qp);
-            let (pm, rm) = tool_pose(&robot, &mut ws, &qm);
-            let v = (pp - pm) / (2.0 * h);
-            let w = (rp * rm.inverse()).scaled_axis() / (2.0 * h);
-            let twist = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
+            let twist = fd_twist(&robot, &mut ws, &q, &dq);
             let tool_work: f64 = comps.iter().zip(&f).map(|(c, fi)| fi * twist[c.row()]).sum();
             let joint_work: f64 = tau.iter().zip(&dq).map(|(t, d)| t * d).sum();
             assert!(
@@ -160,7 +171,6 @@ fn virtual_work_balances() {
 #[test]
 fn gravity_is_the_gradient_of_potential_energy_for_every_builtin() {
     let mut rng = Rng(99);
-    let h = 1e-6;
     for name in builtin::NAMES {
         let robot = builtin::load(name).unwrap();
         let mut ws = Workspace::new(&robot);
@@ -179,10 +189,7 @@ fn gravity_is_the_gradient_of_potential_energy_for_every_builtin() {
             gravity_torques(&robot, &mut ws, 0.0);
             let g = ws.gravity.clone();
             for i in 0..robot.dof() {
-                let (mut qp, mut qm) = (q.clone(), q.clone());
-                qp[i] += h;
-                qm[i] -= h;
-                let fd = (energy(&qp, &mut ws) - energy(&qm, &mut ws)) / (2.0 * h);
+                let fd = fd_partial(&q, i, |q| energy(q, &mut ws));
                 assert!(
                     (g[i] - fd).abs() < 1e-5,
                     "{name} joint {i}: G = {}, dV/dq = {fd}",
@@ -251,16 +258,12 @@ fn puma560_gravity_matches_independent_potential_energy() {
         [20.0, -30.0, 60.0, 45.0, -45.0, 90.0],
         [-90.0, 120.0, -150.0, 10.0, 80.0, -30.0],
     ];
-    let h = 1e-6;
     for pose in poses {
         let q: Vec<f64> = pose.iter().map(|v| v.to_radians()).collect();
         forward_kinematics(&robot, &mut ws, &q);
         gravity_torques(&robot, &mut ws, 0.0);
         for i in 0..6 {
-            let (mut qp, mut qm) = (q.clone(), q.clone());
-            qp[i] += h;
-            qm[i] -= h;
-            let want = (energy(&qp) - energy(&qm)) / (2.0 * h);
+            let want = fd_partial(&q, i, energy);
             assert!(
                 (ws.gravity[i] - want).abs() < 1e-6,
                 "pose {pose:?} joint {}: {} vs {want}",
