@@ -33,6 +33,20 @@ fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_str(&out.stdout).unwrap()
 }
 
+/// The words of a command line without quoting (every argument free of spaces).
+fn line(cmd: &str) -> Vec<&str> {
+    cmd.split_whitespace().collect()
+}
+
+/// `run` for a command line without quoting (every argument free of spaces).
+fn run_line(line: &str) -> Out {
+    run(&line.split_whitespace().collect::<Vec<_>>())
+}
+
+fn json_line(line: &str) -> serde_json::Value {
+    json(&line.split_whitespace().collect::<Vec<_>>())
+}
+
 fn field(v: &serde_json::Value, name: &str) -> f64 {
     v[name]
         .as_f64()
@@ -83,7 +97,7 @@ fn example_a_world_and_tool_frame_json() {
 
 #[test]
 fn example_a_table_shows_four_decimals() {
-    let out = run(&["torques", "--robot", "planar-3r", "--q", Q_A, "--force", "fy=-10"]);
+    let out = run_line("torques --robot planar-3r --q 61.9974,-105.0701,-46.9273 --force fy=-10");
     assert_eq!(out.code, 0);
     for want in [
         "-6.0000",
@@ -92,33 +106,15 @@ fn example_a_table_shows_four_decimals() {
     ] {
         assert!(out.stdout.contains(want), "missing {want:?} in\n{}", out.stdout);
     }
-    let out = run(&[
-        "torques",
-        "--robot",
-        "planar-3r",
-        "--q",
-        Q_A,
-        "--force",
-        "fy=-10",
-        "--precision",
-        "2",
-    ]);
+    let out =
+        run_line("torques --robot planar-3r --q 61.9974,-105.0701,-46.9273 --force fy=-10 --precision 2");
     assert!(out.stdout.contains("-3.65 "), "{}", out.stdout);
 }
 
 #[test]
 fn example_a_csv_has_header_and_full_precision() {
-    let out = run(&[
-        "torques",
-        "--robot",
-        "planar-3r",
-        "--q",
-        Q_A,
-        "--force",
-        "fy=-10",
-        "--format",
-        "csv",
-    ]);
+    let out =
+        run_line("torques --robot planar-3r --q 61.9974,-105.0701,-46.9273 --force fy=-10 --format csv");
     assert_eq!(out.code, 0);
     let mut lines = out.stdout.lines();
     assert_eq!(lines.next(), Some("q1,q2,q3,tau1,tau2,tau3,g1,g2,g3"));
@@ -135,18 +131,9 @@ fn example_a_csv_has_header_and_full_precision() {
 
 #[test]
 fn example_a_jacobian_transposes_in_both_frames() {
-    let world = json(&["jacobian", "--robot", "planar-3r", "--q", Q_A, "--format", "json"]);
-    let tool = json(&[
-        "jacobian",
-        "--robot",
-        "planar-3r",
-        "--q",
-        Q_A,
-        "--frame",
-        "tool",
-        "--format",
-        "json",
-    ]);
+    let world = json_line("jacobian --robot planar-3r --q 61.9974,-105.0701,-46.9273 --format json");
+    let tool =
+        json_line("jacobian --robot planar-3r --q 61.9974,-105.0701,-46.9273 --frame tool --format json");
     // The reference gives J^T (rows = joints, columns = x, y, phi).
     let world_t = [[0.0, 0.6, 1.0], [0.4415, 0.3652, 1.0], [0.1, 0.0, 1.0]];
     let tool_t = [[-0.6, 0.0, 1.0], [-0.3652, 0.4415, 1.0], [0.0, 0.1, 1.0]];
@@ -159,22 +146,22 @@ fn example_a_jacobian_transposes_in_both_frames() {
             }
         }
     }
-    let out = run(&["jacobian", "--robot", "planar-3r", "--q", Q_A]);
+    let out = run_line("jacobian --robot planar-3r --q 61.9974,-105.0701,-46.9273");
     assert!(
         out.stdout.contains("| j2    | 0.4415 | 0.3652 | 1.0000 |"),
         "{}",
         out.stdout
     );
-    let out = run(&["jacobian", "--robot", "planar-3r", "--q", Q_A, "--format", "csv"]);
+    let out = run_line("jacobian --robot planar-3r --q 61.9974,-105.0701,-46.9273 --format csv");
     assert_eq!(out.stdout.lines().next(), Some("row,q1,q2,q3"));
 }
 
 #[test]
 fn example_a_fk_reaches_the_pin() {
-    let v = json(&["fk", "--robot", "planar-3r", "--q", Q_A, "--format", "json"]);
+    let v = json_line("fk --robot planar-3r --q 61.9974,-105.0701,-46.9273 --format json");
     assert!((field(&v, "x") - 0.6).abs() < 1e-4 && field(&v, "y").abs() < 1e-4);
     assert!((field(&v, "phi") + 90.0).abs() < 1e-3);
-    let v = json(&["fk", "--robot", "planar-3r", "--q", "0,0,0", "--format", "json"]);
+    let v = json_line("fk --robot planar-3r --q 0,0,0 --format json");
     assert!((field(&v, "x") - 1.1).abs() < 1e-12);
 }
 
@@ -204,15 +191,7 @@ fn radians_are_accepted_and_echoed() {
 
 #[test]
 fn horizontal_arm_has_no_gravity_torque() {
-    let v = json(&[
-        "torques",
-        "--robot",
-        "planar-3r",
-        "--q",
-        "-10,20,30",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("torques --robot planar-3r --q -10,20,30 --format json");
     for k in ["tau1", "tau2", "tau3"] {
         assert_eq!(field(&v, k), 0.0);
     }
@@ -222,82 +201,25 @@ fn horizontal_arm_has_no_gravity_torque() {
 
 #[test]
 fn example_b_gravity_torques() {
-    let v = json(&[
-        "torques",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("torques --robot vertical-2r --q 60,-90 --format json");
     assert!((field(&v, "tau1") - 562.3142).abs() < 1e-4);
     assert!((field(&v, "tau2") - 169.9142).abs() < 1e-4);
-    let v = json(&[
-        "torques",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--no-gravity",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("torques --robot vertical-2r --q 60,-90 --no-gravity --format json");
     assert_eq!(field(&v, "tau1"), 0.0);
 }
 
 #[test]
 fn example_b_wrench_and_mass_in_every_format() {
-    let v = json(&[
-        "wrench",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--tau",
-        "616,204",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("wrench --robot vertical-2r --q 60,-90 --tau 616,204 --format json");
     assert!((field(&v, "fx") - 0.0860).abs() < 1e-4 && (field(&v, "fy") - 49.1490).abs() < 1e-4);
-    let v = json(&[
-        "estimate-mass",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--tau",
-        "616,204",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("estimate-mass --robot vertical-2r --q 60,-90 --tau 616,204 --format json");
     assert!((field(&v, "mass") - 5.0101).abs() < 1e-4);
     assert!((field(&v, "fy") - 49.1490).abs() < 1e-4);
-    let v = json(&[
-        "estimate-mass",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--tau",
-        "615.9170,203.8970",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("estimate-mass --robot vertical-2r --q 60,-90 --tau 615.9170,203.8970 --format json");
     assert!((field(&v, "mass") - 5.0).abs() < 1e-4 && field(&v, "fx").abs() < 1e-3);
     assert!((field(&v, "fy") - 49.05).abs() < 1e-3);
 
-    let out = run(&[
-        "estimate-mass",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--tau",
-        "616,204",
-        "--format",
-        "csv",
-    ]);
+    let out = run_line("estimate-mass --robot vertical-2r --q 60,-90 --tau 616,204 --format csv");
     let mut lines = out.stdout.lines();
     assert_eq!(lines.next(), Some("mass,fx,fy"));
     let row: Vec<f64> = lines
@@ -307,49 +229,21 @@ fn example_b_wrench_and_mass_in_every_format() {
         .map(|v| v.parse().unwrap())
         .collect();
     assert!((row[0] - 5.0101).abs() < 1e-4);
-    let out = run(&[
-        "estimate-mass",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--tau",
-        "616,204",
-    ]);
+    let out = run_line("estimate-mass --robot vertical-2r --q 60,-90 --tau 616,204");
     assert!(out.stdout.contains("mass: 5.0101 kg"), "{}", out.stdout);
     assert!(
         out.stdout.contains("| fy        | 49.1490 |    N |"),
         "{}",
         out.stdout
     );
-    let out = run(&[
-        "wrench",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--tau",
-        "616,204",
-        "--format",
-        "csv",
-    ]);
+    let out = run_line("wrench --robot vertical-2r --q 60,-90 --tau 616,204 --format csv");
     assert_eq!(out.stdout.lines().next(), Some("fx,fy"));
 }
 
 /// The torques of a payload, fed back to `estimate-mass`, weigh that payload.
 #[test]
 fn payload_torques_weigh_back_to_the_payload() {
-    let v = json(&[
-        "torques",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--payload",
-        "5",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("torques --robot vertical-2r --q 60,-90 --payload 5 --format json");
     let tau = format!("{},{}", field(&v, "tau1"), field(&v, "tau2"));
     // The reference: a 5 kg object exactly reads tau = (615.9170, 203.8970).
     assert!((field(&v, "tau1") - 615.9170).abs() < 1e-4 && (field(&v, "tau2") - 203.8970).abs() < 1e-4);
@@ -369,17 +263,9 @@ fn payload_torques_weigh_back_to_the_payload() {
 
 #[test]
 fn torques_fed_to_wrench_return_the_force() {
-    let v = json(&[
-        "torques",
-        "--robot",
-        "puma560",
-        "--q",
-        "10,40,-70,20,35,-15",
-        "--force",
-        "fx=3,fy=-4,fz=12,mz=0.5",
-        "--format",
-        "json",
-    ]);
+    let v = json_line(
+        "torques --robot puma560 --q 10,40,-70,20,35,-15 --force fx=3,fy=-4,fz=12,mz=0.5 --format json",
+    );
     let tau: Vec<String> = (1..=6)
         .map(|i| field(&v, &format!("tau{i}")).to_string())
         .collect();
@@ -408,18 +294,10 @@ fn torques_fed_to_wrench_return_the_force() {
 
 #[test]
 fn prismatic_joint_reports_a_force_in_newtons() {
-    let out = run(&["torques", "--robot", "planar-pr", "--q", "0.4,30"]);
+    let out = run_line("torques --robot planar-pr --q 0.4,30");
     assert_eq!(out.code, 0);
     assert!(out.stdout.contains("prismatic |    0.4000 m"), "{}", out.stdout);
-    let v = json(&[
-        "torques",
-        "--robot",
-        "planar-pr",
-        "--q",
-        "0.4,30",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("torques --robot planar-pr --q 0.4,30 --format json");
     // Lift carries carriage and link: (10 + 4) kg x 9.81 m/s^2.
     assert!((field(&v, "tau1") - 14.0 * 9.81).abs() < 1e-9);
     // Link: 4 kg at 0.25 m, horizontal lever 0.25 cos 30 deg.
@@ -451,7 +329,7 @@ fn pinv_answers_with_a_warning() {
 
 #[test]
 fn robots_lists_and_prints() {
-    let out = run(&["robots"]);
+    let out = run_line("robots");
     for name in [
         "planar-3r",
         "vertical-2r",
@@ -462,9 +340,9 @@ fn robots_lists_and_prints() {
     ] {
         assert!(out.stdout.contains(name), "{name}");
     }
-    let out = run(&["robots", "stanford"]);
+    let out = run_line("robots stanford");
     assert!(out.stdout.contains("type: prismatic"));
-    let out = run(&["check", "--robot", "ur5"]);
+    let out = run_line("check --robot ur5");
     assert!(out.stdout.starts_with("ur5: ok"), "{}", out.stdout);
     assert!(
         out.stdout.contains("total link mass 16.9939 kg"),
@@ -498,64 +376,39 @@ fn a_robot_file_works_like_a_builtin() {
 
 #[test]
 fn bad_command_line_values() {
-    let cases: &[(&[&str], &str)] = &[
-        (&["torques", "--robot", "planar-3r", "--q", "10,20"], "error: --q: planar-3r has 3 joints, so it needs 3 joint values, but 2 were given"),
-        (&["torques", "--robot", "planar-3r", "--q", "10,abc,30"], "error: --q: value 2 'abc' is not a number"),
-        (&["torques", "--robot", "planar-3r", "--q", "10,NaN,30"], "error: --q: value 2 'NaN' is not a finite number"),
-        (&["torques", "--robot", "planar-3r", "--q", "10,inf,30"], "error: --q: value 2 'inf' is not a finite number"),
-        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--force", "fz=1"], "error: --force: 'fz' is not in the task space [x, y, rz] of planar-3r; valid components: fx, fy, mz"),
-        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--force", "push=1"], "error: --force: 'push' is not a wrench component; valid components: fx, fy, mz"),
-        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--force", "fy"], "error: --force: 'fy' needs a value: write it as name=value, e.g. fy=-10"),
-        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--force", "fy=inf"], "error: --force: 'fy' 'inf' is not a finite number"),
-        (&["torques", "--robot", "planar-3r", "--q", "10,20,30", "--payload", "-2"], "error: --payload: mass -2 kg is negative"),
-        (&["wrench", "--robot", "vertical-2r", "--q", "60,-90", "--tau", "1,2,3"], "error: --tau: vertical-2r has 2 joints, so it needs 2 joint efforts, but 3 were given"),
-        (&["wrench", "--robot", "vertical-2r", "--q", "60,-90", "--tau", "1,x"], "error: --tau: value 2 'x' is not a number"),
-        (&["estimate-mass", "--robot", "planar-3r", "--q", "1,2,3", "--tau", "1,2,3"], "error: the mass is not observable: gravity [0.0, 0.0, -9.81] m/s^2 has no component in the task space [x, y, rz] of planar-3r (its joints do not feel the object's weight)"),
-        (&["torques", "--robot", "r2d2", "--q", "1"], "error: no built-in robot or file named 'r2d2' (built-in robots: planar-3r, vertical-2r, planar-pr, puma560, stanford, ur5)"),
-        (&["torques", "--robot", "missing/arm.yaml", "--q", "1"], "error: cannot read missing/arm.yaml: no such file"),
-        (&["torques", "--robot", "tests/", "--q", "1"], "error: cannot read tests/: it is a directory"),
-        (&["robots", "r2d2"], "error: no built-in robot or file named 'r2d2' (built-in robots: planar-3r, vertical-2r, planar-pr, puma560, stanford, ur5)"),
+    let cases: &[(&str, &str)] = &[
+        ("torques --robot planar-3r --q 10,20", "error: --q: planar-3r has 3 joints, so it needs 3 joint values, but 2 were given"),
+        ("torques --robot planar-3r --q 10,abc,30", "error: --q: value 2 'abc' is not a number"),
+        ("torques --robot planar-3r --q 10,NaN,30", "error: --q: value 2 'NaN' is not a finite number"),
+        ("torques --robot planar-3r --q 10,inf,30", "error: --q: value 2 'inf' is not a finite number"),
+        ("torques --robot planar-3r --q 10,20,30 --force fz=1", "error: --force: 'fz' is not in the task space [x, y, rz] of planar-3r; valid components: fx, fy, mz"),
+        ("torques --robot planar-3r --q 10,20,30 --force push=1", "error: --force: 'push' is not a wrench component; valid components: fx, fy, mz"),
+        ("torques --robot planar-3r --q 10,20,30 --force fy", "error: --force: 'fy' needs a value: write it as name=value, e.g. fy=-10"),
+        ("torques --robot planar-3r --q 10,20,30 --force fy=inf", "error: --force: 'fy' 'inf' is not a finite number"),
+        ("torques --robot planar-3r --q 10,20,30 --payload -2", "error: --payload: mass -2 kg is negative"),
+        ("wrench --robot vertical-2r --q 60,-90 --tau 1,2,3", "error: --tau: vertical-2r has 2 joints, so it needs 2 joint efforts, but 3 were given"),
+        ("wrench --robot vertical-2r --q 60,-90 --tau 1,x", "error: --tau: value 2 'x' is not a number"),
+        ("estimate-mass --robot planar-3r --q 1,2,3 --tau 1,2,3", "error: the mass is not observable: gravity [0.0, 0.0, -9.81] m/s^2 has no component in the task space [x, y, rz] of planar-3r (its joints do not feel the object's weight)"),
+        ("torques --robot r2d2 --q 1", "error: no built-in robot or file named 'r2d2' (built-in robots: planar-3r, vertical-2r, planar-pr, puma560, stanford, ur5)"),
+        ("torques --robot missing/arm.yaml --q 1", "error: cannot read missing/arm.yaml: no such file"),
+        ("torques --robot tests/ --q 1", "error: cannot read tests/: it is a directory"),
+        ("robots r2d2", "error: no built-in robot or file named 'r2d2' (built-in robots: planar-3r, vertical-2r, planar-pr, puma560, stanford, ur5)"),
     ];
-    for (args, want) in cases {
-        assert_eq!(&error_line(args, 1), want, "{args:?}");
+    for (cmd, want) in cases {
+        assert_eq!(&error_line(&line(cmd), 1), want, "{cmd}");
     }
 }
 
 #[test]
 fn singular_inversion_gives_the_condition_number() {
-    let e = error_line(
-        &["wrench", "--robot", "vertical-2r", "--q", "60,0", "--tau", "1,1"],
-        1,
-    );
+    let e = error_line(&line("wrench --robot vertical-2r --q 60,0 --tau 1,1"), 1);
     assert!(
         e.contains("singular") && e.contains("condition number") && e.contains("--pinv"),
         "{e}"
     );
-    let e = error_line(
-        &[
-            "estimate-mass",
-            "--robot",
-            "vertical-2r",
-            "--q",
-            "60,180",
-            "--tau",
-            "1,1",
-        ],
-        1,
-    );
+    let e = error_line(&line("estimate-mass --robot vertical-2r --q 60,180 --tau 1,1"), 1);
     assert!(e.contains("singular"), "{e}");
-    let out = run(&[
-        "wrench",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,0",
-        "--tau",
-        "1,1",
-        "--pinv",
-        "--format",
-        "json",
-    ]);
+    let out = run_line("wrench --robot vertical-2r --q 60,0 --tau 1,1 --pinv --format json");
     assert_eq!(out.code, 0);
     assert!(out.stderr.contains("minimum-norm"), "{}", out.stderr);
     assert!(
@@ -567,40 +420,15 @@ fn singular_inversion_gives_the_condition_number() {
 
 #[test]
 fn usage_errors_exit_2() {
-    for args in [
-        &["torques", "--robot", "planar-3r", "--frobnicate"][..],
-        &["torques", "--robot", "planar-3r"],
-        &[
-            "torques",
-            "--robot",
-            "planar-3r",
-            "--q",
-            "1,2,3",
-            "--format",
-            "xml",
-        ],
-        &[
-            "torques",
-            "--robot",
-            "planar-3r",
-            "--q",
-            "1,2,3",
-            "--frame",
-            "base",
-        ],
-        &[
-            "torques",
-            "--robot",
-            "planar-3r",
-            "--q",
-            "1,2,3",
-            "--no-gravity",
-            "--payload",
-            "1",
-        ],
-        &["launch"],
+    for cmd in [
+        "torques --robot planar-3r --frobnicate",
+        "torques --robot planar-3r",
+        "torques --robot planar-3r --q 1,2,3 --format xml",
+        "torques --robot planar-3r --q 1,2,3 --frame base",
+        "torques --robot planar-3r --q 1,2,3 --no-gravity --payload 1",
+        "launch",
     ] {
-        error_line(args, 2);
+        error_line(&line(cmd), 2);
     }
 }
 
@@ -678,33 +506,15 @@ fn binary_and_oversized_files_are_refused() {
 
 #[test]
 fn negative_values_need_no_quotes() {
-    let v = json(&[
-        "torques",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "-10,-20",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("torques --robot vertical-2r --q -10,-20 --format json");
     assert_eq!(field(&v, "q1"), -10.0);
-    let v = json(&[
-        "torques",
-        "--robot",
-        "planar-3r",
-        "--q",
-        "0,0,0",
-        "--force",
-        "fy=-10,mz=-1",
-        "--format",
-        "json",
-    ]);
+    let v = json_line("torques --robot planar-3r --q 0,0,0 --force fy=-10,mz=-1 --format json");
     assert!((field(&v, "tau1") + 11.0 + 1.0).abs() < 1e-12, "{v}");
 }
 
 #[test]
 fn check_csv_lists_joints_with_limits() {
-    let out = run(&["check", "--robot", "planar-pr", "--format", "csv"]);
+    let out = run_line("check --robot planar-pr --format csv");
     assert_eq!(
         out.stdout,
         "joint,name,type,mass,lower,upper,tau_max\n1,lift,prismatic,10.0,0.0,1.2,800.0\n2,arm,revolute,4.0,-170.0,170.0,40.0\n"
@@ -714,17 +524,7 @@ fn check_csv_lists_joints_with_limits() {
 #[test]
 fn negative_mass_is_reported_with_a_warning() {
     // Joints reading less than the arm's own gravity torques: something pushes the tool up.
-    let out = run(&[
-        "estimate-mass",
-        "--robot",
-        "vertical-2r",
-        "--q",
-        "60,-90",
-        "--tau",
-        "500,150",
-        "--format",
-        "json",
-    ]);
+    let out = run_line("estimate-mass --robot vertical-2r --q 60,-90 --tau 500,150 --format json");
     assert_eq!(out.code, 0);
     assert!(
         out.stderr.starts_with("warning: the estimated mass is negative"),

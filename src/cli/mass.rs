@@ -1,6 +1,6 @@
 //! `statics estimate-mass`: weigh a held object from measured joint torques.
 
-use super::wrench::{measured_tau, report_solution, wrench_rows};
+use super::wrench::{report_solution, wrench_rows, MeasuredArgs};
 use super::{render, tuple, JointArgs, JointValues, OutputArgs, RobotArg};
 use crate::report::{table, Record};
 use clap::Args;
@@ -14,12 +14,8 @@ pub struct MassArgs {
     robot: RobotArg,
     #[command(flatten)]
     joints: JointArgs,
-    /// Measured joint efforts while holding the object still: N m (revolute), N (prismatic)
-    #[arg(long, value_name = "T1,T2,..", allow_hyphen_values = true)]
-    tau: String,
-    /// Use the pseudo-inverse where J^T is not square or is singular (see `statics wrench`)
-    #[arg(long)]
-    pinv: bool,
+    #[command(flatten)]
+    measured: MeasuredArgs,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -30,9 +26,9 @@ pub fn run(args: &MassArgs) -> Result<String> {
         user: q_user,
         internal: q,
     } = args.joints.resolve(&robot)?;
-    let tau = measured_tau(&robot, &args.tau)?;
+    let tau = args.measured.tau(&robot)?;
     let mut ws = Workspace::new(&robot);
-    let est = estimate_mass(&robot, &mut ws, &q, &tau, args.pinv)?;
+    let est = estimate_mass(&robot, &mut ws, &q, &tau, args.measured.pinv)?;
     report_solution(&est.wrench);
     if est.mass < 0.0 {
         super::warn(&format!(

@@ -14,28 +14,38 @@ pub struct WrenchArgs {
     robot: RobotArg,
     #[command(flatten)]
     joints: JointArgs,
-    /// Measured joint efforts, one per joint: N m for revolute joints, N for prismatic ones
-    #[arg(long, value_name = "T1,T2,..", allow_hyphen_values = true)]
-    tau: String,
+    #[command(flatten)]
+    measured: MeasuredArgs,
     /// Axes to report the wrench in
     #[arg(long, value_enum, default_value_t = FrameArg::World)]
     frame: FrameArg,
     /// The torques hold no gravity load: F = J^-T tau
     #[arg(long)]
     no_gravity: bool,
-    /// Answer with the pseudo-inverse where J^T is not square or is singular: the
-    /// least-squares wrench (more joints than task components) or the minimum-norm one
-    #[arg(long)]
-    pinv: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
 
-/// Measured efforts from `--tau`, checked against the robot.
-pub fn measured_tau(robot: &Robot, text: &str) -> Result<Vec<f64>> {
-    let tau = values::numbers("--tau", text)?;
-    values::per_joint("--tau", robot, &tau, "joint efforts")?;
-    Ok(tau)
+/// Measured joint efforts and how to invert J^T for them: shared by `wrench` and
+/// `estimate-mass`.
+#[derive(Debug, Args)]
+pub struct MeasuredArgs {
+    /// Measured joint efforts, one per joint: N m for revolute joints, N for prismatic ones
+    #[arg(long, value_name = "T1,T2,..", allow_hyphen_values = true)]
+    tau: String,
+    /// Answer with the pseudo-inverse where J^T is not square or is singular: the
+    /// least-squares wrench (more joints than task components) or the minimum-norm one
+    #[arg(long)]
+    pub pinv: bool,
+}
+
+impl MeasuredArgs {
+    /// The efforts from `--tau`, checked against the robot.
+    pub fn tau(&self, robot: &Robot) -> Result<Vec<f64>> {
+        let tau = values::numbers("--tau", &self.tau)?;
+        values::per_joint("--tau", robot, &tau, "joint efforts")?;
+        Ok(tau)
+    }
 }
 
 /// Tells on stderr how the wrench was obtained when it is not the plain inverse.
@@ -79,14 +89,14 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
         user: q_user,
         internal: q,
     } = args.joints.resolve(&robot)?;
-    let tau = measured_tau(&robot, &args.tau)?;
+    let tau = args.measured.tau(&robot)?;
     let frame = Frame::from(args.frame);
     let load = Load {
         gravity: !args.no_gravity,
         payload: 0.0,
     };
     let mut ws = Workspace::new(&robot);
-    let sol = wrench_from_torques(&robot, &mut ws, &q, &tau, frame, load, args.pinv)?;
+    let sol = wrench_from_torques(&robot, &mut ws, &q, &tau, frame, load, args.measured.pinv)?;
     report_solution(&sol);
     let p = args.output.precision();
     let mut record = Record::new();
