@@ -24,6 +24,10 @@ pub enum Error {
     #[error("{0}")]
     Input(String),
 
+    /// Inverse kinematics found no joint values for the pose.
+    #[error("{0}")]
+    NoSolution(String),
+
     /// `J^T F = tau` has no unique answer: J^T is not square, or singular here.
     #[error("{}", not_invertible_message(*joints, task, *components, *condition))]
     NotInvertible {

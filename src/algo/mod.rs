@@ -3,6 +3,8 @@
 
 pub mod fk;
 pub mod gravity;
+pub mod ik;
 pub mod jacobian;
 pub mod linalg;
+pub mod planar;
 pub mod statics;

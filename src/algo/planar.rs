@@ -1,0 +1,210 @@
+//! Closed-form inverse kinematics of planar 2R and 3R arms of any link lengths and offsets:
+//! the chain is reduced to rigid motions of the plane, then solved by the law of cosines.
+
+use crate::error::{Error, Result};
+use crate::model::{Component, JointKind, Robot};
+use nalgebra::{Isometry3, UnitQuaternion, Vector2};
+
+use super::ik::{wrap_angle, Elbow};
+
+/// A rigid motion of the plane: rotate by `angle`, then translate by `t`.
+#[derive(Debug, Clone, Copy)]
+struct Motion2 {
+    angle: f64,
+    t: Vector2<f64>,
+}
+
+impl Motion2 {
+    /// The in-plane part of a 3D isometry, if its rotation is about z alone.
+    fn from_isometry(iso: &Isometry3<f64>) -> Option<Motion2> {
+        let angle = z_angle(&iso.rotation)?;
+        Some(Motion2 {
+            angle,
+            t: Vector2::new(iso.translation.x, iso.translation.y),
+        })
+    }
+
+    fn rotate(angle: f64, v: Vector2<f64>) -> Vector2<f64> {
+        let (s, c) = angle.sin_cos();
+        Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+    }
+
+    /// `self` then `other` (other expressed in self's frame).
+    fn then(self, other: &Motion2) -> Motion2 {
+        Motion2 {
+            angle: self.angle + other.angle,
+            t: self.t + Motion2::rotate(self.angle, other.t),
+        }
+    }
+
+    /// Coordinates of world point `p` in this frame.
+    fn to_local(self, p: Vector2<f64>) -> Vector2<f64> {
+        Motion2::rotate(-self.angle, p - self.t)
+    }
+}
+
+/// The rotation angle about z of a rotation about z alone (within rounding).
+fn z_angle(r: &UnitQuaternion<f64>) -> Option<f64> {
+    let q = r.quaternion();
+    if q.i.abs() > 1e-12 || q.j.abs() > 1e-12 {
+        return None;
+    }
+    Some(2.0 * q.k.atan2(q.w))
+}
+
+/// An all-revolute chain of 2 or 3 joints about z, with in-plane placements, and the task
+/// space [x, y] (2R) or [x, y, rz] (3R).
+#[derive(Debug, Clone)]
+pub struct PlanarArm {
+    /// Base followed by joint 1's placement.
+    root: Motion2,
+    /// Placements of joints 2 (and 3).
+    links: Vec<Motion2>,
+    tool: Motion2,
+}
+
+impl PlanarArm {
+    pub fn from_robot(robot: &Robot) -> Option<PlanarArm> {
+        let n = robot.dof();
+        let task_ok = match n {
+            2 => robot.task_space.components() == [Component::X, Component::Y],
+            3 => robot.task_space.components() == [Component::X, Component::Y, Component::Rz],
+            _ => false,
+        };
+        let revolute_about_z = robot.joints.iter().all(|j| {
+            j.kind == JointKind::Revolute && (j.axis.into_inner() - nalgebra::Vector3::z()).norm() < 1e-12
+        });
+        if !task_ok || !revolute_about_z {
+            return None;
+        }
+        let base = Motion2::from_isometry(&robot.base)?;
+        let root = base.then(&Motion2::from_isometry(&robot.joints[0].placement)?);
+        let links = robot.joints[1..]
+            .iter()
+            .map(|j| Motion2::from_isometry(&j.placement))
+            .collect::<Option<Vec<_>>>()?;
+        let tool = Motion2::from_isometry(&robot.tool)?;
+        // A zero-length link leaves the law of cosines without a triangle.
+        let reach_vectors = match n {
+            2 => [links[0].t, tool.t],
+            _ => [links[0].t, links[1].t],
+        };
+        if reach_vectors.iter().any(|v| v.norm() < 1e-12) {
+            return None;
+        }
+        Some(PlanarArm { root, links, tool })
+    }
+
+    /// Joints 1 and 2 placing point `tip` (fixed in joint 2's moving frame) at `target`
+    /// (world). `u` is joint 2's offset from joint 1 in joint 1's moving frame.
+    fn two_link(&self, target: Vector2<f64>, tip: Vector2<f64>, elbow: Elbow) -> Result<(f64, f64)> {
+        let p = self.root.to_local(target);
+        let link2 = &self.links[0];
+        let (u, beta) = (link2.t, link2.angle);
+        let (lu, lt, d) = (u.norm(), tip.norm(), p.norm());
+        let mut c = (d * d - lu * lu - lt * lt) / (2.0 * lu * lt);
+        if c.abs() > 1.0 {
+            // Exactly at full stretch or full fold, rounding may step just outside [-1, 1].
+            if c.abs() - 1.0 < 1e-9 {
+                c = c.clamp(-1.0, 1.0);
+            } else if d > lu + lt {
+                return Err(Error::NoSolution(format!(
+                    "the pose is out of reach by {:.6} m: the target is {d:.6} m from joint 1, \
+                     the arm reaches {:.6} m",
+                    d - (lu + lt),
+                    lu + lt
+                )));
+            } else {
+                let inner = (lu - lt).abs();
+                return Err(Error::NoSolution(format!(
+                    "the pose is out of reach by {:.6} m: the target is {d:.6} m from joint 1, \
+                     closer than the {inner:.6} m the folded arm reaches",
+                    inner - d
+                )));
+            }
+        }
+        let psi = match elbow {
+            Elbow::Up => -c.acos(),
+            Elbow::Down => c.acos(),
+        };
+        let (gu, gt) = (u.y.atan2(u.x), tip.y.atan2(tip.x));
+        // psi is the angle from link 1's direction u to link 2's direction R(beta + q2) tip.
+        let q2 = wrap_angle(psi + gu - gt - beta);
+        let w = u + Motion2::rotate(beta + q2, tip);
+        let q1 = wrap_angle(p.y.atan2(p.x) - w.y.atan2(w.x));
+        Ok((q1, q2))
+    }
+
+    /// Joint values for `target` (only the task components count) on the `elbow` branch.
+    pub fn solve(&self, target: &Isometry3<f64>, elbow: Elbow, q: &mut [f64]) -> Result<()> {
+        let p = Vector2::new(target.translation.x, target.translation.y);
+        if self.links.len() == 1 {
+            let (q1, q2) = self.two_link(p, self.tool.t, elbow)?;
+            q[0] = q1;
+            q[1] = q2;
+            return Ok(());
+        }
+        let phi = z_angle(&target.rotation).unwrap_or_else(|| target.rotation.euler_angles().2);
+        // World angle of joint 3's moving frame, and the position of joint 3's axis.
+        let theta3 = phi - self.tool.angle;
+        let wrist = p - Motion2::rotate(theta3, self.tool.t);
+        let (q1, q2) = self.two_link(wrist, self.links[1].t, elbow)?;
+        let before3 = self.root.angle + q1 + self.links[0].angle + q2 + self.links[1].angle;
+        q[0] = q1;
+        q[1] = q2;
+        q[2] = wrap_angle(theta3 - before3);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::load::builtin;
+    use crate::model::transform::rotation_from_rpy;
+
+    fn target(x: f64, y: f64, phi_deg: f64) -> Isometry3<f64> {
+        Isometry3::from_parts(
+            nalgebra::Translation3::new(x, y, 0.0),
+            rotation_from_rpy(0.0, 0.0, phi_deg.to_radians()),
+        )
+    }
+
+    /// Example A: the pin at (0.6, 0) approached with phi = -90 deg, elbow up.
+    #[test]
+    fn example_a_elbow_up() {
+        let robot = builtin::load("planar-3r").unwrap();
+        let arm = PlanarArm::from_robot(&robot).unwrap();
+        let mut q = [0.0; 3];
+        arm.solve(&target(0.6, 0.0, -90.0), Elbow::Up, &mut q).unwrap();
+        let want = [61.9974, -105.0701, -46.9273];
+        for (got, want) in q.iter().zip(want) {
+            assert!(
+                (got.to_degrees() - want).abs() < 1e-4,
+                "{} vs {want}",
+                got.to_degrees()
+            );
+        }
+        arm.solve(&target(0.6, 0.0, -90.0), Elbow::Down, &mut q).unwrap();
+        assert!(q[1] > 0.0);
+    }
+
+    #[test]
+    fn out_of_reach_says_by_how_much() {
+        let robot = builtin::load("vertical-2r").unwrap();
+        let arm = PlanarArm::from_robot(&robot).unwrap();
+        let mut q = [0.0; 2];
+        let e = arm
+            .solve(&target(2.0, 0.0, 0.0), Elbow::Up, &mut q)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("out of reach by 0.400000 m"), "{e}");
+    }
+
+    #[test]
+    fn only_planar_revolute_chains_qualify() {
+        assert!(PlanarArm::from_robot(&builtin::load("planar-pr").unwrap()).is_none());
+        assert!(PlanarArm::from_robot(&builtin::load("puma560").unwrap()).is_none());
+        assert!(PlanarArm::from_robot(&builtin::load("vertical-2r").unwrap()).is_some());
+    }
+}

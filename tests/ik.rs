@@ -1,0 +1,160 @@
+//! Inverse kinematics round trips on every built-in robot: random reachable q -> fk -> ik
+//! must return joint values whose fk matches the target; closed form and numerical agree.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use nalgebra::Isometry3;
+use statics::algo::fk::forward_kinematics;
+use statics::algo::ik::{self, Elbow, IkOptions, IkWorkspace};
+use statics::load::builtin;
+use statics::model::{Robot, Workspace};
+
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn q(&mut self, robot: &Robot) -> Vec<f64> {
+        robot
+            .joints
+            .iter()
+            .map(|j| {
+                let (lo, hi) = j.limits.unwrap_or((-3.0, 3.0));
+                lo + (hi - lo) * self.next()
+            })
+            .collect()
+    }
+}
+
+/// Task-space agreement of two poses: position to 1e-9 m, orientation to 1e-9 rad, on the
+/// robot's task components.
+fn assert_same_task_pose(robot: &Robot, a: &Isometry3<f64>, b: &Isometry3<f64>, what: &str) {
+    let dp = a.translation.vector - b.translation.vector;
+    let dr = (a.rotation * b.rotation.inverse()).scaled_axis();
+    for c in robot.task_space.components() {
+        let r = c.row();
+        let err = if r < 3 { dp[r] } else { dr[r - 3] };
+        assert!(err.abs() < 1e-9, "{}: {what}: {c} error {err}", robot.name);
+    }
+}
+
+#[test]
+fn ik_round_trips_on_every_builtin() {
+    let mut rng = Rng(0x51ed_2701);
+    for name in builtin::NAMES {
+        let robot = builtin::load(name).unwrap();
+        let mut ws = Workspace::new(&robot);
+        let mut iws = IkWorkspace::new(&robot);
+        let opts = IkOptions::default();
+        let mut q = vec![0.0; robot.dof()];
+        for trial in 0..15 {
+            let q0 = rng.q(&robot);
+            let target = *forward_kinematics(&robot, &mut ws, &q0);
+            ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q)
+                .unwrap_or_else(|e| panic!("{name} trial {trial} q0={q0:?}: {e}"));
+            let reached = *forward_kinematics(&robot, &mut ws, &q);
+            assert_same_task_pose(&robot, &reached, &target, &format!("trial {trial}"));
+            for (j, v) in robot.joints.iter().zip(&q) {
+                if let Some((lo, hi)) = j.limits {
+                    assert!(*v >= lo - 1e-12 && *v <= hi + 1e-12, "{name}: {v} outside limits");
+                }
+            }
+        }
+    }
+}
+
+/// A warm start next to the answer converges to that answer (the sweep relies on it).
+#[test]
+fn seeded_ik_stays_on_the_seeded_branch() {
+    let mut rng = Rng(77);
+    for name in ["puma560", "ur5", "stanford"] {
+        let robot = builtin::load(name).unwrap();
+        let mut ws = Workspace::new(&robot);
+        let mut iws = IkWorkspace::new(&robot);
+        let mut q = vec![0.0; robot.dof()];
+        for _ in 0..10 {
+            let q0 = rng.q(&robot);
+            let target = *forward_kinematics(&robot, &mut ws, &q0);
+            let seed: Vec<f64> = q0.iter().map(|v| v + 0.01).collect();
+            let opts = IkOptions {
+                seed: Some(seed),
+                ..IkOptions::default()
+            };
+            ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q).unwrap();
+            let mut want = q0.clone();
+            ik::normalize(&robot, &mut want);
+            for (a, b) in q.iter().zip(&want) {
+                assert!((a - b).abs() < 1e-7, "{name}: {q:?} vs {want:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn closed_form_and_numerical_agree_on_planar_arms() {
+    let mut rng = Rng(5);
+    for name in ["planar-3r", "vertical-2r"] {
+        let robot = builtin::load(name).unwrap();
+        let mut ws = Workspace::new(&robot);
+        let mut iws = IkWorkspace::new(&robot);
+        assert!(iws.closed_form(), "{name}");
+        let mut numeric = vec![0.0; robot.dof()];
+        for _ in 0..20 {
+            let q0 = rng.q(&robot);
+            let target = *forward_kinematics(&robot, &mut ws, &q0);
+            let closed = ik::solve_all(&robot, &mut ws, &mut iws, &target, &IkOptions::default()).unwrap();
+            ik::solve_numerically(&robot, &mut ws, &target, &IkOptions::default(), &mut numeric).unwrap();
+            let matches = closed
+                .iter()
+                .any(|s| s.q.iter().zip(&numeric).all(|(a, b)| (a - b).abs() < 1e-7));
+            assert!(
+                matches,
+                "{name}: numerical {numeric:?} is neither closed-form branch {closed:?}"
+            );
+            // And the generated q is one of the two branches.
+            let mut q0n = q0.clone();
+            ik::normalize(&robot, &mut q0n);
+            assert!(closed
+                .iter()
+                .any(|s| s.q.iter().zip(&q0n).all(|(a, b)| (a - b).abs() < 1e-7)));
+        }
+    }
+}
+
+#[test]
+fn elbow_up_is_the_branch_of_example_a() {
+    let robot = builtin::load("planar-3r").unwrap();
+    let mut ws = Workspace::new(&robot);
+    let mut iws = IkWorkspace::new(&robot);
+    let target = Isometry3::from_parts(
+        nalgebra::Translation3::new(0.6, 0.0, 0.0),
+        nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::z_axis(), -90_f64.to_radians()),
+    );
+    let mut q = [0.0; 3];
+    for (elbow, sign) in [(Elbow::Up, -1.0), (Elbow::Down, 1.0)] {
+        let opts = IkOptions {
+            elbow,
+            ..IkOptions::default()
+        };
+        ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q).unwrap();
+        assert_eq!(q[1].signum(), sign);
+    }
+}
+
+#[test]
+fn unreachable_pose_is_an_error_not_a_wrong_answer() {
+    for name in ["puma560", "planar-pr", "vertical-2r"] {
+        let robot = builtin::load(name).unwrap();
+        let mut ws = Workspace::new(&robot);
+        let mut iws = IkWorkspace::new(&robot);
+        let target = Isometry3::translation(5.0, 0.0, 0.3);
+        let mut q = vec![0.0; robot.dof()];
+        let r = ik::solve(&robot, &mut ws, &mut iws, &target, &IkOptions::default(), &mut q);
+        assert!(r.is_err(), "{name}: {q:?}");
+    }
+}
