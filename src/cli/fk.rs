@@ -27,7 +27,7 @@ pub fn run(args: &FkArgs) -> Result<String> {
     let mut ws = Workspace::new(&robot);
     let tool = *forward_kinematics(&robot, &mut ws, &q);
     let rpy = rpy_from_rotation(&tool.rotation);
-    let rad = args.joints.rad;
+    let rad = args.joints.ik.rad;
     let angle = |a: f64| if rad { a } else { a.to_degrees() };
     let angle_unit = if rad { "rad" } else { "deg" };
     let mut record = Record::new();

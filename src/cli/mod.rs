@@ -3,22 +3,29 @@
 
 mod check;
 mod fk;
+mod ik_cmd;
 mod jacobian;
 mod mass;
+mod pose;
+mod range;
 mod robots;
+mod sweep;
 mod torques;
 mod values;
 mod wrench;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use statics::model::{Frame, Robot};
+use statics::algo::ik::{self, Elbow, IkOptions, IkWorkspace};
+use statics::model::{Frame, Robot, Workspace};
 use statics::Result;
 
 const EXAMPLES: &str = "\
 Examples:
   statics torques --robot planar-3r --q 61.9974,-105.0701,-46.9273 --force fy=-10
   statics torques --robot planar-3r --q 61.9974,-105.0701,-46.9273 --frame tool --force fx=10
+  statics torques --robot planar-3r --pose x=0.6,y=0,phi=-90 --force fy=-10
   statics estimate-mass --robot vertical-2r --q 60,-90 --tau 616,204
+  statics ik --robot puma560 --pose x=0.5,y=0.2,z=0.3,roll=0,pitch=90,yaw=0
   statics jacobian --robot puma560 --q 0,45,-90,0,30,0 --format json
   statics robots                 (list the built-in robots)
 
@@ -26,6 +33,16 @@ Conventions: F is the wrench the tool exerts on its environment (forces in N, th
 N m about the tool point), in world axes or, with --frame tool, in the tool frame's axes.
 Angles are in degrees (--rad for radians); prismatic joint values are in metres.
 Exit codes: 0 success, 1 bad input or no answer (one 'error: ...' line on stderr), 2 usage.";
+
+const SWEEP_EXAMPLES: &str = "\
+Examples (figures 6.2 and 6.3 of the textbook: the tool slides along x0, pointing along +x):
+  statics sweep --robot planar-3r --vary x=0.2:1.1:0.01 --pose y=0,phi=0 --force fy=10 --plot fig6-2.svg
+  statics sweep --robot planar-3r --vary x=0.2:1.1:0.01 --pose y=0,phi=0 --force fx=10 --format csv -o fig6-3.csv
+  statics sweep --robot puma560 --vary q2=-45:225:1 --q 0,0,-90,0,0,0 --format csv
+
+Rows: the swept variable, q1..qn, tau1..taun, g1..gn (the units of `statics torques`).
+Points that cannot be solved are skipped and counted on stderr (--strict: exit 1 instead).
+-o FILE and --plot FILE are replaced only when the whole sweep succeeds.";
 
 #[derive(Debug, Parser)]
 #[command(
@@ -55,8 +72,14 @@ enum Command {
     /// Mass of a held object from measured joint torques: m = F . (-g) / |g|^2
     #[command(name = "estimate-mass", after_help = EXAMPLES)]
     EstimateMass(mass::MassArgs),
+    /// Torques across a range of poses or joint values: table, CSV, JSON, SVG plot
+    #[command(after_help = SWEEP_EXAMPLES)]
+    Sweep(sweep::SweepArgs),
     /// Task-space Jacobian of the tool point, its condition number and manipulability
     Jacobian(jacobian::JacobianArgs),
+    /// Inverse kinematics: every joint solution found for a tool pose, with its residual
+    #[command(after_help = EXAMPLES)]
+    Ik(ik_cmd::IkCmdArgs),
     /// Forward kinematics: tool position and orientation (roll, pitch, yaw)
     Fk(fk::FkArgs),
     /// Validate a robot description and summarise it
@@ -65,15 +88,7 @@ enum Command {
     Robots(robots::RobotsArgs),
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Format {
-    /// Aligned table for people
-    Table,
-    /// One header row and full-precision values
-    Csv,
-    /// One flat JSON object
-    Json,
-}
+pub use crate::report::Format;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum FrameArg {
@@ -109,25 +124,96 @@ impl RobotArg {
 pub struct JointArgs {
     /// Joint values, one per joint, comma-separated: degrees for revolute joints (radians with
     /// --rad), metres for prismatic ones. Negative values need no quotes: --q -10,20,30
+    #[arg(
+        long,
+        value_name = "Q1,Q2,..",
+        allow_hyphen_values = true,
+        required_unless_present = "pose",
+        conflicts_with = "pose"
+    )]
+    pub q: Option<String>,
+    #[command(flatten)]
+    pub ik: IkArgs,
+}
+
+/// A tool pose and how to solve it: shared by every command that takes `--q`, and by `ik`.
+#[derive(Debug, Args)]
+pub struct IkArgs {
+    /// Tool pose instead of joint values, solved by inverse kinematics: planar arms
+    /// x=..,y=..,phi=.. ; spatial arms x=..,y=..,z=..,roll=..,pitch=..,yaw=.. (m and degrees,
+    /// R = Rz(yaw) Ry(pitch) Rx(roll)); exactly the robot's task-space components
+    #[arg(long, value_name = "x=..,y=..,..", allow_hyphen_values = true)]
+    pub pose: Option<String>,
+    /// Elbow branch of the closed-form planar solution (up: theta2 < 0 reaching along +x)
+    #[arg(long, value_enum, default_value_t = ElbowArg::Up)]
+    pub elbow: ElbowArg,
+    /// Start the numerical inverse kinematics here and prefer the solution nearest to it
     #[arg(long, value_name = "Q1,Q2,..", allow_hyphen_values = true)]
-    pub q: String,
-    /// Read and print revolute joint values in radians instead of degrees
+    pub seed_q: Option<String>,
+    /// Read and print revolute joint values (and pose angles) in radians instead of degrees
     #[arg(long)]
     pub rad: bool,
 }
 
-/// Joint values as the user gave them (echoed in output unchanged) and in internal units.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ElbowArg {
+    Up,
+    Down,
+}
+
+impl IkArgs {
+    /// Solver options from `--elbow` and `--seed-q`.
+    pub fn options(&self, robot: &Robot) -> Result<IkOptions> {
+        let seed = match &self.seed_q {
+            Some(text) => {
+                let user = values::numbers("--seed-q", text)?;
+                values::per_joint("--seed-q", robot, &user, "joint values")?;
+                Some(values::joints_to_internal(robot, &user, self.rad))
+            }
+            None => None,
+        };
+        Ok(IkOptions {
+            elbow: match self.elbow {
+                ElbowArg::Up => Elbow::Up,
+                ElbowArg::Down => Elbow::Down,
+            },
+            seed,
+            ..IkOptions::default()
+        })
+    }
+}
+
+/// Joint values as the user gave them (or as inverse kinematics found them, in user units)
+/// and in internal units.
 pub struct JointValues {
     pub user: Vec<f64>,
     pub internal: Vec<f64>,
 }
 
 impl JointArgs {
-    /// The joint values, checked against the robot.
+    /// The joint values from `--q`, or solved from `--pose`, checked against the robot.
     pub fn resolve(&self, robot: &Robot) -> Result<JointValues> {
-        let user = values::numbers("--q", &self.q)?;
-        values::per_joint("--q", robot, &user, "joint values")?;
-        let internal = values::joints_to_internal(robot, &user, self.rad);
+        let rad = self.ik.rad;
+        if let Some(text) = &self.q {
+            let user = values::numbers("--q", text)?;
+            values::per_joint("--q", robot, &user, "joint values")?;
+            let internal = values::joints_to_internal(robot, &user, rad);
+            return Ok(JointValues { user, internal });
+        }
+        let template = pose::PoseTemplate::parse(robot, self.ik.pose.as_deref(), None, rad)?;
+        let opts = self.ik.options(robot)?;
+        let mut ws = Workspace::new(robot);
+        let mut iws = IkWorkspace::new(robot);
+        let mut internal = vec![0.0; robot.dof()];
+        ik::solve(
+            robot,
+            &mut ws,
+            &mut iws,
+            &template.target(None),
+            &opts,
+            &mut internal,
+        )?;
+        let user = values::joints_to_user(robot, &internal, rad);
         Ok(JointValues { user, internal })
     }
 }
@@ -154,7 +240,9 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Torques(a) => torques::run(&a),
         Command::Wrench(a) => wrench::run(&a),
         Command::EstimateMass(a) => mass::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
         Command::Jacobian(a) => jacobian::run(&a),
+        Command::Ik(a) => ik_cmd::run(&a),
         Command::Fk(a) => fk::run(&a),
         Command::Check(a) => check::run(&a),
         Command::Robots(a) => robots::run(&a),

@@ -99,7 +99,7 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
                 format!(
                     "{} {}",
                     table::fixed(q_user[i], p),
-                    values::joint_unit(j.kind, args.joints.rad)
+                    values::joint_unit(j.kind, args.joints.ik.rad)
                 ),
                 table::fixed(tau[i], p),
                 j.kind.effort_unit().to_string(),

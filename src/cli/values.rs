@@ -83,6 +83,19 @@ pub fn joints_to_internal(robot: &Robot, values: &[f64], rad: bool) -> Vec<f64> 
         .collect()
 }
 
+/// Joint values in internal units back to user units.
+pub fn joints_to_user(robot: &Robot, values: &[f64], rad: bool) -> Vec<f64> {
+    robot
+        .joints
+        .iter()
+        .zip(values)
+        .map(|(j, &v)| match j.kind {
+            JointKind::Revolute if !rad => v.to_degrees(),
+            _ => v,
+        })
+        .collect()
+}
+
 /// Unit of a joint value as the user writes it.
 pub fn joint_unit(kind: JointKind, rad: bool) -> &'static str {
     match (kind, rad) {

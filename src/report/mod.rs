@@ -1,7 +1,12 @@
 //! Output rendering. A command produces a [`Record`] of named fields (the contract that csv
 //! and json carry, field for field) and, for people, a table; this module renders them.
 
+pub mod atomic;
+pub mod plot;
+pub mod stream;
 pub mod table;
+
+pub use stream::Format;
 
 use std::fmt::Write as _;
 

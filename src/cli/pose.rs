@@ -1,0 +1,196 @@
+//! Tool poses on the command line (`--pose x=0.6,y=0,phi=-90`): which components a robot
+//! takes, parsing them, and building the target transform for inverse kinematics.
+
+use super::values;
+use nalgebra::{Isometry3, Translation3};
+use statics::model::transform::rotation_from_rpy;
+use statics::model::{Component, Robot};
+use statics::{Error, Result};
+
+/// A pose component as the user names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PoseComp {
+    X,
+    Y,
+    Z,
+    Roll,
+    Pitch,
+    Yaw,
+    /// The in-plane tool angle of a planar arm (rotation about z).
+    Phi,
+}
+
+impl PoseComp {
+    pub fn name(self) -> &'static str {
+        match self {
+            PoseComp::X => "x",
+            PoseComp::Y => "y",
+            PoseComp::Z => "z",
+            PoseComp::Roll => "roll",
+            PoseComp::Pitch => "pitch",
+            PoseComp::Yaw => "yaw",
+            PoseComp::Phi => "phi",
+        }
+    }
+
+    fn slot(self) -> usize {
+        self as usize
+    }
+}
+
+/// The pose components that pin down `robot`'s task space: x y z for its linear
+/// components; phi for a planar arm's rz; roll pitch yaw for a full orientation.
+pub fn components(robot: &Robot) -> Result<Vec<PoseComp>> {
+    let task = robot.task_space.components();
+    let mut out = Vec::new();
+    for (c, p) in [
+        (Component::X, PoseComp::X),
+        (Component::Y, PoseComp::Y),
+        (Component::Z, PoseComp::Z),
+    ] {
+        if task.contains(&c) {
+            out.push(p);
+        }
+    }
+    let rot: Vec<Component> = task.iter().copied().filter(|c| !c.is_linear()).collect();
+    match rot.as_slice() {
+        [] => {}
+        [Component::Rz] if robot.planar => out.push(PoseComp::Phi),
+        [Component::Rx, Component::Ry, Component::Rz] => {
+            out.extend([PoseComp::Roll, PoseComp::Pitch, PoseComp::Yaw]);
+        }
+        _ => {
+            return Err(Error::input(format!(
+                "--pose: the task space {} of {} holds part of an orientation; a pose needs all of \
+                 rx, ry, rz or none of them (use --q instead)",
+                robot.task_space, robot.name
+            )))
+        }
+    }
+    Ok(out)
+}
+
+fn names(comps: &[PoseComp]) -> String {
+    comps.iter().map(|c| c.name()).collect::<Vec<_>>().join(", ")
+}
+
+/// A pose with some components set: a complete target, or one missing the swept component.
+#[derive(Debug, Clone)]
+pub struct PoseTemplate {
+    comps: Vec<PoseComp>,
+    values: [f64; 7],
+    set: [bool; 7],
+    rad: bool,
+    planar: bool,
+}
+
+impl PoseTemplate {
+    /// Parses `--pose` for `robot`. Every task component must be given, except `swept`,
+    /// which the sweep supplies; angles are degrees unless `rad`.
+    pub fn parse(
+        robot: &Robot,
+        text: Option<&str>,
+        swept: Option<PoseComp>,
+        rad: bool,
+    ) -> Result<PoseTemplate> {
+        let comps = components(robot)?;
+        let mut t = PoseTemplate {
+            comps,
+            values: [0.0; 7],
+            set: [false; 7],
+            rad,
+            planar: robot.planar,
+        };
+        for (name, value) in values::named("--pose", text.unwrap_or(""))? {
+            let Some(c) = t.comps.iter().copied().find(|c| c.name() == name) else {
+                return Err(Error::input(format!(
+                    "--pose: '{name}' is not a pose component of {} (its task space {} takes: {})",
+                    robot.name,
+                    robot.task_space,
+                    names(&t.comps)
+                )));
+            };
+            if Some(c) == swept {
+                return Err(Error::input(format!(
+                    "--pose: '{name}' is swept by --vary; leave it out of --pose"
+                )));
+            }
+            t.values[c.slot()] = value;
+            t.set[c.slot()] = true;
+        }
+        let missing: Vec<PoseComp> = t
+            .comps
+            .iter()
+            .copied()
+            .filter(|c| !t.set[c.slot()] && Some(*c) != swept)
+            .collect();
+        if !missing.is_empty() {
+            return Err(Error::input(format!(
+                "--pose: {} of {} needs {}; missing: {}",
+                if swept.is_some() { "a sweep" } else { "a pose" },
+                robot.name,
+                names(&t.comps),
+                names(&missing)
+            )));
+        }
+        Ok(t)
+    }
+
+    /// The target transform, with `swept` (if any) set to `value` in user units.
+    pub fn target(&self, swept: Option<(PoseComp, f64)>) -> Isometry3<f64> {
+        let mut v = self.values;
+        if let Some((c, value)) = swept {
+            v[c.slot()] = value;
+        }
+        let angle = |a: f64| if self.rad { a } else { a.to_radians() };
+        let rotation = if self.planar {
+            rotation_from_rpy(0.0, 0.0, angle(v[PoseComp::Phi.slot()]))
+        } else {
+            rotation_from_rpy(
+                angle(v[PoseComp::Roll.slot()]),
+                angle(v[PoseComp::Pitch.slot()]),
+                angle(v[PoseComp::Yaw.slot()]),
+            )
+        };
+        Isometry3::from_parts(Translation3::new(v[0], v[1], v[2]), rotation)
+    }
+}
+
+/// The pose component names a robot takes, for messages.
+pub fn component_names(robot: &Robot) -> Result<String> {
+    Ok(names(&components(robot)?))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use statics::load::builtin;
+
+    #[test]
+    fn planar_and_spatial_components() {
+        let p3 = builtin::load("planar-3r").unwrap();
+        assert_eq!(component_names(&p3).unwrap(), "x, y, phi");
+        let v2 = builtin::load("vertical-2r").unwrap();
+        assert_eq!(component_names(&v2).unwrap(), "x, y");
+        let puma = builtin::load("puma560").unwrap();
+        assert_eq!(component_names(&puma).unwrap(), "x, y, z, roll, pitch, yaw");
+    }
+
+    #[test]
+    fn parse_checks_names_and_completeness() {
+        let r = builtin::load("planar-3r").unwrap();
+        let t = PoseTemplate::parse(&r, Some("x=0.6,y=0,phi=-90"), None, false).unwrap();
+        let target = t.target(None);
+        assert!((target.translation.x - 0.6).abs() < 1e-15);
+        assert!((target.rotation.euler_angles().2 + 90_f64.to_radians()).abs() < 1e-12);
+        let e = PoseTemplate::parse(&r, Some("x=0.6,y=0"), None, false)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "--pose: a pose of planar-3r needs x, y, phi; missing: phi");
+        let e = PoseTemplate::parse(&r, Some("x=0.6,y=0,phi=0,z=1"), None, false)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("'z' is not a pose component of planar-3r"), "{e}");
+        assert!(PoseTemplate::parse(&r, Some("y=0,phi=0"), Some(PoseComp::X), false).is_ok());
+    }
+}

@@ -1,0 +1,154 @@
+//! Sweep ranges: `--vary NAME=START:STOP[:STEP]` and `--points N`, checked before any work.
+
+use statics::{Error, Result};
+
+/// Largest sweep accepted from a STEP: a typo in the step (0.00001 for 0.01) must not start
+/// a run of hours. An explicit `--points N` may ask for more.
+pub const MAX_POINTS: u64 = 10_000_000;
+
+/// Evenly spaced values from `start`, `count` of them, `step` apart; the last is `stop`
+/// exactly when the step lands on it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepRange {
+    pub name: String,
+    pub start: f64,
+    pub step: f64,
+    pub count: u64,
+    /// Replaces the last value when the step lands on STOP, so rounding never moves it.
+    last: f64,
+}
+
+impl SweepRange {
+    /// Parses `NAME=START:STOP:STEP`, or `NAME=START:STOP` with `points`.
+    pub fn parse(text: &str, points: Option<u64>) -> Result<SweepRange> {
+        let bad = |why: &str| Error::input(format!("--vary '{text}': {why}"));
+        let (name, spec) = text
+            .split_once('=')
+            .ok_or_else(|| bad("write it as NAME=START:STOP:STEP, e.g. x=0.2:1.1:0.01"))?;
+        let name = name.trim().to_ascii_lowercase();
+        if name.is_empty() {
+            return Err(bad("the name before '=' is empty"));
+        }
+        let parts: Vec<&str> = spec.split(':').collect();
+        let num = |what: &str, s: &str| super::values::number("--vary", what, s);
+        match (parts.as_slice(), points) {
+            ([a, b, c], None) => {
+                let (start, stop, step) = (num("START", a)?, num("STOP", b)?, num("STEP", c)?);
+                if step == 0.0 {
+                    return Err(bad("STEP is zero"));
+                }
+                let span = stop - start;
+                if span != 0.0 && span.signum() != step.signum() {
+                    return Err(bad(&format!(
+                        "STEP {step} goes away from STOP {stop}: the range is empty (use a {} step)",
+                        if span > 0.0 { "positive" } else { "negative" }
+                    )));
+                }
+                // A small allowance so that 0.2:1.1:0.01 includes 1.1 despite rounding.
+                let intervals = (span / step * (1.0 + 1e-12) + 1e-9).floor();
+                let within = intervals < MAX_POINTS as f64;
+                if !within {
+                    return Err(bad(&format!(
+                        "that is {:.3e} points, more than the {MAX_POINTS} a STEP may ask for; \
+                         use a larger STEP, or ask for them explicitly with NAME=START:STOP and --points N",
+                        intervals + 1.0
+                    )));
+                }
+                let count = intervals as u64 + 1;
+                let end = start + intervals * step;
+                let last = if (end - stop).abs() <= 1e-9 * step.abs() {
+                    stop
+                } else {
+                    end
+                };
+                Ok(SweepRange {
+                    name,
+                    start,
+                    step,
+                    count,
+                    last,
+                })
+            }
+            ([a, b], Some(n)) => {
+                let (start, stop) = (num("START", a)?, num("STOP", b)?);
+                if n == 0 {
+                    return Err(bad("--points must be at least 1"));
+                }
+                if n == 1 && start != stop {
+                    return Err(bad("one point needs START = STOP; ask for at least 2 points"));
+                }
+                let step = if n == 1 {
+                    0.0
+                } else {
+                    (stop - start) / (n - 1) as f64
+                };
+                Ok(SweepRange {
+                    name,
+                    start,
+                    step,
+                    count: n,
+                    last: stop,
+                })
+            }
+            ([_, _, _], Some(_)) => Err(bad("give either a STEP or --points, not both")),
+            ([_, _], None) => Err(bad("give a STEP (NAME=START:STOP:STEP) or --points N")),
+            _ => Err(bad(
+                "write it as NAME=START:STOP:STEP or NAME=START:STOP with --points N",
+            )),
+        }
+    }
+
+    /// The i-th value (`i < count`).
+    pub fn value(&self, i: u64) -> f64 {
+        if i + 1 == self.count {
+            self.last
+        } else {
+            self.start + i as f64 * self.step
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stop_is_included_when_the_step_lands_on_it() {
+        let r = SweepRange::parse("x=0.2:1.1:0.01", None).unwrap();
+        assert_eq!(r.count, 91);
+        assert_eq!(r.value(0), 0.2);
+        assert_eq!(r.value(90), 1.1);
+        assert!((r.value(45) - 0.65).abs() < 1e-15);
+        let r = SweepRange::parse("x=0:1:0.3", None).unwrap();
+        assert_eq!(r.count, 4);
+        assert!((r.value(3) - 0.9).abs() < 1e-15);
+    }
+
+    #[test]
+    fn descending_and_single_point_ranges() {
+        let r = SweepRange::parse("q2=90:-90:-45", None).unwrap();
+        assert_eq!((r.count, r.value(4)), (5, -90.0));
+        let r = SweepRange::parse("x=0.5:0.5:0.1", None).unwrap();
+        assert_eq!(r.count, 1);
+        let r = SweepRange::parse("x=0:1", Some(5)).unwrap();
+        assert_eq!((r.count, r.value(1), r.value(4)), (5, 0.25, 1.0));
+    }
+
+    #[test]
+    fn bad_ranges_are_refused() {
+        let e = |t: &str, p: Option<u64>| SweepRange::parse(t, p).unwrap_err().to_string();
+        assert_eq!(e("x=0:1:0", None), "--vary 'x=0:1:0': STEP is zero");
+        assert!(e("x=0:1:-0.1", None).contains("the range is empty (use a positive step)"));
+        assert!(e("x=0:1:1e-12", None).contains("more than the 10000000"));
+        assert!(e("x=0:1", None).contains("give a STEP"));
+        assert!(e("x=0:1:0.1", Some(3)).contains("not both"));
+        assert!(e("x=0:nan:0.1", None).contains("not a finite number"));
+        assert!(e("x=0:1", Some(0)).contains("at least 1"));
+        assert!(e("0:1:0.1", None).contains("NAME=START:STOP:STEP"));
+        // An explicit --points may be as large as the user likes.
+        assert_eq!(
+            SweepRange::parse("x=0:1", Some(1_000_000_000_000)).unwrap().count,
+            1_000_000_000_000
+        );
+    }
+}

@@ -1,0 +1,370 @@
+//! `statics sweep`: torques across a range of poses (inverse kinematics at every point,
+//! each seeded from the last) or of one joint's values, streamed as rows, optionally plotted.
+
+use super::pose::{self, PoseComp, PoseTemplate};
+use super::range::SweepRange;
+use super::{values, warn, Format, FrameArg, IkArgs, RobotArg};
+use crate::report::atomic::{AtomicFile, BUFFER_BYTES};
+use crate::report::plot::Plot;
+use crate::report::stream::RowWriter;
+use crate::report::table;
+use clap::Args;
+use statics::algo::ik::{self, IkWorkspace};
+use statics::algo::statics::{joint_torques, Load};
+use statics::model::{Frame, JointKind, Robot, Workspace};
+use statics::{Error, Result};
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    robot: RobotArg,
+    /// What to sweep, from START to STOP (included when the step lands on it) by STEP: a pose
+    /// component (x y z phi roll pitch yaw; inverse kinematics at every point) or a joint
+    /// (q1..qn; the other joints from --q)
+    #[arg(long, value_name = "NAME=START:STOP[:STEP]", allow_hyphen_values = true)]
+    vary: String,
+    /// Evenly spaced points from START to STOP, instead of a STEP (also lifts the limit of
+    /// 10,000,000 points)
+    #[arg(long, value_name = "N")]
+    points: Option<u64>,
+    /// Joint values for a joint sweep (the swept joint's entry is ignored)
+    #[arg(long, value_name = "Q1,Q2,..", allow_hyphen_values = true)]
+    q: Option<String>,
+    #[command(flatten)]
+    ik: IkArgs,
+    /// Wrench the tool exerts on its environment at every point (see `statics torques`)
+    #[arg(long, value_name = "fx=..,mz=..", allow_hyphen_values = true)]
+    force: Option<String>,
+    /// Axes the wrench is given in
+    #[arg(long, value_enum, default_value_t = FrameArg::World)]
+    frame: FrameArg,
+    /// Mass of an object held at the tool point, kg
+    #[arg(
+        long,
+        value_name = "KG",
+        allow_hyphen_values = true,
+        conflicts_with = "no_gravity"
+    )]
+    payload: Option<String>,
+    /// Leave out gravity
+    #[arg(long)]
+    no_gravity: bool,
+    /// Output format [default: from the -o file's extension (.csv, .json), else table]
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Decimals shown in tables (csv and json always carry full precision)
+    #[arg(long, default_value_t = 4, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=15))]
+    precision: u8,
+    /// Write the rows to FILE instead of stdout; FILE is replaced only when the sweep succeeds
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    out_file: Option<PathBuf>,
+    /// Also draw the joint efforts against the swept variable as an SVG plot
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+    /// Stop with an error at the first point that cannot be solved instead of skipping it
+    #[arg(long)]
+    strict: bool,
+}
+
+/// What varies along the sweep.
+enum Swept {
+    /// Joint index (0-based) and the fixed joint values in internal units.
+    Joint(usize, Vec<f64>),
+    /// A pose component, the rest of the pose fixed.
+    Pose(PoseComp, PoseTemplate),
+}
+
+fn swept(args: &SweepArgs, robot: &Robot, name: &str) -> Result<Swept> {
+    let rad = args.ik.rad;
+    let joint = name.strip_prefix('q').and_then(|k| k.parse::<usize>().ok());
+    if let Some(k) = joint {
+        if k == 0 || k > robot.dof() {
+            return Err(Error::input(format!(
+                "--vary: {} has joints q1..q{}, not {name}",
+                robot.name,
+                robot.dof()
+            )));
+        }
+        if args.ik.pose.is_some() {
+            return Err(Error::input(
+                "--pose is for pose sweeps; a joint sweep takes --q for the other joints",
+            ));
+        }
+        let Some(text) = &args.q else {
+            return Err(Error::input(format!(
+                "--vary {name} needs --q with the other joints' values (the entry for {name} is ignored)"
+            )));
+        };
+        let user = values::numbers("--q", text)?;
+        values::per_joint("--q", robot, &user, "joint values")?;
+        return Ok(Swept::Joint(k - 1, values::joints_to_internal(robot, &user, rad)));
+    }
+    let comps = pose::components(robot)?;
+    let Some(comp) = comps.iter().copied().find(|c| c.name() == name) else {
+        return Err(Error::input(format!(
+            "--vary: '{name}' is neither a pose component of {} ({}) nor a joint (q1..q{})",
+            robot.name,
+            pose::component_names(robot)?,
+            robot.dof()
+        )));
+    };
+    if args.q.is_some() {
+        return Err(Error::input(
+            "--q is for joint sweeps; a pose sweep takes --pose (and --seed-q)",
+        ));
+    }
+    Ok(Swept::Pose(
+        comp,
+        PoseTemplate::parse(robot, args.ik.pose.as_deref(), Some(comp), rad)?,
+    ))
+}
+
+fn unit_of(swept: &Swept, robot: &Robot, rad: bool) -> &'static str {
+    let angle = if rad { "rad" } else { "deg" };
+    match swept {
+        Swept::Joint(k, _) => values::joint_unit(robot.joints[*k].kind, rad),
+        Swept::Pose(PoseComp::X | PoseComp::Y | PoseComp::Z, _) => "m",
+        Swept::Pose(..) => angle,
+    }
+}
+
+fn effort_label(robot: &Robot) -> &'static str {
+    let revolute = robot
+        .joints
+        .iter()
+        .filter(|j| j.kind == JointKind::Revolute)
+        .count();
+    match revolute {
+        0 => "joint force (N)",
+        r if r == robot.dof() => "joint torque (N m)",
+        _ => "joint torque (N m) or force (N)",
+    }
+}
+
+/// Skipped points: how many, the first and last value, and why the first failed.
+#[derive(Default)]
+struct Skipped {
+    count: u64,
+    first: Option<(f64, String)>,
+    last: f64,
+}
+
+pub fn run(args: &SweepArgs) -> Result<String> {
+    let robot = args.robot.load()?;
+    let range = SweepRange::parse(&args.vary, args.points)?;
+    let swept = swept(args, &robot, &range.name)?;
+    let rad = args.ik.rad;
+    let f = values::wrench(&robot, args.force.as_deref())?;
+    let payload = match &args.payload {
+        Some(text) => {
+            let m = values::number("--payload", "mass", text)?;
+            if m < 0.0 {
+                return Err(Error::input(format!("--payload: mass {m} kg is negative")));
+            }
+            m
+        }
+        None => 0.0,
+    };
+    let load = Load {
+        gravity: !args.no_gravity,
+        payload,
+    };
+    let frame = Frame::from(args.frame);
+    let mut opts = args.ik.options(&robot)?;
+    let n = robot.dof();
+
+    // A joint sweep's variable is also one of the q columns; a distinct name keeps JSON keys
+    // unique.
+    let mut names = vec![match swept {
+        Swept::Joint(..) => format!("swept_{}", range.name),
+        Swept::Pose(..) => range.name.clone(),
+    }];
+    names.extend((1..=n).map(|i| format!("q{i}")));
+    names.extend((1..=n).map(|i| format!("tau{i}")));
+    names.extend((1..=n).map(|i| format!("g{i}")));
+
+    let file = args.out_file.as_deref().map(AtomicFile::create).transpose()?;
+    let plot_file = args.plot.as_deref().map(AtomicFile::create).transpose()?;
+    let sink: Box<dyn Write> = match &file {
+        Some(f) => Box::new(f.writer()?),
+        None => Box::new(std::io::BufWriter::with_capacity(
+            BUFFER_BYTES,
+            std::io::stdout().lock(),
+        )),
+    };
+    let io_err = |e: std::io::Error| Error::Io {
+        path: args
+            .out_file
+            .as_ref()
+            .map_or("stdout".into(), |p| p.display().to_string()),
+        reason: e.to_string(),
+    };
+    let format = args.format.unwrap_or_else(|| {
+        match args
+            .out_file
+            .as_ref()
+            .and_then(|p| p.extension())
+            .and_then(|e| e.to_str())
+        {
+            Some(e) if e.eq_ignore_ascii_case("csv") => Format::Csv,
+            Some(e) if e.eq_ignore_ascii_case("json") => Format::Json,
+            _ => Format::Table,
+        }
+    });
+    let mut writer = RowWriter::new(sink, format, names, usize::from(args.precision)).map_err(io_err)?;
+
+    let mut plot = args.plot.as_ref().map(|_| {
+        let wrench: Vec<String> = robot
+            .task_space
+            .components()
+            .iter()
+            .zip(&f)
+            .filter(|(_, v)| **v != 0.0)
+            .map(|(c, v)| {
+                format!(
+                    "{} = {} {}",
+                    c.wrench_name(),
+                    table::fixed(*v, 2),
+                    c.wrench_unit()
+                )
+            })
+            .collect();
+        let force = if wrench.is_empty() {
+            "no wrench".to_string()
+        } else {
+            wrench.join(", ")
+        };
+        Plot::new(
+            format!("{}: joint efforts, {force} ({frame} frame)", robot.name),
+            format!("{} ({})", range.name, unit_of(&swept, &robot, rad)),
+            effort_label(&robot).to_string(),
+            robot
+                .joints
+                .iter()
+                .enumerate()
+                .map(|(i, j)| format!("tau{} ({})", i + 1, j.name))
+                .collect(),
+            range.count,
+        )
+    });
+    let progress = (std::io::stderr().is_terminal() && range.count >= 200_000).then(|| {
+        let bar = indicatif::ProgressBar::new(range.count);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} points, {eta} left")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        bar
+    });
+
+    let mut ws = Workspace::new(&robot);
+    let mut iws = IkWorkspace::new(&robot);
+    let mut q = match &swept {
+        Swept::Joint(_, base) => base.clone(),
+        Swept::Pose(..) => opts.seed.clone().unwrap_or_else(|| vec![0.0; n]),
+    };
+    let mut row = vec![0.0; 1 + 3 * n];
+    let mut skipped = Skipped::default();
+    let mut written = 0u64;
+    for i in 0..range.count {
+        let v = range.value(i);
+        let solved = match &swept {
+            Swept::Joint(k, _) => {
+                q[*k] = match robot.joints[*k].kind {
+                    JointKind::Revolute if !rad => v.to_radians(),
+                    _ => v,
+                };
+                Ok(())
+            }
+            Swept::Pose(comp, template) => {
+                let target = template.target(Some((*comp, v)));
+                let r = ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q);
+                if r.is_ok() && !iws.closed_form() {
+                    // Seed the next point from this one, so the branch stays continuous.
+                    match &mut opts.seed {
+                        Some(seed) => seed.copy_from_slice(&q),
+                        None => opts.seed = Some(q.clone()),
+                    }
+                }
+                r
+            }
+        };
+        let result = solved.and_then(|()| {
+            let tau = joint_torques(&robot, &mut ws, &q, &f, frame, load);
+            if tau.iter().all(|t| t.is_finite()) {
+                Ok(())
+            } else {
+                Err(Error::input("the joint torques are not finite here"))
+            }
+        });
+        if let Err(e) = result {
+            if args.strict {
+                return Err(Error::input(format!("--strict: point {} = {v}: {e}", range.name)));
+            }
+            skipped.count += 1;
+            skipped.first.get_or_insert((v, e.to_string()));
+            skipped.last = v;
+            if let Some(p) = &mut plot {
+                p.gap();
+            }
+            continue;
+        }
+        row[0] = v;
+        for (j, joint) in robot.joints.iter().enumerate() {
+            row[1 + j] = match (&swept, joint.kind) {
+                // The swept joint as the user wrote it, not back from radians.
+                (Swept::Joint(k, _), _) if *k == j => v,
+                (_, JointKind::Revolute) if !rad => q[j].to_degrees(),
+                _ => q[j],
+            };
+            row[1 + n + j] = ws.tau[j];
+            row[1 + 2 * n + j] = ws.gravity[j];
+        }
+        writer.row(&row).map_err(io_err)?;
+        written += 1;
+        if let Some(p) = &mut plot {
+            p.add(i, i + 1 == range.count, v, &row[1 + n..1 + 2 * n]);
+        }
+        if let Some(bar) = &progress {
+            if i % 4096 == 0 {
+                bar.set_position(i);
+            }
+        }
+    }
+    if let Some(bar) = progress {
+        bar.finish_and_clear();
+    }
+    drop(writer.finish().map_err(io_err)?);
+    if let Some((first, reason)) = &skipped.first {
+        warn(&format!(
+            "{} of {} points skipped (first at {} = {first}, last at {} = {}): {reason}",
+            skipped.count, range.count, range.name, range.name, skipped.last
+        ));
+    }
+    if let (Some(p), Some(target)) = (&plot, plot_file) {
+        let svg = p.render()?;
+        let mut w = target.writer()?;
+        w.write_all(svg.as_bytes())
+            .and_then(|()| w.flush())
+            .map_err(|e| Error::Io {
+                path: args
+                    .plot
+                    .as_ref()
+                    .map_or(String::new(), |p| p.display().to_string()),
+                reason: e.to_string(),
+            })?;
+        drop(w);
+        target.commit()?;
+    }
+    if let Some(file) = file {
+        file.commit()?;
+    }
+    if written == 0 {
+        return Err(Error::NoSolution(format!(
+            "no point of the sweep could be computed ({} of {} skipped)",
+            skipped.count, range.count
+        )));
+    }
+    Ok(String::new())
+}

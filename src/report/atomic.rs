@@ -1,0 +1,134 @@
+//! Output files that appear whole or not at all: rows go to a temporary file in the target's
+//! folder, renamed over the target only when the run succeeds. A failed or interrupted run
+//! leaves an existing file untouched and no partial file under the target name.
+
+use statics::{Error, Result};
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+use tempfile::NamedTempFile;
+
+pub struct AtomicFile {
+    tmp: NamedTempFile,
+    target: PathBuf,
+}
+
+/// Large buffer: a sweep writes many short rows.
+pub const BUFFER_BYTES: usize = 1 << 16;
+
+impl AtomicFile {
+    /// Prepares to write `path`, refusing a directory or a folder that does not exist.
+    pub fn create(path: &Path) -> Result<AtomicFile> {
+        let shown = path.display().to_string();
+        let io = |reason: String| Error::Io {
+            path: shown.clone(),
+            reason,
+        };
+        if path.is_dir() {
+            return Err(io("it is a directory; give a file name".into()));
+        }
+        let dir = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        if !dir.is_dir() {
+            return Err(io(format!("the folder {} does not exist", dir.display())));
+        }
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let tmp = tempfile::Builder::new()
+            .prefix(&format!(".{name}."))
+            .suffix(".partial")
+            .tempfile_in(&dir)
+            .map_err(|e| io(format!("cannot create a file in {}: {e}", dir.display())))?;
+        Ok(AtomicFile {
+            tmp,
+            target: path.to_path_buf(),
+        })
+    }
+
+    /// A buffered writer on the temporary file.
+    pub fn writer(&self) -> Result<BufWriter<File>> {
+        let f = self.tmp.as_file().try_clone().map_err(|e| Error::Io {
+            path: self.target.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        Ok(BufWriter::with_capacity(BUFFER_BYTES, f))
+    }
+
+    /// Moves the finished file into place, with the permissions of the file it replaces
+    /// (or the usual rw-r--r-- for a new one, not the temporary file's owner-only mode).
+    pub fn commit(self) -> Result<()> {
+        let target = self.target;
+        let perms = std::fs::metadata(&target)
+            .map(|m| m.permissions())
+            .ok()
+            .or_else(default_permissions);
+        if let Some(perms) = perms {
+            // Best effort: a file system without permissions still gets the data.
+            let _ = self.tmp.as_file().set_permissions(perms);
+        }
+        self.tmp.persist(&target).map(|_| ()).map_err(|e| Error::Io {
+            path: target.display().to_string(),
+            reason: e.error.to_string(),
+        })
+    }
+}
+
+#[cfg(unix)]
+fn default_permissions() -> Option<std::fs::Permissions> {
+    use std::os::unix::fs::PermissionsExt;
+    Some(std::fs::Permissions::from_mode(0o644))
+}
+
+#[cfg(not(unix))]
+fn default_permissions() -> Option<std::fs::Permissions> {
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    #[test]
+    fn commit_replaces_and_drop_leaves_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.csv");
+        std::fs::write(&path, "old\n").unwrap();
+        {
+            let f = AtomicFile::create(&path).unwrap();
+            let mut w = f.writer().unwrap();
+            w.write_all(b"half").unwrap();
+            w.flush().unwrap();
+            // Dropped without commit: a failed run.
+        }
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "old\n");
+        let f = AtomicFile::create(&path).unwrap();
+        let mut w = f.writer().unwrap();
+        w.write_all(b"new\n").unwrap();
+        w.flush().unwrap();
+        drop(w);
+        f.commit().unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "new\n");
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            1,
+            "no temporary file left"
+        );
+    }
+
+    #[test]
+    fn directories_and_missing_folders_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let e = AtomicFile::create(dir.path()).err().unwrap().to_string();
+        assert!(e.contains("it is a directory"), "{e}");
+        let e = AtomicFile::create(&dir.path().join("nope/out.csv"))
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("does not exist"), "{e}");
+    }
+}
