@@ -16,6 +16,19 @@ pub struct SweepRange {
     pub count: u64,
     /// Replaces the last value when the step lands on STOP, so rounding never moves it.
     last: f64,
+    /// Decimal places of START and STEP as written: values are rounded to them, so that
+    /// 0.2 + 7 x 0.01 prints as 0.27 and not 0.27000000000000002.
+    decimals: Option<i32>,
+}
+
+/// Digits after the point in a plain decimal number; `None` with an exponent or too many.
+fn decimals(text: &str) -> Option<i32> {
+    let t = text.trim();
+    if t.contains(['e', 'E']) {
+        return None;
+    }
+    let d = t.split_once('.').map_or(0, |(_, frac)| frac.len());
+    (d <= 12).then_some(d as i32)
 }
 
 impl SweepRange {
@@ -61,12 +74,14 @@ impl SweepRange {
                 } else {
                     end
                 };
+                let decimals = decimals(a).zip(decimals(c)).map(|(x, y)| x.max(y));
                 Ok(SweepRange {
                     name,
                     start,
                     step,
                     count,
                     last,
+                    decimals,
                 })
             }
             ([a, b], Some(n)) => {
@@ -88,6 +103,7 @@ impl SweepRange {
                     step,
                     count: n,
                     last: stop,
+                    decimals: None,
                 })
             }
             ([_, _, _], Some(_)) => Err(bad("give either a STEP or --points, not both")),
@@ -101,9 +117,15 @@ impl SweepRange {
     /// The i-th value (`i < count`).
     pub fn value(&self, i: u64) -> f64 {
         if i + 1 == self.count {
-            self.last
-        } else {
-            self.start + i as f64 * self.step
+            return self.last;
+        }
+        let v = self.start + i as f64 * self.step;
+        match self.decimals {
+            Some(d) => {
+                let scale = 10f64.powi(d);
+                (v * scale).round() / scale
+            }
+            None => v,
         }
     }
 }
@@ -119,6 +141,10 @@ mod tests {
         assert_eq!(r.value(0), 0.2);
         assert_eq!(r.value(90), 1.1);
         assert!((r.value(45) - 0.65).abs() < 1e-15);
+        for i in 0..91 {
+            let want: f64 = format!("{:.2}", 0.2 + i as f64 / 100.0).parse().unwrap();
+            assert_eq!(r.value(i), want, "point {i} prints as typed");
+        }
         let r = SweepRange::parse("x=0:1:0.3", None).unwrap();
         assert_eq!(r.count, 4);
         assert!((r.value(3) - 0.9).abs() < 1e-15);

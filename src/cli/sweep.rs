@@ -70,8 +70,8 @@ pub struct SweepArgs {
 
 /// What varies along the sweep.
 enum Swept {
-    /// Joint index (0-based) and the fixed joint values in internal units.
-    Joint(usize, Vec<f64>),
+    /// Joint index (0-based) and the fixed joint values as given and in internal units.
+    Joint(usize, Vec<f64>, Vec<f64>),
     /// A pose component, the rest of the pose fixed.
     Pose(PoseComp, PoseTemplate),
 }
@@ -99,7 +99,8 @@ fn swept(args: &SweepArgs, robot: &Robot, name: &str) -> Result<Swept> {
         };
         let user = values::numbers("--q", text)?;
         values::per_joint("--q", robot, &user, "joint values")?;
-        return Ok(Swept::Joint(k - 1, values::joints_to_internal(robot, &user, rad)));
+        let internal = values::joints_to_internal(robot, &user, rad);
+        return Ok(Swept::Joint(k - 1, user, internal));
     }
     let comps = pose::components(robot)?;
     let Some(comp) = comps.iter().copied().find(|c| c.name() == name) else {
@@ -124,7 +125,7 @@ fn swept(args: &SweepArgs, robot: &Robot, name: &str) -> Result<Swept> {
 fn unit_of(swept: &Swept, robot: &Robot, rad: bool) -> &'static str {
     let angle = if rad { "rad" } else { "deg" };
     match swept {
-        Swept::Joint(k, _) => values::joint_unit(robot.joints[*k].kind, rad),
+        Swept::Joint(k, ..) => values::joint_unit(robot.joints[*k].kind, rad),
         Swept::Pose(PoseComp::X | PoseComp::Y | PoseComp::Z, _) => "m",
         Swept::Pose(..) => angle,
     }
@@ -261,7 +262,7 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     let mut ws = Workspace::new(&robot);
     let mut iws = IkWorkspace::new(&robot);
     let mut q = match &swept {
-        Swept::Joint(_, base) => base.clone(),
+        Swept::Joint(_, _, internal) => internal.clone(),
         Swept::Pose(..) => opts.seed.clone().unwrap_or_else(|| vec![0.0; n]),
     };
     let mut row = vec![0.0; 1 + 3 * n];
@@ -270,7 +271,7 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     for i in 0..range.count {
         let v = range.value(i);
         let solved = match &swept {
-            Swept::Joint(k, _) => {
+            Swept::Joint(k, ..) => {
                 q[*k] = match robot.joints[*k].kind {
                     JointKind::Revolute if !rad => v.to_radians(),
                     _ => v,
@@ -313,8 +314,9 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         row[0] = v;
         for (j, joint) in robot.joints.iter().enumerate() {
             row[1 + j] = match (&swept, joint.kind) {
-                // The swept joint as the user wrote it, not back from radians.
-                (Swept::Joint(k, _), _) if *k == j => v,
+                // Joint values as the user wrote them, not back from radians.
+                (Swept::Joint(k, ..), _) if *k == j => v,
+                (Swept::Joint(_, user, _), _) => user[j],
                 (_, JointKind::Revolute) if !rad => q[j].to_degrees(),
                 _ => q[j],
             };

@@ -1,0 +1,321 @@
+//! `statics sweep` end to end: joint and pose sweeps against closed-form expectations
+//! (textbook figures 6.2 and 6.3, example 6.2's gravity formula), skipped and strict
+//! points, every format, atomic -o, and the SVG plot.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use assert_cmd::Command;
+use std::path::Path;
+
+struct Out {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn run(args: &[&str]) -> Out {
+    let out = Command::cargo_bin("statics")
+        .unwrap()
+        .args(args)
+        .output()
+        .unwrap();
+    Out {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8(out.stdout).unwrap(),
+        stderr: String::from_utf8(out.stderr).unwrap(),
+    }
+}
+
+fn run_line(line: &str) -> Out {
+    run(&line.split_whitespace().collect::<Vec<_>>())
+}
+
+/// CSV text to (header, rows of numbers).
+fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+fn col(header: &[String], name: &str) -> usize {
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"))
+}
+
+const FIG: &str = "sweep --robot planar-3r --vary x=0.2:1.1:0.01 --pose y=0,phi=0 --format csv";
+
+/// Figure 6.2: pushing up with 10 N, tau1 = 10 px and tau3 = 1 N m on every row.
+#[test]
+fn figure_6_2() {
+    let out = run_line(&format!("{FIG} --force fy=10"));
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let (h, rows) = csv(&out.stdout);
+    assert_eq!(h[..4], ["x", "q1", "q2", "q3"]);
+    assert_eq!(rows.len(), 91);
+    assert_eq!(rows[90][0], 1.1, "STOP is included");
+    let (t1, t3) = (col(&h, "tau1"), col(&h, "tau3"));
+    for r in &rows {
+        assert!(
+            (r[t1] - 10.0 * r[0]).abs() < 1e-9,
+            "x = {}: tau1 = {}",
+            r[0],
+            r[t1]
+        );
+        assert!((r[t3] - 1.0).abs() < 1e-9, "x = {}: tau3 = {}", r[0], r[t3]);
+    }
+}
+
+/// Figure 6.3: pushing right with 10 N, tau1 = tau3 = 0 and tau2 falls to 0 at full reach.
+#[test]
+fn figure_6_3() {
+    let out = run_line(&format!("{FIG} --force fx=10"));
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let (h, rows) = csv(&out.stdout);
+    let (t1, t2, t3) = (col(&h, "tau1"), col(&h, "tau2"), col(&h, "tau3"));
+    for r in &rows {
+        assert!(r[t1].abs() < 1e-9 && r[t3].abs() < 1e-9, "x = {}: {r:?}", r[0]);
+    }
+    for w in rows.windows(2) {
+        assert!(
+            w[1][t2] < w[0][t2],
+            "tau2 must fall as the arm extends: {} then {}",
+            w[0][t2],
+            w[1][t2]
+        );
+    }
+    // tau2 = 10 N times the elbow's height: 5 N m at x = 0.2 (wrist at 0.1 m), 0 at x = 1.1.
+    let elbow_height = (0.5f64.powi(2) - 0.05f64.powi(2)).sqrt();
+    assert!((rows[0][t2] - 10.0 * elbow_height).abs() < 1e-9);
+    assert!(rows[90][t2].abs() < 1e-6);
+}
+
+/// A joint sweep of the vertical 2R arm against example 6.2's closed-form gravity torques.
+#[test]
+fn joint_sweep_matches_closed_form_gravity() {
+    let out = run_line("sweep --robot vertical-2r --vary q1=-90:90:15 --q 0,30 --format csv");
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let (h, rows) = csv(&out.stdout);
+    assert_eq!(h[..3], ["swept_q1", "q1", "q2"]);
+    assert_eq!(rows.len(), 13);
+    let (m1, m2, l1, l2, g) = (100.0, 50.0, 0.8, 0.8, 9.81);
+    for r in &rows {
+        assert_eq!(r[0], r[1], "the swept column is q1");
+        assert_eq!(r[2], 30.0, "q2 comes from --q");
+        let (t1, t12) = (r[1].to_radians(), (r[1] + r[2]).to_radians());
+        let g1 = (m1 / 2.0 + m2) * g * l1 * t1.cos() + m2 / 2.0 * g * l2 * t12.cos();
+        let g2 = m2 / 2.0 * g * l2 * t12.cos();
+        assert!((r[col(&h, "tau1")] - g1).abs() < 1e-9 && (r[col(&h, "tau2")] - g2).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn unreachable_points_are_skipped_or_strict() {
+    let out = run_line("sweep --robot planar-3r --vary x=0.9:1.3:0.1 --pose y=0,phi=0 --format csv");
+    assert_eq!(out.code, 0);
+    assert_eq!(csv(&out.stdout).1.len(), 3);
+    assert!(
+        out.stderr
+            .starts_with("warning: 2 of 5 points skipped (first at x = 1.2"),
+        "{}",
+        out.stderr
+    );
+    assert!(out.stderr.contains("last at x = 1.3") && out.stderr.contains("out of reach by"));
+    let out = run_line("sweep --robot planar-3r --vary x=0.9:1.3:0.1 --pose y=0,phi=0 --format csv --strict");
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr.starts_with("error: --strict: point x = 1.2"),
+        "{}",
+        out.stderr
+    );
+    let out = run_line("sweep --robot planar-3r --vary x=2:3:0.5 --pose y=0,phi=0");
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr.contains("no point of the sweep could be computed"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn numerical_ik_sweep_stays_continuous() {
+    let out = run_line(
+        "sweep --robot puma560 --vary z=0.1:0.4:0.01 --pose x=0.45,y=0.15,roll=0,pitch=90,yaw=0 --format csv",
+    );
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let (_, rows) = csv(&out.stdout);
+    assert_eq!(rows.len(), 31);
+    for w in rows.windows(2) {
+        for (j, (a, b)) in w[0].iter().zip(&w[1]).enumerate().take(7).skip(1) {
+            assert!((b - a).abs() < 10.0, "joint {j} jumps from {a} to {b}");
+        }
+    }
+}
+
+#[test]
+fn every_format_carries_the_same_rows() {
+    let base = "sweep --robot vertical-2r --vary x=0.5:1.0:0.25 --pose y=0.3";
+    let (h, rows) = csv(&run_line(&format!("{base} --format csv")).stdout);
+    let json: serde_json::Value =
+        serde_json::from_str(&run_line(&format!("{base} --format json")).stdout).unwrap();
+    let list = json.as_array().unwrap();
+    assert_eq!(list.len(), rows.len());
+    for (obj, row) in list.iter().zip(&rows) {
+        for (name, v) in h.iter().zip(row) {
+            assert_eq!(obj[name].as_f64().unwrap(), *v, "{name}");
+        }
+    }
+    let table = run_line(&format!("{base} --format table --precision 3")).stdout;
+    let lines: Vec<&str> = table.lines().collect();
+    assert_eq!(lines.len(), 2 + rows.len());
+    assert!(lines[0].contains("tau2") && lines[2].contains(&format!("{:.3}", rows[0][col(&h, "tau1")])));
+}
+
+#[test]
+fn output_file_is_atomic() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("fig.csv");
+    let p = path.to_str().unwrap();
+    std::fs::write(&path, "precious\n").unwrap();
+    // A failing run leaves the existing file alone and no temporary file behind.
+    let out = run_line(&format!(
+        "sweep --robot planar-3r --vary x=0.9:1.3:0.1 --pose y=0,phi=0 --strict -o {p}"
+    ));
+    assert_eq!(out.code, 1);
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), "precious\n");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    // A good run replaces it, as CSV because of the extension, and prints nothing.
+    let out = run_line(&format!(
+        "sweep --robot planar-3r --vary x=0.5:0.7:0.1 --pose y=0,phi=0 -o {p}"
+    ));
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(out.stdout.is_empty());
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.starts_with("x,q1,q2,q3,tau1"), "{text}");
+    assert_eq!(csv(&text).1.len(), 3);
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn bad_output_paths_are_refused_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path().to_str().unwrap();
+    let out = run_line(&format!(
+        "sweep --robot planar-3r --vary x=0.5:0.7:0.1 --pose y=0,phi=0 -o {d}"
+    ));
+    assert_eq!(out.code, 1);
+    assert!(out.stderr.contains("it is a directory"), "{}", out.stderr);
+    let out = run_line(&format!(
+        "sweep --robot planar-3r --vary x=0.5:0.7:0.1 --pose y=0,phi=0 -o {d}/no/such.csv"
+    ));
+    assert_eq!(out.code, 1);
+    assert!(out.stderr.contains("does not exist"), "{}", out.stderr);
+}
+
+#[test]
+fn bad_sweeps_name_the_problem() {
+    let cases = [
+        (
+            "sweep --robot planar-3r --vary x=0:1:0 --pose y=0,phi=0",
+            "STEP is zero",
+        ),
+        (
+            "sweep --robot planar-3r --vary x=1:0:0.1 --pose y=0,phi=0",
+            "the range is empty",
+        ),
+        (
+            "sweep --robot planar-3r --vary x=0:1:1e-12 --pose y=0,phi=0",
+            "--points N",
+        ),
+        (
+            "sweep --robot planar-3r --vary x=0.2:1.1:0.1 --pose y=0",
+            "missing: phi",
+        ),
+        (
+            "sweep --robot planar-3r --vary z=0:1:0.1 --pose y=0,phi=0",
+            "neither a pose component",
+        ),
+        (
+            "sweep --robot planar-3r --vary q4=0:1:0.1 --q 0,0,0",
+            "q1..q3, not q4",
+        ),
+        ("sweep --robot planar-3r --vary q1=0:90:10", "needs --q"),
+        (
+            "sweep --robot planar-3r --vary x=0.2:1:0.1 --pose y=0,phi=0,x=1",
+            "swept by --vary",
+        ),
+    ];
+    for (cmd, want) in cases {
+        let out = run_line(cmd);
+        assert_eq!(out.code, 1, "{cmd}: {}", out.stderr);
+        assert!(
+            out.stderr.starts_with("error: ") && out.stderr.contains(want),
+            "{cmd}: {}",
+            out.stderr
+        );
+        assert_eq!(out.stderr.lines().count(), 1);
+    }
+}
+
+#[test]
+fn points_replace_the_step() {
+    let out = run_line("sweep --robot planar-3r --vary x=0.2:1.1 --points 4 --pose y=0,phi=0 --format csv");
+    let (_, rows) = csv(&out.stdout);
+    let xs: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    assert_eq!(xs.len(), 4);
+    assert!((xs[1] - 0.5).abs() < 1e-12 && xs[3] == 1.1);
+}
+
+#[test]
+fn svg_plot_has_one_line_per_joint() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg_path = dir.path().join("fig.svg");
+    let out = run(&[
+        "sweep",
+        "--robot",
+        "puma560",
+        "--vary",
+        "q2=-45:225:5",
+        "--q",
+        "0,0,-90,0,0,0",
+        "--force",
+        "fz=20",
+        "--plot",
+        svg_path.to_str().unwrap(),
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let text = std::fs::read_to_string(&svg_path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    // Data lines: thick polylines with more than two points (legend swatches have two).
+    let lines = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke-width") == Some("2"))
+        .filter(|n| {
+            n.attribute("points")
+                .is_some_and(|p| p.split_whitespace().count() > 2)
+        })
+        .count();
+    assert_eq!(lines, 6);
+    let texts: Vec<String> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text())
+        .map(|t| t.trim().to_string())
+        .collect();
+    for want in [
+        "tau1 (j1)",
+        "tau6 (j6)",
+        "q2 (deg)",
+        "joint torque (N m)",
+        "puma560: joint efforts, fz = 20.00 N (world frame)",
+    ] {
+        assert!(texts.iter().any(|t| t == want), "no text {want:?} in {texts:?}");
+    }
+    assert!(Path::new(&svg_path).exists());
+}
