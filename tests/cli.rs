@@ -547,3 +547,72 @@ fn closed_pipe_is_not_an_error() {
     assert_eq!(out.status.code(), Some(0));
     assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
 }
+
+/// Example A from the pose alone: inverse kinematics recovers the textbook's joint angles.
+#[test]
+fn example_a_from_the_pose() {
+    let v = json_line("torques --robot planar-3r --pose x=0.6,y=0,phi=-90 --force fy=-10 --format json");
+    for (k, want) in [("q1", 61.9974), ("q2", -105.0701), ("q3", -46.9273)] {
+        assert!((field(&v, k) - want).abs() < 1e-4, "{k} = {}", field(&v, k));
+    }
+    assert!((field(&v, "tau1") + 6.0).abs() < 1e-9 && (field(&v, "tau2") + 3.652).abs() < 1e-3);
+    assert!(field(&v, "tau3").abs() < 1e-9);
+    let down = json_line("torques --robot planar-3r --pose x=0.6,y=0,phi=-90 --elbow down --format json");
+    assert!(field(&down, "q2") > 0.0);
+    // The same pose works for every command that takes --q.
+    for cmd in ["jacobian", "fk"] {
+        let out = run_line(&format!(
+            "{cmd} --robot planar-3r --pose x=0.6,y=0,phi=-90 --format json"
+        ));
+        assert_eq!(out.code, 0, "{cmd}: {}", out.stderr);
+    }
+    let v = json_line("estimate-mass --robot vertical-2r --pose x=0.8,y=0.4 --tau 100,20 --format json");
+    assert!(field(&v, "mass").is_finite());
+}
+
+#[test]
+fn pose_and_q_are_exclusive_and_one_is_needed() {
+    error_line(
+        &line("torques --robot planar-3r --q 1,2,3 --pose x=0.6,y=0,phi=0"),
+        2,
+    );
+    error_line(&line("torques --robot planar-3r"), 2);
+    let e = error_line(&line("torques --robot planar-3r --pose x=0.6,y=0"), 1);
+    assert_eq!(
+        e,
+        "error: --pose: a pose of planar-3r needs x, y, phi; missing: phi"
+    );
+    let e = error_line(&line("torques --robot puma560 --pose x=0.6,y=0,phi=0"), 1);
+    assert!(e.contains("'phi' is not a pose component of puma560"), "{e}");
+    let e = error_line(&line("ik --robot vertical-2r --pose x=1.7,y=0.2"), 1);
+    assert!(e.contains("out of reach by 0.111724 m"), "{e}");
+    let e = error_line(
+        &line("ik --robot puma560 --pose x=3,y=0,z=0,roll=0,pitch=0,yaw=0"),
+        1,
+    );
+    assert!(
+        e.contains("no joint values within the limits of puma560 reach the pose"),
+        "{e}"
+    );
+}
+
+#[test]
+fn ik_lists_both_elbows_in_every_format() {
+    let out = run_line("ik --robot planar-3r --pose x=0.6,y=0,phi=-90 --format csv");
+    let lines: Vec<&str> = out.stdout.lines().collect();
+    assert_eq!(lines[0], "solution,q1,q2,q3,position_error,orientation_error");
+    assert_eq!(lines.len(), 3);
+    let v: serde_json::Value =
+        serde_json::from_str(&run_line("ik --robot planar-3r --pose x=0.6,y=0,phi=-90 --format json").stdout)
+            .unwrap();
+    let q2: Vec<f64> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["q2"].as_f64().unwrap())
+        .collect();
+    assert!(
+        (q2[0] + 105.0701).abs() < 1e-4 && (q2[1] - 105.0701).abs() < 1e-4,
+        "{q2:?}"
+    );
+}
