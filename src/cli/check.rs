@@ -28,6 +28,17 @@ fn limits_text(kind: JointKind, limits: Option<(f64, f64)>, p: usize) -> String 
     }
 }
 
+/// An axis as `x`, `-z` or `[0.6, 0.8, 0]`, in the joint's own frame.
+fn axis_text(axis: &nalgebra::Unit<nalgebra::Vector3<f64>>) -> String {
+    for (i, name) in ["x", "y", "z"].iter().enumerate() {
+        if (axis[i].abs() - 1.0).abs() < 1e-12 {
+            return format!("{}{name}", if axis[i] < 0.0 { "-" } else { "" });
+        }
+    }
+    let parts: Vec<String> = axis.iter().map(|v| crate::report::number(*v + 0.0)).collect();
+    format!("[{}]", parts.join(", "))
+}
+
 fn json(robot: &Robot) -> serde_json::Value {
     let joints: Vec<serde_json::Value> = robot
         .joints
@@ -36,6 +47,7 @@ fn json(robot: &Robot) -> serde_json::Value {
             serde_json::json!({
                 "name": j.name,
                 "type": j.kind.name(),
+                "axis": j.axis.as_slice(),
                 "mass": json_number(j.mass),
                 "limits": j.limits.map(|(lo, hi)| match j.kind {
                     JointKind::Revolute => [lo.to_degrees(), hi.to_degrees()],
@@ -49,6 +61,8 @@ fn json(robot: &Robot) -> serde_json::Value {
         "name": robot.name,
         "convention": robot.convention,
         "dof": robot.dof(),
+        "root": robot.chain_ends.as_ref().map(|c| c.root.clone()),
+        "tip": robot.chain_ends.as_ref().map(|c| c.tip.clone()),
         "task_space": robot.task_space.components().iter().map(|c| c.name()).collect::<Vec<_>>(),
         "gravity": robot.gravity.as_slice(),
         "total_mass": json_number(robot.total_mass()),
@@ -84,12 +98,16 @@ pub fn run(args: &CheckArgs) -> Result<String> {
         Format::Json => format!("{}\n", json(&robot)),
         Format::Csv => csv(&robot),
         Format::Table => {
-            let mut t = table::new(&["joint", "name", "type", "mass (kg)", "limits", "tau_max"], 3);
+            let mut t = table::new(
+                &["joint", "name", "type", "axis", "mass (kg)", "limits", "tau_max"],
+                4,
+            );
             for (i, j) in robot.joints.iter().enumerate() {
                 t.add_row(vec![
                     format!("{}", i + 1),
                     j.name.clone(),
                     j.kind.name().to_string(),
+                    axis_text(&j.axis),
                     table::fixed(j.mass, p),
                     limits_text(j.kind, j.limits, p),
                     j.tau_max.map_or("-".into(), |v| {
@@ -99,9 +117,13 @@ pub fn run(args: &CheckArgs) -> Result<String> {
             }
             let g = robot.gravity;
             format!(
-                "{}: ok\n{}convention: {}, {} joints, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\n\n{t}\n",
+                "{}: ok\n{}{}convention: {}, {} joints, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\n\n{t}\n",
                 robot.name,
                 robot.description.as_ref().map_or(String::new(), |d| format!("{d}\n")),
+                robot.chain_ends.as_ref().map_or(String::new(), |c| format!(
+                    "chain: {} -> {} (axes in each joint's frame; masses of every link each joint carries)\n",
+                    c.root, c.tip
+                )),
                 robot.convention,
                 robot.dof(),
                 robot.task_space,

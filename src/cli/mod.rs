@@ -109,14 +109,30 @@ impl From<FrameArg> for Frame {
 
 #[derive(Debug, Args)]
 pub struct RobotArg {
-    /// Built-in robot name (see `statics robots`) or path to a YAML description
+    /// Built-in robot name (see `statics robots`), or a description file: YAML (.yaml, may
+    /// wrap a URDF) or URDF (.urdf)
     #[arg(long, short = 'r', value_name = "NAME|FILE")]
     pub robot: String,
+    /// URDF only: the tool link [default: the single leaf of the link tree]
+    #[arg(long, value_name = "LINK")]
+    pub tip: Option<String>,
+    /// URDF only: the base link [default: the root of the link tree]
+    #[arg(long, value_name = "LINK")]
+    pub root: Option<String>,
 }
 
 impl RobotArg {
+    /// Loads the robot, telling on stderr what the loader noticed (e.g. links without mass).
     pub fn load(&self) -> Result<Robot> {
-        statics::load::resolve(&self.robot)
+        let choice = statics::load::ChainChoice {
+            tip: self.tip.clone(),
+            root: self.root.clone(),
+        };
+        let loaded = statics::load::resolve(&self.robot, &choice)?;
+        for w in &loaded.warnings {
+            warn(w);
+        }
+        Ok(loaded.robot)
     }
 }
 

@@ -2,10 +2,10 @@
 //! `--robot` takes a built-in name or a file path; [`resolve`] decides which.
 
 pub mod builtin;
+pub mod urdf;
 pub mod yaml;
 
 use crate::error::{Error, Result};
-use crate::model::Robot;
 use std::io::Read;
 use std::path::Path;
 
@@ -13,23 +13,45 @@ use std::path::Path;
 /// path (a log, a disk image) from being read whole into memory.
 pub const MAX_FILE_BYTES: u64 = 8 * 1024 * 1024;
 
-/// A built-in robot by name, or a description file by path. A name with a path separator or
-/// a file extension is always a path.
-pub fn resolve(spec: &str) -> Result<Robot> {
-    let looks_like_path = spec.contains('/') || spec.contains('\\') || Path::new(spec).extension().is_some();
+pub use urdf::{ChainChoice, Loaded};
+
+/// A built-in robot by name, or a description file by path: `.urdf` files are URDF, others
+/// YAML (which may wrap a URDF). A name with a path separator or an extension is a path.
+/// `choice` picks the chain of a URDF and is refused for other robots.
+pub fn resolve(spec: &str, choice: &ChainChoice) -> Result<Loaded> {
+    let path = Path::new(spec);
+    let looks_like_path = spec.contains('/') || spec.contains('\\') || path.extension().is_some();
+    let is_urdf = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("urdf"));
     if !looks_like_path {
         if let Some(robot) = builtin::try_load(spec) {
-            return robot;
+            refuse_choice(choice, spec)?;
+            return robot.map(|robot| Loaded {
+                robot,
+                warnings: Vec::new(),
+            });
         }
-        if !Path::new(spec).exists() {
+        if !path.exists() {
             return Err(Error::UnknownRobot {
                 name: spec.to_string(),
                 builtins: builtin::NAMES.join(", "),
             });
         }
     }
-    let text = read_text(Path::new(spec))?;
-    yaml::parse(&text, spec)
+    let text = read_text(path)?;
+    if is_urdf {
+        return urdf::parse(&text, spec, choice);
+    }
+    yaml::parse_file(&text, spec, path.parent(), choice)
+}
+
+/// `--tip` and `--root` only mean something for a tree of links.
+pub fn refuse_choice(choice: &ChainChoice, source: &str) -> Result<()> {
+    if choice.tip.is_some() || choice.root.is_some() {
+        return Err(Error::input(format!(
+            "--tip and --root choose links of a URDF; {source} is not a URDF robot"
+        )));
+    }
+    Ok(())
 }
 
 /// Reads a whole UTF-8 text file, refusing directories, huge files and binary content.

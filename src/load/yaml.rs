@@ -10,11 +10,13 @@
 //! `com` is given in the link frame (after the joint's full transform); the model wants it
 //! in the joint's moving frame, so the fixed part after the motion is applied to it here.
 
+use super::{ChainChoice, Loaded};
 use crate::error::{Error, Result};
 use crate::model::transform::{placement, rot_x, rot_z, trans_x, trans_z};
 use crate::model::{unit_axis, Component, Joint, JointKind, Robot, TaskSpace};
 use nalgebra::{Isometry3, Vector3};
 use serde::Deserialize;
+use std::path::Path;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -22,7 +24,15 @@ struct RobotFile {
     name: String,
     #[serde(default)]
     description: Option<String>,
-    convention: Convention,
+    #[serde(default)]
+    convention: Option<Convention>,
+    /// A URDF file (relative to this file) that holds the chain instead of `joints`.
+    #[serde(default)]
+    urdf: Option<String>,
+    #[serde(default)]
+    tip: Option<String>,
+    #[serde(default)]
+    root: Option<String>,
     #[serde(default)]
     gravity: Option<[f64; 3]>,
     #[serde(default)]
@@ -31,7 +41,8 @@ struct RobotFile {
     tool: Option<PlacementFile>,
     #[serde(default)]
     task_space: Option<Vec<String>>,
-    joints: Vec<JointFile>,
+    #[serde(default)]
+    joints: Option<Vec<JointFile>>,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
@@ -84,6 +95,13 @@ struct JointFile {
 /// Parses and validates a YAML robot description. `source_name` (a path or `builtin:NAME`)
 /// prefixes every message; syntax, type and unknown-key errors carry `line:column`.
 pub fn parse(text: &str, source_name: &str) -> Result<Robot> {
+    parse_file(text, source_name, None, &ChainChoice::default()).map(|l| l.robot)
+}
+
+/// Parses a YAML description read from a file in `dir`: a chain of joints, or a wrapper
+/// around a URDF (`urdf:` relative to `dir`) that adds gravity, a task space and the tip.
+/// `choice` (from the command line) overrides the wrapper's `tip` and `root`.
+pub fn parse_file(text: &str, source_name: &str, dir: Option<&Path>, choice: &ChainChoice) -> Result<Loaded> {
     let file: RobotFile = serde_yaml::from_str(text).map_err(|e| {
         // A file of nothing but comments and blanks reads as null: say that, not "missing field".
         if is_blank(text) {
@@ -94,9 +112,85 @@ pub fn parse(text: &str, source_name: &str) -> Result<Robot> {
         }
         parse_error(&e, source_name)
     })?;
+    let model_err = |message: String| Error::Model {
+        source_name: source_name.to_string(),
+        message,
+    };
+    if file.urdf.is_some() {
+        return wrap_urdf(file, source_name, dir, choice);
+    }
+    if file.tip.is_some() || file.root.is_some() {
+        return Err(model_err(
+            "`tip` and `root` belong to a URDF wrapper (with `urdf:`)".into(),
+        ));
+    }
+    super::refuse_choice(choice, source_name)?;
     let robot = build(file, source_name)?;
     robot.validate(source_name)?;
-    Ok(robot)
+    Ok(Loaded {
+        robot,
+        warnings: Vec::new(),
+    })
+}
+
+/// A URDF wrapped in YAML: the URDF's chain, with the wrapper's name, gravity, task space,
+/// base pose and tool offset.
+fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &ChainChoice) -> Result<Loaded> {
+    let model_err = |message: String| Error::Model {
+        source_name: source_name.to_string(),
+        message,
+    };
+    if file.convention.is_some() || file.joints.is_some() {
+        return Err(model_err(
+            "a URDF wrapper takes no `convention` or `joints`: the URDF holds the chain".into(),
+        ));
+    }
+    let Some(dir) = dir else {
+        return Err(model_err("a built-in robot cannot wrap a URDF file".into()));
+    };
+    let rel = file.urdf.as_deref().unwrap_or_default();
+    let path = dir.join(rel);
+    let text = super::read_text(&path)?;
+    let merged = ChainChoice {
+        tip: choice.tip.clone().or(file.tip.clone()),
+        root: choice.root.clone().or(file.root.clone()),
+    };
+    let mut loaded = super::urdf::parse(&text, &path.display().to_string(), &merged)?;
+    let robot = &mut loaded.robot;
+    robot.name = file.name;
+    robot.description = file.description;
+    if let Some(g) = file.gravity {
+        robot.gravity = Vector3::from(g);
+    }
+    if let Some(names) = &file.task_space {
+        robot.task_space = parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?;
+    }
+    for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
+        if let Some(p) = p {
+            if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) {
+                return Err(model_err(format!(
+                    "{key}: xyz {:?} and rpy {:?} must be finite",
+                    p.xyz, p.rpy
+                )));
+            }
+        }
+    }
+    let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
+    if let Some(b) = &file.base {
+        robot.base = deg(b);
+    }
+    if let Some(t) = &file.tool {
+        robot.tool *= deg(t);
+    }
+    // A chain in a plane with a planar task space is a planar arm: poses take phi.
+    let in_plane_task = robot
+        .task_space
+        .components()
+        .iter()
+        .all(|c| matches!(c, Component::X | Component::Y | Component::Rz));
+    robot.planar = in_plane_task && robot.moves_in_plane();
+    robot.validate(source_name)?;
+    Ok(loaded)
 }
 
 /// True when the text holds no YAML content: only blank lines, comments and document markers.
@@ -126,17 +220,27 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         source_name: source_name.to_string(),
         message,
     };
-    let mut joints = Vec::with_capacity(file.joints.len());
+    let Some(convention) = file.convention else {
+        return Err(model_err(
+            "missing `convention` (dh, mdh or planar), or `urdf:` naming a URDF file to wrap".into(),
+        ));
+    };
+    let Some(joint_files) = &file.joints else {
+        return Err(model_err(
+            "missing `joints`, the list of the robot's joints".into(),
+        ));
+    };
+    let mut joints = Vec::with_capacity(joint_files.len());
     // The fixed transform after the previous joint's motion, carried into the next placement.
     let mut pending = Isometry3::identity();
-    for (i, jf) in file.joints.iter().enumerate() {
+    for (i, jf) in joint_files.iter().enumerate() {
         let name = jf.name.clone().unwrap_or_else(|| format!("j{}", i + 1));
         let at = format!("joints[{i}] ({name})");
         let kind = match jf.kind {
             KindFile::Revolute => JointKind::Revolute,
             KindFile::Prismatic => JointKind::Prismatic,
         };
-        check_keys(file.convention, jf).map_err(|m| model_err(format!("{at}: {m}")))?;
+        check_keys(convention, jf).map_err(|m| model_err(format!("{at}: {m}")))?;
         check_finite(jf).map_err(|m| model_err(format!("{at}: {m}")))?;
         let a = jf.a.unwrap_or(0.0);
         let alpha = jf.alpha.unwrap_or(0.0).to_radians();
@@ -148,7 +252,7 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
             JointKind::Prismatic => (0.0, offset),
         };
         // (fixed part before the motion, motion axis, fixed part after it)
-        let (before, axis, after) = match (file.convention, kind) {
+        let (before, axis, after) = match (convention, kind) {
             (Convention::Dh, JointKind::Revolute) => (
                 rot_z(offset_rot),
                 Vector3::z(),
@@ -207,14 +311,14 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
     let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
     let base = file.base.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
     let tool = pending * file.tool.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
-    let planar = file.convention == Convention::Planar;
+    let planar = convention == Convention::Planar;
     let task_space = match &file.task_space {
         Some(names) => parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?,
         None => default_task_space(planar, joints.len()),
     };
     Ok(Robot {
         name: file.name,
-        convention: match file.convention {
+        convention: match convention {
             Convention::Dh => "dh",
             Convention::Mdh => "mdh",
             Convention::Planar => "planar",
@@ -227,6 +331,7 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         gravity: Vector3::from(file.gravity.unwrap_or([0.0, 0.0, -9.81])),
         task_space,
         planar,
+        chain_ends: None,
     })
 }
 

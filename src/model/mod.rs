@@ -77,6 +77,15 @@ pub struct Robot {
     pub task_space: TaskSpace,
     /// True for arms that move in the x-y plane: their orientation is reported as one angle phi.
     pub planar: bool,
+    /// The links the chain runs between, for descriptions made of links (URDF).
+    pub chain_ends: Option<ChainEnds>,
+}
+
+/// First and last link of a chain taken from a tree of links.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ChainEnds {
+    pub root: String,
+    pub tip: String,
 }
 
 impl Robot {
@@ -86,6 +95,22 @@ impl Robot {
 
     pub fn total_mass(&self) -> f64 {
         self.joints.iter().map(|j| j.mass).sum()
+    }
+
+    /// True when every joint moves the tool within planes parallel to the base's x-y plane:
+    /// base, placements and tool turn about z only, revolute axes are along z and prismatic
+    /// axes perpendicular to it.
+    pub fn moves_in_plane(&self) -> bool {
+        let about_z = |r: &nalgebra::UnitQuaternion<f64>| r.i.abs() < 1e-12 && r.j.abs() < 1e-12;
+        about_z(&self.base.rotation)
+            && about_z(&self.tool.rotation)
+            && self.joints.iter().all(|j| {
+                about_z(&j.placement.rotation)
+                    && match j.kind {
+                        JointKind::Revolute => (j.axis.z.abs() - 1.0).abs() < 1e-12,
+                        JointKind::Prismatic => j.axis.z.abs() < 1e-12,
+                    }
+            })
     }
 
     /// Checks what the types cannot: a usable chain with finite, physical numbers.

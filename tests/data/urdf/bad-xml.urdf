@@ -1,0 +1,4 @@
+<robot name="broken">
+  <link name="a">
+  <link name="b"/>
+</robot>

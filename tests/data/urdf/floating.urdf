@@ -1,0 +1,5 @@
+<robot name="drone">
+  <link name="world"/>
+  <link name="body"/>
+  <joint name="free" type="floating"><parent link="world"/><child link="body"/></joint>
+</robot>

@@ -1,0 +1,8 @@
+<robot name="zero">
+  <link name="a"/>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+  <joint name="j" type="continuous">
+    <parent link="a"/><child link="b"/>
+    <axis xyz="0 0 0"/>
+  </joint>
+</robot>
