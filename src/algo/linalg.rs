@@ -47,6 +47,7 @@ pub enum SolveKind {
     MinimumNorm,
 }
 
+#[derive(Debug, Clone)]
 pub struct Solution {
     pub x: DVector<f64>,
     pub condition: f64,

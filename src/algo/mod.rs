@@ -1,6 +1,8 @@
 //! Algorithms on the kinematic model, as free functions `f(&robot, &mut workspace, ...)`.
 //! Each function's doc comment states its formula.
 
+pub mod capacity;
+pub mod ellipsoid;
 pub mod fk;
 pub mod gravity;
 pub mod ik;
@@ -8,3 +10,4 @@ pub mod jacobian;
 pub mod linalg;
 pub mod planar;
 pub mod statics;
+pub mod weighing;

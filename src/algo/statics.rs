@@ -7,7 +7,7 @@ use super::jacobian::tool_jacobian;
 use super::linalg::{self, Solution};
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot, Workspace};
-use nalgebra::{DVector, DVectorView, Vector3};
+use nalgebra::{DVector, DVectorView};
 
 /// What gravity acts on: the arm's links (unless disabled) and a point payload at the tool.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -79,49 +79,6 @@ pub fn wrench_from_torques(
     })
 }
 
-pub struct MassEstimate {
-    /// Mass of the held object, kg.
-    pub mass: f64,
-    /// The wrench (world axes) it took to hold it, as from [`wrench_from_torques`].
-    pub wrench: Solution,
-}
-
-/// Weighs a held object: `F` from [`wrench_from_torques`] in world axes, then
-/// `m = - F_t . g_t / |g_t|^2` with `g_t` the part of gravity inside the task space (the
-/// least-squares mass for `F = - m g`; equal to `F . (-g/|g|) / |g|` when gravity lies in
-/// the task space). Refuses when gravity has no component in the task space.
-pub fn estimate_mass(
-    robot: &Robot,
-    ws: &mut Workspace,
-    q: &[f64],
-    tau: &[f64],
-    pinv: bool,
-) -> Result<MassEstimate> {
-    let g = robot.gravity;
-    let mut g_task = Vector3::zeros();
-    for c in robot.task_space.components().iter().filter(|c| c.is_linear()) {
-        g_task[c.row()] = g[c.row()];
-    }
-    if g.norm() == 0.0 || g_task.norm() < 1e-9 * g.norm() {
-        return Err(Error::input(format!(
-            "the mass is not observable: gravity {:?} m/s^2 has no component in the task space {} of {} \
-             (its joints do not feel the object's weight)",
-            g.as_slice(),
-            robot.task_space,
-            robot.name
-        )));
-    }
-    let wrench = wrench_from_torques(robot, ws, q, tau, Frame::World, Load::default(), pinv)?;
-    let mut dot = 0.0;
-    for (c, f) in robot.task_space.components().iter().zip(wrench.x.iter()) {
-        if c.is_linear() {
-            dot += f * g_task[c.row()];
-        }
-    }
-    let mass = -dot / g_task.norm_squared();
-    Ok(MassEstimate { mass, wrench })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -169,42 +126,6 @@ mod tests {
                 tool[i]
             );
         }
-    }
-
-    #[test]
-    fn example_b_weighs_the_object() {
-        let robot = builtin::load("vertical-2r").unwrap();
-        let mut ws = Workspace::new(&robot);
-        let q = deg(&[60.0, -90.0]);
-        let est = estimate_mass(&robot, &mut ws, &q, &[616.0, 204.0], false).unwrap();
-        assert!((est.wrench.x[0] - 0.0860).abs() < 1e-4);
-        assert!((est.wrench.x[1] - 49.1490).abs() < 1e-4);
-        assert!((est.mass - 5.0101).abs() < 1e-4);
-        let est = estimate_mass(&robot, &mut ws, &q, &[615.9170, 203.8970], false).unwrap();
-        assert!((est.mass - 5.0).abs() < 1e-4 && est.wrench.x[0].abs() < 1e-3);
-    }
-
-    /// A payload of m kg must read back as m kg: `--payload` and `estimate-mass` agree.
-    #[test]
-    fn payload_round_trips_through_estimate_mass() {
-        let robot = builtin::load("vertical-2r").unwrap();
-        let mut ws = Workspace::new(&robot);
-        let q = deg(&[25.0, 70.0]);
-        let load = Load {
-            gravity: true,
-            payload: 3.25,
-        };
-        let tau = joint_torques(&robot, &mut ws, &q, &[0.0, 0.0], Frame::World, load).clone();
-        let est = estimate_mass(&robot, &mut ws, &q, tau.as_slice(), false).unwrap();
-        assert!((est.mass - 3.25).abs() < 1e-9);
-    }
-
-    #[test]
-    fn horizontal_arm_cannot_weigh() {
-        let robot = builtin::load("planar-3r").unwrap();
-        let mut ws = Workspace::new(&robot);
-        let err = estimate_mass(&robot, &mut ws, &[0.1, 0.2, 0.3], &[1.0, 1.0, 1.0], false);
-        assert!(err.is_err_and(|e| e.to_string().contains("not observable")));
     }
 
     #[test]

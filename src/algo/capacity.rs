@@ -1,0 +1,143 @@
+//! Force capacity under joint effort limits: how hard the tool can push along a direction,
+//! and how heavy a payload it can hold, with gravity held.
+
+use super::fk::forward_kinematics;
+use super::gravity::gravity_torques;
+use super::jacobian::tool_jacobian;
+use crate::error::{Error, Result};
+use crate::model::{Frame, Robot, Workspace};
+use nalgebra::{Vector3, Vector6};
+
+/// The largest wrench magnitude along a direction, and what limits it.
+#[derive(Debug, Clone)]
+pub struct Capacity {
+    /// Largest `s >= 0` with `|G + J^T (s d)| <= tau_max` for every joint (N, N m, or a mix
+    /// for a mixed direction).
+    pub magnitude: f64,
+    /// Index of the joint that reaches its limit first.
+    pub limiting_joint: usize,
+    /// `|tau_i| / tau_max_i` of every joint at that magnitude.
+    pub utilisation: Vec<f64>,
+}
+
+/// Every joint's `tau_max`, or an error naming the first joint without one.
+pub fn effort_limits(robot: &Robot) -> Result<Vec<f64>> {
+    robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| {
+            j.tau_max.ok_or_else(|| {
+                Error::input(format!(
+                    "joint {} ({}) of {} has no tau_max: capacity needs every joint's effort limit",
+                    i + 1,
+                    j.name,
+                    robot.name
+                ))
+            })
+        })
+        .collect()
+}
+
+/// Solves `max s >= 0 s.t. -T_i <= g_i + s a_i <= T_i` joint by joint: each joint with
+/// `a_i != 0` bounds s by `(T_i - g_i) / a_i` (a_i > 0) or `(T_i + g_i) / -a_i` (a_i < 0).
+fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], limits: &[f64]) -> Result<Capacity> {
+    for (i, (gi, ti)) in g.iter().zip(limits).enumerate() {
+        if gi.abs() > *ti {
+            return Err(Error::NoSolution(format!(
+                "joint {} ({}) cannot even hold the arm here: its gravity torque {gi:.4} exceeds its tau_max {ti}",
+                i + 1,
+                robot.joints[i].name
+            )));
+        }
+    }
+    let scale = a.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let mut best: Option<(f64, usize)> = None;
+    for (i, ((gi, ai), ti)) in g.iter().zip(a).zip(limits).enumerate() {
+        if ai.abs() <= 1e-12 * scale.max(1e-300) {
+            continue;
+        }
+        let s = if *ai > 0.0 {
+            (ti - gi) / ai
+        } else {
+            (ti + gi) / -ai
+        };
+        if best.is_none_or(|(b, _)| s < b) {
+            best = Some((s, i));
+        }
+    }
+    let Some((magnitude, limiting_joint)) = best else {
+        return Err(Error::NoSolution(
+            "no joint resists this direction here (J^T d = 0, a singular direction): the capacity is unbounded"
+                .into(),
+        ));
+    };
+    let utilisation = g
+        .iter()
+        .zip(a)
+        .zip(limits)
+        .map(|((gi, ai), ti)| (gi + magnitude * ai).abs() / ti)
+        .collect();
+    Ok(Capacity {
+        magnitude,
+        limiting_joint,
+        utilisation,
+    })
+}
+
+/// Capacity along `direction` (6 components, forces then moments, in `frame` axes; it is
+/// normalised here) at `q`, with gravity and a `payload` at the tool held.
+pub fn capacity(
+    robot: &Robot,
+    ws: &mut Workspace,
+    q: &[f64],
+    direction: &Vector6<f64>,
+    frame: Frame,
+    payload: f64,
+) -> Result<Capacity> {
+    let limits = effort_limits(robot)?;
+    let norm = direction.norm();
+    if !(norm > 0.0) || !norm.is_finite() {
+        return Err(Error::input(
+            "--direction: the direction is zero; name at least one component",
+        ));
+    }
+    let d = direction / norm;
+    forward_kinematics(robot, ws, q);
+    tool_jacobian(robot, ws, frame);
+    gravity_torques(robot, ws, payload);
+    let a: Vec<f64> = (0..robot.dof()).map(|i| ws.jacobian.column(i).dot(&d)).collect();
+    largest_scale(robot, ws.gravity.as_slice(), &a, &limits)
+}
+
+/// The heaviest point payload the arm holds still at `q` (kg): the capacity along `-g`
+/// (world axes), divided by `|g|`. Refuses without gravity.
+pub fn payload_capacity(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<(f64, Capacity)> {
+    let g = robot.gravity;
+    if g.norm() == 0.0 {
+        return Err(Error::input(
+            "the robot has no gravity, so no payload weighs anything",
+        ));
+    }
+    let up: Vector3<f64> = -g / g.norm();
+    let d = Vector6::new(up.x, up.y, up.z, 0.0, 0.0, 0.0);
+    let cap = capacity(robot, ws, q, &d, Frame::World, 0.0)?;
+    Ok((cap.magnitude / g.norm(), cap))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scale_is_limited_by_the_tightest_joint() {
+        let robot = crate::load::builtin::load("planar-pr").unwrap();
+        // Joint 1: g = 10, a = 2, T = 30 -> s <= 10; joint 2: g = -1, a = -1, T = 5 -> s <= 4.
+        let c = largest_scale(&robot, &[10.0, -1.0], &[2.0, -1.0], &[30.0, 5.0]).unwrap();
+        assert_eq!(c.limiting_joint, 1);
+        assert!((c.magnitude - 4.0).abs() < 1e-12);
+        assert!((c.utilisation[1] - 1.0).abs() < 1e-12 && (c.utilisation[0] - 18.0 / 30.0).abs() < 1e-12);
+        assert!(largest_scale(&robot, &[40.0, 0.0], &[1.0, 1.0], &[30.0, 5.0]).is_err());
+        assert!(largest_scale(&robot, &[0.0, 0.0], &[0.0, 0.0], &[30.0, 5.0]).is_err());
+    }
+}

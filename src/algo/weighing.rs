@@ -1,0 +1,282 @@
+//! Weighing a held object from one or several measurements (q, tau): least squares on the
+//! wrenches the tool exerts, optionally with the object's centre of mass.
+
+use super::linalg::Solution;
+use super::statics::{wrench_from_torques, Load};
+use crate::error::{Error, Result};
+use crate::model::{Frame, Robot, Workspace};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+
+/// One measurement: joint values (internal units) and measured efforts.
+#[derive(Debug, Clone)]
+pub struct Measurement {
+    pub q: Vec<f64>,
+    pub tau: Vec<f64>,
+}
+
+#[derive(Debug, Clone)]
+pub struct PerMeasurement {
+    /// The wrench the tool exerted (task components, world axes).
+    pub wrench: Solution,
+    /// Angle between its force and the upward direction -g (rad); `None` for a zero force.
+    pub angle_off_gravity: Option<f64>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Weighing {
+    pub mass: f64,
+    /// Standard error of `mass`, from the residuals; `None` without redundancy.
+    pub mass_std_error: Option<f64>,
+    /// Residual standard error of the fitted wrench components (N, and N m with `com`).
+    pub residual_std_error: Option<f64>,
+    /// Centre of mass offset from the tool point in tool axes (m), when asked for.
+    pub com: Option<Vector3<f64>>,
+    pub measurements: Vec<PerMeasurement>,
+}
+
+/// Least squares over all measurements of the model `F_k = [-m g_t ; (g x R_k p)_t]`: the
+/// object's weight `-m g` at the tool point, plus (with `with_com`) the moment of that
+/// weight about the tool point for an offset `r = p / m` fixed in the tool frame (`R_k` the
+/// tool orientation of measurement k). `F_k` comes from `J^-T (tau - G)` (see
+/// [`wrench_from_torques`]), `g_t` is gravity's task-space part. Without `with_com` only
+/// the force components are fitted; with one measurement the mass equals
+/// `- F . g_t / |g_t|^2`.
+pub fn weigh(
+    robot: &Robot,
+    ws: &mut Workspace,
+    measurements: &[Measurement],
+    with_com: bool,
+    pinv: bool,
+) -> Result<Weighing> {
+    let g = robot.gravity;
+    let comps = robot.task_space.components();
+    let g_task_norm = comps
+        .iter()
+        .filter(|c| c.is_linear())
+        .map(|c| g[c.row()].powi(2))
+        .sum::<f64>()
+        .sqrt();
+    if g.norm() == 0.0 || g_task_norm < 1e-9 * g.norm() {
+        return Err(Error::input(format!(
+            "the mass is not observable: gravity {:?} m/s^2 has no component in the task space {} of {} \
+             (its joints do not feel the object's weight)",
+            g.as_slice(),
+            robot.task_space,
+            robot.name
+        )));
+    }
+    if measurements.is_empty() {
+        return Err(Error::input("no measurements given"));
+    }
+    let unknowns = if with_com { 4 } else { 1 };
+    let rows_per = if with_com {
+        comps.len()
+    } else {
+        comps.iter().filter(|c| c.is_linear()).count()
+    };
+    let mut a = DMatrix::zeros(rows_per * measurements.len(), unknowns);
+    let mut b = DVector::zeros(rows_per * measurements.len());
+    let gx = Matrix3::new(0.0, -g.z, g.y, g.z, 0.0, -g.x, -g.y, g.x, 0.0);
+    let mut per = Vec::with_capacity(measurements.len());
+    for (k, m) in measurements.iter().enumerate() {
+        let wrench = wrench_from_torques(robot, ws, &m.q, &m.tau, Frame::World, Load::default(), pinv)?;
+        // ws.tool holds this measurement's tool pose after the call above.
+        let moment_map = gx * ws.tool.rotation.to_rotation_matrix().matrix();
+        let mut row = k * rows_per;
+        let (mut up_dot, mut f2, mut g2) = (0.0, 0.0, 0.0);
+        for (r, c) in comps.iter().enumerate() {
+            let f = wrench.x[r];
+            if c.is_linear() {
+                a[(row, 0)] = -g[c.row()];
+                b[row] = f;
+                up_dot -= f * g[c.row()];
+                f2 += f * f;
+                g2 += g[c.row()].powi(2);
+                row += 1;
+            } else if with_com {
+                for col in 0..3 {
+                    a[(row, 1 + col)] = moment_map[(c.row() - 3, col)];
+                }
+                b[row] = f;
+                row += 1;
+            }
+        }
+        let angle_off_gravity =
+            (f2 > 0.0).then(|| (up_dot / (f2.sqrt() * g2.sqrt())).clamp(-1.0, 1.0).acos());
+        per.push(PerMeasurement {
+            wrench,
+            angle_off_gravity,
+        });
+    }
+    let (x, cov_scale) = if unknowns == 1 {
+        // One unknown: the least-squares mass in closed form, m = a.b / a.a.
+        let aa = a.column(0).norm_squared();
+        (
+            DVector::from_element(1, a.column(0).dot(&b) / aa),
+            1.0 / aa.sqrt(),
+        )
+    } else {
+        let svd = a.clone().svd(true, true);
+        let smax = svd.singular_values.max();
+        let rank = svd.singular_values.iter().filter(|s| **s > smax * 1e-9).count();
+        if rank < unknowns {
+            return Err(Error::NoSolution(format!(
+                "the object's centre of mass is not observable from these {} measurement{} of {} (rank {rank} of 4): \
+                 measure with the tool turned to different orientations, with moments in the task space",
+                measurements.len(),
+                if measurements.len() == 1 { "" } else { "s" },
+                robot.name
+            )));
+        }
+        let x = svd
+            .solve(&b, smax * 1e-12)
+            .map_err(|e| Error::NoSolution(e.to_string()))?;
+        // (A^T A)^-1 = V S^-2 V^T: the mass's variance factor is sum_k (V_0k / s_k)^2.
+        let var: f64 = match &svd.v_t {
+            Some(v_t) => (0..unknowns)
+                .map(|k| (v_t[(k, 0)] / svd.singular_values[k]).powi(2))
+                .sum(),
+            None => f64::NAN,
+        };
+        (x, var.sqrt())
+    };
+    let residual = &a * &x - &b;
+    let dof = a.nrows().saturating_sub(unknowns);
+    let residual_std_error = (dof > 0).then(|| (residual.norm_squared() / dof as f64).sqrt());
+    // cov(x) = s^2 (A^T A)^-1.
+    let mass_std_error = residual_std_error
+        .map(|s| s * cov_scale)
+        .filter(|v| v.is_finite());
+    let mass = x[0];
+    let com = with_com.then(|| Vector3::new(x[1], x[2], x[3]) / mass);
+    Ok(Weighing {
+        mass,
+        mass_std_error,
+        residual_std_error,
+        com,
+        measurements: per,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algo::statics::joint_torques;
+    use crate::load::builtin;
+
+    fn deg(v: &[f64]) -> Vec<f64> {
+        v.iter().map(|d| d.to_radians()).collect()
+    }
+
+    fn one(q: &[f64], tau: &[f64]) -> Vec<Measurement> {
+        vec![Measurement {
+            q: deg(q),
+            tau: tau.to_vec(),
+        }]
+    }
+
+    /// Example B: from the rounded torques the exact answer is 5.0101 kg, from the torques
+    /// of exactly 5 kg it is 5 kg.
+    #[test]
+    fn example_b_weighs_the_object() {
+        let robot = builtin::load("vertical-2r").unwrap();
+        let mut ws = Workspace::new(&robot);
+        let w = weigh(
+            &robot,
+            &mut ws,
+            &one(&[60.0, -90.0], &[616.0, 204.0]),
+            false,
+            false,
+        )
+        .unwrap();
+        assert!((w.measurements[0].wrench.x[0] - 0.0860).abs() < 1e-4);
+        assert!((w.measurements[0].wrench.x[1] - 49.1490).abs() < 1e-4);
+        assert!((w.mass - 5.0101).abs() < 1e-4);
+        let w = weigh(
+            &robot,
+            &mut ws,
+            &one(&[60.0, -90.0], &[615.9170, 203.8970]),
+            false,
+            false,
+        )
+        .unwrap();
+        assert!((w.mass - 5.0).abs() < 1e-4);
+    }
+
+    /// A payload of m kg must read back as m kg: `--payload` and the weighing agree.
+    #[test]
+    fn payload_round_trips() {
+        let robot = builtin::load("vertical-2r").unwrap();
+        let mut ws = Workspace::new(&robot);
+        let q = deg(&[25.0, 70.0]);
+        let load = Load {
+            gravity: true,
+            payload: 3.25,
+        };
+        let tau = joint_torques(&robot, &mut ws, &q, &[0.0, 0.0], Frame::World, load).clone();
+        let m = vec![Measurement {
+            q,
+            tau: tau.as_slice().to_vec(),
+        }];
+        let w = weigh(&robot, &mut ws, &m, false, false).unwrap();
+        assert!((w.mass - 3.25).abs() < 1e-9);
+        assert!(w.measurements[0].angle_off_gravity.unwrap() < 1e-9);
+    }
+
+    #[test]
+    fn horizontal_arm_cannot_weigh() {
+        let robot = builtin::load("planar-3r").unwrap();
+        let mut ws = Workspace::new(&robot);
+        let e = weigh(
+            &robot,
+            &mut ws,
+            &one(&[10.0, 20.0, 30.0], &[1.0, 1.0, 1.0]),
+            false,
+            false,
+        );
+        assert!(e.is_err_and(|e| e.to_string().contains("not observable")));
+    }
+
+    /// An object whose centre of mass sits off the tool point, held by a 6-joint arm in
+    /// several orientations: mass and offset come back.
+    #[test]
+    fn centre_of_mass_offset_is_recovered() {
+        let robot = builtin::load("puma560").unwrap();
+        let mut ws = Workspace::new(&robot);
+        let (mass, r_tool) = (2.0, Vector3::new(0.03, -0.02, 0.08));
+        let poses = [
+            [0.0, 40.0, -80.0, 10.0, 30.0, 0.0],
+            [20.0, 30.0, -60.0, -40.0, 60.0, 30.0],
+            [-30.0, 50.0, -100.0, 70.0, -40.0, 80.0],
+        ];
+        let mut ms = Vec::new();
+        for p in poses {
+            let q = deg(&p);
+            crate::algo::fk::forward_kinematics(&robot, &mut ws, &q);
+            // Weight -m g at the offset point: a force, and its moment about the tool point.
+            let r_world = ws.tool.rotation * r_tool;
+            let force = -robot.gravity * mass;
+            let moment = r_world.cross(&force);
+            let f = [force.x, force.y, force.z, moment.x, moment.y, moment.z];
+            let tau = joint_torques(&robot, &mut ws, &q, &f, Frame::World, Load::default()).clone();
+            ms.push(Measurement {
+                q,
+                tau: tau.as_slice().to_vec(),
+            });
+        }
+        let w = weigh(&robot, &mut ws, &ms, true, false).unwrap();
+        assert!((w.mass - mass).abs() < 1e-9, "{}", w.mass);
+        assert!((w.com.unwrap() - r_tool).norm() < 1e-9, "{:?}", w.com);
+        // Position-only task space: the offset cannot be seen.
+        let planar = builtin::load("vertical-2r").unwrap();
+        let mut pws = Workspace::new(&planar);
+        let e = weigh(
+            &planar,
+            &mut pws,
+            &one(&[60.0, -90.0], &[616.0, 204.0]),
+            true,
+            false,
+        );
+        assert!(e.is_err_and(|e| e.to_string().contains("not observable")));
+    }
+}
