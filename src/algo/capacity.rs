@@ -97,7 +97,7 @@ pub fn capacity(
 ) -> Result<Capacity> {
     let limits = effort_limits(robot)?;
     let norm = direction.norm();
-    if !(norm > 0.0) || !norm.is_finite() {
+    if norm == 0.0 || !norm.is_finite() {
         return Err(Error::input(
             "--direction: the direction is zero; name at least one component",
         ));
