@@ -63,7 +63,7 @@ fn efforts(robot: &Robot, text: &str) -> Result<Vec<f64>> {
 }
 
 /// Measurements from a CSV file: columns q1..qn and tau1..taun by name.
-fn read_csv(robot: &Robot, path: &PathBuf, rad: bool) -> Result<Vec<Measurement>> {
+fn read_csv(robot: &Robot, path: &std::path::Path, rad: bool) -> Result<Vec<Measurement>> {
     let shown = path.display().to_string();
     let text = statics::load::read_text(path)?;
     let mut reader = csv::ReaderBuilder::new()
