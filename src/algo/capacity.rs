@@ -111,18 +111,25 @@ pub fn capacity(
 }
 
 /// The heaviest point payload the arm holds still at `q` (kg): the capacity along `-g`
-/// (world axes), divided by `|g|`. Refuses without gravity.
-pub fn payload_capacity(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<(f64, Capacity)> {
+/// (world axes), divided by `|g|`. `None` when no joint feels a weight at the tool (no
+/// gravity, or joint axes along it, as for an arm in the horizontal plane).
+pub fn payload_capacity(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<Option<(f64, Capacity)>> {
     let g = robot.gravity;
     if g.norm() == 0.0 {
-        return Err(Error::input(
-            "the robot has no gravity, so no payload weighs anything",
-        ));
+        return Ok(None);
     }
+    let limits = effort_limits(robot)?;
     let up: Vector3<f64> = -g / g.norm();
     let d = Vector6::new(up.x, up.y, up.z, 0.0, 0.0, 0.0);
-    let cap = capacity(robot, ws, q, &d, Frame::World, 0.0)?;
-    Ok((cap.magnitude / g.norm(), cap))
+    forward_kinematics(robot, ws, q);
+    tool_jacobian(robot, ws, Frame::World);
+    gravity_torques(robot, ws, 0.0);
+    let a: Vec<f64> = (0..robot.dof()).map(|i| ws.jacobian.column(i).dot(&d)).collect();
+    if a.iter().all(|v| v.abs() < 1e-12) {
+        return Ok(None);
+    }
+    let cap = largest_scale(robot, ws.gravity.as_slice(), &a, &limits)?;
+    Ok(Some((cap.magnitude / g.norm(), cap)))
 }
 
 #[cfg(test)]

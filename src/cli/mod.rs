@@ -1,7 +1,9 @@
 //! Command-line definitions (clap) and dispatch. Each command lives in its own file and turns
 //! checked arguments into library calls and a rendered report; no maths here.
 
+mod capacity;
 mod check;
+mod ellipsoid;
 mod fk;
 mod ik_cmd;
 mod jacobian;
@@ -75,6 +77,10 @@ enum Command {
     /// Torques across a range of poses or joint values: table, CSV, JSON, SVG plot
     #[command(after_help = SWEEP_EXAMPLES)]
     Sweep(sweep::SweepArgs),
+    /// Largest force along a direction under the joints' tau_max, and the heaviest payload
+    Capacity(capacity::CapacityArgs),
+    /// Force ellipsoid: principal axes, manipulability and condition number
+    Ellipsoid(ellipsoid::EllipsoidArgs),
     /// Task-space Jacobian of the tool point, its condition number and manipulability
     Jacobian(jacobian::JacobianArgs),
     /// Inverse kinematics: every joint solution found for a tool pose, with its residual
@@ -257,6 +263,8 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Wrench(a) => wrench::run(&a),
         Command::EstimateMass(a) => mass::run(&a),
         Command::Sweep(a) => sweep::run(&a),
+        Command::Capacity(a) => capacity::run(&a),
+        Command::Ellipsoid(a) => ellipsoid::run(&a),
         Command::Jacobian(a) => jacobian::run(&a),
         Command::Ik(a) => ik_cmd::run(&a),
         Command::Fk(a) => fk::run(&a),

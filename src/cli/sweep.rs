@@ -63,9 +63,14 @@ pub struct SweepArgs {
     /// Also draw the joint efforts against the swept variable as an SVG plot
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
-    /// Stop with an error at the first point that cannot be solved instead of skipping it
+    /// Stop with an error at the first point that cannot be solved, or where a joint needs
+    /// more than its tau_max, instead of skipping or warning
     #[arg(long)]
     strict: bool,
+    /// Add the force capacity along this direction (see `statics capacity`) and the joint
+    /// that limits it as columns `capacity`, `limiting_joint`
+    #[arg(long, value_name = "fx=..,fy=..", allow_hyphen_values = true)]
+    capacity: Option<String>,
 }
 
 /// What varies along the sweep.
@@ -157,17 +162,8 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     let range = SweepRange::parse(&args.vary, args.points)?;
     let swept = swept(args, &robot, &range.name)?;
     let rad = args.ik.rad;
-    let f = values::wrench(&robot, args.force.as_deref())?;
-    let payload = match &args.payload {
-        Some(text) => {
-            let m = values::number("--payload", "mass", text)?;
-            if m < 0.0 {
-                return Err(Error::input(format!("--payload: mass {m} kg is negative")));
-            }
-            m
-        }
-        None => 0.0,
-    };
+    let f = values::wrench("--force", &robot, args.force.as_deref())?;
+    let payload = values::payload(args.payload.as_deref())?;
     let load = Load {
         gravity: !args.no_gravity,
         payload,
@@ -185,6 +181,25 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     names.extend((1..=n).map(|i| format!("q{i}")));
     names.extend((1..=n).map(|i| format!("tau{i}")));
     names.extend((1..=n).map(|i| format!("g{i}")));
+    // Utilisation columns for the joints that have a limit.
+    let limited: Vec<usize> = (0..n).filter(|i| robot.joints[*i].tau_max.is_some()).collect();
+    names.extend(limited.iter().map(|i| format!("util{}", i + 1)));
+    let direction = match &args.capacity {
+        Some(text) => {
+            statics::algo::capacity::effort_limits(&robot)?;
+            let d = values::wrench("--capacity", &robot, Some(text))?;
+            if d.iter().all(|v| *v == 0.0) {
+                return Err(Error::input(
+                    "--capacity: the direction is zero; name at least one component",
+                ));
+            }
+            names.push("capacity".into());
+            names.push("limiting_joint".into());
+            Some(values::to_six(&robot, &d))
+        }
+        None => None,
+    };
+    let width = names.len();
 
     let file = args.out_file.as_deref().map(AtomicFile::create).transpose()?;
     let plot_file = args.plot.as_deref().map(AtomicFile::create).transpose()?;
@@ -265,7 +280,9 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         Swept::Joint(_, _, internal) => internal.clone(),
         Swept::Pose(..) => opts.seed.clone().unwrap_or_else(|| vec![0.0; n]),
     };
-    let mut row = vec![0.0; 1 + 3 * n];
+    let mut row = vec![0.0; width];
+    // Per joint: how many points exceed tau_max, and the first such value.
+    let mut over: Vec<(u64, f64)> = vec![(0, 0.0); n];
     let mut skipped = Skipped::default();
     let mut written = 0u64;
     for i in 0..range.count {
@@ -293,15 +310,18 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         };
         let result = solved.and_then(|()| {
             let tau = joint_torques(&robot, &mut ws, &q, &f, frame, load);
-            if tau.iter().all(|t| t.is_finite()) {
-                Ok(())
-            } else {
-                Err(Error::input("the joint torques are not finite here"))
+            if !tau.iter().all(|t| t.is_finite()) {
+                return Err(Error::input("the joint torques are not finite here"));
             }
+            Ok(())
         });
         if let Err(e) = result {
             if args.strict {
-                return Err(Error::input(format!("--strict: point {} = {v}: {e}", range.name)));
+                return Err(Error::input(format!(
+                    "--strict: point {} = {}: {e}",
+                    range.name,
+                    tidy(v)
+                )));
             }
             skipped.count += 1;
             skipped.first.get_or_insert((v, e.to_string()));
@@ -323,6 +343,50 @@ pub fn run(args: &SweepArgs) -> Result<String> {
             row[1 + n + j] = ws.tau[j];
             row[1 + 2 * n + j] = ws.gravity[j];
         }
+        for (k, &j) in limited.iter().enumerate() {
+            let u = ws.tau[j].abs() / robot.joints[j].tau_max.unwrap_or(f64::INFINITY);
+            row[1 + 3 * n + k] = u;
+            if u > 1.0 {
+                if args.strict {
+                    return Err(Error::input(format!(
+                        "--strict: point {} = {}: joint {} ({}) needs {:.1} % of its tau_max",
+                        range.name,
+                        tidy(v),
+                        j + 1,
+                        robot.joints[j].name,
+                        u * 100.0
+                    )));
+                }
+                if over[j].0 == 0 {
+                    over[j].1 = v;
+                }
+                over[j].0 += 1;
+            }
+        }
+        if let Some(d) = &direction {
+            match statics::algo::capacity::capacity(&robot, &mut ws, &q, d, frame, payload) {
+                Ok(c) => {
+                    row[width - 2] = c.magnitude;
+                    row[width - 1] = (c.limiting_joint + 1) as f64;
+                }
+                Err(e) => {
+                    if args.strict {
+                        return Err(Error::input(format!(
+                            "--strict: point {} = {}: {e}",
+                            range.name,
+                            tidy(v)
+                        )));
+                    }
+                    skipped.count += 1;
+                    skipped.first.get_or_insert((v, e.to_string()));
+                    skipped.last = v;
+                    if let Some(p) = &mut plot {
+                        p.gap();
+                    }
+                    continue;
+                }
+            }
+        }
         writer.row(&row).map_err(io_err)?;
         written += 1;
         if let Some(p) = &mut plot {
@@ -340,9 +404,25 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     drop(writer.finish().map_err(io_err)?);
     if let Some((first, reason)) = &skipped.first {
         warn(&format!(
-            "{} of {} points skipped (first at {} = {first}, last at {} = {}): {reason}",
-            skipped.count, range.count, range.name, range.name, skipped.last
+            "{} of {} points skipped (first at {} = {}, last at {} = {}): {reason}",
+            skipped.count,
+            range.count,
+            range.name,
+            tidy(*first),
+            range.name,
+            tidy(skipped.last)
         ));
+    }
+    for (j, (count, first)) in over.iter().enumerate() {
+        if *count > 0 {
+            warn(&format!(
+                "joint {} ({}) exceeds its tau_max at {count} of {written} points (first at {} = {})",
+                j + 1,
+                robot.joints[j].name,
+                range.name,
+                tidy(*first)
+            ));
+        }
     }
     if let (Some(p), Some(target)) = (&plot, plot_file) {
         let svg = p.render()?;
@@ -369,4 +449,16 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         )));
     }
     Ok(String::new())
+}
+
+/// A swept value for messages: at most 12 decimals, no trailing zeros (1.2, not
+/// 1.2000000000000002).
+fn tidy(v: f64) -> String {
+    let s = format!("{v:.12}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
 }

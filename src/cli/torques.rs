@@ -4,7 +4,7 @@ use super::{render, tuple, values, FrameArg, JointArgs, JointValues, OutputArgs,
 use crate::report::{table, Record};
 use clap::Args;
 use statics::algo::statics::{joint_torques, Load};
-use statics::model::{Frame, Workspace};
+use statics::model::{Frame, Robot, Workspace};
 use statics::{Error, Result};
 
 #[derive(Debug, Args)]
@@ -31,6 +31,9 @@ pub struct TorquesArgs {
     /// Leave out gravity: tau = J^T F only
     #[arg(long)]
     no_gravity: bool,
+    /// Exit 1 when a joint needs more than its tau_max (instead of a warning)
+    #[arg(long)]
+    strict: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -41,17 +44,8 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
         user: q_user,
         internal: q,
     } = args.joints.resolve(&robot)?;
-    let f = values::wrench(&robot, args.force.as_deref())?;
-    let payload = match &args.payload {
-        Some(text) => {
-            let m = values::number("--payload", "mass", text)?;
-            if m < 0.0 {
-                return Err(Error::input(format!("--payload: mass {m} kg is negative")));
-            }
-            m
-        }
-        None => 0.0,
-    };
+    let f = values::wrench("--force", &robot, args.force.as_deref())?;
+    let payload = values::payload(args.payload.as_deref())?;
     let frame = Frame::from(args.frame);
     let load = Load {
         gravity: !args.no_gravity,
@@ -70,6 +64,13 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     for (i, v) in ws.gravity.iter().enumerate() {
         record.push(format!("g{}", i + 1), *v);
     }
+    let util = utilisation(&robot, tau.as_slice());
+    for (i, u) in util.iter().enumerate() {
+        if let Some(u) = u {
+            record.push(format!("util{}", i + 1), *u);
+        }
+    }
+    check_limits(&robot, tau.as_slice(), &util, args.strict)?;
     render(&record, args.output.format, || {
         let p = args.output.precision();
         let wrench: Vec<String> = robot
@@ -91,9 +92,14 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
             (true, false) => "with gravity".to_string(),
             (true, true) => format!("with gravity and a {} kg payload", table::fixed(payload, p)),
         };
-        let mut t = table::new(&["joint", "type", "q", "tau", "unit", "of which gravity"], 2);
+        let limited = util.iter().any(Option::is_some);
+        let mut header = vec!["joint", "type", "q", "tau", "unit", "of which gravity"];
+        if limited {
+            header.push("of tau_max");
+        }
+        let mut t = table::new(&header, 2);
         for (i, j) in robot.joints.iter().enumerate() {
-            t.add_row(vec![
+            let mut row = vec![
                 j.name.clone(),
                 j.kind.name().to_string(),
                 format!(
@@ -104,7 +110,11 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
                 table::fixed(tau[i], p),
                 j.kind.effort_unit().to_string(),
                 table::fixed(ws.gravity[i], p),
-            ]);
+            ];
+            if limited {
+                row.push(util[i].map_or("-".into(), percent));
+            }
+            t.add_row(row);
         }
         format!(
             "Joint torques of {} at q = {}, {}\nF ({} frame): {}\n\n{t}\n",
@@ -115,4 +125,48 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
             wrench.join(", ")
         )
     })
+}
+
+/// `|tau_i| / tau_max_i` for every joint that has a limit.
+pub fn utilisation(robot: &Robot, tau: &[f64]) -> Vec<Option<f64>> {
+    robot
+        .joints
+        .iter()
+        .zip(tau)
+        .map(|(j, t)| j.tau_max.map(|m| t.abs() / m))
+        .collect()
+}
+
+/// `42.0 %`, or `OVER 120.5 %` past the limit.
+pub fn percent(u: f64) -> String {
+    if u > 1.0 {
+        format!("OVER {:.1} %", u * 100.0)
+    } else {
+        format!("{:.1} %", u * 100.0)
+    }
+}
+
+/// A warning per joint past its tau_max; with `strict`, an error naming the first.
+fn check_limits(robot: &Robot, tau: &[f64], util: &[Option<f64>], strict: bool) -> Result<()> {
+    for (i, u) in util.iter().enumerate() {
+        let (Some(u), Some(max)) = (u, robot.joints[i].tau_max) else {
+            continue;
+        };
+        if *u > 1.0 {
+            let j = &robot.joints[i];
+            let message = format!(
+                "joint {} ({}) needs {:.4} {unit}, beyond its tau_max of {max} {unit} ({:.1} %)",
+                i + 1,
+                j.name,
+                tau[i].abs(),
+                u * 100.0,
+                unit = j.kind.effort_unit()
+            );
+            if strict {
+                return Err(Error::input(format!("--strict: {message}")));
+            }
+            super::warn(&message);
+        }
+    }
+    Ok(())
 }

@@ -83,6 +83,25 @@ pub fn joints_to_internal(robot: &Robot, values: &[f64], rad: bool) -> Vec<f64> 
         .collect()
 }
 
+/// A task-space wrench (or direction) as the six components of the full Jacobian's rows.
+pub fn to_six(robot: &Robot, task: &[f64]) -> nalgebra::Vector6<f64> {
+    let mut six = nalgebra::Vector6::zeros();
+    for (c, v) in robot.task_space.components().iter().zip(task) {
+        six[c.row()] = *v;
+    }
+    six
+}
+
+/// `--payload KG`: a finite mass >= 0 (0 when not given).
+pub fn payload(text: Option<&str>) -> Result<f64> {
+    let Some(text) = text else { return Ok(0.0) };
+    let m = number("--payload", "mass", text)?;
+    if m < 0.0 {
+        return Err(Error::input(format!("--payload: mass {m} kg is negative")));
+    }
+    Ok(m)
+}
+
 /// Joint values in internal units back to user units.
 pub fn joints_to_user(robot: &Robot, values: &[f64], rad: bool) -> Vec<f64> {
     robot
@@ -105,11 +124,12 @@ pub fn joint_unit(kind: JointKind, rad: bool) -> &'static str {
     }
 }
 
-/// A wrench from `fx=..,mz=..` pairs, in the robot's task-space order; unnamed components are 0.
-pub fn wrench(robot: &Robot, text: Option<&str>) -> Result<Vec<f64>> {
+/// A wrench from `fx=..,mz=..` pairs given with `flag`, in the robot's task-space order;
+/// unnamed components are 0.
+pub fn wrench(flag: &str, robot: &Robot, text: Option<&str>) -> Result<Vec<f64>> {
     let mut f = vec![0.0; robot.task_space.len()];
     let Some(text) = text else { return Ok(f) };
-    for (name, value) in named("--force", text)? {
+    for (name, value) in named(flag, text)? {
         let comp = statics::model::Component::from_wrench_name(&name);
         match comp.and_then(|c| robot.task_space.index_of(c)) {
             Some(i) => f[i] = value,
@@ -120,7 +140,7 @@ pub fn wrench(robot: &Robot, text: Option<&str>) -> Result<Vec<f64>> {
                     "is not a wrench component".to_string()
                 };
                 return Err(Error::input(format!(
-                    "--force: '{name}' {why}; valid components: {}",
+                    "{flag}: '{name}' {why}; valid components: {}",
                     robot.task_space.wrench_names()
                 )));
             }
@@ -168,13 +188,18 @@ mod tests {
     #[test]
     fn wrench_components_must_be_in_the_task_space() {
         let robot = statics::load::builtin::load("planar-3r").unwrap();
-        assert_eq!(wrench(&robot, Some("fy=-10")).unwrap(), vec![0.0, -10.0, 0.0]);
-        let e = wrench(&robot, Some("fz=1")).unwrap_err().to_string();
+        assert_eq!(
+            wrench("--force", &robot, Some("fy=-10")).unwrap(),
+            vec![0.0, -10.0, 0.0]
+        );
+        let e = wrench("--force", &robot, Some("fz=1")).unwrap_err().to_string();
         assert!(
             e.contains("'fz' is not in the task space [x, y, rz]") && e.ends_with("fx, fy, mz"),
             "{e}"
         );
-        let e = wrench(&robot, Some("torque=1")).unwrap_err().to_string();
+        let e = wrench("--force", &robot, Some("torque=1"))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("not a wrench component"), "{e}");
     }
 }
