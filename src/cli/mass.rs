@@ -297,9 +297,10 @@ fn several(robot: &Robot, w: &Weighing, format: Format, p: usize) -> Result<Stri
                 .map_or("(no redundancy to estimate it)".to_string(), |s| {
                     format!("+- {} kg (standard error)", table::fixed(s, p))
                 });
+            let unit = if w.com.is_some() { "N and N m" } else { "N" };
             let rse = w.residual_std_error.map_or(String::new(), |s| {
                 format!(
-                    "\nresidual standard error of the fitted wrench components: {}",
+                    "\nresidual standard error of the fitted wrench components: {} {unit}",
                     table::compact(s)
                 )
             });
