@@ -9,6 +9,7 @@
 
 pub mod algo;
 pub mod error;
+pub mod input;
 pub mod load;
 pub mod model;
 

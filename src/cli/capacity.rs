@@ -2,10 +2,11 @@
 //! the joint that limits it, and the heaviest payload the arm can hold there.
 
 use super::torques::percent;
-use super::{render, tuple, values, FrameArg, JointArgs, JointValues, OutputArgs, RobotArg};
+use super::{render, tuple, FrameArg, JointArgs, JointValues, OutputArgs, RobotArg};
 use crate::report::{table, Record};
 use clap::Args;
 use statics::algo::capacity::{capacity, payload_capacity};
+use statics::input::values;
 use statics::model::{Frame, Workspace};
 use statics::Result;
 

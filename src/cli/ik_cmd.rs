@@ -1,9 +1,10 @@
 //! `statics ik`: every joint solution found for a tool pose, with its residual.
 
-use super::{pose::PoseTemplate, values, Format, IkArgs, OutputArgs, RobotArg};
+use super::{Format, IkArgs, OutputArgs, RobotArg};
 use crate::report::{json_number, number, table};
 use clap::Args;
 use statics::algo::ik::{self, IkWorkspace};
+use statics::input::{pose::PoseTemplate, values};
 use statics::model::Workspace;
 use statics::{Error, Result};
 
@@ -23,7 +24,7 @@ pub fn run(args: &IkCmdArgs) -> Result<String> {
         return Err(Error::input(format!(
             "--pose is required: the tool pose to solve for ({} takes {})",
             robot.name,
-            super::pose::component_names(&robot)?
+            statics::input::pose::component_names(&robot)?
         )));
     }
     let rad = args.ik.rad;

@@ -2,11 +2,12 @@
 //! by least squares over several (repeated --q/--tau, or a CSV of measurements).
 
 use super::wrench::{report_solution, wrench_rows};
-use super::{pose::PoseTemplate, render, tuple, values, warn, ElbowArg, Format, OutputArgs, RobotArg};
+use super::{render, tuple, warn, ElbowArg, Format, OutputArgs, RobotArg};
 use crate::report::{json_number, number, table, Record};
 use clap::{ArgAction, Args};
 use statics::algo::ik::{self, Elbow, IkOptions, IkWorkspace};
 use statics::algo::weighing::{weigh, Measurement, Weighing};
+use statics::input::{pose::PoseTemplate, values};
 use statics::model::{Robot, Workspace};
 use statics::{Error, Result};
 use std::path::PathBuf;
@@ -48,12 +49,6 @@ pub struct MassArgs {
     rad: bool,
     #[command(flatten)]
     output: OutputArgs,
-}
-
-fn joint_values(robot: &Robot, flag: &str, text: &str, rad: bool) -> Result<Vec<f64>> {
-    let v = values::numbers(flag, text)?;
-    values::per_joint(flag, robot, &v, "joint values")?;
-    Ok(values::joints_to_internal(robot, &v, rad))
 }
 
 fn efforts(robot: &Robot, text: &str) -> Result<Vec<f64>> {
@@ -145,7 +140,7 @@ fn measurements(args: &MassArgs, robot: &Robot) -> Result<Vec<Measurement>> {
     };
     for (k, tau) in args.tau.iter().enumerate() {
         let q = match args.q.get(k) {
-            Some(text) => joint_values(robot, "--q", text, args.rad)?,
+            Some(text) => values::joint_values("--q", robot, text, args.rad)?.1,
             None => {
                 let template = PoseTemplate::parse(robot, Some(&args.pose[k]), None, args.rad)?;
                 let mut q = vec![0.0; robot.dof()];

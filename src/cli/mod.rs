@@ -8,16 +8,14 @@ mod fk;
 mod ik_cmd;
 mod jacobian;
 mod mass;
-mod pose;
-mod range;
 mod robots;
 mod sweep;
 mod torques;
-mod values;
 mod wrench;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use statics::algo::ik::{self, Elbow, IkOptions, IkWorkspace};
+use statics::input::{pose, values};
 use statics::model::{Frame, Robot, Workspace};
 use statics::Result;
 
@@ -187,11 +185,7 @@ impl IkArgs {
     /// Solver options from `--elbow` and `--seed-q`.
     pub fn options(&self, robot: &Robot) -> Result<IkOptions> {
         let seed = match &self.seed_q {
-            Some(text) => {
-                let user = values::numbers("--seed-q", text)?;
-                values::per_joint("--seed-q", robot, &user, "joint values")?;
-                Some(values::joints_to_internal(robot, &user, self.rad))
-            }
+            Some(text) => Some(values::joint_values("--seed-q", robot, text, self.rad)?.1),
             None => None,
         };
         Ok(IkOptions {
@@ -217,9 +211,7 @@ impl JointArgs {
     pub fn resolve(&self, robot: &Robot) -> Result<JointValues> {
         let rad = self.ik.rad;
         if let Some(text) = &self.q {
-            let user = values::numbers("--q", text)?;
-            values::per_joint("--q", robot, &user, "joint values")?;
-            let internal = values::joints_to_internal(robot, &user, rad);
+            let (user, internal) = values::joint_values("--q", robot, text, rad)?;
             return Ok(JointValues { user, internal });
         }
         let template = pose::PoseTemplate::parse(robot, self.ik.pose.as_deref(), None, rad)?;

@@ -1,9 +1,7 @@
 //! `statics sweep`: torques across a range of poses (inverse kinematics at every point,
 //! each seeded from the last) or of one joint's values, streamed as rows, optionally plotted.
 
-use super::pose::{self, PoseComp, PoseTemplate};
-use super::range::SweepRange;
-use super::{values, warn, Format, FrameArg, IkArgs, RobotArg};
+use super::{warn, Format, FrameArg, IkArgs, RobotArg};
 use crate::report::atomic::{AtomicFile, BUFFER_BYTES};
 use crate::report::plot::Plot;
 use crate::report::stream::RowWriter;
@@ -11,6 +9,9 @@ use crate::report::table;
 use clap::Args;
 use statics::algo::ik::{self, IkWorkspace};
 use statics::algo::statics::{joint_torques, Load};
+use statics::input::pose::{self, PoseComp, PoseTemplate};
+use statics::input::range::SweepRange;
+use statics::input::values;
 use statics::model::{Frame, JointKind, Robot, Workspace};
 use statics::{Error, Result};
 use std::io::{IsTerminal, Write};
@@ -102,9 +103,7 @@ fn swept(args: &SweepArgs, robot: &Robot, name: &str) -> Result<Swept> {
                 "--vary {name} needs --q with the other joints' values (the entry for {name} is ignored)"
             )));
         };
-        let user = values::numbers("--q", text)?;
-        values::per_joint("--q", robot, &user, "joint values")?;
-        let internal = values::joints_to_internal(robot, &user, rad);
+        let (user, internal) = values::joint_values("--q", robot, text, rad)?;
         return Ok(Swept::Joint(k - 1, user, internal));
     }
     let comps = pose::components(robot)?;

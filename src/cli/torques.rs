@@ -1,9 +1,10 @@
 //! `statics torques`: tau = J^T F + G(q).
 
-use super::{render, tuple, values, FrameArg, JointArgs, JointValues, OutputArgs, RobotArg};
+use super::{render, tuple, FrameArg, JointArgs, JointValues, OutputArgs, RobotArg};
 use crate::report::{table, Record};
 use clap::Args;
 use statics::algo::statics::{joint_torques, Load};
+use statics::input::values;
 use statics::model::{Frame, Robot, Workspace};
 use statics::{Error, Result};
 

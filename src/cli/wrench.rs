@@ -1,10 +1,11 @@
 //! `statics wrench`: F = J^-T (tau - G(q)).
 
-use super::{render, tuple, values, warn, FrameArg, JointArgs, JointValues, OutputArgs, RobotArg};
+use super::{render, tuple, warn, FrameArg, JointArgs, JointValues, OutputArgs, RobotArg};
 use crate::report::{table, Record};
 use clap::Args;
 use statics::algo::linalg::{Solution, SolveKind, WARN_CONDITION};
 use statics::algo::statics::{wrench_from_torques, Load};
+use statics::input::values;
 use statics::model::{Frame, Robot, Workspace};
 use statics::Result;
 

@@ -1,8 +1,8 @@
 //! Parsers for command-line values (`--q`, `--tau`, `--force`) and their checks against a
 //! robot, producing internal units. No maths here.
 
-use statics::model::{JointKind, Robot};
-use statics::{Error, Result};
+use crate::model::{JointKind, Robot};
+use crate::{Error, Result};
 
 /// A comma-separated list of finite numbers: `-10,20,30` or `1.5, 2`.
 pub fn numbers(flag: &str, text: &str) -> Result<Vec<f64>> {
@@ -70,6 +70,14 @@ pub fn per_joint(flag: &str, robot: &Robot, values: &[f64], what: &str) -> Resul
     Ok(())
 }
 
+/// Joint values given with `flag`, checked against `robot`: as written and in internal units.
+pub fn joint_values(flag: &str, robot: &Robot, text: &str, rad: bool) -> Result<(Vec<f64>, Vec<f64>)> {
+    let user = numbers(flag, text)?;
+    per_joint(flag, robot, &user, "joint values")?;
+    let internal = joints_to_internal(robot, &user, rad);
+    Ok((user, internal))
+}
+
 /// Joint values in user units (degrees unless `rad`; prismatic in metres) to internal units.
 pub fn joints_to_internal(robot: &Robot, values: &[f64], rad: bool) -> Vec<f64> {
     robot
@@ -130,7 +138,7 @@ pub fn wrench(flag: &str, robot: &Robot, text: Option<&str>) -> Result<Vec<f64>>
     let mut f = vec![0.0; robot.task_space.len()];
     let Some(text) = text else { return Ok(f) };
     for (name, value) in named(flag, text)? {
-        let comp = statics::model::Component::from_wrench_name(&name);
+        let comp = crate::model::Component::from_wrench_name(&name);
         match comp.and_then(|c| robot.task_space.index_of(c)) {
             Some(i) => f[i] = value,
             None => {
@@ -187,7 +195,7 @@ mod tests {
 
     #[test]
     fn wrench_components_must_be_in_the_task_space() {
-        let robot = statics::load::builtin::load("planar-3r").unwrap();
+        let robot = crate::load::builtin::load("planar-3r").unwrap();
         assert_eq!(
             wrench("--force", &robot, Some("fy=-10")).unwrap(),
             vec![0.0, -10.0, 0.0]

@@ -2,10 +2,10 @@
 //! takes, parsing them, and building the target transform for inverse kinematics.
 
 use super::values;
+use crate::model::transform::rotation_from_rpy;
+use crate::model::{Component, Robot};
+use crate::{Error, Result};
 use nalgebra::{Isometry3, Translation3};
-use statics::model::transform::rotation_from_rpy;
-use statics::model::{Component, Robot};
-use statics::{Error, Result};
 
 /// A pose component as the user names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -164,7 +164,7 @@ pub fn component_names(robot: &Robot) -> Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use statics::load::builtin;
+    use crate::load::builtin;
 
     #[test]
     fn planar_and_spatial_components() {

@@ -1,6 +1,6 @@
 //! Sweep ranges: `--vary NAME=START:STOP[:STEP]` and `--points N`, checked before any work.
 
-use statics::{Error, Result};
+use crate::{Error, Result};
 
 /// Largest sweep accepted from a STEP: a typo in the step (0.00001 for 0.01) must not start
 /// a run of hours. An explicit `--points N` may ask for more.
