@@ -28,6 +28,10 @@ pub enum Error {
     #[error("{0}")]
     NoSolution(String),
 
+    /// The user stopped the run (Ctrl-C); no output file was replaced.
+    #[error("interrupted{}", what.as_ref().map_or(String::new(), |w| format!("; {w} was left as it was")))]
+    Interrupted { what: Option<String> },
+
     /// `J^T F = tau` has no unique answer: J^T is not square, or singular here.
     #[error("{}", not_invertible_message(*joints, task, *components, *condition))]
     NotInvertible {

@@ -45,8 +45,17 @@ fn v3(r: f64) -> impl Strategy<Value = [f64; 3]> {
 }
 
 fn joint() -> impl Strategy<Value = JointSpec> {
-    (any::<bool>(), -1.0..1.0, -180.0..180.0, -1.0..1.0, -180.0..180.0, -90.0..90.0, 0.0..10.0, v3(0.5)).prop_map(
-        |(p, a, alpha, d, theta, offset, mass, com)| JointSpec {
+    (
+        any::<bool>(),
+        -1.0..1.0,
+        -180.0..180.0,
+        -1.0..1.0,
+        -180.0..180.0,
+        -90.0..90.0,
+        0.0..10.0,
+        v3(0.5),
+    )
+        .prop_map(|(p, a, alpha, d, theta, offset, mass, com)| JointSpec {
             // One joint in four prismatic.
             prismatic: p && (a * 1e6) as i64 % 2 == 0,
             a,
@@ -56,8 +65,7 @@ fn joint() -> impl Strategy<Value = JointSpec> {
             offset: if p { offset / 180.0 } else { offset },
             mass,
             com,
-        },
-    )
+        })
 }
 
 fn arm() -> impl Strategy<Value = ArmSpec> {
@@ -70,7 +78,12 @@ fn arm() -> impl Strategy<Value = ArmSpec> {
                 prop::collection::vec(-3.0..3.0, n),
             )
         })
-        .prop_map(|(joints, base, tool, q)| ArmSpec { joints, base, tool, q })
+        .prop_map(|(joints, base, tool, q)| ArmSpec {
+            joints,
+            base,
+            tool,
+            q,
+        })
 }
 
 fn num(v: f64) -> String {
@@ -99,7 +112,11 @@ fn dh_yaml(s: &ArmSpec) -> String {
         list(s.tool.1)
     );
     for j in &s.joints {
-        let var = if j.prismatic { format!("theta: {}", num(j.theta)) } else { format!("d: {}", num(j.d)) };
+        let var = if j.prismatic {
+            format!("theta: {}", num(j.theta))
+        } else {
+            format!("d: {}", num(j.d))
+        };
         t += &format!(
             "  - {{type: {}, a: {}, alpha: {}, {var}, offset: {}, mass: {}, com: {}}}\n",
             kind(j),
@@ -119,7 +136,8 @@ fn dh_yaml(s: &ArmSpec) -> String {
 fn mdh_yaml(s: &ArmSpec) -> String {
     let n = s.joints.len();
     let last = &s.joints[n - 1];
-    let tool = trans_x(last.a) * rot_x(last.alpha.to_radians()) * placement(s.tool.0, s.tool.1.map(f64::to_radians));
+    let tool =
+        trans_x(last.a) * rot_x(last.alpha.to_radians()) * placement(s.tool.0, s.tool.1.map(f64::to_radians));
     let rpy = rpy_from_rotation(&tool.rotation).map(f64::to_degrees);
     let tv = tool.translation.vector;
     let mut t = format!(
@@ -130,8 +148,16 @@ fn mdh_yaml(s: &ArmSpec) -> String {
         list(rpy)
     );
     for (i, j) in s.joints.iter().enumerate() {
-        let (a, alpha) = if i == 0 { (0.0, 0.0) } else { (s.joints[i - 1].a, s.joints[i - 1].alpha) };
-        let var = if j.prismatic { format!("theta: {}", num(j.theta)) } else { format!("d: {}", num(j.d)) };
+        let (a, alpha) = if i == 0 {
+            (0.0, 0.0)
+        } else {
+            (s.joints[i - 1].a, s.joints[i - 1].alpha)
+        };
+        let var = if j.prismatic {
+            format!("theta: {}", num(j.theta))
+        } else {
+            format!("d: {}", num(j.d))
+        };
         let c = trans_x(j.a) * rot_x(j.alpha.to_radians()) * nalgebra::Point3::from(j.com);
         t += &format!(
             "  - {{type: {}, a: {}, alpha: {}, {var}, offset: {}, mass: {}, com: {}}}\n",
@@ -158,7 +184,11 @@ fn planar_yaml(s: &ArmSpec) -> String {
         num(s.tool.1[2])
     );
     for j in &s.joints {
-        let shape = if j.prismatic { format!("theta: {}", num(j.theta)) } else { format!("a: {}", num(j.a)) };
+        let shape = if j.prismatic {
+            format!("theta: {}", num(j.theta))
+        } else {
+            format!("a: {}", num(j.a))
+        };
         t += &format!(
             "  - {{type: {}, {shape}, offset: {}, mass: {}, com: {}}}\n",
             kind(j),
@@ -171,7 +201,10 @@ fn planar_yaml(s: &ArmSpec) -> String {
 }
 
 fn robots(s: &ArmSpec) -> Vec<Robot> {
-    [dh_yaml(s), mdh_yaml(s), planar_yaml(s)].iter().map(|t| yaml::parse(t, "prop").unwrap()).collect()
+    [dh_yaml(s), mdh_yaml(s), planar_yaml(s)]
+        .iter()
+        .map(|t| yaml::parse(t, "prop").unwrap())
+        .collect()
 }
 
 const H: f64 = 1e-6;
@@ -188,12 +221,20 @@ fn twist(robot: &Robot, ws: &mut Workspace, q: &[f64], dq: &[f64]) -> Vector6<f6
 
 fn energy(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> f64 {
     forward_kinematics(robot, ws, q);
-    robot.joints.iter().zip(&ws.coms).map(|(j, c)| -j.mass * robot.gravity.dot(c)).sum()
+    robot
+        .joints
+        .iter()
+        .zip(&ws.coms)
+        .map(|(j, c)| -j.mass * robot.gravity.dot(c))
+        .sum()
 }
 
 fn config() -> ProptestConfig {
     ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(1000),
+        cases: std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(1000),
         failure_persistence: None,
         ..ProptestConfig::default()
     }

@@ -319,3 +319,54 @@ fn svg_plot_has_one_line_per_joint() {
     }
     assert!(Path::new(&svg_path).exists());
 }
+
+/// Ctrl-C in the middle of a long sweep: exit 130, the existing file untouched, and no
+/// partial file left beside it.
+#[test]
+fn interrupted_sweep_leaves_no_partial_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("long.csv");
+    std::fs::write(&path, "precious\n").unwrap();
+    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("statics"))
+        .args([
+            "sweep",
+            "--robot",
+            "planar-3r",
+            "--vary",
+            "x=0.2:1.1",
+            "--points",
+            "100000000",
+            "--pose",
+            "y=0,phi=0",
+        ])
+        .arg("-o")
+        .arg(&path)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until rows are being written to the temporary file.
+    let started = std::time::Instant::now();
+    while std::fs::read_dir(dir.path()).unwrap().count() < 2 && started.elapsed().as_secs() < 20 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).starts_with("error: interrupted;"));
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), "precious\n");
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 1, "{names:?}");
+}

@@ -16,6 +16,7 @@ use statics::model::{Frame, JointKind, Robot, Workspace};
 use statics::{Error, Result};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 #[derive(Debug, Args)]
 pub struct SweepArgs {
@@ -273,6 +274,13 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         bar
     });
 
+    // Ctrl-C stops the sweep between rows, so that the temporary files are removed and
+    // no output file is replaced by a partial one.
+    static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+    if file.is_some() || plot_file.is_some() {
+        // Best effort: without a handler, SIGINT still leaves the target files untouched.
+        let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
+    }
     let mut ws = Workspace::new(&robot);
     let mut iws = IkWorkspace::new(&robot);
     let mut q = match &swept {
@@ -285,6 +293,14 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     let mut skipped = Skipped::default();
     let mut written = 0u64;
     for i in 0..range.count {
+        if INTERRUPTED.load(Ordering::Relaxed) {
+            let mut what: Vec<String> = Vec::new();
+            what.extend(args.out_file.iter().map(|p| p.display().to_string()));
+            what.extend(args.plot.iter().map(|p| p.display().to_string()));
+            return Err(Error::Interrupted {
+                what: (!what.is_empty()).then(|| what.join(" and ")),
+            });
+        }
         let v = range.value(i);
         let solved = match &swept {
             Swept::Joint(k, ..) => {

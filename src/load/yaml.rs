@@ -102,6 +102,7 @@ pub fn parse(text: &str, source_name: &str) -> Result<Robot> {
 /// around a URDF (`urdf:` relative to `dir`) that adds gravity, a task space and the tip.
 /// `choice` (from the command line) overrides the wrapper's `tip` and `root`.
 pub fn parse_file(text: &str, source_name: &str, dir: Option<&Path>, choice: &ChainChoice) -> Result<Loaded> {
+    check_nesting(text, source_name)?;
     let file: RobotFile = serde_yaml::from_str(text).map_err(|e| {
         // A file of nothing but comments and blanks reads as null: say that, not "missing field".
         if is_blank(text) {
@@ -191,6 +192,46 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
     robot.planar = in_plane_task && robot.moves_in_plane();
     robot.validate(source_name)?;
     Ok(loaded)
+}
+
+/// Deepest nesting accepted; a robot description needs about five levels.
+const MAX_NESTING: usize = 64;
+
+/// Refuses absurdly nested text before the YAML parser sees it: the parser's cost grows
+/// with the depth, and no description needs more than a few levels. Counts flow brackets
+/// outside quotes and comments, and the indentation and dashes that open block levels.
+fn check_nesting(text: &str, source_name: &str) -> Result<()> {
+    let refuse = |line: usize, col: usize| Error::Parse {
+        location: format!("{source_name}:{line}:{col}"),
+        message: format!("nesting deeper than {MAX_NESTING} levels: this is not a robot description"),
+    };
+    let mut depth = 0usize;
+    for (n, line) in text.lines().enumerate() {
+        let lead = line.chars().take_while(|c| matches!(c, ' ' | '\t' | '-')).count();
+        if lead > 4 * MAX_NESTING {
+            return Err(refuse(n + 1, lead));
+        }
+        let mut quote: Option<char> = None;
+        let mut prev = ' ';
+        for (col, c) in line.chars().enumerate() {
+            match (quote, c) {
+                (Some(q), c) if c == q => quote = None,
+                (Some(_), _) => {}
+                (None, '\'' | '"') => quote = Some(c),
+                (None, '#') if prev.is_whitespace() || col == 0 => break,
+                (None, '[' | '{') => {
+                    depth += 1;
+                    if depth > MAX_NESTING {
+                        return Err(refuse(n + 1, col + 1));
+                    }
+                }
+                (None, ']' | '}') => depth = depth.saturating_sub(1),
+                _ => {}
+            }
+            prev = c;
+        }
+    }
+    Ok(())
 }
 
 /// True when the text holds no YAML content: only blank lines, comments and document markers.
@@ -489,6 +530,26 @@ mod tests {
         assert!(e.contains("no joints"), "{e}");
         let e = err("name: x\nconvention: planar\ntask_space: [x, q]\njoints:\n  - {type: revolute}\n");
         assert!(e.contains("unknown component 'q'"), "{e}");
+    }
+
+    #[test]
+    fn deep_nesting_is_refused_before_parsing() {
+        let deep = format!(
+            "name: x\nconvention: planar\njoints: {}{}\n",
+            "[".repeat(10_000),
+            "]".repeat(10_000)
+        );
+        let t = std::time::Instant::now();
+        let e = err(&deep);
+        assert!(e.starts_with("t.yaml:3:73: nesting deeper than 64 levels"), "{e}");
+        assert!(t.elapsed().as_millis() < 100);
+        // Brackets in quotes and comments do not count.
+        let fine = format!(
+            "name: \"{}\"\nconvention: planar # {}\njoints:\n  - {{type: revolute}}\n",
+            "[".repeat(100),
+            "{".repeat(100)
+        );
+        assert!(parse(&fine, "t").is_ok());
     }
 
     #[test]
