@@ -17,6 +17,9 @@ pub enum Error {
     #[error("cannot read {path}: {reason}")]
     Io { path: String, reason: String },
 
+    #[error("cannot write {path}: {reason}")]
+    Write { path: String, reason: String },
+
     #[error("no built-in robot or file named '{name}' (built-in robots: {builtins})")]
     UnknownRobot { name: String, builtins: String },
 

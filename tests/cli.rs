@@ -439,7 +439,7 @@ fn bad_robot_files_name_file_line_and_what() {
         (format!("{base}  - {{type: revolute, a: 1, lenght: 2}}\n"), ":4:"),
         (
             format!("{base}  - {{type: revolute, a: \"90\"}}\n"),
-            "invalid type: string \"90\", expected f64",
+            "invalid type: string \"90\", expected a number",
         ),
         (format!("{base}  - {{type: revolute, a: [1\n"), ":4:"),
         (format!("{base}  - {{type: hinge}}\n"), "unknown variant `hinge`"),

@@ -210,7 +210,7 @@ pub fn run(args: &SweepArgs) -> Result<String> {
             std::io::stdout().lock(),
         )),
     };
-    let io_err = |e: std::io::Error| Error::Io {
+    let io_err = |e: std::io::Error| Error::Write {
         path: args
             .out_file
             .as_ref()

@@ -84,7 +84,8 @@ pub fn read_text(path: &Path) -> Result<String> {
     })
 }
 
-fn describe_io(e: &std::io::Error) -> String {
+/// A short, stable description of an I/O failure (no paths, no OS error numbers).
+pub fn describe_io(e: &std::io::Error) -> String {
     match e.kind() {
         std::io::ErrorKind::NotFound => "no such file".into(),
         std::io::ErrorKind::PermissionDenied => "permission denied".into(),

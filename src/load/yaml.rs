@@ -253,6 +253,18 @@ fn parse_error(e: &serde_yaml::Error, source_name: &str) -> Error {
         }
         None => source_name.to_string(),
     };
+    // serde names Rust types; say what the file should hold instead.
+    for (rust, yaml) in [
+        (
+            "struct RobotFile",
+            "a robot description (a mapping with name, convention and joints)",
+        ),
+        ("struct PlacementFile", "a placement {xyz: [..], rpy: [..]}"),
+        ("struct JointFile", "a joint {type: .., ...}"),
+        ("expected f64", "expected a number"),
+    ] {
+        message = message.replace(rust, yaml);
+    }
     Error::Parse { location, message }
 }
 
@@ -492,7 +504,10 @@ mod tests {
     #[test]
     fn wrong_type_and_syntax_carry_positions() {
         let e = err("name: x\nconvention: planar\njoints:\n  - {type: revolute, a: \"0.5\"}\n");
-        assert!(e.starts_with("t.yaml:4:") && e.contains("invalid type"), "{e}");
+        assert!(
+            e.starts_with("t.yaml:4:") && e.contains("invalid type: string \"0.5\", expected a number"),
+            "{e}"
+        );
         let e = err("name: x\nconvention: [planar\n");
         assert!(e.starts_with("t.yaml:"), "{e}");
     }

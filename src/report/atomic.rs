@@ -2,6 +2,7 @@
 //! folder, renamed over the target only when the run succeeds. A failed or interrupted run
 //! leaves an existing file untouched and no partial file under the target name.
 
+use statics::load::describe_io;
 use statics::{Error, Result};
 use std::fs::File;
 use std::io::BufWriter;
@@ -20,7 +21,7 @@ impl AtomicFile {
     /// Prepares to write `path`, refusing a directory or a folder that does not exist.
     pub fn create(path: &Path) -> Result<AtomicFile> {
         let shown = path.display().to_string();
-        let io = |reason: String| Error::Io {
+        let io = |reason: String| Error::Write {
             path: shown.clone(),
             reason,
         };
@@ -42,7 +43,13 @@ impl AtomicFile {
             .prefix(&format!(".{name}."))
             .suffix(".partial")
             .tempfile_in(&dir)
-            .map_err(|e| io(format!("cannot create a file in {}: {e}", dir.display())))?;
+            .map_err(|e| {
+                io(format!(
+                    "cannot create a file in {} ({})",
+                    dir.display(),
+                    describe_io(&e)
+                ))
+            })?;
         Ok(AtomicFile {
             tmp,
             target: path.to_path_buf(),
@@ -51,7 +58,7 @@ impl AtomicFile {
 
     /// A buffered writer on the temporary file.
     pub fn writer(&self) -> Result<BufWriter<File>> {
-        let f = self.tmp.as_file().try_clone().map_err(|e| Error::Io {
+        let f = self.tmp.as_file().try_clone().map_err(|e| Error::Write {
             path: self.target.display().to_string(),
             reason: e.to_string(),
         })?;
@@ -70,7 +77,7 @@ impl AtomicFile {
             // Best effort: a file system without permissions still gets the data.
             let _ = self.tmp.as_file().set_permissions(perms);
         }
-        self.tmp.persist(&target).map(|_| ()).map_err(|e| Error::Io {
+        self.tmp.persist(&target).map(|_| ()).map_err(|e| Error::Write {
             path: target.display().to_string(),
             reason: e.error.to_string(),
         })

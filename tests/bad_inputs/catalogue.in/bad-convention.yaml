@@ -1,0 +1,4 @@
+name: sphere
+convention: spherical
+joints:
+  - {type: revolute}

@@ -1,0 +1,5 @@
+name: dup
+convention: planar
+name: again
+joints:
+  - {type: revolute}

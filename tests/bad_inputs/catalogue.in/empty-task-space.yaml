@@ -1,0 +1,5 @@
+name: t
+convention: planar
+task_space: []
+joints:
+  - {type: revolute}

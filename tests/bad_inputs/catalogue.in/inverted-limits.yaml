@@ -1,0 +1,4 @@
+name: t
+convention: planar
+joints:
+  - {type: revolute, limits: [90, -90]}

@@ -1,0 +1,3 @@
+name: wrong
+convention: dh
+joints: 5

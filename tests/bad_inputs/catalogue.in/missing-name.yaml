@@ -1,0 +1,3 @@
+convention: planar
+joints:
+  - {type: revolute}

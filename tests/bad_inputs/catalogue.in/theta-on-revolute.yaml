@@ -1,0 +1,4 @@
+name: t
+convention: dh
+joints:
+  - {type: revolute, theta: 30}

@@ -1,0 +1,2 @@
+name: w
+urdf: missing.urdf

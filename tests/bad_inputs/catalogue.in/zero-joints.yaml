@@ -1,0 +1,3 @@
+name: none
+convention: planar
+joints: []
