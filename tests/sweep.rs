@@ -370,3 +370,30 @@ fn interrupted_sweep_leaves_no_partial_file() {
         .collect();
     assert_eq!(names.len(), 1, "{names:?}");
 }
+
+/// A long sweep runs in parallel chunks: rows still come in order, complete, identical from
+/// run to run and across formats.
+#[test]
+fn long_sweeps_are_ordered_deterministic_and_format_independent() {
+    let cmd = "sweep --robot planar-3r --vary x=0.2:1.1 --points 40000 --pose y=0,phi=0 --force fy=10";
+    let a = run_line(&format!("{cmd} --format csv"));
+    let b = run_line(&format!("{cmd} --format csv"));
+    assert_eq!(a.code, 0, "{}", a.stderr);
+    assert_eq!(a.stdout, b.stdout, "identical across runs");
+    let (h, rows) = csv(&a.stdout);
+    assert_eq!(rows.len(), 40000);
+    let t1 = col(&h, "tau1");
+    for w in rows.windows(2) {
+        assert!(w[1][0] > w[0][0], "rows out of order at x = {}", w[0][0]);
+    }
+    assert!(rows.iter().all(|r| (r[t1] - 10.0 * r[0]).abs() < 1e-9));
+    let json: serde_json::Value =
+        serde_json::from_str(&run_line(&format!("{cmd} --format json")).stdout).unwrap();
+    let list = json.as_array().unwrap();
+    assert_eq!(list.len(), rows.len());
+    for (obj, row) in list.iter().zip(&rows).step_by(997) {
+        for (name, v) in h.iter().zip(row) {
+            assert_eq!(obj[name].as_f64().unwrap(), *v, "{name}");
+        }
+    }
+}

@@ -4,7 +4,7 @@
 use super::{warn, Format, FrameArg, IkArgs, RobotArg};
 use crate::report::atomic::{AtomicFile, BUFFER_BYTES};
 use crate::report::plot::Plot;
-use crate::report::stream::RowWriter;
+use crate::report::stream::{RowFormat, RowWriter};
 use crate::report::table;
 use clap::Args;
 use statics::algo::ik::{self, IkWorkspace};
@@ -149,13 +149,245 @@ fn effort_label(robot: &Robot) -> &'static str {
     }
 }
 
-/// Skipped points: how many, the first and last value, and why the first failed.
+/// What the points of a run of the sweep came to, merged in order across chunks.
 #[derive(Default)]
-struct Skipped {
-    count: u64,
-    first: Option<(f64, String)>,
-    last: f64,
+struct Tally {
+    written: u64,
+    skipped: u64,
+    /// First skipped value and why it failed, and the last skipped value.
+    first_skip: Option<(f64, String)>,
+    last_skip: f64,
+    /// Per joint: points past tau_max, and the first such value.
+    over: Vec<(u64, f64)>,
+    /// The `--strict` error that stopped the run.
+    stop: Option<String>,
 }
+
+impl Tally {
+    fn new(n: usize) -> Tally {
+        Tally {
+            over: vec![(0, 0.0); n],
+            ..Tally::default()
+        }
+    }
+
+    fn skip(&mut self, v: f64, why: String) {
+        self.skipped += 1;
+        self.first_skip.get_or_insert((v, why));
+        self.last_skip = v;
+    }
+
+    /// Adds `later`, whose points all come after this tally's.
+    fn merge(&mut self, later: &mut Tally) {
+        self.written += later.written;
+        self.skipped += later.skipped;
+        if self.first_skip.is_none() {
+            self.first_skip = later.first_skip.take();
+        }
+        if later.skipped > 0 {
+            self.last_skip = later.last_skip;
+        }
+        for (mine, theirs) in self.over.iter_mut().zip(&later.over) {
+            if mine.0 == 0 {
+                mine.1 = theirs.1;
+            }
+            mine.0 += theirs.0;
+        }
+        *later = Tally::new(self.over.len());
+    }
+}
+
+/// A plotted point (its index, x and joint efforts) or a break in the lines.
+enum Sample {
+    Point(u64, f64, Vec<f64>),
+    Gap,
+}
+
+/// Everything a point needs, shared read-only by the threads that evaluate points.
+struct Plan<'a> {
+    robot: &'a Robot,
+    swept: &'a Swept,
+    range: &'a SweepRange,
+    f: &'a [f64],
+    load: Load,
+    frame: Frame,
+    rad: bool,
+    /// Joints with a tau_max, in column order.
+    limited: &'a [usize],
+    direction: Option<nalgebra::Vector6<f64>>,
+    strict: bool,
+    width: usize,
+    /// Every how many points the plot keeps one (0: no plot).
+    plot_stride: u64,
+}
+
+/// One thread's scratch space; it carries the inverse-kinematics seed from point to point.
+struct Evaluator {
+    ws: Workspace,
+    iws: IkWorkspace,
+    q: Vec<f64>,
+    opts: ik::IkOptions,
+    row: Vec<f64>,
+    numbers: ryu::Buffer,
+}
+
+impl Evaluator {
+    fn new(plan: &Plan, opts: &ik::IkOptions) -> Evaluator {
+        let q = match plan.swept {
+            Swept::Joint(_, _, internal) => internal.clone(),
+            Swept::Pose(..) => opts.seed.clone().unwrap_or_else(|| vec![0.0; plan.robot.dof()]),
+        };
+        Evaluator {
+            ws: Workspace::new(plan.robot),
+            iws: IkWorkspace::new(plan.robot),
+            q,
+            opts: opts.clone(),
+            row: vec![0.0; plan.width],
+            numbers: ryu::Buffer::new(),
+        }
+    }
+
+    /// Evaluates point `i` into `self.row`; `Err` says why it cannot be computed.
+    fn point(&mut self, plan: &Plan, i: u64, tally: &mut Tally) -> std::result::Result<(), String> {
+        let robot = plan.robot;
+        let n = robot.dof();
+        let v = plan.range.value(i);
+        match plan.swept {
+            Swept::Joint(k, ..) => {
+                self.q[*k] = match robot.joints[*k].kind {
+                    JointKind::Revolute if !plan.rad => v.to_radians(),
+                    _ => v,
+                };
+            }
+            Swept::Pose(comp, template) => {
+                let target = template.target(Some((*comp, v)));
+                ik::solve(
+                    robot,
+                    &mut self.ws,
+                    &mut self.iws,
+                    &target,
+                    &self.opts,
+                    &mut self.q,
+                )
+                .map_err(|e| e.to_string())?;
+                if !self.iws.closed_form() {
+                    // Seed the next point from this one, so the branch stays continuous.
+                    match &mut self.opts.seed {
+                        Some(seed) => seed.copy_from_slice(&self.q),
+                        None => self.opts.seed = Some(self.q.clone()),
+                    }
+                }
+            }
+        }
+        let tau = joint_torques(robot, &mut self.ws, &self.q, plan.f, plan.frame, plan.load);
+        if !tau.iter().all(|t| t.is_finite()) {
+            return Err("the joint torques are not finite here".into());
+        }
+        let row = &mut self.row;
+        row[0] = v;
+        for (j, joint) in robot.joints.iter().enumerate() {
+            row[1 + j] = match (plan.swept, joint.kind) {
+                // Joint values as the user wrote them, not back from radians.
+                (Swept::Joint(k, ..), _) if *k == j => v,
+                (Swept::Joint(_, user, _), _) => user[j],
+                (_, JointKind::Revolute) if !plan.rad => self.q[j].to_degrees(),
+                _ => self.q[j],
+            };
+            row[1 + n + j] = self.ws.tau[j];
+            row[1 + 2 * n + j] = self.ws.gravity[j];
+        }
+        for (k, &j) in plan.limited.iter().enumerate() {
+            let u = self.ws.tau[j].abs() / robot.joints[j].tau_max.unwrap_or(f64::INFINITY);
+            row[1 + 3 * n + k] = u;
+            if u > 1.0 {
+                if plan.strict {
+                    tally.stop = Some(format!(
+                        "--strict: point {} = {}: joint {} ({}) needs {:.1} % of its tau_max",
+                        plan.range.name,
+                        tidy(v),
+                        j + 1,
+                        robot.joints[j].name,
+                        u * 100.0
+                    ));
+                    return Ok(());
+                }
+                if tally.over[j].0 == 0 {
+                    tally.over[j].1 = v;
+                }
+                tally.over[j].0 += 1;
+            }
+        }
+        if let Some(d) = &plan.direction {
+            let c = statics::algo::capacity::capacity(
+                robot,
+                &mut self.ws,
+                &self.q,
+                d,
+                plan.frame,
+                plan.load.payload,
+            )
+            .map_err(|e| e.to_string())?;
+            row[plan.width - 2] = c.magnitude;
+            row[plan.width - 1] = (c.limiting_joint + 1) as f64;
+        }
+        Ok(())
+    }
+}
+
+/// A block of consecutive points with its own evaluator and output buffer.
+struct Chunk {
+    eval: Evaluator,
+    start: u64,
+    end: u64,
+    bytes: Vec<u8>,
+    tally: Tally,
+    samples: Vec<Sample>,
+}
+
+impl Chunk {
+    /// Evaluates and formats points `start..end`, stopping at a `--strict` failure.
+    fn run(&mut self, plan: &Plan, format: &RowFormat) {
+        self.bytes.clear();
+        self.samples.clear();
+        for i in self.start..self.end {
+            match self.eval.point(plan, i, &mut self.tally) {
+                Ok(()) if self.tally.stop.is_some() => return,
+                Ok(()) => {
+                    // Writing into a Vec cannot fail.
+                    let _ = format.write_row(&mut self.eval.numbers, &mut self.bytes, &self.eval.row);
+                    self.tally.written += 1;
+                    let last = i + 1 == plan.range.count;
+                    if plan.plot_stride > 0 && (i % plan.plot_stride == 0 || last) {
+                        let n = plan.robot.dof();
+                        self.samples.push(Sample::Point(
+                            i,
+                            self.eval.row[0],
+                            self.eval.row[1 + n..1 + 2 * n].to_vec(),
+                        ));
+                    }
+                }
+                Err(why) => {
+                    let v = plan.range.value(i);
+                    if plan.strict {
+                        self.tally.stop = Some(format!(
+                            "--strict: point {} = {}: {why}",
+                            plan.range.name,
+                            tidy(v)
+                        ));
+                        return;
+                    }
+                    self.tally.skip(v, why);
+                    if plan.plot_stride > 0 {
+                        self.samples.push(Sample::Gap);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Points per chunk: large enough to keep threads busy, small enough to bound memory.
+const CHUNK: u64 = 8192;
 
 pub fn run(args: &SweepArgs) -> Result<String> {
     let robot = args.robot.load()?;
@@ -169,7 +401,7 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         payload,
     };
     let frame = Frame::from(args.frame);
-    let mut opts = args.ik.options(&robot)?;
+    let opts = args.ik.options(&robot)?;
     let n = robot.dof();
 
     // A joint sweep's variable is also one of the q columns; a distinct name keeps JSON keys
@@ -229,42 +461,13 @@ pub fn run(args: &SweepArgs) -> Result<String> {
             _ => Format::Table,
         }
     });
-    let mut writer = RowWriter::new(sink, format, names, usize::from(args.precision)).map_err(io_err)?;
+    let mut writer =
+        RowWriter::new(sink, RowFormat::new(format, names, usize::from(args.precision))).map_err(io_err)?;
 
-    let mut plot = args.plot.as_ref().map(|_| {
-        let wrench: Vec<String> = robot
-            .task_space
-            .components()
-            .iter()
-            .zip(&f)
-            .filter(|(_, v)| **v != 0.0)
-            .map(|(c, v)| {
-                format!(
-                    "{} = {} {}",
-                    c.wrench_name(),
-                    table::fixed(*v, 2),
-                    c.wrench_unit()
-                )
-            })
-            .collect();
-        let force = if wrench.is_empty() {
-            "no wrench".to_string()
-        } else {
-            wrench.join(", ")
-        };
-        Plot::new(
-            format!("{}: joint efforts, {force} ({frame} frame)", robot.name),
-            format!("{} ({})", range.name, unit_of(&swept, &robot, rad)),
-            effort_label(&robot).to_string(),
-            robot
-                .joints
-                .iter()
-                .enumerate()
-                .map(|(i, j)| format!("tau{} ({})", i + 1, j.name))
-                .collect(),
-            range.count,
-        )
-    });
+    let mut plot = args
+        .plot
+        .as_ref()
+        .map(|_| new_plot(&robot, &f, frame, &range, &swept, rad));
     let progress = (std::io::stderr().is_terminal() && range.count >= 200_000).then(|| {
         let bar = indicatif::ProgressBar::new(range.count);
         bar.set_style(
@@ -274,25 +477,48 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         bar
     });
 
-    // Ctrl-C stops the sweep between rows, so that the temporary files are removed and
+    // Ctrl-C stops the sweep between chunks, so that the temporary files are removed and
     // no output file is replaced by a partial one.
     static INTERRUPTED: AtomicBool = AtomicBool::new(false);
     if file.is_some() || plot_file.is_some() {
         // Best effort: without a handler, SIGINT still leaves the target files untouched.
         let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
     }
-    let mut ws = Workspace::new(&robot);
-    let mut iws = IkWorkspace::new(&robot);
-    let mut q = match &swept {
-        Swept::Joint(_, _, internal) => internal.clone(),
-        Swept::Pose(..) => opts.seed.clone().unwrap_or_else(|| vec![0.0; n]),
+    let plan = Plan {
+        robot: &robot,
+        swept: &swept,
+        range: &range,
+        f: &f,
+        load,
+        frame,
+        rad,
+        limited: &limited,
+        direction,
+        strict: args.strict,
+        width,
+        plot_stride: plot.as_ref().map_or(0, Plot::stride),
     };
-    let mut row = vec![0.0; width];
-    // Per joint: how many points exceed tau_max, and the first such value.
-    let mut over: Vec<(u64, f64)> = vec![(0, 0.0); n];
-    let mut skipped = Skipped::default();
-    let mut written = 0u64;
-    for i in 0..range.count {
+    // Points are independent unless numerical inverse kinematics seeds each from the last:
+    // then one evaluator walks them in order; otherwise chunks run on every core.
+    let sequential = matches!(swept, Swept::Pose(..)) && !IkWorkspace::new(&robot).closed_form();
+    let threads = if sequential || range.count < 4 * CHUNK {
+        1
+    } else {
+        rayon::current_num_threads().max(1)
+    };
+    let mut chunks: Vec<Chunk> = (0..threads * 2)
+        .map(|_| Chunk {
+            eval: Evaluator::new(&plan, &opts),
+            start: 0,
+            end: 0,
+            bytes: Vec::new(),
+            tally: Tally::new(n),
+            samples: Vec::new(),
+        })
+        .collect();
+    let mut total = Tally::new(n);
+    let mut next = 0u64;
+    while next < range.count {
         if INTERRUPTED.load(Ordering::Relaxed) {
             let mut what: Vec<String> = Vec::new();
             what.extend(args.out_file.iter().map(|p| p.display().to_string()));
@@ -301,139 +527,65 @@ pub fn run(args: &SweepArgs) -> Result<String> {
                 what: (!what.is_empty()).then(|| what.join(" and ")),
             });
         }
-        let v = range.value(i);
-        let solved = match &swept {
-            Swept::Joint(k, ..) => {
-                q[*k] = match robot.joints[*k].kind {
-                    JointKind::Revolute if !rad => v.to_radians(),
-                    _ => v,
-                };
-                Ok(())
-            }
-            Swept::Pose(comp, template) => {
-                let target = template.target(Some((*comp, v)));
-                let r = ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q);
-                if r.is_ok() && !iws.closed_form() {
-                    // Seed the next point from this one, so the branch stays continuous.
-                    match &mut opts.seed {
-                        Some(seed) => seed.copy_from_slice(&q),
-                        None => opts.seed = Some(q.clone()),
-                    }
+        for c in chunks.iter_mut() {
+            c.start = next.min(range.count);
+            c.end = (next + CHUNK).min(range.count);
+            next = c.end;
+        }
+        let row_format = writer.format();
+        if threads > 1 {
+            use rayon::prelude::*;
+            chunks.par_iter_mut().for_each(|c| c.run(&plan, row_format));
+        } else {
+            for c in chunks.iter_mut() {
+                c.run(&plan, row_format);
+                if c.tally.stop.is_some() {
+                    break;
                 }
-                r
             }
-        };
-        let result = solved.and_then(|()| {
-            let tau = joint_torques(&robot, &mut ws, &q, &f, frame, load);
-            if !tau.iter().all(|t| t.is_finite()) {
-                return Err(Error::input("the joint torques are not finite here"));
-            }
-            Ok(())
-        });
-        if let Err(e) = result {
-            if args.strict {
-                return Err(Error::input(format!(
-                    "--strict: point {} = {}: {e}",
-                    range.name,
-                    tidy(v)
-                )));
-            }
-            skipped.count += 1;
-            skipped.first.get_or_insert((v, e.to_string()));
-            skipped.last = v;
+        }
+        for c in chunks.iter_mut() {
+            writer.rows_formatted(&c.bytes, c.tally.written).map_err(io_err)?;
             if let Some(p) = &mut plot {
-                p.gap();
-            }
-            continue;
-        }
-        row[0] = v;
-        for (j, joint) in robot.joints.iter().enumerate() {
-            row[1 + j] = match (&swept, joint.kind) {
-                // Joint values as the user wrote them, not back from radians.
-                (Swept::Joint(k, ..), _) if *k == j => v,
-                (Swept::Joint(_, user, _), _) => user[j],
-                (_, JointKind::Revolute) if !rad => q[j].to_degrees(),
-                _ => q[j],
-            };
-            row[1 + n + j] = ws.tau[j];
-            row[1 + 2 * n + j] = ws.gravity[j];
-        }
-        for (k, &j) in limited.iter().enumerate() {
-            let u = ws.tau[j].abs() / robot.joints[j].tau_max.unwrap_or(f64::INFINITY);
-            row[1 + 3 * n + k] = u;
-            if u > 1.0 {
-                if args.strict {
-                    return Err(Error::input(format!(
-                        "--strict: point {} = {}: joint {} ({}) needs {:.1} % of its tau_max",
-                        range.name,
-                        tidy(v),
-                        j + 1,
-                        robot.joints[j].name,
-                        u * 100.0
-                    )));
-                }
-                if over[j].0 == 0 {
-                    over[j].1 = v;
-                }
-                over[j].0 += 1;
-            }
-        }
-        if let Some(d) = &direction {
-            match statics::algo::capacity::capacity(&robot, &mut ws, &q, d, frame, payload) {
-                Ok(c) => {
-                    row[width - 2] = c.magnitude;
-                    row[width - 1] = (c.limiting_joint + 1) as f64;
-                }
-                Err(e) => {
-                    if args.strict {
-                        return Err(Error::input(format!(
-                            "--strict: point {} = {}: {e}",
-                            range.name,
-                            tidy(v)
-                        )));
+                for s in c.samples.drain(..) {
+                    match s {
+                        Sample::Point(i, x, ys) => p.add(i, i + 1 == range.count, x, &ys),
+                        Sample::Gap => p.gap(),
                     }
-                    skipped.count += 1;
-                    skipped.first.get_or_insert((v, e.to_string()));
-                    skipped.last = v;
-                    if let Some(p) = &mut plot {
-                        p.gap();
-                    }
-                    continue;
                 }
             }
-        }
-        writer.row(&row).map_err(io_err)?;
-        written += 1;
-        if let Some(p) = &mut plot {
-            p.add(i, i + 1 == range.count, v, &row[1 + n..1 + 2 * n]);
+            if let Some(stop) = c.tally.stop.take() {
+                writer.finish().map_err(io_err)?;
+                return Err(Error::input(stop));
+            }
+            total.merge(&mut c.tally);
         }
         if let Some(bar) = &progress {
-            if i % 4096 == 0 {
-                bar.set_position(i);
-            }
+            bar.set_position(next);
         }
     }
     if let Some(bar) = progress {
         bar.finish_and_clear();
     }
     drop(writer.finish().map_err(io_err)?);
-    if let Some((first, reason)) = &skipped.first {
+    if let Some((first, reason)) = &total.first_skip {
         warn(&format!(
             "{} of {} points skipped (first at {} = {}, last at {} = {}): {reason}",
-            skipped.count,
+            total.skipped,
             range.count,
             range.name,
             tidy(*first),
             range.name,
-            tidy(skipped.last)
+            tidy(total.last_skip)
         ));
     }
-    for (j, (count, first)) in over.iter().enumerate() {
+    for (j, (count, first)) in total.over.iter().enumerate() {
         if *count > 0 {
             warn(&format!(
-                "joint {} ({}) exceeds its tau_max at {count} of {written} points (first at {} = {})",
+                "joint {} ({}) exceeds its tau_max at {count} of {} points (first at {} = {})",
                 j + 1,
                 robot.joints[j].name,
+                total.written,
                 range.name,
                 tidy(*first)
             ));
@@ -444,7 +596,7 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         let mut w = target.writer()?;
         w.write_all(svg.as_bytes())
             .and_then(|()| w.flush())
-            .map_err(|e| Error::Io {
+            .map_err(|e| Error::Write {
                 path: args
                     .plot
                     .as_ref()
@@ -457,13 +609,48 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     if let Some(file) = file {
         file.commit()?;
     }
-    if written == 0 {
+    if total.written == 0 {
         return Err(Error::NoSolution(format!(
             "no point of the sweep could be computed ({} of {} skipped)",
-            skipped.count, range.count
+            total.skipped, range.count
         )));
     }
     Ok(String::new())
+}
+
+fn new_plot(robot: &Robot, f: &[f64], frame: Frame, range: &SweepRange, swept: &Swept, rad: bool) -> Plot {
+    let wrench: Vec<String> = robot
+        .task_space
+        .components()
+        .iter()
+        .zip(f)
+        .filter(|(_, v)| **v != 0.0)
+        .map(|(c, v)| {
+            format!(
+                "{} = {} {}",
+                c.wrench_name(),
+                table::fixed(*v, 2),
+                c.wrench_unit()
+            )
+        })
+        .collect();
+    let force = if wrench.is_empty() {
+        "no wrench".to_string()
+    } else {
+        wrench.join(", ")
+    };
+    Plot::new(
+        format!("{}: joint efforts, {force} ({frame} frame)", robot.name),
+        format!("{} ({})", range.name, unit_of(swept, robot, rad)),
+        effort_label(robot).to_string(),
+        robot
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| format!("tau{} ({})", i + 1, j.name))
+            .collect(),
+        range.count,
+    )
 }
 
 /// A swept value for messages: at most 12 decimals, no trailing zeros (1.2, not

@@ -63,9 +63,9 @@ impl Record {
 }
 
 /// Shortest representation that reads back as the same f64, with an exponent only for very
-/// large or small magnitudes (Rust's `Debug` form: `-6.0`, `0.1`, `1e-17`).
+/// large or small magnitudes (`-6.0`, `0.1`, `1e-17`): ryu's, as in sweeps and serde_json.
 pub fn number(v: f64) -> String {
-    format!("{v:?}")
+    ryu::Buffer::new().format(v).to_string()
 }
 
 /// A JSON number; non-finite values (which no command prints) become null.

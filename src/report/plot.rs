@@ -48,6 +48,11 @@ impl Plot {
         }
     }
 
+    /// Every how many points one is kept.
+    pub fn stride(&self) -> u64 {
+        self.stride
+    }
+
     /// Records point `index` of the sweep (`ys` one value per series) if it is kept.
     pub fn add(&mut self, index: u64, last: bool, x: f64, ys: &[f64]) {
         if index % self.stride != 0 && !last {

@@ -1,0 +1,109 @@
+//! Per-point kernels: FK, Jacobian, G(q), torques (J^T F + G), closed-form IK and warm-started
+//! numerical IK, on planar-3r, puma560 and a 7-joint arm. Run: `cargo bench --bench kernels`.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use statics::algo::fk::forward_kinematics;
+use statics::algo::gravity::gravity_torques;
+use statics::algo::ik::{self, IkOptions, IkWorkspace};
+use statics::algo::jacobian::tool_jacobian;
+use statics::algo::statics::{joint_torques, Load};
+use statics::load::{builtin, yaml};
+use statics::model::{Frame, Robot, Workspace};
+
+/// A 7-joint arm with the kinematic layout of a KUKA LBR iiwa 7 (standard DH) and made-up
+/// masses: a benchmark load, not a model of the real arm.
+const SEVEN: &str = "name: seven
+convention: dh
+joints:
+  - {type: revolute, d: 0.34, alpha: -90, mass: 4, com: [0, 0.03, -0.1]}
+  - {type: revolute, alpha: 90, mass: 4, com: [0, 0.1, 0.03]}
+  - {type: revolute, d: 0.4, alpha: 90, mass: 3, com: [0, 0.03, -0.1]}
+  - {type: revolute, alpha: -90, mass: 2.7, com: [0, 0.1, 0.03]}
+  - {type: revolute, d: 0.4, alpha: -90, mass: 1.7, com: [0, 0.02, -0.1]}
+  - {type: revolute, alpha: 90, mass: 1.8, com: [0, 0.0, 0.0]}
+  - {type: revolute, d: 0.126, mass: 0.3, com: [0, 0, -0.02]}
+";
+
+fn robots() -> Vec<Robot> {
+    vec![
+        builtin::load("planar-3r").unwrap(),
+        builtin::load("puma560").unwrap(),
+        yaml::parse(SEVEN, "seven").unwrap(),
+    ]
+}
+
+fn kernels(c: &mut Criterion) {
+    for robot in robots() {
+        let mut ws = Workspace::new(&robot);
+        let q: Vec<f64> = (0..robot.dof()).map(|i| 0.2 + 0.15 * i as f64).collect();
+        let f: Vec<f64> = (0..robot.task_space.len()).map(|i| 1.0 + i as f64).collect();
+        let name = robot.name.clone();
+        c.bench_function(&format!("{name}/fk"), |b| {
+            b.iter(|| *forward_kinematics(&robot, &mut ws, black_box(&q)))
+        });
+        c.bench_function(&format!("{name}/jacobian"), |b| {
+            b.iter(|| {
+                forward_kinematics(&robot, &mut ws, black_box(&q));
+                tool_jacobian(&robot, &mut ws, Frame::World);
+                ws.task_jacobian[(0, 0)]
+            })
+        });
+        c.bench_function(&format!("{name}/gravity"), |b| {
+            b.iter(|| {
+                forward_kinematics(&robot, &mut ws, black_box(&q));
+                gravity_torques(&robot, &mut ws, 0.0);
+                ws.gravity[0]
+            })
+        });
+        c.bench_function(&format!("{name}/torques"), |b| {
+            b.iter(|| {
+                joint_torques(
+                    &robot,
+                    &mut ws,
+                    black_box(&q),
+                    black_box(&f),
+                    Frame::World,
+                    Load::default(),
+                )[0]
+            })
+        });
+    }
+    let planar = builtin::load("planar-3r").unwrap();
+    let mut ws = Workspace::new(&planar);
+    let mut iws = IkWorkspace::new(&planar);
+    let target = *forward_kinematics(&planar, &mut ws, &[0.4, -0.9, 0.2]);
+    let mut q = vec![0.0; 3];
+    c.bench_function("planar-3r/ik_closed_form", |b| {
+        b.iter(|| {
+            ik::solve(
+                &planar,
+                &mut ws,
+                &mut iws,
+                black_box(&target),
+                &IkOptions::default(),
+                &mut q,
+            )
+            .unwrap()
+        })
+    });
+    // Warm start: the seed is the solution of a pose about 1 mm and 0.5 deg away.
+    let puma = builtin::load("puma560").unwrap();
+    let mut ws = Workspace::new(&puma);
+    let mut iws = IkWorkspace::new(&puma);
+    let q0 = [0.2, 0.7, -1.2, 0.3, 0.5, -0.4];
+    let target = *forward_kinematics(&puma, &mut ws, &q0);
+    let opts = IkOptions {
+        seed: Some(q0.iter().map(|v| v + 0.005).collect()),
+        tolerance: 1e-6,
+        ..IkOptions::default()
+    };
+    let mut q = vec![0.0; 6];
+    c.bench_function("puma560/ik_warm_start", |b| {
+        b.iter(|| ik::solve(&puma, &mut ws, &mut iws, black_box(&target), &opts, &mut q).unwrap())
+    });
+}
+
+criterion_group!(benches, kernels);
+criterion_main!(benches);
