@@ -31,6 +31,10 @@ pub enum Error {
     #[error("{0}")]
     NoSolution(String),
 
+    /// Batch mode: some rows could not be computed (each is reported with its line).
+    #[error("{failed} of {total} rows could not be computed (their `error` cells say why)")]
+    RowsFailed { failed: u64, total: u64 },
+
     /// The user stopped the run (Ctrl-C); no output file was replaced.
     #[error("interrupted{}", what.as_ref().map_or(String::new(), |w| format!("; {w} was left as it was")))]
     Interrupted { what: Option<String> },

@@ -31,6 +31,8 @@ fn main() -> ExitCode {
             match e {
                 // The shell's convention for a run stopped by SIGINT.
                 statics::Error::Interrupted { .. } => ExitCode::from(130),
+                // Batch mode: the good rows were written; some rows failed.
+                statics::Error::RowsFailed { .. } => ExitCode::from(3),
                 _ => ExitCode::FAILURE,
             }
         }

@@ -31,6 +31,7 @@ pub struct CapacityArgs {
 }
 
 pub fn run(args: &CapacityArgs) -> Result<String> {
+    args.joints.no_batch("capacity")?;
     let robot = args.robot.load()?;
     let JointValues {
         user: q_user,

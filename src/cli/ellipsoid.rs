@@ -21,6 +21,7 @@ pub struct EllipsoidArgs {
 }
 
 pub fn run(args: &EllipsoidArgs) -> Result<String> {
+    args.joints.no_batch("ellipsoid")?;
     let robot = args.robot.load()?;
     let JointValues {
         user: q_user,

@@ -19,6 +19,7 @@ pub struct FkArgs {
 }
 
 pub fn run(args: &FkArgs) -> Result<String> {
+    args.joints.no_batch("fk")?;
     let robot = args.robot.load()?;
     let JointValues {
         user: q_user,

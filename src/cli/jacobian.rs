@@ -11,6 +11,9 @@ use statics::{Error, Result};
 
 #[derive(Debug, Args)]
 pub struct JacobianArgs {
+    /// With --input: stop with exit 1 at the first row that cannot be computed
+    #[arg(long)]
+    strict: bool,
     #[command(flatten)]
     robot: RobotArg,
     #[command(flatten)]
@@ -24,6 +27,22 @@ pub struct JacobianArgs {
 
 pub fn run(args: &JacobianArgs) -> Result<String> {
     let robot = args.robot.load()?;
+    if let Some(input) = &args.joints.input {
+        let job = super::batch::Job::Jacobian {
+            frame: Frame::from(args.frame),
+        };
+        let fixed = args.joints.fixed(&robot)?;
+        return super::batch::run(
+            &robot,
+            &job,
+            input,
+            args.joints.ik.rad,
+            args.joints.ik.options(&robot)?,
+            fixed,
+            args.output.batch_format(),
+            args.strict,
+        );
+    }
     let JointValues {
         user: q_user,
         internal: q,

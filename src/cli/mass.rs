@@ -17,6 +17,9 @@ const SUSPICIOUS_ANGLE_DEG: f64 = 10.0;
 
 #[derive(Debug, Args)]
 pub struct MassArgs {
+    /// With --input: stop with exit 1 at the first row that cannot be computed
+    #[arg(long)]
+    strict: bool,
     #[command(flatten)]
     robot: RobotArg,
     /// Joint values of a measurement (repeat with --tau for several poses); degrees for
@@ -34,6 +37,11 @@ pub struct MassArgs {
     /// ignored), one row per pose, instead of --q/--tau
     #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["q", "pose", "tau"])]
     measurements: Option<PathBuf>,
+    /// Batch mode: weigh each row of a CSV file ('-' reads stdin) separately (see `statics
+    /// torques --help`); columns q1..qn (or pose columns) and tau1..taun, unless --q or --tau
+    /// gives them for every row
+    #[arg(long, value_name = "FILE|-", conflicts_with_all = ["measurements", "com"])]
+    input: Option<String>,
     /// Also estimate the object's centre of mass offset from the tool point (tool axes);
     /// needs moments in the task space and several tool orientations
     #[arg(long)]
@@ -174,6 +182,50 @@ fn warn_suspicious(w: &Weighing) {
 
 pub fn run(args: &MassArgs) -> Result<String> {
     let robot = args.robot.load()?;
+    if let Some(input) = &args.input {
+        if args.q.len() > 1 || args.tau.len() > 1 || args.pose.len() > 1 {
+            return Err(Error::input(
+                "--input takes at most one --q (or --pose) and one --tau, applied to every row",
+            ));
+        }
+        let opts = IkOptions {
+            elbow: match args.elbow {
+                ElbowArg::Up => Elbow::Up,
+                ElbowArg::Down => Elbow::Down,
+            },
+            ..IkOptions::default()
+        };
+        let fixed = match (args.q.first(), args.pose.first()) {
+            (Some(text), _) => Some(values::joint_values("--q", &robot, text, args.rad)?.1),
+            (None, Some(text)) => {
+                let template = PoseTemplate::parse(&robot, Some(text), None, args.rad)?;
+                let mut q = vec![0.0; robot.dof()];
+                let mut ws = Workspace::new(&robot);
+                ik::solve(
+                    &robot,
+                    &mut ws,
+                    &mut IkWorkspace::new(&robot),
+                    &template.target(None),
+                    &opts,
+                    &mut q,
+                )?;
+                Some(q)
+            }
+            (None, None) => None,
+        };
+        let tau = args.tau.first().map(|t| efforts(&robot, t)).transpose()?;
+        let job = super::batch::Job::Mass { tau, pinv: args.pinv };
+        return super::batch::run(
+            &robot,
+            &job,
+            input,
+            args.rad,
+            opts,
+            fixed,
+            args.output.batch_format(),
+            args.strict,
+        );
+    }
     let ms = measurements(args, &robot)?;
     let mut ws = Workspace::new(&robot);
     let w = weigh(&robot, &mut ws, &ms, args.com, args.pinv)?;

@@ -1,6 +1,7 @@
 //! Command-line definitions (clap) and dispatch. Each command lives in its own file and turns
 //! checked arguments into library calls and a rendered report; no maths here.
 
+mod batch;
 mod capacity;
 mod check;
 mod ellipsoid;
@@ -90,6 +91,14 @@ enum Command {
     Check(check::CheckArgs),
     /// List the built-in robots, or print one's YAML description
     Robots(robots::RobotsArgs),
+    /// Print a shell completion script: statics completions bash > ~/.local/share/bash-completion/completions/statics
+    Completions {
+        /// The shell
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff): statics man > statics.1
+    Man,
 }
 
 pub use crate::report::Format;
@@ -148,12 +157,18 @@ pub struct JointArgs {
         long,
         value_name = "Q1,Q2,..",
         allow_hyphen_values = true,
-        required_unless_present = "pose",
+        required_unless_present_any = ["pose", "input"],
         conflicts_with = "pose"
     )]
     pub q: Option<String>,
     #[command(flatten)]
     pub ik: IkArgs,
+    /// Batch mode (torques, wrench, estimate-mass, jacobian): one query per row of a CSV file
+    /// ('-' reads stdin, streamed) with a header naming q1..qn (or pose columns), and tau1..taun
+    /// or fx..mz as the command needs; other columns pass through. Writes CSV (or --format
+    /// json) with an `error` column; exit 3 when some rows failed
+    #[arg(long, value_name = "FILE|-")]
+    pub input: Option<String>,
 }
 
 /// A tool pose and how to solve it: shared by every command that takes `--q`, and by `ik`.
@@ -207,6 +222,24 @@ pub struct JointValues {
 }
 
 impl JointArgs {
+    /// The command line's joint values for every row of a batch, if --q or --pose is given.
+    pub fn fixed(&self, robot: &Robot) -> Result<Option<Vec<f64>>> {
+        if self.q.is_none() && self.ik.pose.is_none() {
+            return Ok(None);
+        }
+        Ok(Some(self.resolve(robot)?.internal))
+    }
+
+    /// Refuses --input for a command without a batch mode.
+    pub fn no_batch(&self, command: &str) -> Result<()> {
+        if self.input.is_some() {
+            return Err(statics::Error::input(format!(
+                "--input works with torques, wrench, estimate-mass and jacobian, not {command}"
+            )));
+        }
+        Ok(())
+    }
+
     /// The joint values from `--q`, or solved from `--pose`, checked against the robot.
     pub fn resolve(&self, robot: &Robot) -> Result<JointValues> {
         let rad = self.ik.rad;
@@ -246,6 +279,14 @@ impl OutputArgs {
     pub fn precision(&self) -> usize {
         usize::from(self.precision)
     }
+
+    /// Batch output is rows for programs: CSV unless JSON is asked for.
+    pub fn batch_format(&self) -> Format {
+        match self.format {
+            Format::Json => Format::Json,
+            _ => Format::Csv,
+        }
+    }
 }
 
 /// Parses the command line and runs the command, returning what goes to stdout.
@@ -262,6 +303,23 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Fk(a) => fk::run(&a),
         Command::Check(a) => check::run(&a),
         Command::Robots(a) => robots::run(&a),
+        Command::Completions { shell } => {
+            let mut out = Vec::new();
+            clap_complete::generate(
+                shell,
+                &mut <Cli as clap::CommandFactory>::command(),
+                "statics",
+                &mut out,
+            );
+            Ok(String::from_utf8_lossy(&out).into_owned())
+        }
+        Command::Man => {
+            let mut out = Vec::new();
+            clap_mangen::Man::new(<Cli as clap::CommandFactory>::command())
+                .render(&mut out)
+                .map_err(|e| statics::Error::input(format!("cannot render the manual page: {e}")))?;
+            Ok(String::from_utf8_lossy(&out).into_owned())
+        }
     }
 }
 
@@ -296,4 +354,12 @@ pub fn tuple(values: &[f64], precision: usize) -> String {
         .map(|v| crate::report::table::fixed(*v, precision))
         .collect();
     format!("({})", parts.join(", "))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn command_line_definitions_are_consistent() {
+        <super::Cli as clap::CommandFactory>::command().debug_assert();
+    }
 }

@@ -41,6 +41,27 @@ pub struct TorquesArgs {
 
 pub fn run(args: &TorquesArgs) -> Result<String> {
     let robot = args.robot.load()?;
+    if let Some(input) = &args.joints.input {
+        let job = super::batch::Job::Torques {
+            force: values::wrench("--force", &robot, args.force.as_deref())?,
+            frame: Frame::from(args.frame),
+            load: Load {
+                gravity: !args.no_gravity,
+                payload: values::payload(args.payload.as_deref())?,
+            },
+        };
+        let fixed = args.joints.fixed(&robot)?;
+        return super::batch::run(
+            &robot,
+            &job,
+            input,
+            args.joints.ik.rad,
+            args.joints.ik.options(&robot)?,
+            fixed,
+            args.output.batch_format(),
+            args.strict,
+        );
+    }
     let JointValues {
         user: q_user,
         internal: q,

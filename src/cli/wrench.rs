@@ -11,6 +11,9 @@ use statics::Result;
 
 #[derive(Debug, Args)]
 pub struct WrenchArgs {
+    /// With --input: stop with exit 1 at the first row that cannot be computed
+    #[arg(long)]
+    strict: bool,
     #[command(flatten)]
     robot: RobotArg,
     #[command(flatten)]
@@ -32,8 +35,13 @@ pub struct WrenchArgs {
 #[derive(Debug, Args)]
 pub struct MeasuredArgs {
     /// Measured joint efforts, one per joint: N m for revolute joints, N for prismatic ones
-    #[arg(long, value_name = "T1,T2,..", allow_hyphen_values = true)]
-    tau: String,
+    #[arg(
+        long,
+        value_name = "T1,T2,..",
+        allow_hyphen_values = true,
+        required_unless_present = "input"
+    )]
+    tau: Option<String>,
     /// Answer with the pseudo-inverse where J^T is not square or is singular: the
     /// least-squares wrench (more joints than task components) or the minimum-norm one
     #[arg(long)]
@@ -43,9 +51,16 @@ pub struct MeasuredArgs {
 impl MeasuredArgs {
     /// The efforts from `--tau`, checked against the robot.
     pub fn tau(&self, robot: &Robot) -> Result<Vec<f64>> {
-        let tau = values::numbers("--tau", &self.tau)?;
+        self.tau_opt(robot)?
+            .ok_or_else(|| statics::Error::input("--tau is required"))
+    }
+
+    /// The efforts from `--tau`, if given.
+    pub fn tau_opt(&self, robot: &Robot) -> Result<Option<Vec<f64>>> {
+        let Some(text) = &self.tau else { return Ok(None) };
+        let tau = values::numbers("--tau", text)?;
         values::per_joint("--tau", robot, &tau, "joint efforts")?;
-        Ok(tau)
+        Ok(Some(tau))
     }
 }
 
@@ -86,6 +101,28 @@ pub fn wrench_rows(robot: &Robot, f: &[f64], record: &mut Record, precision: usi
 
 pub fn run(args: &WrenchArgs) -> Result<String> {
     let robot = args.robot.load()?;
+    if let Some(input) = &args.joints.input {
+        let job = super::batch::Job::Wrench {
+            tau: args.measured.tau_opt(&robot)?,
+            frame: Frame::from(args.frame),
+            load: Load {
+                gravity: !args.no_gravity,
+                payload: 0.0,
+            },
+            pinv: args.measured.pinv,
+        };
+        let fixed = args.joints.fixed(&robot)?;
+        return super::batch::run(
+            &robot,
+            &job,
+            input,
+            args.joints.ik.rad,
+            args.joints.ik.options(&robot)?,
+            fixed,
+            args.output.batch_format(),
+            args.strict,
+        );
+    }
     let JointValues {
         user: q_user,
         internal: q,

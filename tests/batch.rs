@@ -1,0 +1,293 @@
+//! Batch mode: a controller's torque log of the vertical 2R arm (generated here from a known
+//! payload with example B's closed forms) gives back every row's wrench and mass; input from
+//! a pipe is answered row by row; bad rows are reported and carried through.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use assert_cmd::cargo::cargo_bin;
+use std::io::{BufRead, BufReader, Write};
+use std::process::{Command, Stdio};
+
+const G: f64 = 9.81;
+
+/// Torques of the vertical 2R arm holding `m` kg still at (t1, t2) degrees: example B's
+/// G(q) plus J^T (0, m g), with J's y row (l1 c1 + l2 c12, l2 c12).
+fn torques(t1: f64, t2: f64, m: f64) -> (f64, f64) {
+    let (m1, m2, l1, l2) = (100.0, 50.0, 0.8, 0.8);
+    let (c1, c12) = (t1.to_radians().cos(), (t1 + t2).to_radians().cos());
+    let g1 = (m1 / 2.0 + m2) * G * l1 * c1 + m2 / 2.0 * G * l2 * c12;
+    let g2 = m2 / 2.0 * G * l2 * c12;
+    (g1 + m * G * (l1 * c1 + l2 * c12), g2 + m * G * l2 * c12)
+}
+
+/// A log of `rows` samples: time stamp, joint angles sweeping through the workspace, and
+/// the torques of a payload that changes every 1,000 samples.
+fn log(rows: usize) -> (String, Vec<(f64, f64, f64)>) {
+    let mut text = String::from("t,q1,q2,tau1,tau2\n");
+    let mut truth = Vec::with_capacity(rows);
+    for i in 0..rows {
+        let t1 = -60.0 + 120.0 * (i as f64 * 0.001).sin().abs();
+        let t2 = 30.0 + 100.0 * (i as f64 * 0.0007).cos().abs();
+        let m = 2.0 + (i / 1000 % 7) as f64;
+        let (a, b) = torques(t1, t2, m);
+        text.push_str(&format!("{:.3},{t1:?},{t2:?},{a:?},{b:?}\n", i as f64 * 0.001));
+        truth.push((t1, t2, m));
+    }
+    (text, truth)
+}
+
+fn run_file(args: &[&str], input: &std::path::Path) -> (i32, String, String) {
+    let out = Command::new(cargo_bin("statics"))
+        .args(args)
+        .arg("--input")
+        .arg(input)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn a_long_torque_log_weighs_every_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("log.csv");
+    let (text, truth) = log(100_000);
+    std::fs::write(&path, text).unwrap();
+    let (code, out, err) = run_file(&["estimate-mass", "--robot", "vertical-2r"], &path);
+    assert_eq!(code, 0, "{err}");
+    let mut lines = out.lines();
+    assert_eq!(lines.next(), Some("t,mass,fx,fy,error"));
+    let mut count = 0;
+    for (i, (line, (_, _, m))) in lines.zip(&truth).enumerate() {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(
+            cells[0],
+            format!("{:.3}", i as f64 * 0.001),
+            "the time stamp passes through"
+        );
+        let (mass, fx, fy): (f64, f64, f64) = (
+            cells[1].parse().unwrap(),
+            cells[2].parse().unwrap(),
+            cells[3].parse().unwrap(),
+        );
+        // To 1e-9 relative: the log's torques (~1e3 N m) carry rounding of ~1e-13 N m that
+        // J^-T amplifies where the arm is less well conditioned.
+        let tol = 1e-9 * (m * G);
+        assert!((mass - m).abs() < 1e-9 * m, "row {i}: {mass} vs {m}");
+        assert!(
+            fx.abs() < tol && (fy - m * G).abs() < tol,
+            "row {i}: F = ({fx}, {fy})"
+        );
+        assert_eq!(cells[4], "");
+        count += 1;
+    }
+    assert_eq!(count, truth.len());
+}
+
+/// Peak memory of a batch run does not grow with the log.
+#[test]
+fn batch_memory_is_flat() {
+    if !std::path::Path::new("/usr/bin/time").exists() {
+        eprintln!("no /usr/bin/time: skipped");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let peak = |rows: usize| -> f64 {
+        let path = dir.path().join(format!("log{rows}.csv"));
+        std::fs::write(&path, log(rows).0).unwrap();
+        let out = Command::new("/usr/bin/time")
+            .args(["-f", "%M"])
+            .arg(cargo_bin("statics"))
+            .args(["wrench", "--robot", "vertical-2r", "--input"])
+            .arg(&path)
+            .stdout(Stdio::null())
+            .output()
+            .unwrap();
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .trim()
+            .lines()
+            .last()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let (small, large) = (peak(10_000), peak(100_000));
+    assert!(
+        (large - small).abs() <= 0.1 * small,
+        "peak RSS {small} kB for 1e4 rows, {large} kB for 1e5"
+    );
+}
+
+#[test]
+fn a_pipe_is_answered_row_by_row() {
+    let mut child = Command::new(cargo_bin("statics"))
+        .args(["wrench", "--robot", "vertical-2r", "--input", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    let mut line = String::new();
+    writeln!(stdin, "t,q1,q2,tau1,tau2").unwrap();
+    stdout.read_line(&mut line).unwrap();
+    assert_eq!(line, "t,fx,fy,error\n");
+    for (k, m) in [(1, 3.0), (2, 4.5)] {
+        let (a, b) = torques(60.0, -90.0, m);
+        writeln!(stdin, "{k},60,-90,{a:?},{b:?}").unwrap();
+        stdin.flush().unwrap();
+        // The answer arrives while the pipe is still open.
+        line.clear();
+        stdout.read_line(&mut line).unwrap();
+        let cells: Vec<&str> = line.trim_end().split(',').collect();
+        assert_eq!(cells[0], k.to_string());
+        let fy: f64 = cells[2].parse().unwrap();
+        assert!((fy - m * G).abs() < 1e-9, "{line}");
+    }
+    drop(stdin);
+    assert!(child.wait().unwrap().success());
+}
+
+#[test]
+fn bad_rows_are_carried_through_and_counted() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mixed.csv");
+    let (a, b) = torques(60.0, -90.0, 5.0);
+    std::fs::write(
+        &path,
+        format!(
+            "t,q1,q2,tau1,tau2\n1,60,-90,{a:?},{b:?}\n2,60,0,1,1\n3,sixty,-90,1,1\n4,60,-90,{a:?},{b:?}\n"
+        ),
+    )
+    .unwrap();
+    let (code, out, err) = run_file(&["estimate-mass", "--robot", "vertical-2r"], &path);
+    assert_eq!(code, 3, "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 5);
+    let mass: f64 = lines[1].split(',').nth(1).unwrap().parse().unwrap();
+    assert!((mass - 5.0).abs() < 1e-9, "{}", lines[1]);
+    assert!(
+        lines[2].starts_with("2,,,,") && lines[2].contains("line 3: the Jacobian is singular"),
+        "{}",
+        lines[2]
+    );
+    assert!(
+        lines[3].starts_with("3,,,,line 4: q1 'sixty' is not a number"),
+        "{}",
+        lines[3]
+    );
+    assert!(lines[4].starts_with("4,"), "{}", lines[4]);
+    assert!(
+        err.contains("mixed.csv:3: the Jacobian is singular") && err.contains("mixed.csv:4: q1 'sixty'"),
+        "{err}"
+    );
+    assert!(
+        err.trim_end()
+            .ends_with("error: 2 of 4 rows could not be computed (their `error` cells say why)"),
+        "{err}"
+    );
+    let (code, out, err) = run_file(&["estimate-mass", "--robot", "vertical-2r", "--strict"], &path);
+    assert_eq!(code, 1);
+    assert_eq!(
+        out.lines().count(),
+        2,
+        "the header and the good row before the bad one: {out}"
+    );
+    assert!(
+        err.starts_with("error: --strict:") && err.contains("mixed.csv:3"),
+        "{err}"
+    );
+}
+
+#[test]
+fn command_line_values_apply_to_rows_without_the_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("forces.csv");
+    std::fs::write(&path, "label,fy\nup,10\ndown,-10\n").unwrap();
+    let (code, out, err) = run_file(
+        &[
+            "torques",
+            "--robot",
+            "planar-3r",
+            "--q",
+            "61.9974,-105.0701,-46.9273",
+            "--force",
+            "fx=1",
+            "--no-gravity",
+        ],
+        &path,
+    );
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<Vec<String>> = out
+        .lines()
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    assert_eq!(rows[0][..5], ["label", "q1", "q2", "q3", "tau1"]);
+    // tau1 = J_x1 fx + J_y1 fy with J_x1 = 0 (the pin is level with joint 1) and J_y1 = 0.6.
+    let tau1: f64 = rows[2][4].parse().unwrap();
+    assert!((tau1 + 6.0).abs() < 1e-4, "{tau1}");
+    assert_eq!(rows[2][0], "down");
+    // JSON carries the same rows, with text columns as strings.
+    let (code, out, _) = run_file(
+        &[
+            "torques",
+            "--robot",
+            "planar-3r",
+            "--q",
+            "10,20,30",
+            "--format",
+            "json",
+        ],
+        &path,
+    );
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v[1]["label"], "down");
+    assert!(v[1]["error"].is_null());
+}
+
+#[test]
+fn a_header_without_joint_columns_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("nothing.csv");
+    std::fs::write(&path, "t,tau1,tau2\n0,1,2\n").unwrap();
+    let (code, _, err) = run_file(&["wrench", "--robot", "vertical-2r"], &path);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("the header needs columns q1..q2 (or the pose columns x, y), or give --q or --pose"),
+        "{err}"
+    );
+    let (code, _, err) = run_file(&["fk", "--robot", "vertical-2r"], &path);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("--input works with torques, wrench, estimate-mass and jacobian, not fk"),
+        "{err}"
+    );
+}
+
+#[test]
+fn completions_and_man_page() {
+    for shell in ["bash", "zsh", "fish"] {
+        let out = Command::new(cargo_bin("statics"))
+            .args(["completions", shell])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            text.contains("estimate-mass") && text.contains("robot"),
+            "{shell}"
+        );
+    }
+    let out = Command::new(cargo_bin("statics")).arg("man").output().unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.starts_with(".ie") && text.contains(".TH statics 1"),
+        "{}",
+        &text[..80]
+    );
+}
