@@ -302,7 +302,7 @@ impl Row<'_> {
 /// Rows out: CSV through the csv crate (it quotes passed-through text as needed), or a JSON
 /// array of objects streamed one per row.
 enum Sink<W: Write> {
-    Csv(csv::Writer<W>),
+    Csv(Box<csv::Writer<W>>),
     Json { out: W, rows: u64 },
 }
 
@@ -424,7 +424,7 @@ pub fn run(
             let mut head = names.clone();
             head.push("error".into());
             w.write_record(&head).map_err(|e| Error::input(e.to_string()))?;
-            Sink::Csv(w)
+            Sink::Csv(Box::new(w))
         }
         Format::Json => Sink::Json { out, rows: 0 },
         Format::Table => {
