@@ -3,30 +3,35 @@
 use crate::model::{JointKind, Robot, Workspace};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
-/// Motion of one joint: a rotation by `q` about `axis` or a translation by `q` along it.
-fn motion(kind: JointKind, axis: &nalgebra::Unit<nalgebra::Vector3<f64>>, q: f64) -> Isometry3<f64> {
-    match kind {
-        JointKind::Revolute => {
-            Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(axis, q))
-        }
-        JointKind::Prismatic => Isometry3::from_parts(
-            Translation3::from(axis.into_inner() * q),
-            UnitQuaternion::identity(),
-        ),
-    }
-}
-
 /// `T_i = T_{i-1} placement_i motion_i(q_i)` with `T_0 = base`, then `T_tool = T_n tool`.
 /// Fills the joint frames, world axes and centre-of-mass positions of `ws` and returns the
-/// tool pose. `q` must hold one value per joint (rad or m).
+/// tool pose. `q` must hold one value per joint (rad or m). The centre of mass of a
+/// massless link is not computed (it is set to the joint origin): nothing weighs it.
 pub fn forward_kinematics<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w Isometry3<f64> {
     debug_assert_eq!(q.len(), robot.dof());
     let mut t = robot.base;
     for (i, (joint, &qi)) in robot.joints.iter().zip(q).enumerate() {
-        t = t * joint.placement * motion(joint.kind, &joint.axis, qi);
+        let before = t * joint.placement;
+        let axis = before.rotation * joint.axis.into_inner();
+        // The motion has no translation (revolute) or no rotation (prismatic): composing it
+        // by hand skips the multiplications by zero of a general product.
+        t = match joint.kind {
+            JointKind::Revolute => Isometry3::from_parts(
+                before.translation,
+                before.rotation * UnitQuaternion::from_axis_angle(&joint.axis, qi),
+            ),
+            JointKind::Prismatic => Isometry3::from_parts(
+                Translation3::from(before.translation.vector + axis * qi),
+                before.rotation,
+            ),
+        };
         ws.frames[i] = t;
-        ws.axes[i] = t.rotation * joint.axis.into_inner();
-        ws.coms[i] = t.transform_point(&joint.com.into()).coords;
+        ws.axes[i] = axis;
+        ws.coms[i] = if joint.mass > 0.0 {
+            t.transform_point(&joint.com.into()).coords
+        } else {
+            t.translation.vector
+        };
     }
     ws.tool = t * robot.tool;
     &ws.tool

@@ -6,7 +6,7 @@ use nalgebra::{Matrix3xX, Vector3};
 
 /// Column i of the world Jacobian of point `p` for a joint with world axis `z` through `o`:
 /// revolute `[z x (p - o); z]`, prismatic `[z; 0]`.
-fn column(
+pub(crate) fn column(
     kind: JointKind,
     z: &Vector3<f64>,
     o: &Vector3<f64>,

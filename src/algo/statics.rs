@@ -3,11 +3,11 @@
 
 use super::fk::forward_kinematics;
 use super::gravity::gravity_torques;
-use super::jacobian::tool_jacobian;
+use super::jacobian::{column, tool_jacobian};
 use super::linalg::{self, Solution};
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot, Workspace};
-use nalgebra::{DVector, DVectorView};
+use nalgebra::DVector;
 
 /// What gravity acts on: the arm's links (unless disabled) and a point payload at the tool.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,7 +40,8 @@ fn evaluate(robot: &Robot, ws: &mut Workspace, q: &[f64], frame: Frame, load: Lo
 /// `tau = J_task(q)^T F + G(q)`, where `F` is the wrench the tool exerts on its environment
 /// (task components in canonical order, forces then moments about the tool point, in `frame`
 /// axes) and `G` includes the payload term `- J_v^T m_p g`. Allocation-free; the result is
-/// `ws.tau` (and `ws.gravity` holds G).
+/// `ws.tau` (and `ws.gravity` holds G). Each `tau_i` is the dot product of Jacobian column i
+/// with F, formed on the fly: `ws.jacobian` is not updated.
 pub fn joint_torques<'w>(
     robot: &Robot,
     ws: &'w mut Workspace,
@@ -49,10 +50,29 @@ pub fn joint_torques<'w>(
     frame: Frame,
     load: Load,
 ) -> &'w DVector<f64> {
-    evaluate(robot, ws, q, frame, load);
-    let f = DVectorView::from_slice(wrench, robot.task_space.len());
-    ws.tau.gemv_tr(1.0, &ws.task_jacobian, &f, 0.0);
-    ws.tau += &ws.gravity;
+    forward_kinematics(robot, ws, q);
+    // A massless arm without payload has G = 0 whatever the pose.
+    if load.gravity && (load.payload > 0.0 || robot.joints.iter().any(|j| j.mass > 0.0)) {
+        gravity_torques(robot, ws, load.payload);
+    } else {
+        ws.gravity.fill(0.0);
+    }
+    let comps = robot.task_space.components();
+    let p = ws.tool.translation.vector;
+    let to_tool = ws.tool.rotation.inverse();
+    for (i, joint) in robot.joints.iter().enumerate() {
+        let (mut v, mut w) = column(joint.kind, &ws.axes[i], &ws.frames[i].translation.vector, &p);
+        if frame == Frame::Tool {
+            v = to_tool * v;
+            w = to_tool * w;
+        }
+        let mut t = ws.gravity[i];
+        for (c, f) in comps.iter().zip(wrench) {
+            let r = c.row();
+            t += f * if r < 3 { v[r] } else { w[r - 3] };
+        }
+        ws.tau[i] = t;
+    }
     &ws.tau
 }
 
