@@ -10,6 +10,7 @@ mod ik_cmd;
 mod jacobian;
 mod mass;
 mod robots;
+mod run;
 mod sweep;
 mod torques;
 mod wrench;
@@ -91,6 +92,8 @@ enum Command {
     Check(check::CheckArgs),
     /// List the built-in robots, or print one's YAML description
     Robots(robots::RobotsArgs),
+    /// Run a spec file: a problem set of queries with optional checks of the answers
+    Run(run::RunArgs),
     /// Print a shell completion script: statics completions bash > ~/.local/share/bash-completion/completions/statics
     Completions {
         /// The shell
@@ -303,6 +306,7 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Fk(a) => fk::run(&a),
         Command::Check(a) => check::run(&a),
         Command::Robots(a) => robots::run(&a),
+        Command::Run(a) => run::run(&a),
         Command::Completions { shell } => {
             let mut out = Vec::new();
             clap_complete::generate(

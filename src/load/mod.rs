@@ -2,6 +2,7 @@
 //! `--robot` takes a built-in name or a file path; [`resolve`] decides which.
 
 pub mod builtin;
+pub mod spec;
 pub mod urdf;
 pub mod yaml;
 

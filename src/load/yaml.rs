@@ -98,6 +98,19 @@ pub fn parse(text: &str, source_name: &str) -> Result<Robot> {
     parse_file(text, source_name, None, &ChainChoice::default()).map(|l| l.robot)
 }
 
+/// Any YAML document into a serde type, with the loader's checks and error positions
+/// (`file:line:column`): for other YAML files of the project, such as query specs.
+pub fn deserialize<T: serde::de::DeserializeOwned>(text: &str, source_name: &str) -> Result<T> {
+    check_nesting(text, source_name)?;
+    if is_blank(text) {
+        return Err(Error::Parse {
+            location: source_name.to_string(),
+            message: "the file is empty".into(),
+        });
+    }
+    serde_yaml::from_str(text).map_err(|e| parse_error(&e, source_name))
+}
+
 /// Parses a YAML description read from a file in `dir`: a chain of joints, or a wrapper
 /// around a URDF (`urdf:` relative to `dir`) that adds gravity, a task space and the tip.
 /// `choice` (from the command line) overrides the wrapper's `tip` and `root`.

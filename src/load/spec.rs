@@ -1,0 +1,275 @@
+//! Query specs: a YAML problem set on one robot (`statics run SPEC.yaml`), read into typed
+//! entries. Each entry names one command and its parameters with the same names as the
+//! command's flags; the CLI turns an entry into exactly those flags.
+
+use crate::error::{Error, Result};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// Default robot for every entry: a built-in name or a path relative to the spec.
+    #[serde(default)]
+    pub robot: Option<String>,
+    /// Default `frame` for the entries whose command takes one.
+    #[serde(default)]
+    pub frame: Option<String>,
+    /// Default `rad` (angles in radians) for every entry.
+    #[serde(default)]
+    pub rad: Option<bool>,
+    /// Default elbow branch for poses on planar arms.
+    #[serde(default)]
+    pub elbow: Option<String>,
+    pub queries: Vec<Entry>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Entry {
+    pub name: String,
+    #[serde(default)]
+    pub robot: Option<String>,
+    #[serde(default)]
+    pub frame: Option<String>,
+    #[serde(default)]
+    pub torques: Option<Params>,
+    #[serde(default)]
+    pub wrench: Option<Params>,
+    #[serde(default, rename = "estimate-mass")]
+    pub estimate_mass: Option<Params>,
+    #[serde(default)]
+    pub jacobian: Option<Params>,
+    #[serde(default)]
+    pub fk: Option<Params>,
+    #[serde(default)]
+    pub ik: Option<Params>,
+    #[serde(default)]
+    pub sweep: Option<Params>,
+    #[serde(default)]
+    pub capacity: Option<Params>,
+    #[serde(default)]
+    pub ellipsoid: Option<Params>,
+    /// Expected result fields, and `tol` (absolute, default 1e-6).
+    #[serde(default)]
+    pub expect: Option<BTreeMap<String, f64>>,
+    /// Sweep rows go here (relative to the spec).
+    #[serde(default)]
+    pub output: Option<String>,
+    /// Sweep plot (relative to the spec).
+    #[serde(default)]
+    pub plot: Option<String>,
+}
+
+/// The parameters of any command, named as its flags (`seed_q` for `--seed-q`); which of
+/// them a command takes is checked by [`Entry::command`].
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Params {
+    #[serde(default)]
+    pub q: Option<Vec<f64>>,
+    #[serde(default)]
+    pub pose: Option<BTreeMap<String, f64>>,
+    #[serde(default)]
+    pub tau: Option<Vec<f64>>,
+    #[serde(default)]
+    pub force: Option<BTreeMap<String, f64>>,
+    #[serde(default)]
+    pub frame: Option<String>,
+    #[serde(default)]
+    pub payload: Option<f64>,
+    #[serde(default)]
+    pub no_gravity: Option<bool>,
+    #[serde(default)]
+    pub pinv: Option<bool>,
+    #[serde(default)]
+    pub elbow: Option<String>,
+    #[serde(default)]
+    pub seed_q: Option<Vec<f64>>,
+    #[serde(default)]
+    pub rad: Option<bool>,
+    #[serde(default)]
+    pub strict: Option<bool>,
+    #[serde(default)]
+    pub direction: Option<BTreeMap<String, f64>>,
+    /// Sweep: one name with [start, stop, step] (or [start, stop] with `points`).
+    #[serde(default)]
+    pub vary: Option<BTreeMap<String, Vec<f64>>>,
+    #[serde(default)]
+    pub points: Option<u64>,
+    #[serde(default)]
+    pub capacity: Option<BTreeMap<String, f64>>,
+}
+
+/// The parameters each command takes.
+fn allowed(command: &str) -> &'static [&'static str] {
+    const POSE: [&str; 5] = ["q", "pose", "elbow", "seed_q", "rad"];
+    match command {
+        "torques" => &[
+            "q",
+            "pose",
+            "elbow",
+            "seed_q",
+            "rad",
+            "force",
+            "frame",
+            "payload",
+            "no_gravity",
+            "strict",
+        ],
+        "wrench" => &[
+            "q",
+            "pose",
+            "elbow",
+            "seed_q",
+            "rad",
+            "tau",
+            "frame",
+            "no_gravity",
+            "pinv",
+        ],
+        "estimate-mass" => &["q", "pose", "elbow", "rad", "tau", "pinv"],
+        "jacobian" | "ellipsoid" => &["q", "pose", "elbow", "seed_q", "rad", "frame"],
+        "fk" => &POSE,
+        "ik" => &["pose", "elbow", "seed_q", "rad"],
+        "sweep" => &[
+            "vary",
+            "points",
+            "q",
+            "pose",
+            "elbow",
+            "seed_q",
+            "rad",
+            "force",
+            "frame",
+            "payload",
+            "no_gravity",
+            "strict",
+            "capacity",
+        ],
+        "capacity" => &[
+            "q",
+            "pose",
+            "elbow",
+            "seed_q",
+            "rad",
+            "direction",
+            "frame",
+            "payload",
+        ],
+        _ => &[],
+    }
+}
+
+impl Params {
+    /// The names of the parameters that are set.
+    pub fn given(&self) -> Vec<&'static str> {
+        let set = [
+            ("q", self.q.is_some()),
+            ("pose", self.pose.is_some()),
+            ("tau", self.tau.is_some()),
+            ("force", self.force.is_some()),
+            ("frame", self.frame.is_some()),
+            ("payload", self.payload.is_some()),
+            ("no_gravity", self.no_gravity.is_some()),
+            ("pinv", self.pinv.is_some()),
+            ("elbow", self.elbow.is_some()),
+            ("seed_q", self.seed_q.is_some()),
+            ("rad", self.rad.is_some()),
+            ("strict", self.strict.is_some()),
+            ("direction", self.direction.is_some()),
+            ("vary", self.vary.is_some()),
+            ("points", self.points.is_some()),
+            ("capacity", self.capacity.is_some()),
+        ];
+        set.into_iter().filter(|(_, on)| *on).map(|(n, _)| n).collect()
+    }
+}
+
+impl Entry {
+    /// The entry's one command and its parameters; `at` names the entry in messages.
+    pub fn command(&self, at: &str) -> Result<(&'static str, &Params)> {
+        let all: [(&'static str, &Option<Params>); 9] = [
+            ("torques", &self.torques),
+            ("wrench", &self.wrench),
+            ("estimate-mass", &self.estimate_mass),
+            ("jacobian", &self.jacobian),
+            ("fk", &self.fk),
+            ("ik", &self.ik),
+            ("sweep", &self.sweep),
+            ("capacity", &self.capacity),
+            ("ellipsoid", &self.ellipsoid),
+        ];
+        let named: Vec<(&'static str, &Params)> = all
+            .iter()
+            .filter_map(|(n, p)| p.as_ref().map(|p| (*n, p)))
+            .collect();
+        let (command, params) = match named.as_slice() {
+            [one] => *one,
+            [] => {
+                return Err(Error::input(format!(
+                    "{at}: names no command (one of torques, wrench, estimate-mass, jacobian, fk, ik, sweep, capacity, ellipsoid)"
+                )))
+            }
+            many => {
+                let names: Vec<&str> = many.iter().map(|(n, _)| *n).collect();
+                return Err(Error::input(format!("{at}: names {} commands ({}); an entry runs one", many.len(), names.join(", "))));
+            }
+        };
+        let ok = allowed(command);
+        if let Some(bad) = params.given().into_iter().find(|g| !ok.contains(g)) {
+            return Err(Error::input(format!(
+                "{at}: {command} takes no `{bad}` (it takes: {})",
+                ok.join(", ")
+            )));
+        }
+        if command == "sweep" {
+            match &params.vary {
+                Some(v) if v.len() == 1 => {}
+                Some(_) => return Err(Error::input(format!("{at}: a sweep varies exactly one name"))),
+                None => {
+                    return Err(Error::input(format!(
+                        "{at}: a sweep needs `vary`, e.g. vary: {{x: [0.2, 1.1, 0.01]}}"
+                    )))
+                }
+            }
+            if self.output.is_none() {
+                return Err(Error::input(format!(
+                    "{at}: a sweep in a spec needs `output:` (a CSV or JSON file for its rows)"
+                )));
+            }
+        } else if self.output.is_some() || self.plot.is_some() {
+            return Err(Error::input(format!(
+                "{at}: `output` and `plot` belong to sweeps"
+            )));
+        }
+        if self.expect.is_some() && matches!(command, "sweep" | "ik" | "jacobian" | "ellipsoid") {
+            return Err(Error::input(format!(
+                "{at}: {command} gives no single flat result to check: `expect` works with torques, wrench, estimate-mass, fk and capacity"
+            )));
+        }
+        Ok((command, params))
+    }
+}
+
+/// Parses a spec; `source` names the file in messages.
+pub fn parse(text: &str, source: &str) -> Result<Spec> {
+    let spec: Spec = super::yaml::deserialize(text, source)?;
+    if spec.queries.is_empty() {
+        return Err(Error::input(format!("{source}: `queries` is empty")));
+    }
+    Ok(spec)
+}
+
+/// The line of the entry called `name` in the spec text (1-based), for messages about it.
+pub fn entry_line(text: &str, name: &str) -> Option<usize> {
+    text.lines()
+        .position(|l| {
+            let l = l.trim_start().trim_start_matches('-').trim_start();
+            l.strip_prefix("name:").is_some_and(|rest| {
+                let v = rest.trim();
+                v == name || v.trim_matches('"') == name || v.trim_matches('\'') == name
+            })
+        })
+        .map(|i| i + 1)
+}

@@ -1,0 +1,150 @@
+//! `statics run`: the chapter 6 problem set passes and writes both figures; each entry gives
+//! what its command line gives; wrong answers and bad specs are reported with their lines.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use assert_cmd::cargo::cargo_bin;
+use std::path::Path;
+use std::process::Command;
+
+fn statics(args: &[&str], cwd: &Path) -> (i32, String, String) {
+    let out = Command::new(cargo_bin("statics"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+/// A copy of examples/chapter6.yaml in a fresh folder, so that its figures land there.
+fn chapter6() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/chapter6.yaml"))
+        .unwrap();
+    std::fs::write(dir.path().join("chapter6.yaml"), spec).unwrap();
+    dir
+}
+
+#[test]
+fn chapter6_passes_and_writes_both_figures() {
+    let dir = chapter6();
+    let (code, out, err) = statics(&["run", "chapter6.yaml"], dir.path());
+    assert_eq!(code, 0, "{out}\n{err}");
+    assert!(
+        out.trim_end()
+            .ends_with("8 of 8 entries ran and passed their checks"),
+        "{out}"
+    );
+    for f in ["fig6-2.csv", "fig6-2.svg", "fig6-3.csv", "fig6-3.svg"] {
+        assert!(dir.path().join(f).exists(), "{f} not written");
+    }
+    let fig = std::fs::read_to_string(dir.path().join("fig6-2.csv")).unwrap();
+    assert_eq!(fig.lines().count(), 92);
+}
+
+/// One code path: every entry's result equals what its printed command line gives.
+#[test]
+fn every_entry_matches_its_command_line_twin() {
+    let dir = chapter6();
+    let (code, json, err) = statics(&["run", "chapter6.yaml", "--format", "json"], dir.path());
+    assert_eq!(code, 0, "{err}");
+    let results: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let (_, commands, _) = statics(&["run", "chapter6.yaml", "--commands"], dir.path());
+    let lines: Vec<&str> = commands.lines().collect();
+    assert_eq!(lines.len(), results.as_array().unwrap().len());
+    for (line, entry) in lines.iter().zip(results.as_array().unwrap()) {
+        let words: Vec<&str> = line.split_whitespace().skip(1).collect();
+        if words[0] == "sweep" {
+            continue;
+        }
+        let mut args = words.clone();
+        args.extend(["--format", "json"]);
+        let (code, out, err) = statics(&args, dir.path());
+        assert_eq!(code, 0, "{line}: {err}");
+        let direct: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(direct, entry["result"], "{line}");
+    }
+}
+
+fn spec_error(text: &str) -> (i32, String, String) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("s.yaml"), text).unwrap();
+    statics(&["run", "s.yaml"], dir.path())
+}
+
+#[test]
+fn a_wrong_expectation_fails_and_shows_both_values() {
+    let (code, out, err) = spec_error(
+        "robot: vertical-2r\nqueries:\n  - name: wrong on purpose\n    torques: {q: [60, -90]}\n    expect: {tau1: 500, tol: 0.01}\n",
+    );
+    assert_eq!(code, 1);
+    assert!(
+        out.contains("| tau1  |    500.0 | 562.314184222507 |    62.3142 |   FAIL |"),
+        "{out}"
+    );
+    assert_eq!(err, "error: 1 of 1 entries failed: 'wrong on purpose'\n");
+}
+
+#[test]
+fn bad_specs_name_the_entry_and_line() {
+    let cases = [
+        ("robot: planar-3r\nqueries:\n  - name: a\n    torques: {q: [1, 2, 3], colour: red}\n", "s.yaml:4:", "unknown field `colour`"),
+        ("robot: r2d2\nqueries:\n  - name: a\n    torques: {q: [1, 2, 3]}\n", "s.yaml:3: entry 'a'", "no built-in robot or file named"),
+        (
+            "robot: planar-3r\nqueries:\n  - name: two\n    torques: {q: [1, 2, 3]}\n    fk: {q: [1, 2, 3]}\n",
+            "s.yaml:3: entry 'two'",
+            "names 2 commands (torques, fk)",
+        ),
+        ("robot: planar-3r\nqueries:\n  - name: none\n", "s.yaml:3: entry 'none'", "names no command"),
+        (
+            "robot: planar-3r\nqueries:\n  - name: s\n    sweep: {pose: {y: 0, phi: 0}}\n    output: o.csv\n",
+            "s.yaml:3: entry 's'",
+            "a sweep needs `vary`",
+        ),
+        (
+            "robot: planar-3r\nqueries:\n  - name: e\n    torques: {q: [1, 2, 3]}\n    expect: {tau4: 1}\n",
+            "s.yaml:3: entry 'e'",
+            "`expect` names `tau4`, which torques does not produce here",
+        ),
+        ("robot: planar-3r\nqueries:\n  - name: t\n    fk: {q: [1, 2, 3], tau: [1, 2, 3]}\n", "s.yaml:3: entry 't'", "fk takes no `tau`"),
+    ];
+    for (text, at, want) in cases {
+        let (code, out, err) = spec_error(text);
+        assert_eq!(code, 1, "{text}");
+        let all = format!("{out}{err}");
+        assert!(all.contains(at) && all.contains(want), "{text}\n---\n{all}");
+    }
+    let (code, _, err) = spec_error("robot: planar-3r\nqueries: []\n");
+    assert_eq!(code, 1);
+    assert!(err.contains("`queries` is empty"), "{err}");
+}
+
+#[test]
+fn only_runs_one_entry() {
+    let dir = chapter6();
+    let (code, out, _) = statics(
+        &[
+            "run",
+            "chapter6.yaml",
+            "--only",
+            "the pin's position",
+            "--format",
+            "csv",
+        ],
+        dir.path(),
+    );
+    assert_eq!(code, 0);
+    assert!(
+        out.starts_with("name,command,field,value,expected,difference,pass\n"),
+        "{out}"
+    );
+    assert!(out.contains("the pin's position,fk,x,"), "{out}");
+    assert!(!dir.path().join("fig6-2.csv").exists());
+    let (code, _, err) = statics(&["run", "chapter6.yaml", "--only", "nope"], dir.path());
+    assert_eq!(code, 1);
+    assert!(err.contains("no entry named 'nope'"));
+}
