@@ -616,3 +616,20 @@ fn ik_lists_both_elbows_in_every_format() {
         "{q2:?}"
     );
 }
+
+/// Near a singularity the wrench is still computed but comes with a warning and the
+/// condition number, rather than silently huge numbers.
+#[test]
+fn near_singular_wrench_warns_with_the_condition_number() {
+    let out = run_line("wrench --robot vertical-2r --q 60,0.00001 --tau 100,50 --format json");
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stderr
+            .starts_with("warning: the Jacobian is near-singular here (condition number ")
+            && out
+                .stderr
+                .contains("small torque errors give large wrench errors"),
+        "{}",
+        out.stderr
+    );
+}
