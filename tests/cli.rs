@@ -3,57 +3,13 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use assert_cmd::Command;
 use std::io::Write;
 
 const Q_A: &str = "61.9974,-105.0701,-46.9273";
 
-fn statics() -> Command {
-    Command::cargo_bin("statics").unwrap()
-}
+mod common;
+use common::{field, json, json_line, line, run, run_line};
 
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Out {
-    let out = statics().args(args).output().unwrap();
-    Out {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = run(args);
-    assert_eq!(out.code, 0, "{args:?}: {}", out.stderr);
-    serde_json::from_str(&out.stdout).unwrap()
-}
-
-/// The words of a command line without quoting (every argument free of spaces).
-fn line(cmd: &str) -> Vec<&str> {
-    cmd.split_whitespace().collect()
-}
-
-/// `run` for a command line without quoting (every argument free of spaces).
-fn run_line(line: &str) -> Out {
-    run(&line.split_whitespace().collect::<Vec<_>>())
-}
-
-fn json_line(line: &str) -> serde_json::Value {
-    json(&line.split_whitespace().collect::<Vec<_>>())
-}
-
-fn field(v: &serde_json::Value, name: &str) -> f64 {
-    v[name]
-        .as_f64()
-        .unwrap_or_else(|| panic!("no numeric field {name} in {v}"))
-}
-
-/// Runs a failing command and returns its single stderr line.
 fn error_line(args: &[&str], code: i32) -> String {
     let out = run(args);
     assert_eq!(

@@ -3,48 +3,13 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use assert_cmd::Command;
-
 const P3: &str = "tests/data/planar-3r-limits.yaml";
 const V2: &str = "tests/data/vertical-2r-limits.yaml";
 const Q_A: &str = "61.9974,-105.0701,-46.9273";
 
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
+mod common;
+use common::{field as f, json_line, run, run_line};
 
-fn run(args: &[&str]) -> Out {
-    let out = Command::cargo_bin("statics")
-        .unwrap()
-        .args(args)
-        .output()
-        .unwrap();
-    Out {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
-
-fn run_line(line: &str) -> Out {
-    run(&line.split_whitespace().collect::<Vec<_>>())
-}
-
-fn json_line(line: &str) -> serde_json::Value {
-    let out = run_line(line);
-    assert_eq!(out.code, 0, "{line}: {}", out.stderr);
-    serde_json::from_str(&out.stdout).unwrap()
-}
-
-fn f(v: &serde_json::Value, k: &str) -> f64 {
-    v[k].as_f64().unwrap_or_else(|| panic!("no {k} in {v}"))
-}
-
-/// Example A's pose: link 3 points straight down onto the pin at (0.6, 0), so joint 3 sits
-/// at (0.6, 0.1) and joint 2 at 0.5 (cos q1, sin q1). A push along d needs
-/// tau_i = (z x (p - o_i)) . d per newton, and the capacity is min_i tau_max_i / |tau_i|.
 #[test]
 fn capacity_at_example_a_matches_hand_derivation() {
     let q1 = 61.9974_f64.to_radians();

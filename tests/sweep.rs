@@ -4,33 +4,11 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use assert_cmd::Command;
 use std::path::Path;
 
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
+mod common;
+use common::{run, run_line};
 
-fn run(args: &[&str]) -> Out {
-    let out = Command::cargo_bin("statics")
-        .unwrap()
-        .args(args)
-        .output()
-        .unwrap();
-    Out {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
-
-fn run_line(line: &str) -> Out {
-    run(&line.split_whitespace().collect::<Vec<_>>())
-}
-
-/// CSV text to (header, rows of numbers).
 fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text.lines();
     let header = lines.next().unwrap().split(',').map(String::from).collect();

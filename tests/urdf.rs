@@ -4,7 +4,6 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use assert_cmd::Command;
 use statics::algo::statics::{joint_torques, wrench_from_torques, Load};
 use statics::algo::{fk::forward_kinematics, jacobian::tool_jacobian, linalg::condition_number};
 use statics::load::{resolve, ChainChoice};
@@ -12,34 +11,8 @@ use statics::model::{Frame, Robot, Workspace};
 
 const ARM: &str = "tests/data/urdf/arm.urdf";
 
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run_line(line: &str) -> Out {
-    let out = Command::cargo_bin("statics")
-        .unwrap()
-        .args(line.split_whitespace())
-        .output()
-        .unwrap();
-    Out {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
-
-fn json_line(line: &str) -> serde_json::Value {
-    let out = run_line(line);
-    assert_eq!(out.code, 0, "{line}: {}", out.stderr);
-    serde_json::from_str(&out.stdout).unwrap()
-}
-
-fn f(v: &serde_json::Value, k: &str) -> f64 {
-    v[k].as_f64().unwrap_or_else(|| panic!("no {k} in {v}"))
-}
+mod common;
+use common::{field as f, json_line, run_line};
 
 fn load(spec: &str) -> Robot {
     resolve(spec, &ChainChoice::default()).unwrap().robot

@@ -1,0 +1,52 @@
+//! Helpers shared by the tests that run the binary: run a command line, read its JSON.
+
+#![allow(dead_code, clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use assert_cmd::Command;
+
+/// What a run of the binary gave.
+pub struct Out {
+    pub code: i32,
+    pub stdout: String,
+    pub stderr: String,
+}
+
+pub fn run(args: &[&str]) -> Out {
+    let out = Command::cargo_bin("statics")
+        .unwrap()
+        .args(args)
+        .output()
+        .unwrap();
+    Out {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8(out.stdout).unwrap(),
+        stderr: String::from_utf8(out.stderr).unwrap(),
+    }
+}
+
+/// The words of a command line without quoting (every argument free of spaces).
+pub fn line(cmd: &str) -> Vec<&str> {
+    cmd.split_whitespace().collect()
+}
+
+pub fn run_line(cmd: &str) -> Out {
+    run(&line(cmd))
+}
+
+/// Runs a command that must succeed and parses its stdout as JSON.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let out = run(args);
+    assert_eq!(out.code, 0, "{args:?}: {}", out.stderr);
+    serde_json::from_str(&out.stdout).unwrap()
+}
+
+pub fn json_line(cmd: &str) -> serde_json::Value {
+    json(&line(cmd))
+}
+
+/// A numeric field of a JSON object.
+pub fn field(v: &serde_json::Value, name: &str) -> f64 {
+    v[name]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no numeric field {name} in {v}"))
+}
