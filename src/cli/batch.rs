@@ -362,6 +362,29 @@ impl<W: Write> Sink<W> {
     }
 }
 
+/// [`run`] for a command with the shared joint arguments: their --q or --pose (if any)
+/// applies to rows without joint columns, and their IK settings to pose rows.
+pub fn run_with(
+    robot: &Robot,
+    job: &Job,
+    input: &str,
+    joints: &super::JointArgs,
+    format: Format,
+    strict: bool,
+) -> Result<String> {
+    let fixed = joints.fixed(robot)?;
+    run(
+        robot,
+        job,
+        input,
+        joints.ik.rad,
+        joints.ik.options(robot)?,
+        fixed,
+        format,
+        strict,
+    )
+}
+
 /// Runs `job` for every row of `input` (a path, or `-` for stdin). Exit status: Ok when
 /// every row succeeded; `Error::RowsFailed` (exit 3) when some did; with `strict`, the first
 /// bad row is an error (exit 1) and nothing more is written.

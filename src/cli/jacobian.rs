@@ -31,14 +31,11 @@ pub fn run(args: &JacobianArgs) -> Result<String> {
         let job = super::batch::Job::Jacobian {
             frame: Frame::from(args.frame),
         };
-        let fixed = args.joints.fixed(&robot)?;
-        return super::batch::run(
+        return super::batch::run_with(
             &robot,
             &job,
             input,
-            args.joints.ik.rad,
-            args.joints.ik.options(&robot)?,
-            fixed,
+            &args.joints,
             args.output.batch_format(),
             args.strict,
         );

@@ -268,6 +268,44 @@ impl JointArgs {
     }
 }
 
+/// What loads the arm: the tool's wrench, the axes it is given in, gravity and a payload.
+#[derive(Debug, Args)]
+pub struct LoadingArgs {
+    /// Wrench the tool exerts on its environment, as name=value pairs from the robot's task
+    /// space (fx fy fz in N, mx my mz in N m about the tool point); unnamed components are 0
+    #[arg(long, value_name = "fx=..,mz=..", allow_hyphen_values = true)]
+    pub force: Option<String>,
+    /// Axes the wrench is given in
+    #[arg(long, value_enum, default_value_t = FrameArg::World)]
+    pub frame: FrameArg,
+    /// Mass of an object held at the tool point, kg (adds its weight to G)
+    #[arg(
+        long,
+        value_name = "KG",
+        allow_hyphen_values = true,
+        conflicts_with = "no_gravity"
+    )]
+    pub payload: Option<String>,
+    /// Leave out gravity: tau = J^T F only
+    #[arg(long)]
+    pub no_gravity: bool,
+}
+
+impl LoadingArgs {
+    /// The wrench in the robot's task-space order.
+    pub fn wrench(&self, robot: &Robot) -> Result<Vec<f64>> {
+        values::wrench("--force", robot, self.force.as_deref())
+    }
+
+    /// Gravity and payload.
+    pub fn load(&self) -> Result<statics::algo::statics::Load> {
+        Ok(statics::algo::statics::Load {
+            gravity: !self.no_gravity,
+            payload: values::payload(self.payload.as_deref())?,
+        })
+    }
+}
+
 #[derive(Debug, Args)]
 pub struct OutputArgs {
     /// Output format

@@ -1,7 +1,7 @@
 //! `statics sweep`: torques across a range of poses (inverse kinematics at every point,
 //! each seeded from the last) or of one joint's values, streamed as rows, optionally plotted.
 
-use super::{warn, Format, FrameArg, IkArgs, RobotArg};
+use super::{warn, Format, IkArgs, LoadingArgs, RobotArg};
 use crate::report::atomic::{AtomicFile, BUFFER_BYTES};
 use crate::report::plot::Plot;
 use crate::report::stream::{RowFormat, RowWriter};
@@ -36,23 +36,8 @@ pub struct SweepArgs {
     q: Option<String>,
     #[command(flatten)]
     ik: IkArgs,
-    /// Wrench the tool exerts on its environment at every point (see `statics torques`)
-    #[arg(long, value_name = "fx=..,mz=..", allow_hyphen_values = true)]
-    force: Option<String>,
-    /// Axes the wrench is given in
-    #[arg(long, value_enum, default_value_t = FrameArg::World)]
-    frame: FrameArg,
-    /// Mass of an object held at the tool point, kg
-    #[arg(
-        long,
-        value_name = "KG",
-        allow_hyphen_values = true,
-        conflicts_with = "no_gravity"
-    )]
-    payload: Option<String>,
-    /// Leave out gravity
-    #[arg(long)]
-    no_gravity: bool,
+    #[command(flatten)]
+    loading: LoadingArgs,
     /// Output format [default: from the -o file's extension (.csv, .json), else table]
     #[arg(long, value_enum)]
     format: Option<Format>,
@@ -394,13 +379,9 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     let range = SweepRange::parse(&args.vary, args.points)?;
     let swept = swept(args, &robot, &range.name)?;
     let rad = args.ik.rad;
-    let f = values::wrench("--force", &robot, args.force.as_deref())?;
-    let payload = values::payload(args.payload.as_deref())?;
-    let load = Load {
-        gravity: !args.no_gravity,
-        payload,
-    };
-    let frame = Frame::from(args.frame);
+    let f = args.loading.wrench(&robot)?;
+    let load = args.loading.load()?;
+    let frame = Frame::from(args.loading.frame);
     let opts = args.ik.options(&robot)?;
     let n = robot.dof();
 

@@ -1,9 +1,9 @@
 //! `statics torques`: tau = J^T F + G(q).
 
-use super::{render, tuple, FrameArg, JointArgs, JointValues, OutputArgs, RobotArg};
+use super::{render, tuple, JointArgs, JointValues, LoadingArgs, OutputArgs, RobotArg};
 use crate::report::{table, Record};
 use clap::Args;
-use statics::algo::statics::{joint_torques, Load};
+use statics::algo::statics::joint_torques;
 use statics::input::values;
 use statics::model::{Frame, Robot, Workspace};
 use statics::{Error, Result};
@@ -14,24 +14,8 @@ pub struct TorquesArgs {
     robot: RobotArg,
     #[command(flatten)]
     joints: JointArgs,
-    /// Wrench the tool exerts on its environment, as name=value pairs from the robot's task
-    /// space (fx fy fz in N, mx my mz in N m about the tool point); unnamed components are 0
-    #[arg(long, value_name = "fx=..,mz=..", allow_hyphen_values = true)]
-    force: Option<String>,
-    /// Axes the wrench is given in
-    #[arg(long, value_enum, default_value_t = FrameArg::World)]
-    frame: FrameArg,
-    /// Mass of an object held at the tool point, kg (adds its weight to G)
-    #[arg(
-        long,
-        value_name = "KG",
-        allow_hyphen_values = true,
-        conflicts_with = "no_gravity"
-    )]
-    payload: Option<String>,
-    /// Leave out gravity: tau = J^T F only
-    #[arg(long)]
-    no_gravity: bool,
+    #[command(flatten)]
+    loading: LoadingArgs,
     /// Exit 1 when a joint needs more than its tau_max (instead of a warning)
     #[arg(long)]
     strict: bool,
@@ -43,21 +27,15 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     let robot = args.robot.load()?;
     if let Some(input) = &args.joints.input {
         let job = super::batch::Job::Torques {
-            force: values::wrench("--force", &robot, args.force.as_deref())?,
-            frame: Frame::from(args.frame),
-            load: Load {
-                gravity: !args.no_gravity,
-                payload: values::payload(args.payload.as_deref())?,
-            },
+            force: args.loading.wrench(&robot)?,
+            frame: Frame::from(args.loading.frame),
+            load: args.loading.load()?,
         };
-        let fixed = args.joints.fixed(&robot)?;
-        return super::batch::run(
+        return super::batch::run_with(
             &robot,
             &job,
             input,
-            args.joints.ik.rad,
-            args.joints.ik.options(&robot)?,
-            fixed,
+            &args.joints,
             args.output.batch_format(),
             args.strict,
         );
@@ -66,13 +44,10 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
         user: q_user,
         internal: q,
     } = args.joints.resolve(&robot)?;
-    let f = values::wrench("--force", &robot, args.force.as_deref())?;
-    let payload = values::payload(args.payload.as_deref())?;
-    let frame = Frame::from(args.frame);
-    let load = Load {
-        gravity: !args.no_gravity,
-        payload,
-    };
+    let f = args.loading.wrench(&robot)?;
+    let load = args.loading.load()?;
+    let payload = load.payload;
+    let frame = Frame::from(args.loading.frame);
     let mut ws = Workspace::new(&robot);
     let tau = joint_torques(&robot, &mut ws, &q, &f, frame, load).clone();
 

@@ -111,14 +111,11 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
             },
             pinv: args.measured.pinv,
         };
-        let fixed = args.joints.fixed(&robot)?;
-        return super::batch::run(
+        return super::batch::run_with(
             &robot,
             &job,
             input,
-            args.joints.ik.rad,
-            args.joints.ik.options(&robot)?,
-            fixed,
+            &args.joints,
             args.output.batch_format(),
             args.strict,
         );
