@@ -9,27 +9,8 @@ use statics::algo::ik::{self, Elbow, IkOptions, IkWorkspace};
 use statics::load::builtin;
 use statics::model::{Robot, Workspace};
 
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn q(&mut self, robot: &Robot) -> Vec<f64> {
-        robot
-            .joints
-            .iter()
-            .map(|j| {
-                let (lo, hi) = j.limits.unwrap_or((-3.0, 3.0));
-                lo + (hi - lo) * self.next()
-            })
-            .collect()
-    }
-}
+mod common;
+use common::Rng;
 
 /// Task-space agreement of two poses: position to 1e-9 m, orientation to 1e-9 rad, on the
 /// robot's task components.

@@ -13,36 +13,8 @@ use statics::algo::statics::{joint_torques, wrench_from_torques, Load};
 use statics::load::builtin;
 use statics::model::{Frame, Robot, Workspace};
 
-/// A small deterministic generator (xorshift64*), so failures reproduce.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-
-    /// A configuration inside the joint limits (or +-pi / [0, 1] m where none are given).
-    fn q(&mut self, robot: &Robot) -> Vec<f64> {
-        robot
-            .joints
-            .iter()
-            .map(|j| {
-                let (lo, hi) = j.limits.unwrap_or(match j.kind {
-                    statics::model::JointKind::Revolute => (-3.1, 3.1),
-                    statics::model::JointKind::Prismatic => (0.0, 1.0),
-                });
-                self.range(lo, hi)
-            })
-            .collect()
-    }
-}
+mod common;
+use common::Rng;
 
 fn tool_pose(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> (Vector3<f64>, UnitQuaternion<f64>) {
     let t = *forward_kinematics(robot, ws, q);

@@ -50,3 +50,34 @@ pub fn field(v: &serde_json::Value, name: &str) -> f64 {
         .as_f64()
         .unwrap_or_else(|| panic!("no numeric field {name} in {v}"))
 }
+
+/// A small deterministic generator (xorshift64*), so failures reproduce.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+
+    /// A configuration inside the joint limits (or +-3.1 rad / [0, 1] m where none are given).
+    pub fn q(&mut self, robot: &statics::model::Robot) -> Vec<f64> {
+        robot
+            .joints
+            .iter()
+            .map(|j| {
+                let (lo, hi) = j.limits.unwrap_or(match j.kind {
+                    statics::model::JointKind::Revolute => (-3.1, 3.1),
+                    statics::model::JointKind::Prismatic => (0.0, 1.0),
+                });
+                self.range(lo, hi)
+            })
+            .collect()
+    }
+}
