@@ -1,7 +1,7 @@
 //! Forward kinematics of the chain and the tool frame.
 
 use crate::model::{JointKind, Robot, Workspace};
-use nalgebra::{Isometry3, Translation3, UnitQuaternion};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// `T_i = T_{i-1} placement_i motion_i(q_i)` with `T_0 = base`, then `T_tool = T_n tool`.
 /// Fills the joint frames, world axes and centre-of-mass positions of `ws` and returns the
@@ -11,11 +11,44 @@ pub fn forward_kinematics<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -
     debug_assert_eq!(q.len(), robot.dof());
     let mut t = robot.base;
     for (i, (joint, &qi)) in robot.joints.iter().zip(q).enumerate() {
-        let before = t * joint.placement;
-        let axis = before.rotation * joint.axis.into_inner();
+        // Most placements are pure translations (planar links, DH links without twist) and
+        // most axes are z: those cases skip the products with identity and zero entries.
+        let pr = &joint.placement.rotation;
+        let before = if pr.w == 1.0 && pr.i == 0.0 && pr.j == 0.0 && pr.k == 0.0 {
+            Isometry3::from_parts(
+                Translation3::from(t.translation.vector + t.rotation * joint.placement.translation.vector),
+                t.rotation,
+            )
+        } else {
+            t * joint.placement
+        };
+        let a = joint.axis.into_inner();
+        let about_z = a.x == 0.0 && a.y == 0.0 && a.z == 1.0;
+        let r = before.rotation.quaternion();
+        let axis = if about_z {
+            // Third column of the rotation matrix of r.
+            Vector3::new(
+                2.0 * (r.i * r.k + r.w * r.j),
+                2.0 * (r.j * r.k - r.w * r.i),
+                1.0 - 2.0 * (r.i * r.i + r.j * r.j),
+            )
+        } else {
+            before.rotation * a
+        };
         // The motion has no translation (revolute) or no rotation (prismatic): composing it
         // by hand skips the multiplications by zero of a general product.
         t = match joint.kind {
+            JointKind::Revolute if about_z => {
+                let (s, c) = (0.5 * qi).sin_cos();
+                // r * (c, 0, 0, s)
+                let q = Quaternion::new(
+                    r.w * c - r.k * s,
+                    r.i * c + r.j * s,
+                    r.j * c - r.i * s,
+                    r.k * c + r.w * s,
+                );
+                Isometry3::from_parts(before.translation, UnitQuaternion::new_unchecked(q))
+            }
             JointKind::Revolute => Isometry3::from_parts(
                 before.translation,
                 before.rotation * UnitQuaternion::from_axis_angle(&joint.axis, qi),
