@@ -375,3 +375,20 @@ fn long_sweeps_are_ordered_deterministic_and_format_independent() {
         }
     }
 }
+
+/// A numerical-IK sweep longer than one chunk (8,192 points) stays on one branch across the
+/// chunk boundaries: one evaluator carries the seed from point to point throughout.
+#[test]
+fn long_numerical_sweeps_stay_on_one_branch() {
+    let out = run_line(
+        "sweep --robot puma560 --vary z=0.1:0.4 --points 20000 --pose x=0.45,y=0.15,roll=0,pitch=90,yaw=0 --format csv",
+    );
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let (_, rows) = csv(&out.stdout);
+    assert_eq!(rows.len(), 20000);
+    for (k, w) in rows.windows(2).enumerate() {
+        for (j, (a, b)) in w[0].iter().zip(&w[1]).enumerate().take(7).skip(1) {
+            assert!((b - a).abs() < 0.1, "row {k}: joint {j} jumps from {a} to {b}");
+        }
+    }
+}

@@ -487,7 +487,9 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     } else {
         rayon::current_num_threads().max(1)
     };
-    let mut chunks: Vec<Chunk> = (0..threads * 2)
+    // A sequential sweep keeps one evaluator, so that its IK seed carries across chunks.
+    let slots = if sequential { 1 } else { threads * 2 };
+    let mut chunks: Vec<Chunk> = (0..slots)
         .map(|_| Chunk {
             eval: Evaluator::new(&plan, &opts),
             start: 0,
