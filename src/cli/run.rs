@@ -27,9 +27,6 @@ pub struct RunArgs {
     commands: bool,
 }
 
-/// Commands whose flags include --frame.
-const TAKES_FRAME: [&str; 6] = ["torques", "wrench", "jacobian", "sweep", "capacity", "ellipsoid"];
-
 fn list(v: &[f64]) -> String {
     v.iter().map(|x| number(*x)).collect::<Vec<_>>().join(",")
 }
@@ -89,7 +86,8 @@ fn command_line(
     flag("payload", p.payload.map(number));
     flag("seed-q", p.seed_q.as_deref().map(list));
     let frame = p.frame.clone().or(entry.frame.clone()).or(spec.frame.clone());
-    if TAKES_FRAME.contains(&command) {
+    // The spec's default frame goes to the commands that take one.
+    if spec::allowed(command).contains(&"frame") {
         flag("frame", frame);
     }
     // Every command here takes --elbow; it only matters for poses.

@@ -101,9 +101,8 @@ pub struct Params {
     pub capacity: Option<BTreeMap<String, f64>>,
 }
 
-/// The parameters each command takes.
-fn allowed(command: &str) -> &'static [&'static str] {
-    const POSE: [&str; 5] = ["q", "pose", "elbow", "seed_q", "rad"];
+/// The parameters each command takes (its flags, `seed_q` for `--seed-q`).
+pub fn allowed(command: &str) -> &'static [&'static str] {
     match command {
         "torques" => &[
             "q",
@@ -130,7 +129,7 @@ fn allowed(command: &str) -> &'static [&'static str] {
         ],
         "estimate-mass" => &["q", "pose", "elbow", "rad", "tau", "pinv"],
         "jacobian" | "ellipsoid" => &["q", "pose", "elbow", "seed_q", "rad", "frame"],
-        "fk" => &POSE,
+        "fk" => &["q", "pose", "elbow", "seed_q", "rad"],
         "ik" => &["pose", "elbow", "seed_q", "rad"],
         "sweep" => &[
             "vary",
