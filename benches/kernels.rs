@@ -8,7 +8,7 @@ use statics::algo::fk::forward_kinematics;
 use statics::algo::gravity::gravity_torques;
 use statics::algo::ik::{self, IkOptions, IkWorkspace};
 use statics::algo::jacobian::tool_jacobian;
-use statics::algo::statics::{joint_torques, Load};
+use statics::algo::torques::{joint_torques, Load};
 use statics::load::{builtin, yaml};
 use statics::model::{Frame, Robot, Workspace};
 
@@ -41,18 +41,18 @@ fn kernels(c: &mut Criterion) {
         let f: Vec<f64> = (0..robot.task_space.len()).map(|i| 1.0 + i as f64).collect();
         let name = robot.name.clone();
         c.bench_function(&format!("{name}/fk"), |b| {
-            b.iter(|| *forward_kinematics(&robot, &mut ws, black_box(&q)))
+            b.iter(|| *forward_kinematics(&robot, &mut ws, black_box(&q)).unwrap())
         });
         c.bench_function(&format!("{name}/jacobian"), |b| {
             b.iter(|| {
-                forward_kinematics(&robot, &mut ws, black_box(&q));
+                forward_kinematics(&robot, &mut ws, black_box(&q)).unwrap();
                 tool_jacobian(&robot, &mut ws, Frame::World);
                 ws.task_jacobian[(0, 0)]
             })
         });
         c.bench_function(&format!("{name}/gravity"), |b| {
             b.iter(|| {
-                forward_kinematics(&robot, &mut ws, black_box(&q));
+                forward_kinematics(&robot, &mut ws, black_box(&q)).unwrap();
                 gravity_torques(&robot, &mut ws, 0.0);
                 ws.gravity[0]
             })
@@ -66,14 +66,15 @@ fn kernels(c: &mut Criterion) {
                     black_box(&f),
                     Frame::World,
                     Load::default(),
-                )[0]
+                )
+                .unwrap()[0]
             })
         });
     }
     let planar = builtin::load("planar-3r").unwrap();
     let mut ws = Workspace::new(&planar);
     let mut iws = IkWorkspace::new(&planar);
-    let target = *forward_kinematics(&planar, &mut ws, &[0.4, -0.9, 0.2]);
+    let target = *forward_kinematics(&planar, &mut ws, &[0.4, -0.9, 0.2]).unwrap();
     let mut q = vec![0.0; 3];
     c.bench_function("planar-3r/ik_closed_form", |b| {
         b.iter(|| {
@@ -93,7 +94,7 @@ fn kernels(c: &mut Criterion) {
     let mut ws = Workspace::new(&puma);
     let mut iws = IkWorkspace::new(&puma);
     let q0 = [0.2, 0.7, -1.2, 0.3, 0.5, -0.4];
-    let target = *forward_kinematics(&puma, &mut ws, &q0);
+    let target = *forward_kinematics(&puma, &mut ws, &q0).unwrap();
     let opts = IkOptions {
         seed: Some(q0.iter().map(|v| v + 0.005).collect()),
         tolerance: 1e-6,

@@ -1,66 +1,151 @@
-//! The library's error type: every failure a user can cause, with the offending value.
+//! The library's error type: every failure a caller can cause, with the offending value.
+//! Messages speak of the library's terms (the pseudo-inverse, the tool link); the command
+//! line adds its own flag names where it reports them.
 
 use thiserror::Error;
 
+/// `Result` with the library's [`enum@Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
+/// What went wrong, with the values involved.
 #[derive(Debug, Error)]
+#[non_exhaustive]
 pub enum Error {
     /// A robot description that parses but does not describe a valid robot.
     #[error("{source_name}: {message}")]
-    Model { source_name: String, message: String },
+    Model {
+        /// The file or built-in robot.
+        source_name: String,
+        /// What is wrong with it.
+        message: String,
+    },
 
-    /// A description file that cannot be read or parsed; `location` is `file:line:column`.
+    /// A description file that cannot be read or parsed.
     #[error("{location}: {message}")]
-    Parse { location: String, message: String },
+    Parse {
+        /// `file:line:column`.
+        location: String,
+        /// What is wrong there.
+        message: String,
+    },
 
+    /// A file that cannot be read.
     #[error("cannot read {path}: {reason}")]
-    Io { path: String, reason: String },
+    Io {
+        /// The file.
+        path: String,
+        /// Why, in words.
+        reason: String,
+        /// The operating system's error, where there is one.
+        #[source]
+        source: Option<std::io::Error>,
+    },
 
+    /// A file (or stdout) that cannot be written.
     #[error("cannot write {path}: {reason}")]
-    Write { path: String, reason: String },
+    Write {
+        /// The file, or `stdout`.
+        path: String,
+        /// Why, in words.
+        reason: String,
+        /// The operating system's error, where there is one.
+        #[source]
+        source: Option<std::io::Error>,
+    },
 
+    /// A robot name that is neither built in nor a file.
     #[error("no built-in robot or file named '{name}' (built-in robots: {builtins})")]
-    UnknownRobot { name: String, builtins: String },
+    UnknownRobot {
+        /// The name asked for.
+        name: String,
+        /// The built-in names, comma-separated.
+        builtins: String,
+    },
 
-    /// A value that does not fit the robot or the command.
+    /// A value that does not fit the robot or the question.
     #[error("{0}")]
     Input(String),
+
+    /// A list of values of the wrong length for the robot.
+    #[error("{robot} has {expected} {per}, so it needs {expected} {what}, but {got} {verb} given",
+        verb = if *got == 1 { "was" } else { "were" })]
+    Dimension {
+        /// The robot's name.
+        robot: String,
+        /// What the values are (`joint values`, `joint efforts`, `wrench components`).
+        what: &'static str,
+        /// What there is one value per (`joints`, `task components`).
+        per: &'static str,
+        /// How many the robot needs.
+        expected: usize,
+        /// How many were given.
+        got: usize,
+    },
 
     /// Inverse kinematics found no joint values for the pose.
     #[error("{0}")]
     NoSolution(String),
 
-    /// Batch mode: some rows could not be computed (each is reported with its line).
-    #[error("{failed} of {total} rows could not be computed (their `error` cells say why)")]
-    RowsFailed { failed: u64, total: u64 },
-
-    /// The user stopped the run (Ctrl-C); no output file was replaced.
-    #[error("interrupted{}", what.as_ref().map_or(String::new(), |w| format!("; {w} was left as it was")))]
-    Interrupted { what: Option<String> },
+    /// A result that is not a finite number at this configuration.
+    #[error("{field} is not a finite number at this configuration; nothing printed")]
+    NotFinite {
+        /// The first such field.
+        field: String,
+    },
 
     /// `J^T F = tau` has no unique answer: J^T is not square, or singular here.
-    #[error("{}", not_invertible_message(*joints, task, *components, *condition))]
+    #[error("{}", not_invertible_message(*joints, task, *components, *condition, "ask for the pseudo-inverse"))]
     NotInvertible {
+        /// The robot's joints.
         joints: usize,
+        /// The task space, e.g. `[x, y]`.
         task: String,
+        /// Its components.
         components: usize,
+        /// The condition number of the task Jacobian here.
         condition: f64,
     },
 }
 
 impl Error {
+    /// An [`Error::Input`] with this message.
     pub fn input(message: impl Into<String>) -> Error {
         Error::Input(message.into())
     }
+
+    /// A cannot-read error from an I/O error.
+    pub fn read(path: impl Into<String>, e: std::io::Error) -> Error {
+        Error::Io {
+            path: path.into(),
+            reason: crate::load::describe_io(&e),
+            source: Some(e),
+        }
+    }
+
+    /// A cannot-write error from an I/O error.
+    pub fn write(path: impl Into<String>, e: std::io::Error) -> Error {
+        Error::Write {
+            path: path.into(),
+            reason: e.to_string(),
+            source: Some(e),
+        }
+    }
 }
 
-fn not_invertible_message(joints: usize, task: &str, components: usize, condition: f64) -> String {
+/// The message of [`Error::NotInvertible`]; `pinv` names the way to ask for the pseudo-inverse
+/// (the command line names its flag).
+pub fn not_invertible_message(
+    joints: usize,
+    task: &str,
+    components: usize,
+    condition: f64,
+    pinv: &str,
+) -> String {
     if joints != components {
         format!(
             "cannot invert J^T: the robot has {joints} joints but its task space {task} has \
              {components} components, so J^T is {joints} x {components}; give the robot a \
-             `task_space` of {joints} components, or pass --pinv for the least-squares / \
+             `task_space` of {joints} components, or {pinv} for the least-squares / \
              minimum-norm wrench"
         )
     } else {
@@ -71,8 +156,28 @@ fn not_invertible_message(joints: usize, task: &str, components: usize, conditio
         };
         format!(
             "the Jacobian is singular at this configuration (condition number {cond}): the joint \
-             torques do not determine the wrench; move away from the singularity, or pass --pinv \
+             torques do not determine the wrench; move away from the singularity, or {pinv} \
              for the minimum-norm wrench"
         )
     }
+}
+
+/// Checks that `values` holds `expected` entries.
+pub(crate) fn check_len(
+    robot: &crate::model::Robot,
+    values: &[f64],
+    expected: usize,
+    what: &'static str,
+    per: &'static str,
+) -> Result<()> {
+    if values.len() != expected {
+        return Err(Error::Dimension {
+            robot: robot.name.clone(),
+            what,
+            per,
+            expected,
+            got: values.len(),
+        });
+    }
+    Ok(())
 }

@@ -1,7 +1,6 @@
-//! The `statics` binary: parse the command line, run, map errors to exit codes.
+//! The `statics` binary: parse the command line, run, map failures to exit codes.
 
 mod cli;
-mod report;
 
 use clap::Parser;
 use std::io::Write;
@@ -28,13 +27,7 @@ fn main() -> ExitCode {
         }
         Err(e) => {
             eprintln!("error: {e}");
-            match e {
-                // The shell's convention for a run stopped by SIGINT.
-                statics::Error::Interrupted { .. } => ExitCode::from(130),
-                // Batch mode: the good rows were written; some rows failed.
-                statics::Error::RowsFailed { .. } => ExitCode::from(3),
-                _ => ExitCode::FAILURE,
-            }
+            ExitCode::from(e.exit_code())
         }
     }
 }

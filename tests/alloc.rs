@@ -28,7 +28,7 @@ static GLOBAL: Counting = Counting;
 
 use statics::algo::fk::forward_kinematics;
 use statics::algo::ik::{self, IkOptions, IkWorkspace};
-use statics::algo::statics::{joint_torques, Load};
+use statics::algo::torques::{joint_torques, Load};
 use statics::load::builtin;
 use statics::model::{Frame, Workspace};
 
@@ -62,13 +62,13 @@ fn torques_do_not_allocate() {
         let q = vec![0.3; robot.dof()];
         let f = vec![1.0; robot.task_space.len()];
         let load = Load {
-            gravity: true,
+            gravity: statics::Gravity::On,
             payload: 1.5,
         };
         let n = allocations(|| {
             for frame in [Frame::World, Frame::Tool] {
                 for _ in 0..100 {
-                    std::hint::black_box(joint_torques(&robot, &mut ws, &q, &f, frame, load));
+                    std::hint::black_box(joint_torques(&robot, &mut ws, &q, &f, frame, load).unwrap());
                 }
             }
         });
@@ -82,7 +82,7 @@ fn warm_started_ik_does_not_allocate() {
     let mut ws = Workspace::new(&robot);
     let mut iws = IkWorkspace::new(&robot);
     let q0 = [0.2, 0.7, -1.2, 0.3, 0.5, -0.4];
-    let target = *forward_kinematics(&robot, &mut ws, &q0);
+    let target = *forward_kinematics(&robot, &mut ws, &q0).unwrap();
     let opts = IkOptions {
         seed: Some(q0.iter().map(|v| v + 0.01).collect()),
         ..IkOptions::default()
@@ -95,7 +95,7 @@ fn warm_started_ik_does_not_allocate() {
     let planar = builtin::load("planar-3r").unwrap();
     let mut pws = Workspace::new(&planar);
     let mut piws = IkWorkspace::new(&planar);
-    let t = *forward_kinematics(&planar, &mut pws, &[0.4, -0.9, 0.2]);
+    let t = *forward_kinematics(&planar, &mut pws, &[0.4, -0.9, 0.2]).unwrap();
     let mut pq = vec![0.0; 3];
     let n = allocations(|| {
         ik::solve(&planar, &mut pws, &mut piws, &t, &IkOptions::default(), &mut pq).unwrap();

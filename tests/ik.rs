@@ -35,10 +35,10 @@ fn ik_round_trips_on_every_builtin() {
         let mut q = vec![0.0; robot.dof()];
         for trial in 0..15 {
             let q0 = rng.q(&robot);
-            let target = *forward_kinematics(&robot, &mut ws, &q0);
+            let target = *forward_kinematics(&robot, &mut ws, &q0).unwrap();
             ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q)
                 .unwrap_or_else(|e| panic!("{name} trial {trial} q0={q0:?}: {e}"));
-            let reached = *forward_kinematics(&robot, &mut ws, &q);
+            let reached = *forward_kinematics(&robot, &mut ws, &q).unwrap();
             assert_same_task_pose(&robot, &reached, &target, &format!("trial {trial}"));
             for (j, v) in robot.joints.iter().zip(&q) {
                 if let Some((lo, hi)) = j.limits {
@@ -60,7 +60,7 @@ fn seeded_ik_stays_on_the_seeded_branch() {
         let mut q = vec![0.0; robot.dof()];
         for _ in 0..10 {
             let q0 = rng.q(&robot);
-            let target = *forward_kinematics(&robot, &mut ws, &q0);
+            let target = *forward_kinematics(&robot, &mut ws, &q0).unwrap();
             let seed: Vec<f64> = q0.iter().map(|v| v + 0.01).collect();
             let opts = IkOptions {
                 seed: Some(seed),
@@ -87,7 +87,7 @@ fn closed_form_and_numerical_agree_on_planar_arms() {
         let mut numeric = vec![0.0; robot.dof()];
         for _ in 0..20 {
             let q0 = rng.q(&robot);
-            let target = *forward_kinematics(&robot, &mut ws, &q0);
+            let target = *forward_kinematics(&robot, &mut ws, &q0).unwrap();
             let closed = ik::solve_all(&robot, &mut ws, &mut iws, &target, &IkOptions::default()).unwrap();
             ik::solve_numerically(&robot, &mut ws, &target, &IkOptions::default(), &mut numeric).unwrap();
             let matches = closed

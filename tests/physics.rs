@@ -9,7 +9,7 @@ use statics::algo::fk::forward_kinematics;
 use statics::algo::gravity::gravity_torques;
 use statics::algo::jacobian::tool_jacobian;
 use statics::algo::linalg::condition_number;
-use statics::algo::statics::{joint_torques, wrench_from_torques, Load};
+use statics::algo::torques::{joint_torques, wrench_from_torques, Load};
 use statics::load::builtin;
 use statics::model::{Frame, Robot, Workspace};
 
@@ -17,7 +17,7 @@ mod common;
 use common::Rng;
 
 fn tool_pose(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> (Vector3<f64>, UnitQuaternion<f64>) {
-    let t = *forward_kinematics(robot, ws, q);
+    let t = *forward_kinematics(robot, ws, q).unwrap();
     (t.translation.vector, t.rotation)
 }
 
@@ -57,7 +57,7 @@ fn jacobian_matches_finite_differences_of_fk_for_every_builtin() {
         let mut ws = Workspace::new(&robot);
         for _ in 0..25 {
             let q = rng.q(&robot);
-            forward_kinematics(&robot, &mut ws, &q);
+            forward_kinematics(&robot, &mut ws, &q).unwrap();
             tool_jacobian(&robot, &mut ws, Frame::World);
             let j = ws.jacobian.clone();
             for i in 0..robot.dof() {
@@ -96,8 +96,12 @@ fn world_and_tool_frames_give_the_same_torques() {
             // Planar arms rotate about z only, so the task components stay closed under R.
             let f_world: Vec<f64> = comps.iter().map(|c| full[c.row()]).collect();
             let f_tool: Vec<f64> = comps.iter().map(|c| tool_full[c.row()]).collect();
-            let a = joint_torques(&robot, &mut ws, &q, &f_world, Frame::World, Load::default()).clone();
-            let b = joint_torques(&robot, &mut ws, &q, &f_tool, Frame::Tool, Load::default()).clone();
+            let a = joint_torques(&robot, &mut ws, &q, &f_world, Frame::World, Load::default())
+                .unwrap()
+                .clone();
+            let b = joint_torques(&robot, &mut ws, &q, &f_tool, Frame::Tool, Load::default())
+                .unwrap()
+                .clone();
             assert!((&a - &b).amax() < 1e-9, "{name} q={q:?}: {a} vs {b}");
         }
     }
@@ -123,10 +127,11 @@ fn virtual_work_balances() {
                 &f,
                 Frame::World,
                 Load {
-                    gravity: false,
+                    gravity: statics::Gravity::Off,
                     payload: 0.0,
                 },
             )
+            .unwrap()
             .clone();
             let twist = fd_twist(&robot, &mut ws, &q, &dq);
             let tool_work: f64 = comps.iter().zip(&f).map(|(c, fi)| fi * twist[c.row()]).sum();
@@ -147,7 +152,7 @@ fn gravity_is_the_gradient_of_potential_energy_for_every_builtin() {
         let robot = builtin::load(name).unwrap();
         let mut ws = Workspace::new(&robot);
         let energy = |q: &[f64], ws: &mut Workspace| -> f64 {
-            forward_kinematics(&robot, ws, q);
+            forward_kinematics(&robot, ws, q).unwrap();
             robot
                 .joints
                 .iter()
@@ -157,7 +162,7 @@ fn gravity_is_the_gradient_of_potential_energy_for_every_builtin() {
         };
         for _ in 0..25 {
             let q = rng.q(&robot);
-            forward_kinematics(&robot, &mut ws, &q);
+            forward_kinematics(&robot, &mut ws, &q).unwrap();
             gravity_torques(&robot, &mut ws, 0.0);
             let g = ws.gravity.clone();
             for i in 0..robot.dof() {
@@ -232,7 +237,7 @@ fn puma560_gravity_matches_independent_potential_energy() {
     ];
     for pose in poses {
         let q: Vec<f64> = pose.iter().map(|v| v.to_radians()).collect();
-        forward_kinematics(&robot, &mut ws, &q);
+        forward_kinematics(&robot, &mut ws, &q).unwrap();
         gravity_torques(&robot, &mut ws, 0.0);
         for i in 0..6 {
             let want = fd_partial(&q, i, energy);
@@ -244,7 +249,7 @@ fn puma560_gravity_matches_independent_potential_energy() {
             );
         }
     }
-    forward_kinematics(&robot, &mut ws, &[0.0; 6]);
+    forward_kinematics(&robot, &mut ws, &[0.0; 6]).unwrap();
     gravity_torques(&robot, &mut ws, 0.0);
     let published = [0.0, 37.4837, 0.2489, 0.0, 0.0, 0.0];
     for (i, (got, want)) in ws.gravity.iter().zip(published).enumerate() {
@@ -268,17 +273,26 @@ fn torques_then_wrench_round_trips() {
         let mut checked = 0;
         while checked < 20 {
             let q = rng.q(&robot);
-            forward_kinematics(&robot, &mut ws, &q);
+            forward_kinematics(&robot, &mut ws, &q).unwrap();
             tool_jacobian(&robot, &mut ws, Frame::World);
             if condition_number(&ws.task_jacobian) > 1e4 {
                 continue;
             }
             let f: Vec<f64> = (0..m).map(|_| rng.range(-30.0, 30.0)).collect();
             for frame in [Frame::World, Frame::Tool] {
-                let tau = joint_torques(&robot, &mut ws, &q, &f, frame, Load::default()).clone();
-                let sol =
-                    wrench_from_torques(&robot, &mut ws, &q, tau.as_slice(), frame, Load::default(), false)
-                        .unwrap();
+                let tau = joint_torques(&robot, &mut ws, &q, &f, frame, Load::default())
+                    .unwrap()
+                    .clone();
+                let sol = wrench_from_torques(
+                    &robot,
+                    &mut ws,
+                    &q,
+                    tau.as_slice(),
+                    frame,
+                    Load::default(),
+                    statics::Inversion::Exact,
+                )
+                .unwrap();
                 let err = (&sol.x - DVector::from_vec(f.clone())).amax();
                 assert!(err < 1e-8, "{name} {frame}: error {err}");
             }

@@ -15,7 +15,7 @@ use statics::algo::gravity::gravity_torques;
 use statics::algo::ik::{self, IkOptions, IkWorkspace};
 use statics::algo::jacobian::tool_jacobian;
 use statics::algo::linalg::condition_number;
-use statics::algo::statics::{joint_torques, wrench_from_torques, Load};
+use statics::algo::torques::{joint_torques, wrench_from_torques, Load};
 use statics::load::yaml;
 use statics::model::transform::{placement, rot_x, rpy_from_rotation, trans_x};
 use statics::model::{Frame, Robot, Workspace};
@@ -212,15 +212,15 @@ const H: f64 = 1e-6;
 fn twist(robot: &Robot, ws: &mut Workspace, q: &[f64], dq: &[f64]) -> Vector6<f64> {
     let qp: Vec<f64> = q.iter().zip(dq).map(|(a, b)| a + H * b).collect();
     let qm: Vec<f64> = q.iter().zip(dq).map(|(a, b)| a - H * b).collect();
-    let tp = *forward_kinematics(robot, ws, &qp);
-    let tm = *forward_kinematics(robot, ws, &qm);
+    let tp = *forward_kinematics(robot, ws, &qp).unwrap();
+    let tm = *forward_kinematics(robot, ws, &qm).unwrap();
     let v = (tp.translation.vector - tm.translation.vector) / (2.0 * H);
     let w = (tp.rotation * tm.rotation.inverse()).scaled_axis() / (2.0 * H);
     Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
 }
 
 fn energy(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> f64 {
-    forward_kinematics(robot, ws, q);
+    forward_kinematics(robot, ws, q).unwrap();
     robot
         .joints
         .iter()
@@ -247,7 +247,7 @@ proptest! {
     fn jacobian_is_the_derivative_of_fk(s in arm()) {
         for robot in robots(&s) {
             let mut ws = Workspace::new(&robot);
-            forward_kinematics(&robot, &mut ws, &s.q);
+            forward_kinematics(&robot, &mut ws, &s.q).unwrap();
             tool_jacobian(&robot, &mut ws, Frame::World);
             let j = ws.jacobian.clone();
             for i in 0..robot.dof() {
@@ -266,7 +266,7 @@ proptest! {
             let m = robot.task_space.len();
             let f: Vec<f64> = (0..m).map(|k| ((seed >> (k * 8)) & 0xff) as f64 / 12.8 - 10.0).collect();
             let dq: Vec<f64> = (0..robot.dof()).map(|k| ((seed >> ((k * 5) % 60)) & 0x1f) as f64 / 16.0 - 1.0).collect();
-            let tau = joint_torques(&robot, &mut ws, &s.q, &f, Frame::World, Load { gravity: false, payload: 0.0 }).clone();
+            let tau = joint_torques(&robot, &mut ws, &s.q, &f, Frame::World, Load { gravity: statics::Gravity::Off, payload: 0.0 }).unwrap().clone();
             let t = twist(&robot, &mut ws, &s.q, &dq);
             let tool_work: f64 = robot.task_space.components().iter().zip(&f).map(|(c, fi)| fi * t[c.row()]).sum();
             let joint_work: f64 = tau.iter().zip(&dq).map(|(a, b)| a * b).sum();
@@ -278,7 +278,7 @@ proptest! {
     fn gravity_is_the_gradient_of_potential_energy(s in arm()) {
         for robot in robots(&s) {
             let mut ws = Workspace::new(&robot);
-            forward_kinematics(&robot, &mut ws, &s.q);
+            forward_kinematics(&robot, &mut ws, &s.q).unwrap();
             gravity_torques(&robot, &mut ws, 0.0);
             let g = ws.gravity.clone();
             for i in 0..robot.dof() {
@@ -300,15 +300,15 @@ proptest! {
             for (k, c) in comps.iter().enumerate() {
                 full[c.row()] = ((seed >> (k * 9)) & 0x1ff) as f64 / 25.6 - 10.0;
             }
-            let tool: Isometry3<f64> = *forward_kinematics(&robot, &mut ws, &s.q);
+            let tool: Isometry3<f64> = *forward_kinematics(&robot, &mut ws, &s.q).unwrap();
             let inv = tool.rotation.inverse();
             let fl = inv * nalgebra::Vector3::new(full[0], full[1], full[2]);
             let ml = inv * nalgebra::Vector3::new(full[3], full[4], full[5]);
             let in_tool = [fl.x, fl.y, fl.z, ml.x, ml.y, ml.z];
             let fw: Vec<f64> = comps.iter().map(|c| full[c.row()]).collect();
             let ft: Vec<f64> = comps.iter().map(|c| in_tool[c.row()]).collect();
-            let a = joint_torques(&robot, &mut ws, &s.q, &fw, Frame::World, Load::default()).clone();
-            let b = joint_torques(&robot, &mut ws, &s.q, &ft, Frame::Tool, Load::default()).clone();
+            let a = joint_torques(&robot, &mut ws, &s.q, &fw, Frame::World, Load::default()).unwrap().clone();
+            let b = joint_torques(&robot, &mut ws, &s.q, &ft, Frame::Tool, Load::default()).unwrap().clone();
             prop_assert!((&a - &b).amax() < 1e-9 * (1.0 + a.amax()), "{} {a} vs {b}", robot.convention);
         }
     }
@@ -321,14 +321,14 @@ proptest! {
                 continue;
             }
             let mut ws = Workspace::new(&robot);
-            forward_kinematics(&robot, &mut ws, &s.q);
+            forward_kinematics(&robot, &mut ws, &s.q).unwrap();
             tool_jacobian(&robot, &mut ws, Frame::World);
             if condition_number(&ws.task_jacobian) > 1e6 {
                 continue;
             }
             let f: Vec<f64> = (0..m).map(|k| ((seed >> (k * 7)) & 0x7f) as f64 / 6.4 - 10.0).collect();
-            let tau = joint_torques(&robot, &mut ws, &s.q, &f, Frame::World, Load::default()).clone();
-            let sol = wrench_from_torques(&robot, &mut ws, &s.q, tau.as_slice(), Frame::World, Load::default(), false).unwrap();
+            let tau = joint_torques(&robot, &mut ws, &s.q, &f, Frame::World, Load::default()).unwrap().clone();
+            let sol = wrench_from_torques(&robot, &mut ws, &s.q, tau.as_slice(), Frame::World, Load::default(), statics::Inversion::Exact).unwrap();
             let err = sol.x.iter().zip(&f).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
             prop_assert!(err < 1e-6 * (1.0 + tau.amax()), "{} error {err}", robot.convention);
         }
@@ -339,13 +339,13 @@ proptest! {
         let rs = robots(&s);
         let (dh, mdh) = (&rs[0], &rs[1]);
         let (mut wa, mut wb) = (Workspace::new(dh), Workspace::new(mdh));
-        let ta = *forward_kinematics(dh, &mut wa, &s.q);
-        let tb = *forward_kinematics(mdh, &mut wb, &s.q);
+        let ta = *forward_kinematics(dh, &mut wa, &s.q).unwrap();
+        let tb = *forward_kinematics(mdh, &mut wb, &s.q).unwrap();
         prop_assert!((ta.translation.vector - tb.translation.vector).amax() < 1e-9);
         prop_assert!(ta.rotation.angle_to(&tb.rotation) < 1e-9);
         let f = vec![1.5; 6];
-        let a = joint_torques(dh, &mut wa, &s.q, &f, Frame::World, Load::default()).clone();
-        let b = joint_torques(mdh, &mut wb, &s.q, &f, Frame::World, Load::default()).clone();
+        let a = joint_torques(dh, &mut wa, &s.q, &f, Frame::World, Load::default()).unwrap().clone();
+        let b = joint_torques(mdh, &mut wb, &s.q, &f, Frame::World, Load::default()).unwrap().clone();
         prop_assert!((&a - &b).amax() < 1e-9 * (1.0 + a.amax()), "tau {a} vs {b}");
         prop_assert!((&wa.gravity - &wb.gravity).amax() < 1e-9 * (1.0 + wa.gravity.amax()), "G");
     }
@@ -355,7 +355,7 @@ proptest! {
         for robot in robots(&s) {
             let mut ws = Workspace::new(&robot);
             let mut iws = IkWorkspace::new(&robot);
-            let target = *forward_kinematics(&robot, &mut ws, &s.q);
+            let target = *forward_kinematics(&robot, &mut ws, &s.q).unwrap();
             let opts = IkOptions { restarts: 3, ..IkOptions::default() };
             let mut q = vec![0.0; robot.dof()];
             if ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q).is_ok() {

@@ -4,7 +4,7 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use statics::algo::statics::{joint_torques, wrench_from_torques, Load};
+use statics::algo::torques::{joint_torques, wrench_from_torques, Load};
 use statics::algo::{fk::forward_kinematics, jacobian::tool_jacobian, linalg::condition_number};
 use statics::load::{resolve, ChainChoice};
 use statics::model::{Frame, Robot, Workspace};
@@ -42,11 +42,15 @@ fn assert_same_arm(a: &Robot, b: &Robot, seed: u64) {
             .map(|_| -20.0 + 40.0 * rng.next())
             .collect();
         for frame in [Frame::World, Frame::Tool] {
-            let ta = joint_torques(a, &mut wa, &q, &wrench, frame, Load::default()).clone();
-            let tb = joint_torques(b, &mut wb, &q, &wrench, frame, Load::default()).clone();
+            let ta = joint_torques(a, &mut wa, &q, &wrench, frame, Load::default())
+                .unwrap()
+                .clone();
+            let tb = joint_torques(b, &mut wb, &q, &wrench, frame, Load::default())
+                .unwrap()
+                .clone();
             assert!((&ta - &tb).amax() < 1e-9, "{} {frame} tau: {ta} vs {tb}", a.name);
-            forward_kinematics(a, &mut wa, &q);
-            forward_kinematics(b, &mut wb, &q);
+            forward_kinematics(a, &mut wa, &q).unwrap();
+            forward_kinematics(b, &mut wb, &q).unwrap();
             tool_jacobian(a, &mut wa, frame);
             tool_jacobian(b, &mut wb, frame);
             assert!(
@@ -55,10 +59,26 @@ fn assert_same_arm(a: &Robot, b: &Robot, seed: u64) {
                 a.name
             );
             if condition_number(&wa.task_jacobian) < 1e4 {
-                let fa = wrench_from_torques(a, &mut wa, &q, ta.as_slice(), frame, Load::default(), false)
-                    .unwrap();
-                let fb = wrench_from_torques(b, &mut wb, &q, ta.as_slice(), frame, Load::default(), false)
-                    .unwrap();
+                let fa = wrench_from_torques(
+                    a,
+                    &mut wa,
+                    &q,
+                    ta.as_slice(),
+                    frame,
+                    Load::default(),
+                    statics::Inversion::Exact,
+                )
+                .unwrap();
+                let fb = wrench_from_torques(
+                    b,
+                    &mut wb,
+                    &q,
+                    ta.as_slice(),
+                    frame,
+                    Load::default(),
+                    statics::Inversion::Exact,
+                )
+                .unwrap();
                 assert!((&fa.x - &fb.x).amax() < 1e-9, "{} {frame} wrench", a.name);
             }
         }

@@ -98,12 +98,10 @@ pub fn capacity(
     let limits = effort_limits(robot)?;
     let norm = direction.norm();
     if norm == 0.0 || !norm.is_finite() {
-        return Err(Error::input(
-            "--direction: the direction is zero; name at least one component",
-        ));
+        return Err(Error::input("the direction is zero; name at least one component"));
     }
     let d = direction / norm;
-    forward_kinematics(robot, ws, q);
+    forward_kinematics(robot, ws, q)?;
     tool_jacobian(robot, ws, frame);
     gravity_torques(robot, ws, payload);
     let a: Vec<f64> = (0..robot.dof()).map(|i| ws.jacobian.column(i).dot(&d)).collect();
@@ -121,7 +119,7 @@ pub fn payload_capacity(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<
     let limits = effort_limits(robot)?;
     let up: Vector3<f64> = -g / g.norm();
     let d = Vector6::new(up.x, up.y, up.z, 0.0, 0.0, 0.0);
-    forward_kinematics(robot, ws, q);
+    forward_kinematics(robot, ws, q)?;
     tool_jacobian(robot, ws, Frame::World);
     gravity_torques(robot, ws, 0.0);
     let a: Vec<f64> = (0..robot.dof()).map(|i| ws.jacobian.column(i).dot(&d)).collect();

@@ -2,6 +2,7 @@
 
 use super::fk::forward_kinematics;
 use super::jacobian::tool_jacobian;
+use crate::error::Result;
 use crate::model::{Frame, Robot, Workspace};
 use nalgebra::DVector;
 
@@ -17,21 +18,24 @@ pub struct Axis {
     pub sigma: f64,
 }
 
+/// The force ellipsoid at one configuration.
 #[derive(Debug, Clone)]
 pub struct Ellipsoid {
     /// Axes from the largest force (smallest sigma) to the smallest.
     pub axes: Vec<Axis>,
     /// Yoshikawa's `sqrt(det(J J^T))`.
     pub manipulability: f64,
+    /// `sigma_max / sigma_min`, infinite at a singularity.
     pub condition: f64,
+    /// True when some direction takes no joint effort (sigma = 0).
     pub singular: bool,
 }
 
 /// Principal axes of the force ellipsoid at `q` from the SVD `J = U S V^T`: the
 /// eigenvectors of `(J J^T)^-1` are U's columns, with semi-axes `1 / sigma_i`. Rows of J
 /// beyond its rank have sigma = 0: the arm balances any wrench along them.
-pub fn force_ellipsoid(robot: &Robot, ws: &mut Workspace, q: &[f64], frame: Frame) -> Ellipsoid {
-    forward_kinematics(robot, ws, q);
+pub fn force_ellipsoid(robot: &Robot, ws: &mut Workspace, q: &[f64], frame: Frame) -> Result<Ellipsoid> {
+    forward_kinematics(robot, ws, q)?;
     tool_jacobian(robot, ws, frame);
     let j = &ws.task_jacobian;
     let m = j.nrows();
@@ -71,10 +75,10 @@ pub fn force_ellipsoid(robot: &Robot, ws: &mut Workspace, q: &[f64], frame: Fram
         (Some(lo), Some(hi)) if lo.sigma > 0.0 => hi.sigma / lo.sigma,
         _ => f64::INFINITY,
     };
-    Ellipsoid {
+    Ok(Ellipsoid {
         axes,
         manipulability,
         condition,
         singular,
-    }
+    })
 }

@@ -1,13 +1,32 @@
 //! Forward kinematics of the chain and the tool frame.
 
+use crate::error::Result;
 use crate::model::{JointKind, Robot, Workspace};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// `T_i = T_{i-1} placement_i motion_i(q_i)` with `T_0 = base`, then `T_tool = T_n tool`.
 /// Fills the joint frames, world axes and centre-of-mass positions of `ws` and returns the
-/// tool pose. `q` must hold one value per joint (rad or m). The centre of mass of a
-/// massless link is not computed (it is set to the joint origin): nothing weighs it.
-pub fn forward_kinematics<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w Isometry3<f64> {
+/// tool pose. `q` holds one value per joint (rad or m); another length is an error. The
+/// centre of mass of a massless link is not computed (it is set to the joint origin):
+/// nothing weighs it.
+///
+/// ```
+/// use statics::{builtin, forward_kinematics, Workspace};
+/// let robot = builtin::load("vertical-2r")?;
+/// let mut ws = Workspace::new(&robot);
+/// // Stretched out along x: the tool is at l1 + l2 = 1.6 m.
+/// let tool = forward_kinematics(&robot, &mut ws, &[0.0, 0.0])?;
+/// assert!((tool.translation.x - 1.6).abs() < 1e-12);
+/// assert!(forward_kinematics(&robot, &mut ws, &[0.0]).is_err());
+/// # Ok::<(), statics::Error>(())
+/// ```
+pub fn forward_kinematics<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> Result<&'w Isometry3<f64>> {
+    crate::algo::torques::check_q(robot, q)?;
+    Ok(fk_unchecked(robot, ws, q))
+}
+
+/// [`forward_kinematics`] for callers that have checked `q`'s length (the kernels).
+pub(crate) fn fk_unchecked<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w Isometry3<f64> {
     debug_assert_eq!(q.len(), robot.dof());
     let mut t = robot.base;
     for (i, (joint, &qi)) in robot.joints.iter().zip(q).enumerate() {
@@ -80,7 +99,7 @@ mod tests {
         let robot = builtin::load("planar-3r").unwrap();
         let mut ws = Workspace::new(&robot);
         let q = [0.3_f64, -0.5_f64, 1.1_f64];
-        let tool = forward_kinematics(&robot, &mut ws, &q);
+        let tool = forward_kinematics(&robot, &mut ws, &q).unwrap();
         let (a1, a2, a3) = (0.5, 0.5, 0.1);
         let x = a1 * q[0].cos() + a2 * (q[0] + q[1]).cos() + a3 * (q[0] + q[1] + q[2]).cos();
         let y = a1 * q[0].sin() + a2 * (q[0] + q[1]).sin() + a3 * (q[0] + q[1] + q[2]).sin();
@@ -96,9 +115,11 @@ mod tests {
         let robot = builtin::load("planar-pr").unwrap();
         let mut ws = Workspace::new(&robot);
         let a = forward_kinematics(&robot, &mut ws, &[0.2, 0.0])
+            .unwrap()
             .translation
             .vector;
         let b = forward_kinematics(&robot, &mut ws, &[0.5, 0.0])
+            .unwrap()
             .translation
             .vector;
         assert!(((b - a).norm() - 0.3).abs() < 1e-12);

@@ -42,7 +42,7 @@ mod tests {
         let (m1, m2, l1, l2, g) = (100.0, 50.0, 0.8, 0.8, 9.81);
         for (t1, t2) in [(60.0_f64, -90.0_f64), (0.0, 0.0), (-30.0, 145.0)] {
             let (t1, t2) = (t1.to_radians(), t2.to_radians());
-            forward_kinematics(&robot, &mut ws, &[t1, t2]);
+            forward_kinematics(&robot, &mut ws, &[t1, t2]).unwrap();
             gravity_torques(&robot, &mut ws, 0.0);
             let c1 = t1.cos();
             let c12 = (t1 + t2).cos();
@@ -51,7 +51,7 @@ mod tests {
             assert!((ws.gravity[0] - g1).abs() < 1e-9, "{} vs {g1}", ws.gravity[0]);
             assert!((ws.gravity[1] - g2).abs() < 1e-9, "{} vs {g2}", ws.gravity[1]);
         }
-        forward_kinematics(&robot, &mut ws, &[60_f64.to_radians(), -90_f64.to_radians()]);
+        forward_kinematics(&robot, &mut ws, &[60_f64.to_radians(), -90_f64.to_radians()]).unwrap();
         gravity_torques(&robot, &mut ws, 0.0);
         assert!((ws.gravity[0] - 562.3142).abs() < 1e-4);
         assert!((ws.gravity[1] - 169.9142).abs() < 1e-4);
@@ -64,7 +64,7 @@ mod tests {
             let robot = builtin::load(name).unwrap();
             let mut ws = Workspace::new(&robot);
             let q: Vec<f64> = (0..robot.dof()).map(|i| 0.3 + 0.4 * i as f64).collect();
-            forward_kinematics(&robot, &mut ws, &q);
+            forward_kinematics(&robot, &mut ws, &q).unwrap();
             gravity_torques(&robot, &mut ws, 0.0);
             let mut want = nalgebra::DVector::zeros(robot.dof());
             for k in 0..robot.dof() {

@@ -66,7 +66,7 @@ mod tests {
             .iter()
             .map(|d| d.to_radians())
             .collect();
-        forward_kinematics(&robot, &mut ws, &q);
+        forward_kinematics(&robot, &mut ws, &q).unwrap();
         let world_t = [[0.0, 0.6, 1.0], [0.4415, 0.3652, 1.0], [0.1, 0.0, 1.0]];
         let tool_t = [[-0.6, 0.0, 1.0], [-0.3652, 0.4415, 1.0], [0.0, 0.1, 1.0]];
         for (frame, want) in [(Frame::World, world_t), (Frame::Tool, tool_t)] {
@@ -87,7 +87,7 @@ mod tests {
     fn com_jacobian_ignores_later_joints() {
         let robot = builtin::load("vertical-2r").unwrap();
         let mut ws = Workspace::new(&robot);
-        forward_kinematics(&robot, &mut ws, &[0.4, 0.9]);
+        forward_kinematics(&robot, &mut ws, &[0.4, 0.9]).unwrap();
         let j = com_jacobian(&robot, &ws, 0);
         assert_eq!(j.column(1).norm(), 0.0);
         // Link 1's centre of mass is 0.4 m out along link 1: speed 0.4 m/s per rad/s.

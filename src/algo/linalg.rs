@@ -47,19 +47,35 @@ pub enum SolveKind {
     MinimumNorm,
 }
 
+/// The answer of [`solve`] and how it was obtained.
 #[derive(Debug, Clone)]
 pub struct Solution {
+    /// The solution vector.
     pub x: DVector<f64>,
+    /// Condition number of A.
     pub condition: f64,
+    /// Exact, least squares or minimum norm.
     pub kind: SolveKind,
     /// `|A x - b|`, zero up to rounding for an exact solve.
     pub residual: f64,
 }
 
-/// Solves `A x = b` via the SVD. `pinv = false` needs A square with condition number below
-/// [`SINGULAR_CONDITION`] (else `Err` with the condition number); `pinv = true` returns the
-/// pseudo-inverse answer `A^+ b` for any shape.
-pub fn solve(a: &DMatrix<f64>, b: &DVector<f64>, pinv: bool) -> Result<Solution, f64> {
+/// How to invert a linear map that may not be square or well-conditioned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Inversion {
+    /// Only a square, well-conditioned matrix: the unique solution, else an error.
+    #[default]
+    Exact,
+    /// The pseudo-inverse: least squares for more equations than unknowns, minimum norm
+    /// for fewer (or for a rank-deficient matrix).
+    PseudoInverse,
+}
+
+/// Solves `A x = b` via the SVD. [`Inversion::Exact`] needs A square with condition number
+/// below [`SINGULAR_CONDITION`] (else `Err` with the condition number);
+/// [`Inversion::PseudoInverse`] returns `A^+ b` for any shape.
+pub fn solve(a: &DMatrix<f64>, b: &DVector<f64>, inversion: Inversion) -> Result<Solution, f64> {
+    let pinv = inversion == Inversion::PseudoInverse;
     let condition = condition_number(a);
     let square = a.nrows() == a.ncols();
     // NaN compares false, so a NaN condition number counts as singular.
@@ -87,6 +103,46 @@ pub fn solve(a: &DMatrix<f64>, b: &DVector<f64>, pinv: bool) -> Result<Solution,
     })
 }
 
+/// Solves `A y = b` for a small symmetric positive definite `A` (m x m, row-major in a 6x6
+/// array) by Cholesky, in place; false when A is not positive definite.
+// Index loops mirror the textbook recurrences of the factorisation.
+#[allow(clippy::needless_range_loop)]
+pub(crate) fn cholesky_solve(a: &mut [[f64; 6]; 6], b: &mut [f64; 6], m: usize) -> bool {
+    for j in 0..m {
+        let mut d = a[j][j];
+        for k in 0..j {
+            d -= a[j][k] * a[j][k];
+        }
+        if d.is_nan() || d <= 0.0 {
+            return false;
+        }
+        let d = d.sqrt();
+        a[j][j] = d;
+        for i in j + 1..m {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= a[i][k] * a[j][k];
+            }
+            a[i][j] = s / d;
+        }
+    }
+    for i in 0..m {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= a[i][k] * b[k];
+        }
+        b[i] = s / a[i][i];
+    }
+    for i in (0..m).rev() {
+        let mut s = b[i];
+        for k in i + 1..m {
+            s -= a[k][i] * b[k];
+        }
+        b[i] = s / a[i][i];
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -104,25 +160,46 @@ mod tests {
     fn exact_solve_and_refusals() {
         let a = DMatrix::from_row_slice(2, 2, &[2.0, 1.0, 1.0, 3.0]);
         let b = DVector::from_vec(vec![3.0, 5.0]);
-        let s = solve(&a, &b, false).unwrap();
+        let s = solve(&a, &b, Inversion::Exact).unwrap();
         assert!((s.x[0] - 0.8).abs() < 1e-12 && (s.x[1] - 1.4).abs() < 1e-12);
         assert_eq!(s.kind, SolveKind::Exact);
         let singular = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 2.0, 4.0]);
-        assert!(solve(&singular, &b, false).is_err());
+        assert!(solve(&singular, &b, Inversion::Exact).is_err());
         let wide = DMatrix::from_row_slice(1, 2, &[1.0, 1.0]);
-        assert!(solve(&wide, &DVector::from_vec(vec![2.0]), false).is_err());
+        assert!(solve(&wide, &DVector::from_vec(vec![2.0]), Inversion::Exact).is_err());
     }
 
     #[test]
     fn pinv_gives_minimum_norm_and_least_squares() {
         let wide = DMatrix::from_row_slice(1, 2, &[1.0, 1.0]);
-        let s = solve(&wide, &DVector::from_vec(vec![2.0]), true).unwrap();
+        let s = solve(&wide, &DVector::from_vec(vec![2.0]), Inversion::PseudoInverse).unwrap();
         assert_eq!(s.kind, SolveKind::MinimumNorm);
         assert!((s.x[0] - 1.0).abs() < 1e-12 && (s.x[1] - 1.0).abs() < 1e-12);
         let tall = DMatrix::from_row_slice(2, 1, &[1.0, 1.0]);
-        let s = solve(&tall, &DVector::from_vec(vec![1.0, 3.0]), true).unwrap();
+        let s = solve(
+            &tall,
+            &DVector::from_vec(vec![1.0, 3.0]),
+            Inversion::PseudoInverse,
+        )
+        .unwrap();
         assert_eq!(s.kind, SolveKind::LeastSquares);
         assert!((s.x[0] - 2.0).abs() < 1e-12);
         assert!((s.residual - 2f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn cholesky_solves_spd_systems() {
+        let mut a = [[0.0; 6]; 6];
+        a[0][0] = 4.0;
+        a[0][1] = 2.0;
+        a[1][0] = 2.0;
+        a[1][1] = 3.0;
+        let mut b = [2.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+        assert!(cholesky_solve(&mut a, &mut b, 2));
+        // 4x + 2y = 2, 2x + 3y = 1 -> x = 0.5, y = 0.
+        assert!((b[0] - 0.5).abs() < 1e-15 && b[1].abs() < 1e-15);
+        let mut s = [[0.0; 6]; 6];
+        s[0][0] = -1.0;
+        assert!(!cholesky_solve(&mut s, &mut [1.0; 6], 1));
     }
 }

@@ -8,6 +8,5 @@ pub mod gravity;
 pub mod ik;
 pub mod jacobian;
 pub mod linalg;
-pub mod planar;
-pub mod statics;
+pub mod torques;
 pub mod weighing;

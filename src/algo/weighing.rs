@@ -1,11 +1,22 @@
 //! Weighing a held object from one or several measurements (q, tau): least squares on the
 //! wrenches the tool exerts, optionally with the object's centre of mass.
 
-use super::linalg::Solution;
-use super::statics::{wrench_from_torques, Load};
+use super::linalg::{Inversion, Solution};
+use super::torques::{check_q, check_tau, wrench_from_torques, Load};
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot, Workspace};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+
+/// Whether a weighing also fits the object's centre of mass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ComFit {
+    /// The object is a point mass at the tool point.
+    #[default]
+    AtTool,
+    /// Fit its centre of mass offset from the tool point too (needs moments in the task
+    /// space and several tool orientations).
+    Estimate,
+}
 
 /// One measurement: joint values (internal units) and measured efforts.
 #[derive(Debug, Clone)]
@@ -45,9 +56,14 @@ pub fn weigh(
     robot: &Robot,
     ws: &mut Workspace,
     measurements: &[Measurement],
-    with_com: bool,
-    pinv: bool,
+    fit: ComFit,
+    inversion: Inversion,
 ) -> Result<Weighing> {
+    let with_com = fit == ComFit::Estimate;
+    for m in measurements {
+        check_q(robot, &m.q)?;
+        check_tau(robot, &m.tau)?;
+    }
     let g = robot.gravity;
     let comps = robot.task_space.components();
     let g_task_norm = comps
@@ -79,7 +95,7 @@ pub fn weigh(
     let gx = Matrix3::new(0.0, -g.z, g.y, g.z, 0.0, -g.x, -g.y, g.x, 0.0);
     let mut per = Vec::with_capacity(measurements.len());
     for (k, m) in measurements.iter().enumerate() {
-        let wrench = wrench_from_torques(robot, ws, &m.q, &m.tau, Frame::World, Load::default(), pinv)?;
+        let wrench = wrench_from_torques(robot, ws, &m.q, &m.tau, Frame::World, Load::default(), inversion)?;
         // ws.tool holds this measurement's tool pose after the call above.
         let moment_map = gx * ws.tool.rotation.to_rotation_matrix().matrix();
         let mut row = k * rows_per;
@@ -161,7 +177,7 @@ pub fn weigh(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::algo::statics::joint_torques;
+    use crate::algo::torques::joint_torques;
     use crate::load::builtin;
 
     fn deg(v: &[f64]) -> Vec<f64> {
@@ -185,8 +201,8 @@ mod tests {
             &robot,
             &mut ws,
             &one(&[60.0, -90.0], &[616.0, 204.0]),
-            false,
-            false,
+            ComFit::AtTool,
+            Inversion::Exact,
         )
         .unwrap();
         assert!((w.measurements[0].wrench.x[0] - 0.0860).abs() < 1e-4);
@@ -196,8 +212,8 @@ mod tests {
             &robot,
             &mut ws,
             &one(&[60.0, -90.0], &[615.9170, 203.8970]),
-            false,
-            false,
+            ComFit::AtTool,
+            Inversion::Exact,
         )
         .unwrap();
         assert!((w.mass - 5.0).abs() < 1e-4);
@@ -210,15 +226,17 @@ mod tests {
         let mut ws = Workspace::new(&robot);
         let q = deg(&[25.0, 70.0]);
         let load = Load {
-            gravity: true,
+            gravity: crate::algo::torques::Gravity::On,
             payload: 3.25,
         };
-        let tau = joint_torques(&robot, &mut ws, &q, &[0.0, 0.0], Frame::World, load).clone();
+        let tau = joint_torques(&robot, &mut ws, &q, &[0.0, 0.0], Frame::World, load)
+            .unwrap()
+            .clone();
         let m = vec![Measurement {
             q,
             tau: tau.as_slice().to_vec(),
         }];
-        let w = weigh(&robot, &mut ws, &m, false, false).unwrap();
+        let w = weigh(&robot, &mut ws, &m, ComFit::AtTool, Inversion::Exact).unwrap();
         assert!((w.mass - 3.25).abs() < 1e-9);
         assert!(w.measurements[0].angle_off_gravity.unwrap() < 1e-9);
     }
@@ -231,8 +249,8 @@ mod tests {
             &robot,
             &mut ws,
             &one(&[10.0, 20.0, 30.0], &[1.0, 1.0, 1.0]),
-            false,
-            false,
+            ComFit::AtTool,
+            Inversion::Exact,
         );
         assert!(e.is_err_and(|e| e.to_string().contains("not observable")));
     }
@@ -252,19 +270,21 @@ mod tests {
         let mut ms = Vec::new();
         for p in poses {
             let q = deg(&p);
-            crate::algo::fk::forward_kinematics(&robot, &mut ws, &q);
+            crate::algo::fk::forward_kinematics(&robot, &mut ws, &q).unwrap();
             // Weight -m g at the offset point: a force, and its moment about the tool point.
             let r_world = ws.tool.rotation * r_tool;
             let force = -robot.gravity * mass;
             let moment = r_world.cross(&force);
             let f = [force.x, force.y, force.z, moment.x, moment.y, moment.z];
-            let tau = joint_torques(&robot, &mut ws, &q, &f, Frame::World, Load::default()).clone();
+            let tau = joint_torques(&robot, &mut ws, &q, &f, Frame::World, Load::default())
+                .unwrap()
+                .clone();
             ms.push(Measurement {
                 q,
                 tau: tau.as_slice().to_vec(),
             });
         }
-        let w = weigh(&robot, &mut ws, &ms, true, false).unwrap();
+        let w = weigh(&robot, &mut ws, &ms, ComFit::Estimate, Inversion::Exact).unwrap();
         assert!((w.mass - mass).abs() < 1e-9, "{}", w.mass);
         assert!((w.com.unwrap() - r_tool).norm() < 1e-9, "{:?}", w.com);
         // Position-only task space: the offset cannot be seen.
@@ -274,8 +294,8 @@ mod tests {
             &planar,
             &mut pws,
             &one(&[60.0, -90.0], &[616.0, 204.0]),
-            true,
-            false,
+            ComFit::Estimate,
+            Inversion::Exact,
         );
         assert!(e.is_err_and(|e| e.to_string().contains("not observable")));
     }

@@ -1,10 +1,9 @@
 //! `statics check`: validate a description and summarise the model it produces.
 
-use super::{Format, OutputArgs, RobotArg};
-use crate::report::{json_number, number, table};
+use super::{OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::model::{JointKind, Robot};
-use statics::Result;
+use statics::report::{json_number, number, table, Cell, Format, Machine, Report, Rows};
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
@@ -35,7 +34,7 @@ fn axis_text(axis: &nalgebra::Unit<nalgebra::Vector3<f64>>) -> String {
             return format!("{}{name}", if axis[i] < 0.0 { "-" } else { "" });
         }
     }
-    let parts: Vec<String> = axis.iter().map(|v| crate::report::number(*v + 0.0)).collect();
+    let parts: Vec<String> = axis.iter().map(|v| number(*v)).collect();
     format!("[{}]", parts.join(", "))
 }
 
@@ -71,32 +70,48 @@ fn json(robot: &Robot) -> serde_json::Value {
 }
 
 /// One row per joint; limits in degrees (revolute) or metres, empty cells where unknown.
-fn csv(robot: &Robot) -> String {
-    let mut out = String::from("joint,name,type,mass,lower,upper,tau_max\n");
-    for (i, j) in robot.joints.iter().enumerate() {
-        let (lo, hi) = match (j.kind, j.limits) {
-            (_, None) => (String::new(), String::new()),
-            (JointKind::Revolute, Some((lo, hi))) => (number(lo.to_degrees()), number(hi.to_degrees())),
-            (JointKind::Prismatic, Some((lo, hi))) => (number(lo), number(hi)),
-        };
-        let tau_max = j.tau_max.map(number).unwrap_or_default();
-        out.push_str(&format!(
-            "{},{},{},{},{lo},{hi},{tau_max}\n",
-            i + 1,
-            j.name,
-            j.kind.name(),
-            number(j.mass)
-        ));
-    }
-    out
+fn csv(robot: &Robot) -> Result<String> {
+    let names = ["joint", "name", "type", "mass", "lower", "upper", "tau_max"];
+    let rows = robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| {
+            let (lo, hi) = match (j.kind, j.limits) {
+                (_, None) => (Cell::Empty, Cell::Empty),
+                (JointKind::Revolute, Some((lo, hi))) => {
+                    (Cell::Number(lo.to_degrees()), Cell::Number(hi.to_degrees()))
+                }
+                (JointKind::Prismatic, Some((lo, hi))) => (Cell::Number(lo), Cell::Number(hi)),
+            };
+            vec![
+                Cell::Text((i + 1).to_string()),
+                Cell::Text(j.name.clone()),
+                Cell::Text(j.kind.name().into()),
+                Cell::Number(j.mass),
+                lo,
+                hi,
+                j.tau_max.into(),
+            ]
+        })
+        .collect();
+    let report = Report {
+        machine: Machine::Rows(Rows {
+            names: names.iter().map(|n| n.to_string()).collect(),
+            rows,
+        }),
+        table: String::new(),
+        warnings: Vec::new(),
+    };
+    Ok(report.render(Format::Csv)?)
 }
 
 pub fn run(args: &CheckArgs) -> Result<String> {
     let robot = args.robot.load()?;
     let p = args.output.precision();
-    Ok(match args.output.format {
+    Ok(match args.output.format.into() {
         Format::Json => format!("{}\n", json(&robot)),
-        Format::Csv => csv(&robot),
+        Format::Csv => csv(&robot)?,
         Format::Table => {
             let mut t = table::new(
                 &["joint", "name", "type", "axis", "mass (kg)", "limits", "tau_max"],

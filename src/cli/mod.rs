@@ -5,21 +5,26 @@ mod batch;
 mod capacity;
 mod check;
 mod ellipsoid;
+mod estimate_mass;
 mod fk;
-mod ik_cmd;
+mod ik;
 mod jacobian;
-mod mass;
 mod robots;
-mod run;
+mod run_spec;
 mod sweep;
 mod torques;
 mod wrench;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use statics::algo::ik::{self, Elbow, IkOptions, IkWorkspace};
+use statics::algo::ik::{Elbow, IkOptions};
 use statics::input::{pose, values};
-use statics::model::{Frame, Robot, Workspace};
-use statics::Result;
+use statics::model::{Frame, Robot};
+use statics::report::{Format, Report, Style};
+use statics::{AngleUnit, Joints, Load};
+
+pub use failure::{Failure, Result};
+
+mod failure;
 
 const EXAMPLES: &str = "\
 Examples:
@@ -73,7 +78,7 @@ enum Command {
     Wrench(wrench::WrenchArgs),
     /// Mass of a held object from measured joint torques: m = F . (-g) / |g|^2
     #[command(name = "estimate-mass", after_help = EXAMPLES)]
-    EstimateMass(mass::MassArgs),
+    EstimateMass(estimate_mass::MassArgs),
     /// Torques across a range of poses or joint values: table, CSV, JSON, SVG plot
     #[command(after_help = SWEEP_EXAMPLES)]
     Sweep(sweep::SweepArgs),
@@ -85,7 +90,7 @@ enum Command {
     Jacobian(jacobian::JacobianArgs),
     /// Inverse kinematics: every joint solution found for a tool pose, with its residual
     #[command(after_help = EXAMPLES)]
-    Ik(ik_cmd::IkCmdArgs),
+    Ik(ik::IkCmdArgs),
     /// Forward kinematics: tool position and orientation (roll, pitch, yaw)
     Fk(fk::FkArgs),
     /// Validate a robot description and summarise it
@@ -93,7 +98,7 @@ enum Command {
     /// List the built-in robots, or print one's YAML description
     Robots(robots::RobotsArgs),
     /// Run a spec file: a problem set of queries with optional checks of the answers
-    Run(run::RunArgs),
+    Run(run_spec::RunArgs),
     /// Print a shell completion script: statics completions bash > ~/.local/share/bash-completion/completions/statics
     Completions {
         /// The shell
@@ -104,7 +109,26 @@ enum Command {
     Man,
 }
 
-pub use crate::report::Format;
+/// Output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// Aligned table for people
+    Table,
+    /// One header row and full-precision values
+    Csv,
+    /// One flat JSON object (a sweep: an array of them)
+    Json,
+}
+
+impl From<FormatArg> for Format {
+    fn from(f: FormatArg) -> Format {
+        match f {
+            FormatArg::Table => Format::Table,
+            FormatArg::Csv => Format::Csv,
+            FormatArg::Json => Format::Json,
+        }
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum FrameArg {
@@ -199,6 +223,24 @@ pub enum ElbowArg {
     Down,
 }
 
+impl From<ElbowArg> for Elbow {
+    fn from(e: ElbowArg) -> Elbow {
+        match e {
+            ElbowArg::Up => Elbow::Up,
+            ElbowArg::Down => Elbow::Down,
+        }
+    }
+}
+
+/// Degrees, or radians with `--rad`.
+pub fn unit(rad: bool) -> AngleUnit {
+    if rad {
+        AngleUnit::Radians
+    } else {
+        AngleUnit::Degrees
+    }
+}
+
 impl IkArgs {
     /// Solver options from `--elbow` and `--seed-q`.
     pub fn options(&self, robot: &Robot) -> Result<IkOptions> {
@@ -207,30 +249,37 @@ impl IkArgs {
             None => None,
         };
         Ok(IkOptions {
-            elbow: match self.elbow {
-                ElbowArg::Up => Elbow::Up,
-                ElbowArg::Down => Elbow::Down,
-            },
+            elbow: self.elbow.into(),
             seed,
             ..IkOptions::default()
         })
     }
-}
 
-/// Joint values as the user gave them (or as inverse kinematics found them, in user units)
-/// and in internal units.
-pub struct JointValues {
-    pub user: Vec<f64>,
-    pub internal: Vec<f64>,
+    /// The unit of joint values and angles.
+    pub fn unit(&self) -> AngleUnit {
+        unit(self.rad)
+    }
+
+    /// The pose of `--pose` as joints to solve for.
+    pub fn pose(&self, robot: &Robot, text: &str) -> Result<Joints> {
+        let template = pose::PoseTemplate::parse(robot, Some(text), None, self.unit())?;
+        Ok(Joints::pose(
+            template.target(None),
+            self.options(robot)?,
+            self.unit(),
+        ))
+    }
 }
 
 impl JointArgs {
-    /// The command line's joint values for every row of a batch, if --q or --pose is given.
+    /// The command line's joint values (internal units) for every row of a batch, if --q
+    /// or --pose is given.
     pub fn fixed(&self, robot: &Robot) -> Result<Option<Vec<f64>>> {
         if self.q.is_none() && self.ik.pose.is_none() {
             return Ok(None);
         }
-        Ok(Some(self.resolve(robot)?.internal))
+        let mut eval = statics::Evaluator::new(robot);
+        Ok(Some(eval.resolve(&self.joints(robot)?)?.q))
     }
 
     /// Refuses --input for a command without a batch mode.
@@ -238,33 +287,23 @@ impl JointArgs {
         if self.input.is_some() {
             return Err(statics::Error::input(format!(
                 "--input works with torques, wrench, estimate-mass and jacobian, not {command}"
-            )));
+            ))
+            .into());
         }
         Ok(())
     }
 
-    /// The joint values from `--q`, or solved from `--pose`, checked against the robot.
-    pub fn resolve(&self, robot: &Robot) -> Result<JointValues> {
+    /// The joints of `--q`, or the pose of `--pose` to solve for.
+    pub fn joints(&self, robot: &Robot) -> Result<Joints> {
         let rad = self.ik.rad;
         if let Some(text) = &self.q {
             let (user, internal) = values::joint_values("--q", robot, text, rad)?;
-            return Ok(JointValues { user, internal });
+            return Ok(Joints::Values {
+                internal,
+                shown: user,
+            });
         }
-        let template = pose::PoseTemplate::parse(robot, self.ik.pose.as_deref(), None, rad)?;
-        let opts = self.ik.options(robot)?;
-        let mut ws = Workspace::new(robot);
-        let mut iws = IkWorkspace::new(robot);
-        let mut internal = vec![0.0; robot.dof()];
-        ik::solve(
-            robot,
-            &mut ws,
-            &mut iws,
-            &template.target(None),
-            &opts,
-            &mut internal,
-        )?;
-        let user = values::joints_to_user(robot, &internal, rad);
-        Ok(JointValues { user, internal })
+        self.ik.pose(robot, self.ik.pose.as_deref().unwrap_or(""))
     }
 }
 
@@ -294,13 +333,13 @@ pub struct LoadingArgs {
 impl LoadingArgs {
     /// The wrench in the robot's task-space order.
     pub fn wrench(&self, robot: &Robot) -> Result<Vec<f64>> {
-        values::wrench("--force", robot, self.force.as_deref())
+        Ok(values::wrench("--force", robot, self.force.as_deref())?)
     }
 
     /// Gravity and payload.
-    pub fn load(&self) -> Result<statics::algo::statics::Load> {
-        Ok(statics::algo::statics::Load {
-            gravity: !self.no_gravity,
+    pub fn load(&self) -> Result<Load> {
+        Ok(Load {
+            gravity: gravity(self.no_gravity),
             payload: values::payload(self.payload.as_deref())?,
         })
     }
@@ -309,8 +348,8 @@ impl LoadingArgs {
 #[derive(Debug, Args)]
 pub struct OutputArgs {
     /// Output format
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    pub format: Format,
+    #[arg(long, value_enum, default_value_t = FormatArg::Table)]
+    pub format: FormatArg,
     /// Decimals shown in tables (csv and json always carry full precision)
     #[arg(long, default_value_t = 4, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=15))]
     pub precision: u8,
@@ -324,27 +363,53 @@ impl OutputArgs {
     /// Batch output is rows for programs: CSV unless JSON is asked for.
     pub fn batch_format(&self) -> Format {
         match self.format {
-            Format::Json => Format::Json,
+            FormatArg::Json => Format::Json,
             _ => Format::Csv,
+        }
+    }
+
+    /// How reports show numbers, with joint values in `unit`.
+    pub fn style(&self, unit: AngleUnit) -> Style {
+        Style {
+            precision: self.precision(),
+            unit,
+            pose_text: None,
         }
     }
 }
 
-/// Parses the command line and runs the command, returning what goes to stdout.
+/// Gravity on, or off with `--no-gravity`.
+pub fn gravity(off: bool) -> statics::Gravity {
+    if off {
+        statics::Gravity::Off
+    } else {
+        statics::Gravity::On
+    }
+}
+
+/// Prints a report's warnings on stderr and renders it in `format`.
+pub fn emit(report: &Report, format: impl Into<Format>) -> Result<String> {
+    for w in &report.warnings {
+        warn(w);
+    }
+    Ok(report.render(format.into())?)
+}
+
+/// Runs the parsed command line, returning what goes to stdout.
 pub fn run(cli: Cli) -> Result<String> {
     match cli.command {
         Command::Torques(a) => torques::run(&a),
         Command::Wrench(a) => wrench::run(&a),
-        Command::EstimateMass(a) => mass::run(&a),
+        Command::EstimateMass(a) => estimate_mass::run(&a),
         Command::Sweep(a) => sweep::run(&a),
         Command::Capacity(a) => capacity::run(&a),
         Command::Ellipsoid(a) => ellipsoid::run(&a),
         Command::Jacobian(a) => jacobian::run(&a),
-        Command::Ik(a) => ik_cmd::run(&a),
+        Command::Ik(a) => ik::run(&a),
         Command::Fk(a) => fk::run(&a),
         Command::Check(a) => check::run(&a),
         Command::Robots(a) => robots::run(&a),
-        Command::Run(a) => run::run(&a),
+        Command::Run(a) => run_spec::run(&a),
         Command::Completions { shell } => {
             let mut out = Vec::new();
             clap_complete::generate(
@@ -365,37 +430,9 @@ pub fn run(cli: Cli) -> Result<String> {
     }
 }
 
-/// Renders a record in `format`, refusing to print a non-finite value; `table` renders the
-/// people's view.
-pub fn render(
-    record: &crate::report::Record,
-    format: Format,
-    table: impl FnOnce() -> String,
-) -> Result<String> {
-    if let Some(field) = record.first_non_finite() {
-        return Err(statics::Error::input(format!(
-            "{field} is not a finite number at this configuration; nothing printed"
-        )));
-    }
-    Ok(match format {
-        Format::Table => table(),
-        Format::Csv => record.to_csv(),
-        Format::Json => record.to_json(),
-    })
-}
-
 /// A warning line on stderr.
 pub fn warn(message: &str) {
     eprintln!("warning: {message}");
-}
-
-/// `(a, b, c)` with the table precision, for headings.
-pub fn tuple(values: &[f64], precision: usize) -> String {
-    let parts: Vec<String> = values
-        .iter()
-        .map(|v| crate::report::table::fixed(*v, precision))
-        .collect();
-    format!("({})", parts.join(", "))
 }
 
 #[cfg(test)]

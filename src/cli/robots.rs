@@ -1,29 +1,29 @@
 //! `statics robots`: list the built-in robots, or print one's YAML description.
 
-use super::Format;
-use crate::report::table;
+use super::{FormatArg, Result};
 use clap::Args;
 use statics::load::builtin;
 use statics::model::JointKind;
-use statics::{Error, Result};
+use statics::report::{table, Cell, Format, Machine, Report, Rows};
+use statics::Error;
 
 #[derive(Debug, Args)]
 pub struct RobotsArgs {
     /// Print this built-in robot's YAML description (a starting point for your own file)
     name: Option<String>,
     /// Output format of the list
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
+    #[arg(long, value_enum, default_value_t = FormatArg::Table)]
+    format: FormatArg,
 }
 
 pub fn run(args: &RobotsArgs) -> Result<String> {
     if let Some(name) = &args.name {
-        return builtin::source(name)
+        return Ok(builtin::source(name)
             .map(str::to_string)
             .ok_or_else(|| Error::UnknownRobot {
                 name: name.clone(),
                 builtins: builtin::NAMES.join(", "),
-            });
+            })?);
     }
     let mut rows = Vec::new();
     for name in builtin::NAMES {
@@ -38,7 +38,7 @@ pub fn run(args: &RobotsArgs) -> Result<String> {
             .collect();
         rows.push((robot, joints));
     }
-    Ok(match args.format {
+    Ok(match args.format.into() {
         Format::Table => {
             let mut t = table::new(&["name", "joints", "convention", "description"], 4);
             for (r, joints) in &rows {
@@ -52,11 +52,19 @@ pub fn run(args: &RobotsArgs) -> Result<String> {
             format!("{t}\n")
         }
         Format::Csv => {
-            let mut out = String::from("name,joints,convention\n");
-            for (r, joints) in &rows {
-                out.push_str(&format!("{},{},{}\n", r.name, joints, r.convention));
-            }
-            out
+            let text = |s: &str| Cell::Text(s.to_string());
+            let report = Report {
+                machine: Machine::Rows(Rows {
+                    names: vec!["name".into(), "joints".into(), "convention".into()],
+                    rows: rows
+                        .iter()
+                        .map(|(r, j)| vec![text(&r.name), text(j), text(&r.convention)])
+                        .collect(),
+                }),
+                table: String::new(),
+                warnings: Vec::new(),
+            };
+            report.render(Format::Csv)?
         }
         Format::Json => {
             let list: Vec<serde_json::Value> = rows

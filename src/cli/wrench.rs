@@ -1,13 +1,11 @@
 //! `statics wrench`: F = J^-T (tau - G(q)).
 
-use super::{render, tuple, warn, FrameArg, JointArgs, JointValues, OutputArgs, RobotArg};
-use crate::report::{table, Record};
+use super::{emit, gravity, warn, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::algo::linalg::{Solution, SolveKind, WARN_CONDITION};
-use statics::algo::statics::{wrench_from_torques, Load};
 use statics::input::values;
-use statics::model::{Frame, Robot, Workspace};
-use statics::Result;
+use statics::model::{Frame, Robot};
+use statics::{Answer, Evaluator, Inversion, Query};
 
 #[derive(Debug, Args)]
 pub struct WrenchArgs {
@@ -48,11 +46,21 @@ pub struct MeasuredArgs {
     pub pinv: bool,
 }
 
+/// The exact inverse, or the pseudo-inverse with `--pinv`.
+pub fn inversion(pinv: bool) -> Inversion {
+    if pinv {
+        Inversion::PseudoInverse
+    } else {
+        Inversion::Exact
+    }
+}
+
 impl MeasuredArgs {
     /// The efforts from `--tau`, checked against the robot.
     pub fn tau(&self, robot: &Robot) -> Result<Vec<f64>> {
-        self.tau_opt(robot)?
-            .ok_or_else(|| statics::Error::input("--tau is required"))
+        Ok(self
+            .tau_opt(robot)?
+            .ok_or_else(|| statics::Error::input("--tau is required"))?)
     }
 
     /// The efforts from `--tau`, if given.
@@ -85,64 +93,40 @@ pub fn report_solution(sol: &Solution) {
     }
 }
 
-/// The wrench as a record (task components) and a table.
-pub fn wrench_rows(robot: &Robot, f: &[f64], record: &mut Record, precision: usize) -> comfy_table::Table {
-    let mut t = table::new(&["component", "value", "unit"], 1);
-    for (c, v) in robot.task_space.components().iter().zip(f) {
-        record.push(c.wrench_name(), *v);
-        t.add_row(vec![
-            c.wrench_name().to_string(),
-            table::fixed(*v, precision),
-            c.wrench_unit().to_string(),
-        ]);
-    }
-    t
-}
-
 pub fn run(args: &WrenchArgs) -> Result<String> {
     let robot = args.robot.load()?;
+    let frame = Frame::from(args.frame);
+    let inversion = inversion(args.measured.pinv);
     if let Some(input) = &args.joints.input {
-        let job = super::batch::Job::Wrench {
+        let job = statics::batch::Job::Wrench {
             tau: args.measured.tau_opt(&robot)?,
-            frame: Frame::from(args.frame),
-            load: Load {
-                gravity: !args.no_gravity,
-                payload: 0.0,
-            },
-            pinv: args.measured.pinv,
+            frame,
+            gravity: gravity(args.no_gravity),
+            inversion,
         };
         return super::batch::run_with(
             &robot,
-            &job,
+            job,
             input,
             &args.joints,
             args.output.batch_format(),
             args.strict,
         );
     }
-    let JointValues {
-        user: q_user,
-        internal: q,
-    } = args.joints.resolve(&robot)?;
-    let tau = args.measured.tau(&robot)?;
-    let frame = Frame::from(args.frame);
-    let load = Load {
-        gravity: !args.no_gravity,
-        payload: 0.0,
+    let query = Query::Wrench {
+        joints: args.joints.joints(&robot)?,
+        tau: args.measured.tau(&robot)?,
+        frame,
+        gravity: gravity(args.no_gravity),
+        inversion,
     };
-    let mut ws = Workspace::new(&robot);
-    let sol = wrench_from_torques(&robot, &mut ws, &q, &tau, frame, load, args.measured.pinv)?;
-    report_solution(&sol);
-    let p = args.output.precision();
-    let mut record = Record::new();
-    let t = wrench_rows(&robot, sol.x.as_slice(), &mut record, p);
-    render(&record, args.output.format, || {
-        format!(
-            "Wrench exerted by the tool of {} at q = {} ({} frame), from tau = {}\n\n{t}\n",
-            robot.name,
-            tuple(&q_user, p),
-            frame,
-            tuple(&tau, p)
-        )
-    })
+    let answer = Evaluator::new(&robot).answer(&query)?;
+    if let Answer::Wrench(w) = &answer {
+        report_solution(&w.solution);
+    }
+    let style = args.output.style(args.joints.ik.unit());
+    emit(
+        &statics::report::report(&robot, &query, &answer, &style)?,
+        args.output.format,
+    )
 }

@@ -4,6 +4,7 @@
 use super::values;
 use crate::model::transform::rotation_from_rpy;
 use crate::model::{Component, Robot};
+use crate::query::AngleUnit;
 use crate::{Error, Result};
 use nalgebra::{Isometry3, Translation3};
 
@@ -86,13 +87,24 @@ pub struct PoseTemplate {
 
 impl PoseTemplate {
     /// Parses `--pose` for `robot`. Every task component must be given, except `swept`,
-    /// which the sweep supplies; angles are degrees unless `rad`.
+    /// which the sweep supplies; angles are in `unit`.
     pub fn parse(
         robot: &Robot,
         text: Option<&str>,
         swept: Option<PoseComp>,
-        rad: bool,
+        unit: AngleUnit,
     ) -> Result<PoseTemplate> {
+        PoseTemplate::from_pairs(robot, &values::named("--pose", text.unwrap_or(""))?, swept, unit)
+    }
+
+    /// A pose from `name = value` pairs (`x`, `phi`, `roll`, ...), checked like [`Self::parse`].
+    pub fn from_pairs(
+        robot: &Robot,
+        pairs: &[(String, f64)],
+        swept: Option<PoseComp>,
+        unit: AngleUnit,
+    ) -> Result<PoseTemplate> {
+        let rad = unit == AngleUnit::Radians;
         let comps = components(robot)?;
         let mut t = PoseTemplate {
             comps,
@@ -101,7 +113,7 @@ impl PoseTemplate {
             rad,
             planar: robot.planar,
         };
-        for (name, value) in values::named("--pose", text.unwrap_or(""))? {
+        for (name, value) in pairs.iter().map(|(n, v)| (n.as_str(), *v)) {
             let Some(c) = t.comps.iter().copied().find(|c| c.name() == name) else {
                 return Err(Error::input(format!(
                     "--pose: '{name}' is not a pose component of {} (its task space {} takes: {})",
@@ -179,18 +191,18 @@ mod tests {
     #[test]
     fn parse_checks_names_and_completeness() {
         let r = builtin::load("planar-3r").unwrap();
-        let t = PoseTemplate::parse(&r, Some("x=0.6,y=0,phi=-90"), None, false).unwrap();
+        let t = PoseTemplate::parse(&r, Some("x=0.6,y=0,phi=-90"), None, AngleUnit::Degrees).unwrap();
         let target = t.target(None);
         assert!((target.translation.x - 0.6).abs() < 1e-15);
         assert!((target.rotation.euler_angles().2 + 90_f64.to_radians()).abs() < 1e-12);
-        let e = PoseTemplate::parse(&r, Some("x=0.6,y=0"), None, false)
+        let e = PoseTemplate::parse(&r, Some("x=0.6,y=0"), None, AngleUnit::Degrees)
             .unwrap_err()
             .to_string();
         assert_eq!(e, "--pose: a pose of planar-3r needs x, y, phi; missing: phi");
-        let e = PoseTemplate::parse(&r, Some("x=0.6,y=0,phi=0,z=1"), None, false)
+        let e = PoseTemplate::parse(&r, Some("x=0.6,y=0,phi=0,z=1"), None, AngleUnit::Degrees)
             .unwrap_err()
             .to_string();
         assert!(e.contains("'z' is not a pose component of planar-3r"), "{e}");
-        assert!(PoseTemplate::parse(&r, Some("y=0,phi=0"), Some(PoseComp::X), false).is_ok());
+        assert!(PoseTemplate::parse(&r, Some("y=0,phi=0"), Some(PoseComp::X), AngleUnit::Degrees).is_ok());
     }
 }

@@ -93,11 +93,7 @@ pub fn joints_to_internal(robot: &Robot, values: &[f64], rad: bool) -> Vec<f64> 
 
 /// A task-space wrench (or direction) as the six components of the full Jacobian's rows.
 pub fn to_six(robot: &Robot, task: &[f64]) -> nalgebra::Vector6<f64> {
-    let mut six = nalgebra::Vector6::zeros();
-    for (c, v) in robot.task_space.components().iter().zip(task) {
-        six[c.row()] = *v;
-    }
-    six
+    robot.task_space.to_six(task)
 }
 
 /// `--payload KG`: a finite mass >= 0 (0 when not given).
@@ -135,9 +131,16 @@ pub fn joint_unit(kind: JointKind, rad: bool) -> &'static str {
 /// A wrench from `fx=..,mz=..` pairs given with `flag`, in the robot's task-space order;
 /// unnamed components are 0.
 pub fn wrench(flag: &str, robot: &Robot, text: Option<&str>) -> Result<Vec<f64>> {
+    match text {
+        Some(text) => wrench_from_pairs(flag, robot, &named(flag, text)?),
+        None => Ok(vec![0.0; robot.task_space.len()]),
+    }
+}
+
+/// A wrench from `(name, value)` pairs, checked like [`wrench`].
+pub fn wrench_from_pairs(flag: &str, robot: &Robot, pairs: &[(String, f64)]) -> Result<Vec<f64>> {
     let mut f = vec![0.0; robot.task_space.len()];
-    let Some(text) = text else { return Ok(f) };
-    for (name, value) in named(flag, text)? {
+    for (name, value) in pairs.iter().map(|(n, v)| (n.to_ascii_lowercase(), *v)) {
         let comp = crate::model::Component::from_wrench_name(&name);
         match comp.and_then(|c| robot.task_space.index_of(c)) {
             Some(i) => f[i] = value,

@@ -61,16 +61,17 @@ pub fn read_text(path: &Path) -> Result<String> {
     let io = |reason: String| Error::Io {
         path: shown.clone(),
         reason,
+        source: None,
     };
-    let meta = std::fs::metadata(path).map_err(|e| io(describe_io(&e)))?;
+    let meta = std::fs::metadata(path).map_err(|e| Error::read(&shown, e))?;
     if meta.is_dir() {
         return Err(io("it is a directory".into()));
     }
-    let file = std::fs::File::open(path).map_err(|e| io(describe_io(&e)))?;
+    let file = std::fs::File::open(path).map_err(|e| Error::read(&shown, e))?;
     let mut bytes = Vec::new();
     file.take(MAX_FILE_BYTES + 1)
         .read_to_end(&mut bytes)
-        .map_err(|e| io(describe_io(&e)))?;
+        .map_err(|e| Error::read(&shown, e))?;
     if bytes.len() as u64 > MAX_FILE_BYTES {
         return Err(io(format!(
             "it is larger than {} MiB, far more than any robot description",

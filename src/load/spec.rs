@@ -5,6 +5,7 @@
 use crate::error::{Error, Result};
 use serde::Deserialize;
 use std::collections::BTreeMap;
+use std::path::Path;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -271,4 +272,94 @@ pub fn entry_line(text: &str, name: &str) -> Option<usize> {
             })
         })
         .map(|i| i + 1)
+}
+
+fn list(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| crate::report::number(*x))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+fn pairs(m: &BTreeMap<String, f64>) -> String {
+    m.iter()
+        .map(|(k, v)| format!("{k}={}", crate::report::number(*v)))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// A path from the spec, relative to the spec's folder.
+pub fn beside(dir: &Path, p: &str) -> String {
+    dir.join(p).display().to_string()
+}
+
+/// The command line an entry stands for (without the program name and --format), for
+/// `statics run --commands`.
+pub fn command_line(
+    spec: &Spec,
+    entry: &Entry,
+    command: &str,
+    p: &Params,
+    dir: &Path,
+    at: &str,
+) -> Result<Vec<String>> {
+    let mut a: Vec<String> = vec![command.to_string()];
+    let robot = entry.robot.as_ref().or(spec.robot.as_ref()).ok_or_else(|| {
+        Error::input(format!(
+            "{at}: no robot: give `robot:` at the top of the spec or in the entry"
+        ))
+    })?;
+    let robot = if super::builtin::source(robot).is_some() {
+        robot.clone()
+    } else {
+        beside(dir, robot)
+    };
+    a.extend(["--robot".into(), robot]);
+    let mut flag = |name: &str, value: Option<String>| {
+        if let Some(v) = value {
+            a.push(format!("--{name}"));
+            a.push(v);
+        }
+    };
+    if let Some(vary) = &p.vary {
+        if let Some((name, r)) = vary.iter().next() {
+            let parts: Vec<String> = r.iter().map(|x| crate::report::number(*x)).collect();
+            flag("vary", Some(format!("{name}={}", parts.join(":"))));
+        }
+    }
+    flag("points", p.points.map(|n| n.to_string()));
+    flag("q", p.q.as_deref().map(list));
+    flag("pose", p.pose.as_ref().map(pairs));
+    flag("tau", p.tau.as_deref().map(list));
+    flag("force", p.force.as_ref().map(pairs));
+    flag("direction", p.direction.as_ref().map(pairs));
+    flag("capacity", p.capacity.as_ref().map(pairs));
+    flag("payload", p.payload.map(crate::report::number));
+    flag("seed-q", p.seed_q.as_deref().map(list));
+    let frame = p.frame.clone().or(entry.frame.clone()).or(spec.frame.clone());
+    // The spec's default frame goes to the commands that take one.
+    if allowed(command).contains(&"frame") {
+        flag("frame", frame);
+    }
+    // Every command here takes --elbow; it only matters for poses.
+    flag("elbow", p.elbow.clone().or(spec.elbow.clone()));
+    for (name, on) in [
+        ("no-gravity", p.no_gravity),
+        ("pinv", p.pinv),
+        ("strict", p.strict),
+        ("rad", p.rad.or(spec.rad)),
+    ] {
+        if on == Some(true) {
+            a.push(format!("--{name}"));
+        }
+    }
+    if command == "sweep" {
+        if let Some(o) = &entry.output {
+            a.extend(["-o".into(), beside(dir, o)]);
+        }
+        if let Some(pl) = &entry.plot {
+            a.extend(["--plot".into(), beside(dir, pl)]);
+        }
+    }
+    Ok(a)
 }

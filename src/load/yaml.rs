@@ -595,8 +595,8 @@ mod tests {
         let mut w1 = crate::model::Workspace::new(&r1);
         let mut w2 = crate::model::Workspace::new(&r2);
         for q in [[0.0, 0.0], [0.7, -1.2], [2.0, 0.4]] {
-            let t1 = *crate::algo::fk::forward_kinematics(&r1, &mut w1, &q);
-            let t2 = *crate::algo::fk::forward_kinematics(&r2, &mut w2, &q);
+            let t1 = *crate::algo::fk::forward_kinematics(&r1, &mut w1, &q).unwrap();
+            let t2 = *crate::algo::fk::forward_kinematics(&r2, &mut w2, &q).unwrap();
             assert!((t1.translation.vector - t2.translation.vector).norm() < 1e-12);
         }
     }

@@ -121,6 +121,16 @@ impl TaskSpace {
         self.components().iter().position(|&x| x == c)
     }
 
+    /// A task-space wrench (or direction) as the six components of the full Jacobian's
+    /// rows, zero where the task space has no component.
+    pub fn to_six(&self, task: &[f64]) -> nalgebra::Vector6<f64> {
+        let mut six = nalgebra::Vector6::zeros();
+        for (c, v) in self.components().iter().zip(task) {
+            six[c.row()] = *v;
+        }
+        six
+    }
+
     /// Comma-separated wrench component names, for error messages.
     pub fn wrench_names(&self) -> String {
         self.components()

@@ -2,6 +2,7 @@
 //! inverse map from a rotation back to roll-pitch-yaw.
 
 use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use std::f64::consts::PI;
 
 /// Rotation about x by `angle` radians.
 pub fn rot_x(angle: f64) -> Isometry3<f64> {
@@ -63,10 +64,27 @@ pub fn rpy_from_rotation(r: &UnitQuaternion<f64>) -> [f64; 3] {
     }
 }
 
+/// An angle in (-pi, pi].
+pub fn wrap_angle(a: f64) -> f64 {
+    let w = a.rem_euclid(2.0 * PI);
+    if w > PI {
+        w - 2.0 * PI
+    } else {
+        w
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn angles_wrap_into_half_open_interval() {
+        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(0.5) - 0.5).abs() < 1e-15);
+    }
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() < 1e-12

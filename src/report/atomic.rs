@@ -2,13 +2,14 @@
 //! folder, renamed over the target only when the run succeeds. A failed or interrupted run
 //! leaves an existing file untouched and no partial file under the target name.
 
-use statics::load::describe_io;
-use statics::{Error, Result};
+use crate::load::describe_io;
+use crate::{Error, Result};
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use tempfile::NamedTempFile;
 
+/// A file being written beside its target, renamed over it by [`AtomicFile::commit`].
 pub struct AtomicFile {
     tmp: NamedTempFile,
     target: PathBuf,
@@ -24,6 +25,7 @@ impl AtomicFile {
         let io = |reason: String| Error::Write {
             path: shown.clone(),
             reason,
+            source: None,
         };
         if path.is_dir() {
             return Err(io("it is a directory; give a file name".into()));
@@ -58,10 +60,11 @@ impl AtomicFile {
 
     /// A buffered writer on the temporary file.
     pub fn writer(&self) -> Result<BufWriter<File>> {
-        let f = self.tmp.as_file().try_clone().map_err(|e| Error::Write {
-            path: self.target.display().to_string(),
-            reason: e.to_string(),
-        })?;
+        let f = self
+            .tmp
+            .as_file()
+            .try_clone()
+            .map_err(|e| Error::write(self.target.display().to_string(), e))?;
         Ok(BufWriter::with_capacity(BUFFER_BYTES, f))
     }
 
@@ -77,10 +80,10 @@ impl AtomicFile {
             // Best effort: a file system without permissions still gets the data.
             let _ = self.tmp.as_file().set_permissions(perms);
         }
-        self.tmp.persist(&target).map(|_| ()).map_err(|e| Error::Write {
-            path: target.display().to_string(),
-            reason: e.error.to_string(),
-        })
+        self.tmp
+            .persist(&target)
+            .map(|_| ())
+            .map_err(|e| Error::write(target.display().to_string(), e.error))
     }
 }
 

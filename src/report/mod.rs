@@ -1,14 +1,51 @@
-//! Output rendering. A command produces a [`Record`] of named fields (the contract that csv
-//! and json carry, field for field) and, for people, a table; this module renders them.
+//! The output model. Every answer becomes a [`Report`]: its machine-readable part (one flat
+//! [`Record`], a list of rows, or a nested JSON document with a CSV table beside it), the
+//! people's view as text, and the warnings that go with it. One renderer per format draws
+//! it; the rules for `-0.0`, non-finite values and precision live in [`rows`].
+//!
+//! Sweeps and batch runs stream their rows through [`rows::RowWriter`] instead of building a
+//! report. Nothing here depends on the command line.
 
+pub mod answers;
 pub mod atomic;
 pub mod plot;
-pub mod stream;
+pub mod rows;
+mod solutions;
 pub mod table;
+mod weighing;
 
-pub use stream::Format;
+pub use answers::{report, Style};
+pub use rows::{Cell, RowFormat, RowWriter};
 
-use std::fmt::Write as _;
+use crate::error::{Error, Result};
+
+/// How a result is written out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Format {
+    /// Aligned tables and sentences for people.
+    #[default]
+    Table,
+    /// One header row and full-precision values.
+    Csv,
+    /// JSON with the same field names as the CSV header.
+    Json,
+}
+
+/// Shortest representation that reads back as the same f64, with an exponent only for very
+/// large or small magnitudes (`-6.0`, `0.1`, `1e-17`), and `0.0` for `-0.0`.
+///
+/// ```
+/// assert_eq!(statics::report::number(0.1 + 0.2), "0.30000000000000004");
+/// assert_eq!(statics::report::number(-0.0), "0.0");
+/// ```
+pub fn number(v: f64) -> String {
+    ryu::Buffer::new().format(v + 0.0).to_string()
+}
+
+/// A JSON number; non-finite values become `null` (JSON has no infinity).
+pub fn json_number(v: f64) -> serde_json::Value {
+    serde_json::Number::from_f64(v + 0.0).map_or(serde_json::Value::Null, serde_json::Value::Number)
+}
 
 /// One flat result: named numbers in output order.
 #[derive(Debug, Default, Clone)]
@@ -17,13 +54,19 @@ pub struct Record {
 }
 
 impl Record {
+    /// An empty record.
     pub fn new() -> Record {
         Record::default()
     }
 
+    /// Appends a field.
     pub fn push(&mut self, name: impl Into<String>, value: f64) {
-        // Adding 0.0 turns -0.0 into 0.0, which scripts compare more happily.
-        self.fields.push((name.into(), value + 0.0));
+        self.fields.push((name.into(), value));
+    }
+
+    /// The fields in order.
+    pub fn fields(&self) -> &[(String, f64)] {
+        &self.fields
     }
 
     /// The first field whose value is NaN or infinite, if any: such a record is never printed.
@@ -34,59 +77,107 @@ impl Record {
             .map(|(n, _)| n.as_str())
     }
 
-    /// Header row and one value row, values in shortest round-trip form.
-    pub fn to_csv(&self) -> String {
-        let mut out = String::new();
-        let names: Vec<&str> = self.fields.iter().map(|(n, _)| n.as_str()).collect();
-        out.push_str(&names.join(","));
-        out.push('\n');
-        for (i, (_, v)) in self.fields.iter().enumerate() {
-            if i > 0 {
-                out.push(',');
+    fn render(&self, format: Format) -> String {
+        let names: Vec<String> = self.fields.iter().map(|(n, _)| n.clone()).collect();
+        let cells: Vec<Cell> = self.fields.iter().map(|(_, v)| Cell::Number(*v)).collect();
+        rows::single(format, &names, &cells)
+    }
+}
+
+/// A list of rows with named columns, rendered whole.
+#[derive(Debug, Default, Clone)]
+pub struct Rows {
+    /// Column names: the CSV header and the JSON keys.
+    pub names: Vec<String>,
+    /// One cell per column in each row.
+    pub rows: Vec<Vec<Cell>>,
+}
+
+/// The machine-readable part of a report.
+#[derive(Debug, Clone)]
+pub enum Machine {
+    /// One flat record: CSV header and one row, one JSON object. Never printed with a
+    /// non-finite value.
+    Record(Record),
+    /// A list of rows: CSV with a header, a JSON array of objects.
+    Rows(Rows),
+    /// A nested JSON document, and a CSV table of its main rows.
+    Document {
+        /// The JSON form.
+        json: serde_json::Value,
+        /// The CSV form.
+        csv: Rows,
+    },
+}
+
+/// A rendered answer: what each format shows, and the warnings that go with it.
+#[derive(Debug, Clone)]
+pub struct Report {
+    /// CSV and JSON.
+    pub machine: Machine,
+    /// The people's view (tables and sentences).
+    pub table: String,
+    /// Things the reader should know about this answer, one sentence each.
+    pub warnings: Vec<String>,
+}
+
+impl Report {
+    /// The report in `format`; a record with a non-finite value is an error in every format,
+    /// so that no NaN is ever shown as a result.
+    pub fn render(&self, format: Format) -> Result<String> {
+        if let Machine::Record(r) = &self.machine {
+            if let Some(field) = r.first_non_finite() {
+                return Err(Error::NotFinite {
+                    field: field.to_string(),
+                });
             }
-            let _ = write!(out, "{}", number(*v));
         }
-        out.push('\n');
-        out
+        Ok(match (format, &self.machine) {
+            (Format::Table, _) => self.table.clone(),
+            (f, Machine::Record(r)) => r.render(f),
+            (f, Machine::Rows(r)) => rows::many(f, &r.names, &r.rows),
+            (Format::Json, Machine::Document { json, .. }) => format!("{json}\n"),
+            (f, Machine::Document { csv, .. }) => rows::many(f, &csv.names, &csv.rows),
+        })
     }
 
-    /// One flat JSON object, fields in order.
-    pub fn to_json(&self) -> String {
-        let mut map = serde_json::Map::new();
-        for (name, v) in &self.fields {
-            map.insert(name.clone(), json_number(*v));
-        }
-        let mut s = serde_json::Value::Object(map).to_string();
-        s.push('\n');
-        s
+    /// The JSON form as a value (for checks on the result, as `statics run` makes).
+    pub fn json(&self) -> Result<serde_json::Value> {
+        let text = self.render(Format::Json)?;
+        serde_json::from_str(&text).map_err(|e| Error::input(format!("unreadable result: {e}")))
     }
-}
-
-/// Shortest representation that reads back as the same f64, with an exponent only for very
-/// large or small magnitudes (`-6.0`, `0.1`, `1e-17`): ryu's, as in sweeps and serde_json.
-pub fn number(v: f64) -> String {
-    ryu::Buffer::new().format(v).to_string()
-}
-
-/// A JSON number; non-finite values (which no command prints) become null.
-pub fn json_number(v: f64) -> serde_json::Value {
-    serde_json::Number::from_f64(v).map_or(serde_json::Value::Null, serde_json::Value::Number)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn report(r: Record) -> Report {
+        Report {
+            machine: Machine::Record(r),
+            table: "t\n".into(),
+            warnings: Vec::new(),
+        }
+    }
+
     #[test]
     fn csv_and_json_carry_the_same_fields() {
         let mut r = Record::new();
         r.push("tau1", -6.0);
         r.push("tau2", 0.1 + 0.2);
-        assert_eq!(r.to_csv(), "tau1,tau2\n-6.0,0.30000000000000004\n");
-        assert_eq!(r.to_json(), "{\"tau1\":-6.0,\"tau2\":0.30000000000000004}\n");
+        let rep = report(r.clone());
+        assert_eq!(
+            rep.render(Format::Csv).unwrap(),
+            "tau1,tau2\n-6.0,0.30000000000000004\n"
+        );
+        assert_eq!(
+            rep.render(Format::Json).unwrap(),
+            "{\"tau1\":-6.0,\"tau2\":0.30000000000000004}\n"
+        );
         assert_eq!(r.first_non_finite(), None);
         r.push("bad", f64::NAN);
         assert_eq!(r.first_non_finite(), Some("bad"));
+        assert!(report(r).render(Format::Table).is_err());
     }
 
     #[test]

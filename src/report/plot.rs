@@ -1,8 +1,8 @@
 //! SVG plots of a sweep: one labelled line per joint effort against the swept variable,
 //! drawn with plotters' SVG backend (no system font library needed).
 
+use crate::{Error, Result};
 use plotters::prelude::*;
-use statics::{Error, Result};
 
 /// Points kept per series: enough for a smooth figure, bounded whatever the sweep length.
 pub const MAX_POINTS_PER_SERIES: u64 = 4000;

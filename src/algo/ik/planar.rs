@@ -5,7 +5,8 @@ use crate::error::{Error, Result};
 use crate::model::{Component, JointKind, Robot};
 use nalgebra::{Isometry3, UnitQuaternion, Vector2};
 
-use super::ik::{wrap_angle, Elbow};
+use super::Elbow;
+use crate::model::transform::wrap_angle;
 
 /// A rigid motion of the plane: rotate by `angle`, then translate by `t`.
 #[derive(Debug, Clone, Copy)]

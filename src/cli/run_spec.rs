@@ -1,13 +1,14 @@
-//! `statics run SPEC.yaml`: a problem set of queries on one robot, each entry turned into
-//! exactly the command line it stands for and run through the same code, with optional
-//! checks of the results.
+//! `statics run SPEC.yaml`: a problem set of queries, each entry turned into its typed query
+//! (or sweep) and answered once by the same evaluator as the commands, with optional checks
+//! of the results.
 
-use super::{Cli, Format};
-use crate::report::{json_number, number, table};
-use clap::{Args, Parser};
-use statics::load::spec::{self, Entry, Params, Spec};
-use statics::{Error, Result};
-use std::collections::BTreeMap;
+use super::{warn, FormatArg, Result};
+use clap::Args;
+use statics::load::spec::{self, beside, command_line, Entry, Spec};
+use statics::query::from_spec::Resolved;
+use statics::report::table::{self, compact};
+use statics::report::{json_number, number, Cell, Format, Rows, Style};
+use statics::{Error, Evaluator, Robot};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -17,116 +18,14 @@ pub struct RunArgs {
     #[arg(value_name = "SPEC.yaml")]
     spec: PathBuf,
     /// How to show the results
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
+    #[arg(long, value_enum, default_value_t = FormatArg::Table)]
+    format: FormatArg,
     /// Run only the entry with this name
     #[arg(long, value_name = "NAME")]
     only: Option<String>,
     /// Print each entry's equivalent command line instead of running it
     #[arg(long)]
     commands: bool,
-}
-
-fn list(v: &[f64]) -> String {
-    v.iter().map(|x| number(*x)).collect::<Vec<_>>().join(",")
-}
-
-fn pairs(m: &BTreeMap<String, f64>) -> String {
-    m.iter()
-        .map(|(k, v)| format!("{k}={}", number(*v)))
-        .collect::<Vec<_>>()
-        .join(",")
-}
-
-/// A path from the spec, relative to the spec's folder.
-fn beside(dir: &Path, p: &str) -> String {
-    dir.join(p).display().to_string()
-}
-
-/// The command line an entry stands for (without the program name and --format).
-fn command_line(
-    spec: &Spec,
-    entry: &Entry,
-    command: &str,
-    p: &Params,
-    dir: &Path,
-    at: &str,
-) -> Result<Vec<String>> {
-    let mut a: Vec<String> = vec![command.to_string()];
-    let robot = entry.robot.as_ref().or(spec.robot.as_ref()).ok_or_else(|| {
-        Error::input(format!(
-            "{at}: no robot: give `robot:` at the top of the spec or in the entry"
-        ))
-    })?;
-    let robot = if statics::load::builtin::source(robot).is_some() {
-        robot.clone()
-    } else {
-        beside(dir, robot)
-    };
-    a.extend(["--robot".into(), robot]);
-    let mut flag = |name: &str, value: Option<String>| {
-        if let Some(v) = value {
-            a.push(format!("--{name}"));
-            a.push(v);
-        }
-    };
-    if let Some(vary) = &p.vary {
-        if let Some((name, r)) = vary.iter().next() {
-            let parts: Vec<String> = r.iter().map(|x| number(*x)).collect();
-            flag("vary", Some(format!("{name}={}", parts.join(":"))));
-        }
-    }
-    flag("points", p.points.map(|n| n.to_string()));
-    flag("q", p.q.as_deref().map(list));
-    flag("pose", p.pose.as_ref().map(pairs));
-    flag("tau", p.tau.as_deref().map(list));
-    flag("force", p.force.as_ref().map(pairs));
-    flag("direction", p.direction.as_ref().map(pairs));
-    flag("capacity", p.capacity.as_ref().map(pairs));
-    flag("payload", p.payload.map(number));
-    flag("seed-q", p.seed_q.as_deref().map(list));
-    let frame = p.frame.clone().or(entry.frame.clone()).or(spec.frame.clone());
-    // The spec's default frame goes to the commands that take one.
-    if spec::allowed(command).contains(&"frame") {
-        flag("frame", frame);
-    }
-    // Every command here takes --elbow; it only matters for poses.
-    flag("elbow", p.elbow.clone().or(spec.elbow.clone()));
-    for (name, on) in [
-        ("no-gravity", p.no_gravity),
-        ("pinv", p.pinv),
-        ("strict", p.strict),
-        ("rad", p.rad.or(spec.rad)),
-    ] {
-        if on == Some(true) {
-            a.push(format!("--{name}"));
-        }
-    }
-    if command == "sweep" {
-        if let Some(o) = &entry.output {
-            a.extend(["-o".into(), beside(dir, o)]);
-        }
-        if let Some(pl) = &entry.plot {
-            a.extend(["--plot".into(), beside(dir, pl)]);
-        }
-    }
-    Ok(a)
-}
-
-/// Runs one command line through the same parser and code as the shell would.
-fn execute(args: &[String]) -> Result<String> {
-    let cli = Cli::try_parse_from(std::iter::once("statics".to_string()).chain(args.iter().cloned()))
-        .map_err(|e| {
-            let text = e.render().to_string();
-            let first = text
-                .lines()
-                .next()
-                .unwrap_or("")
-                .trim_start_matches("error: ")
-                .to_string();
-            Error::input(first)
-        })?;
-    super::run(cli)
 }
 
 /// One checked field.
@@ -153,6 +52,70 @@ impl Outcome {
     }
 }
 
+/// The entry's robot: its own, or the spec's (a built-in name or a path beside the spec).
+fn robot(spec: &Spec, entry: &Entry, dir: &Path, at: &str) -> statics::Result<Robot> {
+    let name = entry.robot.as_ref().or(spec.robot.as_ref()).ok_or_else(|| {
+        Error::input(format!(
+            "{at}: no robot: give `robot:` at the top of the spec or in the entry"
+        ))
+    })?;
+    let name = if statics::load::builtin::source(name).is_some() {
+        name.clone()
+    } else {
+        beside(dir, name)
+    };
+    let loaded = statics::load::resolve(&name, &Default::default())?;
+    for w in &loaded.warnings {
+        warn(w);
+    }
+    Ok(loaded.robot)
+}
+
+/// Answers one entry: its JSON result and, for people, its table.
+fn answer(
+    spec: &Spec,
+    entry: &Entry,
+    dir: &Path,
+    at: &str,
+    command: &str,
+    r: &Resolved,
+) -> Result<(serde_json::Value, String)> {
+    let robot = robot(spec, entry, dir, at)?;
+    if command == "sweep" {
+        let sweep = r.sweep(&robot)?;
+        let out = entry.output.as_ref().map(|o| PathBuf::from(beside(dir, o)));
+        let plot = entry.plot.as_ref().map(|p| PathBuf::from(beside(dir, p)));
+        super::sweep::write(&sweep, out.as_deref(), plot.as_deref(), None, 4)?;
+        let json = serde_json::json!({
+            "output": entry.output.as_ref().map(|o| beside(dir, o)),
+            "plot": entry.plot.as_ref().map(|p| beside(dir, p)),
+        });
+        return Ok((json, String::new()));
+    }
+    let query = r.query(&robot, command)?;
+    let answer = Evaluator::new(&robot).answer(&query)?;
+    let style = Style {
+        precision: 4,
+        unit: r.unit(),
+        pose_text: entry.ik.as_ref().and_then(|p| p.pose.as_ref()).map(|m| {
+            m.iter()
+                .map(|(k, v)| format!("{k}={}", number(*v)))
+                .collect::<Vec<_>>()
+                .join(",")
+        }),
+    };
+    let report = statics::report::report(&robot, &query, &answer, &style)?;
+    if r.strict() {
+        if let Some(first) = report.warnings.first() {
+            return Err(Error::input(format!("--strict: {first}")).into());
+        }
+    }
+    for w in &report.warnings {
+        warn(w);
+    }
+    Ok((report.json()?, report.render(Format::Table)?))
+}
+
 fn run_entry(spec: &Spec, entry: &Entry, dir: &Path, text: &str, source: &str, show_table: bool) -> Outcome {
     let line = spec::entry_line(text, &entry.name);
     let at = match line {
@@ -176,30 +139,14 @@ fn run_entry(spec: &Spec, entry: &Entry, dir: &Path, text: &str, source: &str, s
         }
     };
     out.command = command;
-    let args = match command_line(spec, entry, command, params, dir, &at) {
-        Ok(a) => a,
-        Err(e) => {
-            out.result = Err(e.to_string());
-            return out;
-        }
-    };
-    if command == "sweep" {
-        out.result = execute(&args)
-            .map(|_| {
-                serde_json::json!({
-                    "output": entry.output.as_ref().map(|o| beside(dir, o)),
-                    "plot": entry.plot.as_ref().map(|p| beside(dir, p)),
-                })
-            })
-            .map_err(|e| format!("{at}: {e}"));
-        return out;
-    }
-    let mut json_args = args.clone();
-    json_args.extend(["--format".into(), "json".into()]);
-    let value = match execute(&json_args).and_then(|s| {
-        serde_json::from_str::<serde_json::Value>(&s)
-            .map_err(|e| Error::input(format!("unreadable result: {e}")))
-    }) {
+    let (value, table) = match answer(
+        spec,
+        entry,
+        dir,
+        &at,
+        command,
+        &Resolved::new(spec, entry, params),
+    ) {
         Ok(v) => v,
         Err(e) => {
             out.result = Err(format!("{at}: {e}"));
@@ -229,10 +176,8 @@ fn run_entry(spec: &Spec, entry: &Entry, dir: &Path, text: &str, source: &str, s
             }
         }
     }
-    if show_table {
-        let mut table_args = args;
-        table_args.extend(["--format".into(), "table".into()]);
-        out.table = execute(&table_args).ok();
+    if show_table && command != "sweep" {
+        out.table = Some(table);
     }
     out.result = Ok(value);
     out
@@ -252,7 +197,8 @@ pub fn run(args: &RunArgs) -> Result<String> {
         return Err(Error::input(format!(
             "--only: no entry named '{}' in {source}",
             args.only.as_deref().unwrap_or("")
-        )));
+        ))
+        .into());
     }
     if args.commands {
         let mut out = String::new();
@@ -276,17 +222,14 @@ pub fn run(args: &RunArgs) -> Result<String> {
     }
     let outcomes: Vec<Outcome> = entries
         .iter()
-        .map(|e| run_entry(&spec, e, &dir, &text, &source, args.format == Format::Table))
+        .map(|e| run_entry(&spec, e, &dir, &text, &source, args.format == FormatArg::Table))
         .collect();
-    let rendered = render(&outcomes, args.format);
+    let rendered = render(&outcomes, args.format.into());
     let mut stdout = std::io::stdout().lock();
     stdout
         .write_all(rendered.as_bytes())
         .and_then(|()| stdout.flush())
-        .map_err(|e| Error::Write {
-            path: "stdout".into(),
-            reason: e.to_string(),
-        })?;
+        .map_err(|e| Error::write("stdout", e))?;
     let failed: Vec<&Outcome> = outcomes.iter().filter(|o| !o.passed()).collect();
     if failed.is_empty() {
         return Ok(String::new());
@@ -297,7 +240,8 @@ pub fn run(args: &RunArgs) -> Result<String> {
         failed.len(),
         outcomes.len(),
         names.join(", ")
-    )))
+    ))
+    .into())
 }
 
 fn render(outcomes: &[Outcome], format: Format) -> String {
@@ -330,47 +274,64 @@ fn render(outcomes: &[Outcome], format: Format) -> String {
             format!("{}\n", serde_json::Value::Array(list))
         }
         Format::Csv => {
-            let mut out = String::from("name,command,field,value,expected,difference,pass\n");
-            let quote = |s: &str| {
-                if s.contains([',', '"', '\n']) {
-                    format!("\"{}\"", s.replace('"', "\"\""))
-                } else {
-                    s.to_string()
-                }
-            };
+            let names = [
+                "name",
+                "command",
+                "field",
+                "value",
+                "expected",
+                "difference",
+                "pass",
+            ];
+            let mut rows = Vec::new();
             for o in outcomes {
+                let text = |s: &str| Cell::Text(s.to_string());
                 match &o.result {
-                    Err(e) => out.push_str(&format!(
-                        "{},{},error,{},,,false\n",
-                        quote(&o.name),
-                        o.command,
-                        quote(e)
-                    )),
+                    Err(e) => rows.push(vec![
+                        text(&o.name),
+                        text(o.command),
+                        text("error"),
+                        text(e),
+                        Cell::Empty,
+                        Cell::Empty,
+                        text("false"),
+                    ]),
                     Ok(v) => {
                         for (k, val) in v.as_object().into_iter().flatten() {
-                            let value = val.as_f64().map(number).unwrap_or_else(|| {
-                                val.as_str().map(String::from).unwrap_or_else(|| val.to_string())
+                            let value = val.as_f64().map(Cell::Number).unwrap_or_else(|| {
+                                text(&val.as_str().map(String::from).unwrap_or_else(|| val.to_string()))
                             });
                             let check = o.checks.iter().find(|c| &c.field == k);
                             let (exp, diff, pass) = match check {
                                 Some(c) => (
-                                    number(c.expected),
-                                    number(c.got - c.expected),
-                                    ((c.got - c.expected).abs() <= o.tol).to_string(),
+                                    Cell::Number(c.expected),
+                                    Cell::Number(c.got - c.expected),
+                                    text(&((c.got - c.expected).abs() <= o.tol).to_string()),
                                 ),
-                                None => (String::new(), String::new(), String::new()),
+                                None => (Cell::Empty, Cell::Empty, Cell::Empty),
                             };
-                            out.push_str(&format!(
-                                "{},{},{k},{},{exp},{diff},{pass}\n",
-                                quote(&o.name),
-                                o.command,
-                                quote(&value)
-                            ));
+                            rows.push(vec![
+                                text(&o.name),
+                                text(o.command),
+                                text(k),
+                                value,
+                                exp,
+                                diff,
+                                pass,
+                            ]);
                         }
                     }
                 }
             }
-            out
+            let report = statics::report::Report {
+                machine: statics::report::Machine::Rows(Rows {
+                    names: names.iter().map(|n| n.to_string()).collect(),
+                    rows,
+                }),
+                table: String::new(),
+                warnings: Vec::new(),
+            };
+            report.render(Format::Csv).unwrap_or_default()
         }
         Format::Table => {
             let mut out = String::new();
@@ -397,7 +358,7 @@ fn render(outcomes: &[Outcome], format: Format) -> String {
                                     c.field.clone(),
                                     number(c.expected),
                                     number(c.got),
-                                    table::compact(d),
+                                    compact(d),
                                     if d.abs() <= o.tol {
                                         "pass".into()
                                     } else {

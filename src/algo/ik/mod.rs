@@ -3,13 +3,16 @@
 //! branches); damped least squares (Levenberg-Marquardt) with joint limits and deterministic
 //! restarts for every other robot. A failure is reported, never a wrong q.
 
-use super::fk::forward_kinematics;
-use super::jacobian::tool_jacobian;
-use super::planar::PlanarArm;
+mod numeric;
+pub mod planar;
+
+use self::numeric::{descend, start, task_error};
+use self::planar::PlanarArm;
+use crate::algo::fk::fk_unchecked;
 use crate::error::{Error, Result};
-use crate::model::{Frame, JointKind, Robot, Workspace};
+use crate::model::transform::wrap_angle;
+use crate::model::{JointKind, Robot, Workspace};
 use nalgebra::{DMatrix, Isometry3};
-use std::f64::consts::PI;
 
 /// Which of the two planar elbow branches to take.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -83,24 +86,9 @@ impl IkWorkspace {
     }
 }
 
-/// Task-space error `target - current` after forward kinematics: positions for the linear
-/// components, the rotation vector of `R_target R^T` (world axes) for the angular ones.
-/// Returns its norm; `e` must hold one slot per task component.
-fn task_error(robot: &Robot, ws: &Workspace, target: &Isometry3<f64>, e: &mut [f64; 6]) -> f64 {
-    let dp = target.translation.vector - ws.tool.translation.vector;
-    let dr = (target.rotation * ws.tool.rotation.inverse()).scaled_axis();
-    let mut sum = 0.0;
-    for (k, c) in robot.task_space.components().iter().enumerate() {
-        let r = c.row();
-        e[k] = if r < 3 { dp[r] } else { dr[r - 3] };
-        sum += e[k] * e[k];
-    }
-    sum.sqrt()
-}
-
 /// Position and orientation error norms of `q` for the target.
 pub fn residual(robot: &Robot, ws: &mut Workspace, target: &Isometry3<f64>, q: &[f64]) -> (f64, f64) {
-    forward_kinematics(robot, ws, q);
+    fk_unchecked(robot, ws, q);
     let mut e = [0.0; 6];
     task_error(robot, ws, target, &mut e);
     let (mut p, mut o) = (0.0, 0.0);
@@ -112,23 +100,6 @@ pub fn residual(robot: &Robot, ws: &mut Workspace, target: &Isometry3<f64>, q: &
         }
     }
     (p.sqrt(), o.sqrt())
-}
-
-fn range_of(robot: &Robot, i: usize) -> (f64, f64) {
-    let j = &robot.joints[i];
-    j.limits.unwrap_or(match j.kind {
-        JointKind::Revolute => (-PI, PI),
-        JointKind::Prismatic => (0.0, 1.0),
-    })
-}
-
-/// Clamps into the joint limits, where a joint has them.
-fn clamp_to_limits(robot: &Robot, q: &mut [f64]) {
-    for (j, v) in robot.joints.iter().zip(q.iter_mut()) {
-        if let Some((lo, hi)) = j.limits {
-            *v = v.clamp(lo, hi);
-        }
-    }
 }
 
 /// Brings revolute angles into (-pi, pi] where the limits allow, so that equal
@@ -143,154 +114,6 @@ pub fn normalize(robot: &Robot, q: &mut [f64]) {
         if ok {
             *v = wrapped;
         }
-    }
-}
-
-/// An angle in (-pi, pi].
-pub fn wrap_angle(a: f64) -> f64 {
-    let w = a.rem_euclid(2.0 * PI);
-    if w > PI {
-        w - 2.0 * PI
-    } else {
-        w
-    }
-}
-
-/// Solves `A y = b` for a small symmetric positive definite `A` (m x m, row-major in a 6x6
-/// array) by Cholesky, in place; false when A is not positive definite.
-// Index loops mirror the textbook recurrences of the factorisation.
-#[allow(clippy::needless_range_loop)]
-fn cholesky_solve(a: &mut [[f64; 6]; 6], b: &mut [f64; 6], m: usize) -> bool {
-    for j in 0..m {
-        let mut d = a[j][j];
-        for k in 0..j {
-            d -= a[j][k] * a[j][k];
-        }
-        if d.is_nan() || d <= 0.0 {
-            return false;
-        }
-        let d = d.sqrt();
-        a[j][j] = d;
-        for i in j + 1..m {
-            let mut s = a[i][j];
-            for k in 0..j {
-                s -= a[i][k] * a[j][k];
-            }
-            a[i][j] = s / d;
-        }
-    }
-    for i in 0..m {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[i][k] * b[k];
-        }
-        b[i] = s / a[i][i];
-    }
-    for i in (0..m).rev() {
-        let mut s = b[i];
-        for k in i + 1..m {
-            s -= a[k][i] * b[k];
-        }
-        b[i] = s / a[i][i];
-    }
-    true
-}
-
-/// Levenberg-Marquardt from `iws.q`: `dq = J^T (J J^T + lambda^2 I)^-1 e`, each step
-/// clamped to the joint limits and kept only if it lowers the error. Leaves the best q in
-/// `iws.q` and returns its error norm.
-#[allow(clippy::needless_range_loop)]
-fn descend(
-    robot: &Robot,
-    ws: &mut Workspace,
-    iws: &mut IkWorkspace,
-    target: &Isometry3<f64>,
-    opts: &IkOptions,
-) -> f64 {
-    let m = robot.task_space.len();
-    let n = robot.dof();
-    let mut e = [0.0; 6];
-    clamp_to_limits(robot, &mut iws.q);
-    forward_kinematics(robot, ws, &iws.q);
-    let mut err = task_error(robot, ws, target, &mut e);
-    let mut lambda = 1e-3;
-    for _ in 0..opts.max_iterations {
-        // Also stops on a NaN error, which no step can improve.
-        let converged = err <= opts.tolerance || err.is_nan();
-        if converged {
-            break;
-        }
-        forward_kinematics(robot, ws, &iws.q);
-        tool_jacobian(robot, ws, Frame::World);
-        task_error(robot, ws, target, &mut e);
-        iws.jac.copy_from(&ws.task_jacobian);
-        let j = &iws.jac;
-        let mut improved = false;
-        while lambda < 1e8 {
-            let mut a = [[0.0; 6]; 6];
-            for r in 0..m {
-                for c in 0..=r {
-                    let mut s = 0.0;
-                    for k in 0..n {
-                        s += j[(r, k)] * j[(c, k)];
-                    }
-                    a[r][c] = s;
-                    a[c][r] = s;
-                }
-                a[r][r] += lambda * lambda;
-            }
-            let mut y = e;
-            if cholesky_solve(&mut a, &mut y, m) {
-                for k in 0..n {
-                    let mut s = 0.0;
-                    for r in 0..m {
-                        s += j[(r, k)] * y[r];
-                    }
-                    iws.dq[k] = s;
-                }
-                for k in 0..n {
-                    iws.trial[k] = iws.q[k] + iws.dq[k];
-                }
-                clamp_to_limits(robot, &mut iws.trial);
-                forward_kinematics(robot, ws, &iws.trial);
-                let mut e_trial = [0.0; 6];
-                let trial_err = task_error(robot, ws, target, &mut e_trial);
-                if trial_err < err {
-                    iws.q.copy_from_slice(&iws.trial);
-                    err = trial_err;
-                    lambda = (lambda * 0.1).max(1e-12);
-                    improved = true;
-                    break;
-                }
-            }
-            lambda *= 10.0;
-        }
-        if !improved {
-            break;
-        }
-    }
-    err
-}
-
-/// The i-th start of the restart sequence: a Halton point over the joint ranges, after a
-/// first start at the middle of every range.
-fn start(robot: &Robot, k: usize, out: &mut [f64]) {
-    const PRIMES: [u64; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
-    for (i, v) in out.iter_mut().enumerate() {
-        let (lo, hi) = range_of(robot, i);
-        let u = if k == 0 {
-            0.5
-        } else {
-            let base = PRIMES[i % PRIMES.len()];
-            let (mut f, mut r, mut idx) = (1.0, 0.0, k as u64);
-            while idx > 0 {
-                f /= base as f64;
-                r += f * (idx % base) as f64;
-                idx /= base;
-            }
-            r
-        };
-        *v = lo + (hi - lo) * u;
     }
 }
 
@@ -316,11 +139,12 @@ pub fn solve(
     opts: &IkOptions,
     q: &mut [f64],
 ) -> Result<()> {
+    check_lengths(robot, opts, q)?;
     if let Some(arm) = &iws.planar {
         arm.solve(target, opts.elbow, q)?;
         if let Some(i) = within_limits(robot, q) {
             return Err(Error::NoSolution(format!(
-                "the elbow-{} solution puts joint {} ({}) outside its limits; try the other --elbow",
+                "the elbow-{} solution puts joint {} ({}) outside its limits; try the other elbow branch",
                 match opts.elbow {
                     Elbow::Up => "up",
                     Elbow::Down => "down",
@@ -366,6 +190,15 @@ pub fn solve(
     }
 }
 
+/// The output and the seed must hold one value per joint.
+fn check_lengths(robot: &Robot, opts: &IkOptions, q: &[f64]) -> Result<()> {
+    crate::algo::torques::check_q(robot, q)?;
+    if let Some(seed) = &opts.seed {
+        crate::algo::torques::check_q(robot, seed)?;
+    }
+    Ok(())
+}
+
 fn no_solution(robot: &Robot, best_err: f64, opts: &IkOptions) -> Error {
     Error::NoSolution(format!(
         "no joint values within the limits of {} reach the pose (smallest task-space error \
@@ -384,6 +217,9 @@ pub fn solve_all(
     target: &Isometry3<f64>,
     opts: &IkOptions,
 ) -> Result<Vec<IkSolution>> {
+    if let Some(seed) = &opts.seed {
+        crate::algo::torques::check_q(robot, seed)?;
+    }
     let mut found: Vec<Vec<f64>> = Vec::new();
     let push = |q: &[f64], found: &mut Vec<Vec<f64>>| {
         if !found.iter().any(|f| max_abs_diff(f, q) < 1e-6) {
@@ -451,32 +287,4 @@ pub fn solve_numerically(
     let mut iws = IkWorkspace::new(robot);
     iws.planar = None;
     solve(robot, ws, &mut iws, target, opts, q)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn cholesky_solves_spd_systems() {
-        let mut a = [[0.0; 6]; 6];
-        a[0][0] = 4.0;
-        a[0][1] = 2.0;
-        a[1][0] = 2.0;
-        a[1][1] = 3.0;
-        let mut b = [2.0, 1.0, 0.0, 0.0, 0.0, 0.0];
-        assert!(cholesky_solve(&mut a, &mut b, 2));
-        // 4x + 2y = 2, 2x + 3y = 1 -> x = 0.5, y = 0.
-        assert!((b[0] - 0.5).abs() < 1e-15 && b[1].abs() < 1e-15);
-        let mut s = [[0.0; 6]; 6];
-        s[0][0] = -1.0;
-        assert!(!cholesky_solve(&mut s, &mut [1.0; 6], 1));
-    }
-
-    #[test]
-    fn angles_wrap_into_half_open_interval() {
-        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
-        assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
-        assert!((wrap_angle(0.5) - 0.5).abs() < 1e-15);
-    }
 }

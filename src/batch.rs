@@ -1,0 +1,529 @@
+//! Batch mode: one query per CSV row, streamed row by row, for torques, wrench, mass and the
+//! Jacobian. Columns the query does not use pass through; a row that cannot be computed gets
+//! an `error` cell. Each row is a [`Query`] answered by one tracking [`Evaluator`], so a log
+//! of poses stays on one IK branch.
+
+use crate::algo::ik::IkOptions;
+use crate::algo::linalg::Inversion;
+use crate::algo::torques::{Gravity, Load};
+use crate::error::{Error, Result};
+use crate::input::pose::{self, PoseTemplate};
+use crate::input::values;
+use crate::model::{Frame, Robot};
+use crate::query::{AngleUnit, Answer, Evaluator, Joints, Measured, Query};
+use crate::report::{Cell, Format, RowFormat, RowWriter};
+use std::io::{BufRead, Write};
+
+/// What each row computes, with the defaults for values the rows do not give.
+#[derive(Debug, Clone)]
+pub enum Job {
+    /// Joint torques; wrench columns `fx..mz` override `force`.
+    Torques {
+        /// The default wrench (task components).
+        force: Vec<f64>,
+        /// Its axes.
+        frame: Frame,
+        /// Gravity and payload.
+        load: Load,
+    },
+    /// The wrench from columns `tau1..taun` (or `tau` for every row).
+    Wrench {
+        /// Efforts for rows without tau columns.
+        tau: Option<Vec<f64>>,
+        /// The axes of the answer.
+        frame: Frame,
+        /// Whether the efforts hold the arm's weight.
+        gravity: Gravity,
+        /// Exact inverse or pseudo-inverse.
+        inversion: Inversion,
+    },
+    /// The held mass from columns `tau1..taun` (or `tau` for every row).
+    Mass {
+        /// Efforts for rows without tau columns.
+        tau: Option<Vec<f64>>,
+        /// Exact inverse or pseudo-inverse.
+        inversion: Inversion,
+    },
+    /// The task Jacobian, its condition number and manipulability.
+    Jacobian {
+        /// The axes of its rows.
+        frame: Frame,
+    },
+}
+
+/// What to do with a row that cannot be computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum OnRowError {
+    /// Write it with its `error` cell and go on.
+    #[default]
+    Continue,
+    /// Stop there; nothing more is written.
+    Stop,
+}
+
+/// A batch run over CSV rows.
+#[derive(Debug, Clone)]
+pub struct Batch<'a> {
+    /// The robot.
+    pub robot: &'a Robot,
+    /// What each row computes.
+    pub job: Job,
+    /// The unit of joint values and pose angles in the rows.
+    pub unit: AngleUnit,
+    /// The solver's options for pose rows.
+    pub ik: IkOptions,
+    /// Joint values (internal units) for rows without joint or pose columns.
+    pub fixed: Option<Vec<f64>>,
+    /// Go on past a bad row, or stop.
+    pub on_error: OnRowError,
+}
+
+/// What a batch run came to.
+#[derive(Debug, Clone, Default)]
+pub struct Summary {
+    /// Records read.
+    pub total: u64,
+    /// Records that could not be computed.
+    pub failed: u64,
+    /// With [`OnRowError::Stop`]: the first bad row, `source:line: why`.
+    pub stopped: Option<String>,
+}
+
+/// Where the rows go.
+#[derive(Debug)]
+pub struct Output<'n, W> {
+    /// The writer.
+    pub writer: W,
+    /// Its name in messages (`stdout`, a path).
+    pub name: &'n str,
+    /// CSV or JSON.
+    pub format: Format,
+    /// Flush after every row, for a reader waiting on a pipe fed row by row.
+    pub flush_each_row: bool,
+}
+
+/// Where a row's joint values come from.
+enum JointSource {
+    /// Columns q1..qn.
+    Columns(Vec<usize>),
+    /// Pose columns (all of the robot's pose components), solved by inverse kinematics.
+    Pose(Vec<(usize, String)>),
+    /// The same values for every row.
+    Fixed(Vec<f64>),
+}
+
+struct Layout {
+    joints: JointSource,
+    /// Columns tau1..taun, if present.
+    tau: Option<Vec<usize>>,
+    /// Wrench columns present: (column, index in the task space).
+    force: Vec<(usize, usize)>,
+    /// Columns passed through, in input order.
+    passthrough: Vec<usize>,
+}
+
+fn columns(header: &csv::StringRecord, prefix: &str, n: usize) -> Option<Vec<usize>> {
+    let found: Vec<Option<usize>> = (1..=n)
+        .map(|i| header.iter().position(|h| h == format!("{prefix}{i}")))
+        .collect();
+    found
+        .iter()
+        .all(Option::is_some)
+        .then(|| found.into_iter().flatten().collect())
+}
+
+impl Batch<'_> {
+    fn layout(&self, header: &csv::StringRecord, source: &str) -> Result<Layout> {
+        let robot = self.robot;
+        let n = robot.dof();
+        let mut used = vec![false; header.len()];
+        let pose_names: Vec<String> = pose::components(robot)
+            .map(|c| c.iter().map(|p| p.name().to_string()).collect())
+            .unwrap_or_default();
+        let pose_cols: Vec<(usize, String)> = pose_names
+            .iter()
+            .filter_map(|p| header.iter().position(|h| h == p).map(|i| (i, p.clone())))
+            .collect();
+        let joints = if let Some(cols) = columns(header, "q", n) {
+            JointSource::Columns(cols)
+        } else if !pose_cols.is_empty() {
+            if pose_cols.len() != pose_names.len() {
+                return Err(Error::input(format!(
+                    "{source}: the header has some pose columns but not all of {}",
+                    pose_names.join(", ")
+                )));
+            }
+            JointSource::Pose(pose_cols)
+        } else if let Some(q) = &self.fixed {
+            JointSource::Fixed(q.clone())
+        } else {
+            return Err(Error::input(format!(
+                "{source}: the header needs columns q1..q{n} (or the pose columns {}), or give --q or --pose for every row",
+                pose_names.join(", ")
+            )));
+        };
+        match &joints {
+            JointSource::Columns(c) => c.iter().for_each(|i| used[*i] = true),
+            JointSource::Pose(c) => c.iter().for_each(|(i, _)| used[*i] = true),
+            JointSource::Fixed(_) => {}
+        }
+        let tau = match &self.job {
+            Job::Wrench { tau: default, .. } | Job::Mass { tau: default, .. } => {
+                let cols = columns(header, "tau", n);
+                if cols.is_none() && default.is_none() {
+                    return Err(Error::input(format!(
+                        "{source}: the header needs columns tau1..tau{n}, or give --tau for every row"
+                    )));
+                }
+                cols
+            }
+            _ => None,
+        };
+        if let Some(c) = &tau {
+            c.iter().for_each(|i| used[*i] = true);
+        }
+        let mut force = Vec::new();
+        if matches!(self.job, Job::Torques { .. }) {
+            for (k, c) in robot.task_space.components().iter().enumerate() {
+                if let Some(i) = header.iter().position(|h| h == c.wrench_name()) {
+                    used[i] = true;
+                    force.push((i, k));
+                }
+            }
+        }
+        let passthrough = (0..header.len()).filter(|i| !used[*i]).collect();
+        Ok(Layout {
+            joints,
+            tau,
+            force,
+            passthrough,
+        })
+    }
+
+    /// The names of the result columns, after the passed-through ones.
+    pub fn result_names(&self) -> Vec<String> {
+        let robot = self.robot;
+        let n = robot.dof();
+        let comps = robot.task_space.components();
+        let wrench = || comps.iter().map(|c| c.wrench_name().to_string());
+        match &self.job {
+            Job::Torques { .. } => (1..=n)
+                .map(|i| format!("q{i}"))
+                .chain((1..=n).map(|i| format!("tau{i}")))
+                .chain((1..=n).map(|i| format!("g{i}")))
+                .collect(),
+            Job::Wrench { .. } => wrench().collect(),
+            Job::Mass { .. } => std::iter::once("mass".to_string()).chain(wrench()).collect(),
+            Job::Jacobian { .. } => comps
+                .iter()
+                .flat_map(|c| (1..=n).map(move |j| format!("{}_q{j}", c.name())))
+                .chain(["condition_number".to_string(), "manipulability".to_string()])
+                .collect(),
+        }
+    }
+
+    fn joints(&self, layout: &Layout, record: &csv::StringRecord) -> std::result::Result<Joints, String> {
+        let robot = self.robot;
+        match &layout.joints {
+            JointSource::Columns(cols) => {
+                let user: Vec<f64> = cols
+                    .iter()
+                    .enumerate()
+                    .map(|(k, i)| cell(record, *i, &format!("q{}", k + 1)))
+                    .collect::<std::result::Result<_, _>>()?;
+                Joints::given(robot, user, self.unit).map_err(|e| e.to_string())
+            }
+            JointSource::Pose(cols) => {
+                let pairs: Vec<(String, f64)> = cols
+                    .iter()
+                    .map(|(i, name)| cell(record, *i, name).map(|v| (name.clone(), v)))
+                    .collect::<std::result::Result<_, _>>()?;
+                let template =
+                    PoseTemplate::from_pairs(robot, &pairs, None, self.unit).map_err(|e| e.to_string())?;
+                Ok(Joints::pose(template.target(None), self.ik.clone(), self.unit))
+            }
+            JointSource::Fixed(q) => Ok(Joints::Values {
+                internal: q.clone(),
+                shown: self.unit.to_user(robot, q),
+            }),
+        }
+    }
+
+    fn tau(
+        layout: &Layout,
+        record: &csv::StringRecord,
+        default: &Option<Vec<f64>>,
+    ) -> std::result::Result<Vec<f64>, String> {
+        match (&layout.tau, default) {
+            (Some(cols), _) => cols
+                .iter()
+                .enumerate()
+                .map(|(k, i)| cell(record, *i, &format!("tau{}", k + 1)))
+                .collect(),
+            (None, Some(t)) => Ok(t.clone()),
+            (None, None) => Err("no joint efforts".into()),
+        }
+    }
+
+    /// The query a row stands for.
+    fn query(&self, layout: &Layout, record: &csv::StringRecord) -> std::result::Result<Query, String> {
+        let joints = self.joints(layout, record)?;
+        Ok(match &self.job {
+            Job::Torques { force, frame, load } => {
+                let mut wrench = force.clone();
+                for (i, k) in &layout.force {
+                    wrench[*k] = cell(record, *i, self.robot.task_space.components()[*k].wrench_name())?;
+                }
+                Query::Torques {
+                    joints,
+                    wrench,
+                    frame: *frame,
+                    load: *load,
+                }
+            }
+            Job::Wrench {
+                tau,
+                frame,
+                gravity,
+                inversion,
+            } => Query::Wrench {
+                joints,
+                tau: Batch::tau(layout, record, tau)?,
+                frame: *frame,
+                gravity: *gravity,
+                inversion: *inversion,
+            },
+            Job::Mass { tau, inversion } => Query::Mass {
+                measurements: vec![Measured {
+                    joints,
+                    tau: Batch::tau(layout, record, tau)?,
+                }],
+                fit: crate::algo::weighing::ComFit::AtTool,
+                inversion: *inversion,
+            },
+            Job::Jacobian { frame } => Query::Jacobian {
+                joints,
+                frame: *frame,
+            },
+        })
+    }
+
+    /// The result cells of one row, or why it cannot be computed.
+    fn compute(
+        &self,
+        eval: &mut Evaluator,
+        layout: &Layout,
+        record: &csv::StringRecord,
+    ) -> std::result::Result<Vec<f64>, String> {
+        let query = self.query(layout, record)?;
+        let answer = eval.answer(&query).map_err(|e| e.to_string())?;
+        let (out, checked) = match answer {
+            Answer::Torques(a) => {
+                let v: Vec<f64> =
+                    a.at.shown
+                        .iter()
+                        .chain(&a.tau)
+                        .chain(&a.gravity)
+                        .copied()
+                        .collect();
+                let n = v.len();
+                (v, n)
+            }
+            Answer::Wrench(a) => {
+                let v: Vec<f64> = a.solution.x.iter().copied().collect();
+                let n = v.len();
+                (v, n)
+            }
+            Answer::Mass(a) => {
+                let w = &a.weighing;
+                let v: Vec<f64> = std::iter::once(w.mass)
+                    .chain(w.measurements[0].wrench.x.iter().copied())
+                    .collect();
+                let n = v.len();
+                (v, n)
+            }
+            Answer::Jacobian(a) => {
+                let j = &a.matrix;
+                let mut v: Vec<f64> = (0..j.nrows())
+                    .flat_map(|r| j.row(r).iter().copied().collect::<Vec<_>>())
+                    .collect();
+                // An infinite condition number is a fact about a singular pose, not a failure.
+                let n = v.len();
+                v.push(a.condition);
+                v.push(a.manipulability);
+                (v, n)
+            }
+            _ => return Err("not a batch query".into()),
+        };
+        if !out[..checked].iter().all(|v| v.is_finite()) {
+            return Err("the result is not finite at this configuration".into());
+        }
+        Ok(out)
+    }
+
+    /// Runs the job for every record of `input` (named `source` in messages), writing one
+    /// row per record to `out`. `diagnostic` hears about every bad row, as
+    /// `source:line: why`.
+    pub fn run<R: BufRead, W: Write>(
+        &self,
+        input: R,
+        source: &str,
+        out: Output<'_, W>,
+        diagnostic: &mut dyn FnMut(&str),
+    ) -> Result<Summary> {
+        let Output {
+            writer: out,
+            name: out_name,
+            format,
+            flush_each_row,
+        } = out;
+        let mut csv_in = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(input);
+        let header = csv_in
+            .headers()
+            .map_err(|e| Error::input(format!("{source}: {e}")))?
+            .clone();
+        if header.is_empty() {
+            return Err(Error::input(format!("{source}: no header row")));
+        }
+        let layout = self.layout(&header, source)?;
+        let results = self.result_names();
+        // A passed-through column named like a result (tau1 in a torques log) keeps its data
+        // under a distinct name.
+        let mut names: Vec<String> = layout
+            .passthrough
+            .iter()
+            .map(|i| {
+                let h = &header[*i];
+                if results.iter().any(|r| r == h) || h == "error" {
+                    format!("input_{h}")
+                } else {
+                    h.to_string()
+                }
+            })
+            .collect();
+        names.extend(results.iter().cloned());
+        names.push("error".into());
+        let io_err = |e: std::io::Error| Error::write(out_name, e);
+        let mut sink = RowWriter::new(out, RowFormat::new(format, names, 4)).map_err(io_err)?;
+        if flush_each_row {
+            sink.flush().map_err(io_err)?;
+        }
+        let mut eval = Evaluator::tracking(self.robot);
+        let mut summary = Summary::default();
+        let mut record = csv::StringRecord::new();
+        loop {
+            let line = csv_in.position().line();
+            let row = match csv_in.read_record(&mut record) {
+                Ok(false) => break,
+                Ok(true) => {
+                    let line = record.position().map_or(line, |p| p.line());
+                    let mut cells: Vec<Cell> = layout
+                        .passthrough
+                        .iter()
+                        .map(|i| Cell::Text(record.get(*i).unwrap_or("").to_string()))
+                        .collect();
+                    match self.compute(&mut eval, &layout, &record) {
+                        Ok(v) => {
+                            cells.extend(v.into_iter().map(Cell::Number));
+                            cells.push(Cell::Empty);
+                            Ok(cells)
+                        }
+                        Err(why) => {
+                            cells.extend(std::iter::repeat_n(Cell::Empty, results.len()));
+                            cells.push(Cell::Text(format!("line {line}: {why}")));
+                            Err((line, why, Some(cells)))
+                        }
+                    }
+                }
+                // A malformed record (wrong field count): reported, not written.
+                Err(e) => Err((line, e.to_string(), None)),
+            };
+            summary.total += 1;
+            match row {
+                Ok(cells) => sink.write_cells(&cells).map_err(io_err)?,
+                Err((line, why, cells)) => {
+                    summary.failed += 1;
+                    let message = format!("{source}:{line}: {why}");
+                    if self.on_error == OnRowError::Stop {
+                        sink.flush().map_err(io_err)?;
+                        summary.stopped = Some(message);
+                        return Ok(summary);
+                    }
+                    diagnostic(&message);
+                    if let Some(cells) = cells {
+                        sink.write_cells(&cells).map_err(io_err)?;
+                    }
+                }
+            }
+            if flush_each_row {
+                sink.flush().map_err(io_err)?;
+            }
+        }
+        sink.finish().map_err(io_err)?;
+        Ok(summary)
+    }
+}
+
+/// One number from a row; the message names the column.
+fn cell(record: &csv::StringRecord, i: usize, name: &str) -> std::result::Result<f64, String> {
+    let text = record.get(i).unwrap_or("");
+    values::number("", name, text).map_err(|e| e.to_string().trim_start_matches(": ").to_string())
+}
+
+/// Weighing measurements from CSV text (named `shown` in messages): columns q1..qn (in
+/// `unit`) and tau1..taun by name, one row per pose; other columns are ignored.
+pub fn measurements_from_csv(
+    robot: &Robot,
+    text: &str,
+    shown: &str,
+    unit: AngleUnit,
+) -> Result<Vec<Measured>> {
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let header = reader
+        .headers()
+        .map_err(|e| Error::input(format!("{shown}: {e}")))?
+        .clone();
+    let n = robot.dof();
+    let column = |name: &str| {
+        header.iter().position(|h| h == name).ok_or_else(|| {
+            Error::input(format!(
+                "{shown}: no column '{name}' (the header needs q1..q{n} and tau1..tau{n})"
+            ))
+        })
+    };
+    let qcols: Vec<usize> = (1..=n).map(|i| column(&format!("q{i}"))).collect::<Result<_>>()?;
+    let tcols: Vec<usize> = (1..=n)
+        .map(|i| column(&format!("tau{i}")))
+        .collect::<Result<_>>()?;
+    let mut out = Vec::new();
+    for (k, record) in reader.records().enumerate() {
+        let line = k + 2;
+        let record = record.map_err(|e| Error::input(format!("{shown}:{line}: {e}")))?;
+        let cell = |c: usize, name: String| -> Result<f64> {
+            let text = record.get(c).unwrap_or("");
+            values::number(&format!("{shown}:{line}"), &name, text)
+        };
+        let user_q: Vec<f64> = qcols
+            .iter()
+            .enumerate()
+            .map(|(i, c)| cell(*c, format!("q{}", i + 1)))
+            .collect::<Result<_>>()?;
+        let tau: Vec<f64> = tcols
+            .iter()
+            .enumerate()
+            .map(|(i, c)| cell(*c, format!("tau{}", i + 1)))
+            .collect::<Result<_>>()?;
+        out.push(Measured {
+            joints: Joints::given(robot, user_q, unit)?,
+            tau,
+        });
+    }
+    if out.is_empty() {
+        return Err(Error::input(format!(
+            "{shown}: the file holds a header but no measurements"
+        )));
+    }
+    Ok(out)
+}

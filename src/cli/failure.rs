@@ -1,0 +1,68 @@
+//! How a command fails: a library error (said in the command line's words, with its flag
+//! names), or one of the outcomes that only the program has (some batch rows failed, a run
+//! interrupted), each with its exit code.
+
+use statics::error::not_invertible_message;
+use std::fmt;
+
+/// A failed command.
+#[derive(Debug)]
+pub enum Failure {
+    /// The library refused or failed.
+    Lib(statics::Error),
+    /// Batch mode: the good rows were written; some rows failed (exit 3).
+    RowsFailed { failed: u64, total: u64 },
+    /// The user stopped the run (exit 130); no output file was replaced.
+    Interrupted { what: Option<String> },
+}
+
+/// `Result` with a [`Failure`].
+pub type Result<T, E = Failure> = std::result::Result<T, E>;
+
+impl From<statics::Error> for Failure {
+    fn from(e: statics::Error) -> Failure {
+        Failure::Lib(e)
+    }
+}
+
+impl Failure {
+    /// The process exit code.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Failure::Lib(_) => 1,
+            Failure::RowsFailed { .. } => 3,
+            // The shell's convention for a run stopped by SIGINT.
+            Failure::Interrupted { .. } => 130,
+        }
+    }
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Failure::Lib(statics::Error::NotInvertible {
+                joints,
+                task,
+                components,
+                condition,
+            }) => f.write_str(&not_invertible_message(
+                *joints,
+                task,
+                *components,
+                *condition,
+                "pass --pinv",
+            )),
+            Failure::Lib(e) => write!(f, "{e}"),
+            Failure::RowsFailed { failed, total } => {
+                write!(
+                    f,
+                    "{failed} of {total} rows could not be computed (their `error` cells say why)"
+                )
+            }
+            Failure::Interrupted { what } => match what {
+                Some(w) => write!(f, "interrupted; {w} was left as it was"),
+                None => f.write_str("interrupted"),
+            },
+        }
+    }
+}

@@ -1,0 +1,265 @@
+//! The evaluator: one robot, its scratch space, and an answer for any [`Query`].
+
+use super::answer::*;
+use super::tracker::SeedTracker;
+use super::{Joints, PoseGoal, Query};
+use crate::algo::capacity::{capacity, payload_capacity, Capacity};
+use crate::algo::ellipsoid::force_ellipsoid;
+use crate::algo::fk::fk_unchecked;
+use crate::algo::ik::{self, IkWorkspace};
+use crate::algo::jacobian::tool_jacobian;
+use crate::algo::linalg::{condition_number, manipulability};
+use crate::algo::torques::{check_q, check_wrench, torques_unchecked, wrench_from_torques, Load};
+use crate::algo::weighing::{weigh, Measurement};
+use crate::error::{Error, Result};
+use crate::model::transform::rpy_from_rotation;
+use crate::model::{Frame, Robot, Workspace};
+use nalgebra::{DVector, Vector6};
+
+/// Answers queries on one robot. Holds the per-query scratch space ([`Workspace`], the IK
+/// solver's workspace), so that asking many questions allocates no more than their answers.
+///
+/// ```
+/// use statics::{builtin, Answer, AngleUnit, Evaluator, Joints, Query};
+/// let robot = builtin::load("vertical-2r")?;
+/// let mut eval = Evaluator::new(&robot);
+/// // Example B: weigh the object from the torques measured at (60, -90) deg.
+/// let at = Joints::given(&robot, vec![60.0, -90.0], AngleUnit::Degrees)?;
+/// let query = Query::mass(vec![statics::query::Measured { joints: at, tau: vec![616.0, 204.0] }]);
+/// let Answer::Mass(m) = eval.answer(&query)? else { unreachable!() };
+/// assert!((m.weighing.mass - 5.0101).abs() < 1e-4);
+/// # Ok::<(), statics::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Evaluator<'r> {
+    robot: &'r Robot,
+    ws: Workspace,
+    iws: IkWorkspace,
+    /// Carries IK seeds from query to query when the evaluator walks a path.
+    tracker: Option<SeedTracker>,
+}
+
+impl<'r> Evaluator<'r> {
+    /// An evaluator whose every pose is solved on its own.
+    pub fn new(robot: &'r Robot) -> Evaluator<'r> {
+        Evaluator {
+            robot,
+            ws: Workspace::new(robot),
+            iws: IkWorkspace::new(robot),
+            tracker: None,
+        }
+    }
+
+    /// An evaluator for a path of poses (sweeps, logs): each numerical IK solve starts
+    /// from the previous answer, so the branch stays continuous.
+    pub fn tracking(robot: &'r Robot) -> Evaluator<'r> {
+        Evaluator {
+            tracker: Some(SeedTracker::new()),
+            ..Evaluator::new(robot)
+        }
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &'r Robot {
+        self.robot
+    }
+
+    /// The scratch space after the last evaluation (frames, Jacobian, G, tau).
+    pub fn workspace(&self) -> &Workspace {
+        &self.ws
+    }
+
+    /// True when this robot's poses are solved in closed form.
+    pub fn closed_form(&self) -> bool {
+        self.iws.closed_form()
+    }
+
+    /// Solves a pose into `q` (internal units), carrying the seed when tracking.
+    /// Allocation-free from a warm start.
+    pub fn solve_pose(&mut self, goal: &PoseGoal, q: &mut [f64]) -> Result<()> {
+        match &mut self.tracker {
+            Some(t) => t.solve(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q),
+            None => ik::solve(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q),
+        }
+    }
+
+    /// The configuration a query's joints stand for.
+    pub fn resolve(&mut self, joints: &Joints) -> Result<Configuration> {
+        match joints {
+            Joints::Values { internal, shown } => {
+                check_q(self.robot, internal)?;
+                Ok(Configuration {
+                    q: internal.clone(),
+                    shown: shown.clone(),
+                })
+            }
+            Joints::Pose(goal) => {
+                let mut q = vec![0.0; self.robot.dof()];
+                self.solve_pose(goal, &mut q)?;
+                let shown = goal.unit.to_user(self.robot, &q);
+                Ok(Configuration { q, shown })
+            }
+        }
+    }
+
+    /// `tau = J^T F + G(q)` into the workspace (see [`crate::joint_torques`]); lengths are
+    /// checked, nothing is allocated.
+    pub fn torques(&mut self, q: &[f64], wrench: &[f64], frame: Frame, load: Load) -> Result<&DVector<f64>> {
+        check_q(self.robot, q)?;
+        check_wrench(self.robot, wrench)?;
+        Ok(torques_unchecked(
+            self.robot,
+            &mut self.ws,
+            q,
+            wrench,
+            frame,
+            load,
+        ))
+    }
+
+    /// The force capacity along `direction` (six components) at `q`; see
+    /// [`crate::algo::capacity::capacity`].
+    pub fn capacity(
+        &mut self,
+        q: &[f64],
+        direction: &Vector6<f64>,
+        frame: Frame,
+        payload: f64,
+    ) -> Result<Capacity> {
+        capacity(self.robot, &mut self.ws, q, direction, frame, payload)
+    }
+
+    /// Answers `query`.
+    pub fn answer(&mut self, query: &Query) -> Result<Answer> {
+        let robot = self.robot;
+        Ok(match query {
+            Query::Torques {
+                joints,
+                wrench,
+                frame,
+                load,
+            } => {
+                let at = self.resolve(joints)?;
+                let tau = self.torques(&at.q, wrench, *frame, *load)?.as_slice().to_vec();
+                let utilisation = robot
+                    .joints
+                    .iter()
+                    .zip(&tau)
+                    .map(|(j, t)| j.tau_max.map(|m| t.abs() / m))
+                    .collect();
+                Answer::Torques(TorquesAnswer {
+                    at,
+                    tau,
+                    gravity: self.ws.gravity.as_slice().to_vec(),
+                    utilisation,
+                })
+            }
+            Query::Wrench {
+                joints,
+                tau,
+                frame,
+                gravity,
+                inversion,
+            } => {
+                let at = self.resolve(joints)?;
+                let load = Load {
+                    gravity: *gravity,
+                    payload: 0.0,
+                };
+                let solution =
+                    wrench_from_torques(robot, &mut self.ws, &at.q, tau, *frame, load, *inversion)?;
+                Answer::Wrench(WrenchAnswer { at, solution })
+            }
+            Query::Mass {
+                measurements,
+                fit,
+                inversion,
+            } => {
+                let at = measurements
+                    .iter()
+                    .map(|m| self.resolve(&m.joints))
+                    .collect::<Result<Vec<_>>>()?;
+                let ms: Vec<Measurement> = at
+                    .iter()
+                    .zip(measurements)
+                    .map(|(c, m)| Measurement {
+                        q: c.q.clone(),
+                        tau: m.tau.clone(),
+                    })
+                    .collect();
+                let weighing = weigh(robot, &mut self.ws, &ms, *fit, *inversion)?;
+                Answer::Mass(MassAnswer {
+                    at,
+                    tau: measurements.iter().map(|m| m.tau.clone()).collect(),
+                    weighing,
+                })
+            }
+            Query::Jacobian { joints, frame } => {
+                let at = self.resolve(joints)?;
+                fk_unchecked(robot, &mut self.ws, &at.q);
+                tool_jacobian(robot, &mut self.ws, *frame);
+                let matrix = self.ws.task_jacobian.clone();
+                if matrix.iter().any(|v| !v.is_finite()) {
+                    return Err(Error::input("the Jacobian is not finite at this configuration"));
+                }
+                Answer::Jacobian(JacobianAnswer {
+                    at,
+                    condition: condition_number(&matrix),
+                    manipulability: manipulability(&matrix),
+                    matrix,
+                })
+            }
+            Query::Fk { joints } => {
+                let at = self.resolve(joints)?;
+                let tool = *fk_unchecked(robot, &mut self.ws, &at.q);
+                let phi = robot.planar.then(|| {
+                    // In-plane tool angle relative to the base: the planar arm's orientation
+                    // coordinate.
+                    let rel = (robot.base.rotation.inverse() * tool.rotation).to_rotation_matrix();
+                    rel[(1, 0)].atan2(rel[(0, 0)])
+                });
+                Answer::Fk(FkAnswer {
+                    at,
+                    tool,
+                    rpy: rpy_from_rotation(&tool.rotation),
+                    phi,
+                })
+            }
+            Query::Ik { goal } => {
+                let solutions = ik::solve_all(robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik)?;
+                Answer::Ik(IkAnswer {
+                    solutions,
+                    closed_form: self.iws.closed_form(),
+                })
+            }
+            Query::Capacity {
+                joints,
+                direction,
+                frame,
+                payload,
+            } => {
+                check_wrench(robot, direction)?;
+                let at = self.resolve(joints)?;
+                let cap = capacity(
+                    robot,
+                    &mut self.ws,
+                    &at.q,
+                    &robot.task_space.to_six(direction),
+                    *frame,
+                    *payload,
+                )?;
+                let held = payload_capacity(robot, &mut self.ws, &at.q)?;
+                Answer::Capacity(CapacityAnswer {
+                    at,
+                    capacity: cap,
+                    payload: held,
+                })
+            }
+            Query::Ellipsoid { joints, frame } => {
+                let at = self.resolve(joints)?;
+                let ellipsoid = force_ellipsoid(robot, &mut self.ws, &at.q, *frame)?;
+                Answer::Ellipsoid(EllipsoidAnswer { at, ellipsoid })
+            }
+        })
+    }
+}

@@ -1,0 +1,268 @@
+//! Spec entries (`statics run SPEC.yaml`) as typed queries and sweeps: the same checks and
+//! defaults as the command line, without going through command-line text.
+
+use super::{AngleUnit, Joints, Measured, Query};
+use crate::algo::ik::{Elbow, IkOptions};
+use crate::algo::linalg::Inversion;
+use crate::algo::torques::{check_q, Gravity, Load};
+use crate::algo::weighing::ComFit;
+use crate::error::{Error, Result};
+use crate::input::pose::{self, PoseTemplate};
+use crate::input::range::SweepRange;
+use crate::input::values;
+use crate::load::spec::{Entry, Params, Spec};
+use crate::model::{Frame, Robot};
+use crate::sweep::{OnFailure, Sweep, Swept};
+use std::collections::BTreeMap;
+
+/// An entry's parameters with the spec's defaults applied.
+pub struct Resolved<'a> {
+    spec: &'a Spec,
+    entry: &'a Entry,
+    params: &'a Params,
+}
+
+fn pairs(m: &BTreeMap<String, f64>) -> Vec<(String, f64)> {
+    m.iter().map(|(k, v)| (k.clone(), *v)).collect()
+}
+
+fn flag_on(v: Option<bool>) -> bool {
+    v == Some(true)
+}
+
+impl<'a> Resolved<'a> {
+    /// `params` of `entry` in `spec`.
+    pub fn new(spec: &'a Spec, entry: &'a Entry, params: &'a Params) -> Resolved<'a> {
+        Resolved { spec, entry, params }
+    }
+
+    /// The unit of joint values and angles.
+    pub fn unit(&self) -> AngleUnit {
+        if flag_on(self.params.rad.or(self.spec.rad)) {
+            AngleUnit::Radians
+        } else {
+            AngleUnit::Degrees
+        }
+    }
+
+    /// Tables' decimals are the command line's default.
+    pub fn frame(&self) -> Result<Frame> {
+        let f = self
+            .params
+            .frame
+            .as_ref()
+            .or(self.entry.frame.as_ref())
+            .or(self.spec.frame.as_ref());
+        match f.map(String::as_str) {
+            None | Some("world") => Ok(Frame::World),
+            Some("tool") => Ok(Frame::Tool),
+            Some(other) => Err(Error::input(format!("frame: '{other}' is not world or tool"))),
+        }
+    }
+
+    fn ik(&self, robot: &Robot) -> Result<IkOptions> {
+        let elbow = match self
+            .params
+            .elbow
+            .as_ref()
+            .or(self.spec.elbow.as_ref())
+            .map(String::as_str)
+        {
+            None | Some("up") => Elbow::Up,
+            Some("down") => Elbow::Down,
+            Some(other) => return Err(Error::input(format!("elbow: '{other}' is not up or down"))),
+        };
+        let seed = match &self.params.seed_q {
+            Some(s) => {
+                check_q(robot, s).map_err(|e| Error::input(format!("seed_q: {e}")))?;
+                Some(self.unit().to_internal(robot, s))
+            }
+            None => None,
+        };
+        Ok(IkOptions {
+            elbow,
+            seed,
+            ..IkOptions::default()
+        })
+    }
+
+    /// The entry's joints: `q`, or `pose` solved by inverse kinematics.
+    pub fn joints(&self, robot: &Robot) -> Result<Joints> {
+        if let Some(q) = &self.params.q {
+            return Joints::given(robot, q.clone(), self.unit()).map_err(|e| Error::input(format!("q: {e}")));
+        }
+        let Some(p) = &self.params.pose else {
+            return Err(Error::input("give `q` or `pose`"));
+        };
+        let template = PoseTemplate::from_pairs(robot, &pairs(p), None, self.unit())?;
+        Ok(Joints::pose(template.target(None), self.ik(robot)?, self.unit()))
+    }
+
+    fn wrench(&self, robot: &Robot, m: &Option<BTreeMap<String, f64>>, name: &str) -> Result<Vec<f64>> {
+        match m {
+            Some(m) => values::wrench_from_pairs(name, robot, &pairs(m)),
+            None => Ok(vec![0.0; robot.task_space.len()]),
+        }
+    }
+
+    fn load(&self) -> Result<Load> {
+        let payload = self.params.payload.unwrap_or(0.0);
+        if !payload.is_finite() || payload < 0.0 {
+            return Err(Error::input(format!(
+                "payload: mass {payload} kg must be a finite number >= 0"
+            )));
+        }
+        Ok(Load {
+            gravity: self.gravity(),
+            payload,
+        })
+    }
+
+    fn gravity(&self) -> Gravity {
+        if flag_on(self.params.no_gravity) {
+            Gravity::Off
+        } else {
+            Gravity::On
+        }
+    }
+
+    fn inversion(&self) -> Inversion {
+        if flag_on(self.params.pinv) {
+            Inversion::PseudoInverse
+        } else {
+            Inversion::Exact
+        }
+    }
+
+    fn tau(&self, robot: &Robot) -> Result<Vec<f64>> {
+        let tau = self
+            .params
+            .tau
+            .clone()
+            .ok_or_else(|| Error::input("give `tau`"))?;
+        values::per_joint("tau", robot, &tau, "joint efforts")?;
+        Ok(tau)
+    }
+
+    /// The query of a command other than `sweep`.
+    pub fn query(&self, robot: &Robot, command: &str) -> Result<Query> {
+        Ok(match command {
+            "torques" => Query::Torques {
+                joints: self.joints(robot)?,
+                wrench: self.wrench(robot, &self.params.force, "force")?,
+                frame: self.frame()?,
+                load: self.load()?,
+            },
+            "wrench" => Query::Wrench {
+                joints: self.joints(robot)?,
+                tau: self.tau(robot)?,
+                frame: self.frame()?,
+                gravity: self.gravity(),
+                inversion: self.inversion(),
+            },
+            "estimate-mass" => Query::Mass {
+                measurements: vec![Measured {
+                    joints: self.joints(robot)?,
+                    tau: self.tau(robot)?,
+                }],
+                fit: ComFit::AtTool,
+                inversion: self.inversion(),
+            },
+            "jacobian" => Query::Jacobian {
+                joints: self.joints(robot)?,
+                frame: self.frame()?,
+            },
+            "ellipsoid" => Query::Ellipsoid {
+                joints: self.joints(robot)?,
+                frame: self.frame()?,
+            },
+            "fk" => Query::Fk {
+                joints: self.joints(robot)?,
+            },
+            "ik" => match self.joints(robot)? {
+                Joints::Pose(goal) => Query::Ik { goal },
+                Joints::Values { .. } => return Err(Error::input("ik needs `pose`")),
+            },
+            "capacity" => {
+                crate::algo::capacity::effort_limits(robot)?;
+                let direction = self.wrench(robot, &self.params.direction, "direction")?;
+                if direction.iter().all(|v| *v == 0.0) {
+                    return Err(Error::input(
+                        "direction: the direction is zero; name at least one component",
+                    ));
+                }
+                Query::Capacity {
+                    joints: self.joints(robot)?,
+                    direction,
+                    frame: self.frame()?,
+                    payload: self.load()?.payload,
+                }
+            }
+            other => return Err(Error::input(format!("{other} is not a query"))),
+        })
+    }
+
+    /// True when effort limits are errors rather than warnings (`strict`).
+    pub fn strict(&self) -> bool {
+        flag_on(self.params.strict)
+    }
+
+    /// The entry's sweep.
+    pub fn sweep<'r>(&self, robot: &'r Robot) -> Result<Sweep<'r>> {
+        let Some((name, r)) = self.params.vary.as_ref().and_then(|v| v.iter().next()) else {
+            return Err(Error::input("a sweep needs `vary`"));
+        };
+        let parts: Vec<String> = r.iter().map(|x| crate::report::number(*x)).collect();
+        let range = SweepRange::parse(&format!("{name}={}", parts.join(":")), self.params.points)?;
+        let unit = self.unit();
+        let swept = match name.strip_prefix('q').and_then(|k| k.parse::<usize>().ok()) {
+            Some(k) => {
+                let q = self
+                    .params
+                    .q
+                    .clone()
+                    .ok_or_else(|| Error::input(format!("vary {name} needs `q`")))?;
+                Swept::joint(robot, k.saturating_sub(1), q, unit)?
+            }
+            None => {
+                let comp = pose::components(robot)?
+                    .into_iter()
+                    .find(|c| c.name() == name)
+                    .ok_or_else(|| {
+                        Error::input(format!(
+                            "vary: '{name}' is not a pose component of {}",
+                            robot.name
+                        ))
+                    })?;
+                let p = self.params.pose.as_ref().map(pairs).unwrap_or_default();
+                Swept::Pose {
+                    comp,
+                    template: PoseTemplate::from_pairs(robot, &p, Some(comp), unit)?,
+                    ik: self.ik(robot)?,
+                }
+            }
+        };
+        let capacity = match &self.params.capacity {
+            Some(_) => {
+                crate::algo::capacity::effort_limits(robot)?;
+                Some(self.wrench(robot, &self.params.capacity, "capacity")?)
+            }
+            None => None,
+        };
+        Ok(Sweep {
+            robot,
+            range,
+            swept,
+            wrench: self.wrench(robot, &self.params.force, "force")?,
+            frame: self.frame()?,
+            load: self.load()?,
+            unit,
+            capacity,
+            on_failure: if self.strict() {
+                OnFailure::Stop
+            } else {
+                OnFailure::Skip
+            },
+        })
+    }
+}

@@ -1,0 +1,274 @@
+//! Every question the tool answers, as a typed [`Query`], and the [`Evaluator`] that answers
+//! it into a typed [`Answer`], reusing its scratch space from call to call. Commands, batch
+//! rows, sweep points and spec entries all go through here.
+//!
+//! A query's joints are either joint values or a tool pose solved by inverse kinematics
+//! ([`Joints`]); values are stored in internal units (rad, m) beside the caller's own
+//! numbers, which reports show unchanged.
+
+mod answer;
+mod evaluator;
+pub mod from_spec;
+mod tracker;
+
+pub use answer::{
+    Answer, CapacityAnswer, Configuration, EllipsoidAnswer, FkAnswer, IkAnswer, JacobianAnswer, MassAnswer,
+    TorquesAnswer, WrenchAnswer,
+};
+pub use evaluator::Evaluator;
+pub use tracker::SeedTracker;
+
+use crate::algo::ik::IkOptions;
+use crate::algo::linalg::Inversion;
+use crate::algo::torques::{check_q, Gravity, Load};
+use crate::algo::weighing::ComFit;
+use crate::error::Result;
+use crate::model::{Frame, JointKind, Robot};
+use nalgebra::Isometry3;
+
+/// The unit of revolute joint values and pose angles as a caller writes them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AngleUnit {
+    /// Degrees: the command line's default.
+    #[default]
+    Degrees,
+    /// Radians: the library's internal unit.
+    Radians,
+}
+
+impl AngleUnit {
+    /// Joint values in this unit (prismatic in metres) to internal units.
+    pub fn to_internal(self, robot: &Robot, values: &[f64]) -> Vec<f64> {
+        robot
+            .joints
+            .iter()
+            .zip(values)
+            .map(|(j, &v)| self.joint_to_internal(j.kind, v))
+            .collect()
+    }
+
+    /// Joint values in internal units to this unit.
+    pub fn to_user(self, robot: &Robot, values: &[f64]) -> Vec<f64> {
+        robot
+            .joints
+            .iter()
+            .zip(values)
+            .map(|(j, &v)| self.joint_to_user(j.kind, v))
+            .collect()
+    }
+
+    /// One joint value in this unit to internal units.
+    pub fn joint_to_internal(self, kind: JointKind, v: f64) -> f64 {
+        match (kind, self) {
+            (JointKind::Revolute, AngleUnit::Degrees) => v.to_radians(),
+            _ => v,
+        }
+    }
+
+    /// One joint value in internal units to this unit.
+    pub fn joint_to_user(self, kind: JointKind, v: f64) -> f64 {
+        match (kind, self) {
+            (JointKind::Revolute, AngleUnit::Degrees) => v.to_degrees(),
+            _ => v,
+        }
+    }
+
+    /// The unit's symbol for a joint of this kind: `deg`, `rad` or `m`.
+    pub fn joint_symbol(self, kind: JointKind) -> &'static str {
+        match (kind, self) {
+            (JointKind::Revolute, AngleUnit::Degrees) => "deg",
+            (JointKind::Revolute, AngleUnit::Radians) => "rad",
+            (JointKind::Prismatic, _) => "m",
+        }
+    }
+
+    /// The symbol of an angle: `deg` or `rad`.
+    pub fn angle_symbol(self) -> &'static str {
+        self.joint_symbol(JointKind::Revolute)
+    }
+}
+
+/// A tool pose to solve for, and how.
+#[derive(Debug, Clone)]
+pub struct PoseGoal {
+    /// The tool pose in world axes; only the robot's task components are matched.
+    pub target: Isometry3<f64>,
+    /// Elbow branch, seed and tolerances of the solver.
+    pub ik: IkOptions,
+    /// The unit the found joint values are reported in.
+    pub unit: AngleUnit,
+}
+
+/// Where a query's joint values come from.
+#[derive(Debug, Clone)]
+pub enum Joints {
+    /// Joint values: `internal` in rad and m, `shown` as the caller gave them.
+    Values {
+        /// Internal units.
+        internal: Vec<f64>,
+        /// The caller's numbers, for reports.
+        shown: Vec<f64>,
+    },
+    /// A tool pose, solved by inverse kinematics.
+    Pose(PoseGoal),
+}
+
+impl Joints {
+    /// Joint values in radians (and metres), checked against the robot.
+    pub fn radians(robot: &Robot, q: Vec<f64>) -> Result<Joints> {
+        Joints::given(robot, q, AngleUnit::Radians)
+    }
+
+    /// Joint values in `unit`, checked against the robot.
+    ///
+    /// ```
+    /// use statics::{builtin, AngleUnit, Joints};
+    /// let robot = builtin::load("planar-3r")?;
+    /// assert!(Joints::given(&robot, vec![10.0, 20.0, 30.0], AngleUnit::Degrees).is_ok());
+    /// let e = Joints::given(&robot, vec![10.0, 20.0], AngleUnit::Degrees).unwrap_err();
+    /// assert!(e.to_string().contains("needs 3 joint values, but 2 were given"));
+    /// # Ok::<(), statics::Error>(())
+    /// ```
+    pub fn given(robot: &Robot, values: Vec<f64>, unit: AngleUnit) -> Result<Joints> {
+        check_q(robot, &values)?;
+        Ok(Joints::Values {
+            internal: unit.to_internal(robot, &values),
+            shown: values,
+        })
+    }
+
+    /// A pose to solve for.
+    pub fn pose(target: Isometry3<f64>, ik: IkOptions, unit: AngleUnit) -> Joints {
+        Joints::Pose(PoseGoal { target, ik, unit })
+    }
+}
+
+/// One weighing measurement: where the arm was and what its joints read.
+#[derive(Debug, Clone)]
+pub struct Measured {
+    /// The arm's configuration.
+    pub joints: Joints,
+    /// Measured joint efforts (N m, N).
+    pub tau: Vec<f64>,
+}
+
+/// A question about the arm.
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub enum Query {
+    /// `tau = J^T F + G(q)` for the wrench `wrench` (task components, in `frame` axes).
+    Torques {
+        /// The configuration.
+        joints: Joints,
+        /// The wrench the tool exerts, task components in canonical order.
+        wrench: Vec<f64>,
+        /// The axes of `wrench`.
+        frame: Frame,
+        /// Gravity and payload.
+        load: Load,
+    },
+    /// `F = J^-T (tau - G(q))`, reported in `frame` axes.
+    Wrench {
+        /// The configuration.
+        joints: Joints,
+        /// Measured joint efforts.
+        tau: Vec<f64>,
+        /// The axes of the answer.
+        frame: Frame,
+        /// Whether the efforts hold the arm's weight.
+        gravity: Gravity,
+        /// Exact inverse or pseudo-inverse.
+        inversion: Inversion,
+    },
+    /// The mass of a held object from one or several measurements.
+    Mass {
+        /// The measurements.
+        measurements: Vec<Measured>,
+        /// Whether to fit the object's centre of mass.
+        fit: ComFit,
+        /// Exact inverse or pseudo-inverse.
+        inversion: Inversion,
+    },
+    /// The task-space Jacobian, its condition number and manipulability.
+    Jacobian {
+        /// The configuration.
+        joints: Joints,
+        /// The axes of its rows.
+        frame: Frame,
+    },
+    /// The tool pose.
+    Fk {
+        /// The configuration.
+        joints: Joints,
+    },
+    /// Every joint solution found for a tool pose.
+    Ik {
+        /// The pose and the solver's options.
+        goal: PoseGoal,
+    },
+    /// The largest wrench along a direction under the joints' effort limits, and the
+    /// heaviest payload.
+    Capacity {
+        /// The configuration.
+        joints: Joints,
+        /// The direction, task components (normalised by the evaluator).
+        direction: Vec<f64>,
+        /// The axes of `direction`.
+        frame: Frame,
+        /// A mass held at the tool meanwhile, kg.
+        payload: f64,
+    },
+    /// The force ellipsoid.
+    Ellipsoid {
+        /// The configuration.
+        joints: Joints,
+        /// The axes of its directions.
+        frame: Frame,
+    },
+}
+
+impl Query {
+    /// Torques for `wrench` in world axes, with the links' weight.
+    pub fn torques(joints: Joints, wrench: Vec<f64>) -> Query {
+        Query::Torques {
+            joints,
+            wrench,
+            frame: Frame::World,
+            load: Load::gravity(),
+        }
+    }
+
+    /// The wrench from measured efforts, in world axes, with gravity, by the exact inverse.
+    pub fn wrench(joints: Joints, tau: Vec<f64>) -> Query {
+        Query::Wrench {
+            joints,
+            tau,
+            frame: Frame::World,
+            gravity: Gravity::On,
+            inversion: Inversion::Exact,
+        }
+    }
+
+    /// The mass of a point object at the tool from measurements.
+    pub fn mass(measurements: Vec<Measured>) -> Query {
+        Query::Mass {
+            measurements,
+            fit: ComFit::AtTool,
+            inversion: Inversion::Exact,
+        }
+    }
+
+    /// The command-line name of the question (`torques`, `estimate-mass`, ...).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Query::Torques { .. } => "torques",
+            Query::Wrench { .. } => "wrench",
+            Query::Mass { .. } => "estimate-mass",
+            Query::Jacobian { .. } => "jacobian",
+            Query::Fk { .. } => "fk",
+            Query::Ik { .. } => "ik",
+            Query::Capacity { .. } => "capacity",
+            Query::Ellipsoid { .. } => "ellipsoid",
+        }
+    }
+}

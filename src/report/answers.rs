@@ -1,0 +1,276 @@
+//! Answers as reports: the named fields of CSV and JSON, and the people's view, for every
+//! kind of [`Answer`]. Field names are the command line's output contract.
+
+use super::table::{self, compact, fixed};
+use super::{json_number, Cell, Machine, Record, Report, Rows};
+use crate::algo::torques::Gravity;
+use crate::error::{Error, Result};
+use crate::model::{Frame, Robot};
+use crate::query::{AngleUnit, Answer, Query};
+use serde_json::{json, Value};
+
+/// Forces pointing further than this from straight up suggest contact or a model error.
+const SUSPICIOUS_ANGLE_DEG: f64 = 10.0;
+
+/// How a report shows its numbers.
+#[derive(Debug, Clone, Default)]
+pub struct Style {
+    /// Decimals in tables (CSV and JSON always carry full precision).
+    pub precision: usize,
+    /// The unit of joint values and angles.
+    pub unit: AngleUnit,
+    /// The pose as the caller wrote it, for the heading of an IK report.
+    pub pose_text: Option<String>,
+}
+
+/// `(a, b, c)` with the table precision, for headings.
+pub fn tuple(values: &[f64], precision: usize) -> String {
+    let parts: Vec<String> = values.iter().map(|v| fixed(*v, precision)).collect();
+    format!("({})", parts.join(", "))
+}
+
+/// `42.0 %`, or `OVER 120.5 %` past the limit.
+pub fn percent(u: f64) -> String {
+    if u > 1.0 {
+        format!("OVER {:.1} %", u * 100.0)
+    } else {
+        format!("{:.1} %", u * 100.0)
+    }
+}
+
+fn record_report(record: Record, table: String) -> Report {
+    Report {
+        machine: Machine::Record(record),
+        table,
+        warnings: Vec::new(),
+    }
+}
+
+/// The report of `answer`, the answer to `query` on `robot`.
+pub fn report(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> Result<Report> {
+    let p = style.precision;
+    Ok(match (query, answer) {
+        (
+            Query::Torques {
+                wrench, frame, load, ..
+            },
+            Answer::Torques(a),
+        ) => {
+            let mut record = Record::new();
+            for (i, v) in a.at.shown.iter().enumerate() {
+                record.push(format!("q{}", i + 1), *v);
+            }
+            for (i, v) in a.tau.iter().enumerate() {
+                record.push(format!("tau{}", i + 1), *v);
+            }
+            for (i, v) in a.gravity.iter().enumerate() {
+                record.push(format!("g{}", i + 1), *v);
+            }
+            for (i, u) in a.utilisation.iter().enumerate() {
+                if let Some(u) = u {
+                    record.push(format!("util{}", i + 1), *u);
+                }
+            }
+            let force: Vec<String> = robot
+                .task_space
+                .components()
+                .iter()
+                .zip(wrench)
+                .map(|(c, v)| format!("{} = {} {}", c.wrench_name(), fixed(*v, p), c.wrench_unit()))
+                .collect();
+            let gravity = match (load.gravity, load.payload > 0.0) {
+                (Gravity::Off, _) => "gravity off".to_string(),
+                (Gravity::On, false) => "with gravity".to_string(),
+                (Gravity::On, true) => format!("with gravity and a {} kg payload", fixed(load.payload, p)),
+            };
+            let limited = a.utilisation.iter().any(Option::is_some);
+            let mut header = vec!["joint", "type", "q", "tau", "unit", "of which gravity"];
+            if limited {
+                header.push("of tau_max");
+            }
+            let mut t = table::new(&header, 2);
+            for (i, j) in robot.joints.iter().enumerate() {
+                let mut row = vec![
+                    j.name.clone(),
+                    j.kind.name().to_string(),
+                    format!("{} {}", fixed(a.at.shown[i], p), style.unit.joint_symbol(j.kind)),
+                    fixed(a.tau[i], p),
+                    j.kind.effort_unit().to_string(),
+                    fixed(a.gravity[i], p),
+                ];
+                if limited {
+                    row.push(a.utilisation[i].map_or("-".into(), percent));
+                }
+                t.add_row(row);
+            }
+            let text = format!(
+                "Joint torques of {} at q = {}, {}\nF ({} frame): {}\n\n{t}\n",
+                robot.name,
+                tuple(&a.at.shown, p),
+                gravity,
+                frame,
+                force.join(", ")
+            );
+            let mut r = record_report(record, text);
+            r.warnings = a.over_limits(robot);
+            r
+        }
+        (Query::Wrench { tau, frame, .. }, Answer::Wrench(a)) => {
+            let mut record = Record::new();
+            let t = wrench_rows(robot, a.solution.x.as_slice(), &mut record, p);
+            let text = format!(
+                "Wrench exerted by the tool of {} at q = {} ({} frame), from tau = {}\n\n{t}\n",
+                robot.name,
+                tuple(&a.at.shown, p),
+                frame,
+                tuple(tau, p)
+            );
+            record_report(record, text)
+        }
+        (Query::Mass { .. }, Answer::Mass(a)) => super::weighing::report(robot, a, p)?,
+        (Query::Jacobian { frame, .. }, Answer::Jacobian(a)) => jacobian(robot, *frame, a, p),
+        (Query::Fk { .. }, Answer::Fk(a)) => {
+            let angle = |v: f64| style.unit.joint_to_user(crate::model::JointKind::Revolute, v);
+            let unit = style.unit.angle_symbol();
+            let mut rows: Vec<(&str, f64, &str)> = Vec::new();
+            for (name, v) in ["x", "y", "z"].iter().zip(a.tool.translation.vector.iter()) {
+                rows.push((name, *v, "m"));
+            }
+            for (name, v) in ["roll", "pitch", "yaw"].iter().zip(a.rpy) {
+                rows.push((name, angle(v), unit));
+            }
+            if let Some(phi) = a.phi {
+                rows.push(("phi", angle(phi), unit));
+            }
+            let mut record = Record::new();
+            let mut t = table::new(&["component", "value", "unit"], 1);
+            for (name, v, unit) in &rows {
+                record.push(*name, *v);
+                t.add_row(vec![name.to_string(), fixed(*v, p), unit.to_string()]);
+            }
+            let text = format!(
+                "Tool pose of {} at q = {} (world frame; R = Rz(yaw) Ry(pitch) Rx(roll))\n\n{t}\n",
+                robot.name,
+                tuple(&a.at.shown, p)
+            );
+            record_report(record, text)
+        }
+        (Query::Ik { .. }, Answer::Ik(a)) => super::solutions::ik(robot, a, style),
+        (
+            Query::Capacity {
+                direction,
+                frame,
+                payload,
+                ..
+            },
+            Answer::Capacity(a),
+        ) => super::solutions::capacity(robot, direction, *frame, *payload, a, p),
+        (Query::Ellipsoid { frame, .. }, Answer::Ellipsoid(a)) => {
+            super::solutions::ellipsoid(robot, *frame, a, p)
+        }
+        _ => return Err(Error::input("the answer does not belong to the query")),
+    })
+}
+
+/// The wrench as record fields (task components) and a table.
+pub fn wrench_rows(robot: &Robot, f: &[f64], record: &mut Record, precision: usize) -> comfy_table::Table {
+    let mut t = table::new(&["component", "value", "unit"], 1);
+    for (c, v) in robot.task_space.components().iter().zip(f) {
+        record.push(c.wrench_name(), *v);
+        t.add_row(vec![
+            c.wrench_name().to_string(),
+            fixed(*v, precision),
+            c.wrench_unit().to_string(),
+        ]);
+    }
+    t
+}
+
+/// Warnings about a weighing's plausibility: a negative mass, forces far from vertical.
+pub fn weighing_warnings(w: &crate::algo::weighing::Weighing) -> Vec<String> {
+    let mut out = Vec::new();
+    if w.mass < 0.0 {
+        out.push(format!(
+            "the estimated mass is negative ({:.4} kg): the tool is pushed up by something other \
+             than a held object, or the robot model does not match the arm",
+            w.mass
+        ));
+    }
+    for (k, m) in w.measurements.iter().enumerate() {
+        if let Some(a) = m
+            .angle_off_gravity
+            .map(f64::to_degrees)
+            .filter(|a| *a > SUSPICIOUS_ANGLE_DEG)
+        {
+            out.push(format!(
+                "measurement {}: the force points {a:.1} deg off the upward direction: contact with \
+                 something, or a robot model that does not match the arm",
+                k + 1
+            ));
+        }
+    }
+    out
+}
+
+fn jacobian(robot: &Robot, frame: Frame, a: &crate::query::JacobianAnswer, p: usize) -> Report {
+    let j = &a.matrix;
+    let comps = robot.task_space.components();
+    let cols: Vec<String> = (1..=robot.dof()).map(|i| format!("q{i}")).collect();
+    let rows: Vec<Value> = (0..j.nrows())
+        .map(|r| Value::Array(j.row(r).iter().map(|v| json_number(*v)).collect()))
+        .collect();
+    let doc = json!({
+        "frame": frame.to_string(),
+        "rows": comps.iter().map(|c| c.name()).collect::<Vec<_>>(),
+        "columns": cols,
+        "jacobian": rows,
+        // null when infinite (a singular configuration): JSON has no infinity.
+        "condition_number": json_number(a.condition),
+        "manipulability": json_number(a.manipulability),
+    });
+    let mut names = vec!["row".to_string()];
+    names.extend(cols.iter().cloned());
+    let csv = Rows {
+        names,
+        rows: comps
+            .iter()
+            .enumerate()
+            .map(|(r, c)| {
+                let mut row = vec![Cell::Text(c.name().into())];
+                row.extend(j.row(r).iter().map(|v| Cell::Number(*v)));
+                row
+            })
+            .collect(),
+    };
+    let mut header = vec!["row"];
+    header.extend(cols.iter().map(String::as_str));
+    let mut jt = table::new(&header, 1);
+    for (r, c) in comps.iter().enumerate() {
+        let mut row = vec![c.name().to_string()];
+        row.extend(j.row(r).iter().map(|v| fixed(*v, p)));
+        jt.add_row(row);
+    }
+    let mut header = vec!["joint"];
+    header.extend(comps.iter().map(|c| c.name()));
+    let mut jtt = table::new(&header, 1);
+    for (i, joint) in robot.joints.iter().enumerate() {
+        let mut row = vec![joint.name.clone()];
+        row.extend(j.column(i).iter().map(|v| fixed(*v, p)));
+        jtt.add_row(row);
+    }
+    let text = format!(
+        "Jacobian of {} at q = {} ({frame} frame; rows: task components, columns: joints;\n\
+         units m/rad or m/m for x y z, rad/rad for rx ry rz)\n\n{jt}\n\n\
+         Transpose J^T (rows: joints), as in tau = J^T F:\n\n{jtt}\n\n\
+         condition number: {}\nmanipulability: {}\n",
+        robot.name,
+        tuple(&a.at.shown, p),
+        compact(a.condition),
+        compact(a.manipulability)
+    );
+    Report {
+        machine: Machine::Document { json: doc, csv },
+        table: text,
+        warnings: Vec::new(),
+    }
+}

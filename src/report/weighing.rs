@@ -1,0 +1,152 @@
+//! The report of a weighing: one measurement as a flat record (the textbook's estimate), or
+//! several as a least-squares fit with its standard errors.
+
+use super::answers::{tuple, weighing_warnings, wrench_rows};
+use super::table::{self, compact, fixed};
+use super::{json_number, Cell, Machine, Record, Report, Rows};
+use crate::algo::weighing::PerMeasurement;
+use crate::error::{Error, Result};
+use crate::model::Robot;
+use crate::query::MassAnswer;
+use serde_json::{Map, Value};
+
+/// The report of `a` on `robot` with `p` decimals in tables.
+pub(crate) fn report(robot: &Robot, a: &MassAnswer, p: usize) -> Result<Report> {
+    let w = &a.weighing;
+    let warnings = weighing_warnings(w);
+    if a.at.len() == 1 && w.com.is_none() {
+        let mut record = Record::new();
+        record.push("mass", w.mass);
+        let t = wrench_rows(robot, w.measurements[0].wrench.x.as_slice(), &mut record, p);
+        let table = format!(
+            "Object held by {} at q = {}, from tau = {}\nmass: {} kg\n\nWrench the tool exerts to hold it (world frame):\n\n{t}\n",
+            robot.name,
+            tuple(&a.at[0].shown, p),
+            tuple(&a.tau[0], p),
+            fixed(w.mass, p)
+        );
+        return Ok(Report {
+            machine: Machine::Record(record),
+            table,
+            warnings,
+        });
+    }
+    if !w.mass.is_finite() {
+        return Err(Error::input(
+            "the mass is not finite for these measurements; nothing printed",
+        ));
+    }
+    Ok(Report {
+        machine: Machine::Document {
+            json: json(robot, a),
+            csv: csv(robot, a),
+        },
+        table: table(robot, a, p),
+        warnings,
+    })
+}
+
+fn angle(m: &PerMeasurement) -> Option<f64> {
+    m.angle_off_gravity.map(f64::to_degrees)
+}
+
+const COM_NAMES: [&str; 3] = ["com_x", "com_y", "com_z"];
+
+fn json(robot: &Robot, a: &MassAnswer) -> Value {
+    let w = &a.weighing;
+    let comps = robot.task_space.components();
+    let opt = |v: Option<f64>| v.map_or(Value::Null, json_number);
+    let mut obj = Map::new();
+    obj.insert("mass".into(), json_number(w.mass));
+    obj.insert("mass_std_error".into(), opt(w.mass_std_error));
+    obj.insert("residual_std_error".into(), opt(w.residual_std_error));
+    if let Some(c) = w.com {
+        for (name, v) in COM_NAMES.iter().zip(c.iter()) {
+            obj.insert((*name).into(), json_number(*v));
+        }
+    }
+    let list: Vec<Value> = w
+        .measurements
+        .iter()
+        .map(|m| {
+            let mut o = Map::new();
+            for (c, v) in comps.iter().zip(m.wrench.x.iter()) {
+                o.insert(c.wrench_name().into(), json_number(*v));
+            }
+            o.insert("angle_off_gravity".into(), opt(angle(m)));
+            Value::Object(o)
+        })
+        .collect();
+    obj.insert("measurements".into(), Value::Array(list));
+    Value::Object(obj)
+}
+
+fn csv(robot: &Robot, a: &MassAnswer) -> Rows {
+    let w = &a.weighing;
+    let comps = robot.task_space.components();
+    let mut names = vec!["measurement".to_string(), "mass".into(), "mass_std_error".into()];
+    names.extend(comps.iter().map(|c| c.wrench_name().to_string()));
+    names.push("angle_off_gravity".into());
+    let rows = w
+        .measurements
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            let mut row = vec![
+                Cell::Text((k + 1).to_string()),
+                Cell::Number(w.mass),
+                w.mass_std_error.into(),
+            ];
+            row.extend(m.wrench.x.iter().map(|v| Cell::Number(*v)));
+            row.push(angle(m).into());
+            row
+        })
+        .collect();
+    Rows { names, rows }
+}
+
+fn table(robot: &Robot, a: &MassAnswer, p: usize) -> String {
+    let w = &a.weighing;
+    let comps = robot.task_space.components();
+    let mut head: Vec<String> = vec!["measurement".into()];
+    head.extend(
+        comps
+            .iter()
+            .map(|c| format!("{} ({})", c.wrench_name(), c.wrench_unit())),
+    );
+    head.push("off vertical (deg)".into());
+    let refs: Vec<&str> = head.iter().map(String::as_str).collect();
+    let mut t = table::new(&refs, 1);
+    for (k, m) in w.measurements.iter().enumerate() {
+        let mut row = vec![format!("{}", k + 1)];
+        row.extend(m.wrench.x.iter().map(|v| fixed(*v, p)));
+        row.push(angle(m).map_or("-".into(), |a| fixed(a, 2)));
+        t.add_row(row);
+    }
+    let se = w
+        .mass_std_error
+        .map_or("(no redundancy to estimate it)".to_string(), |s| {
+            format!("+- {} kg (standard error)", fixed(s, p))
+        });
+    let unit = if w.com.is_some() { "N and N m" } else { "N" };
+    let rse = w.residual_std_error.map_or(String::new(), |s| {
+        format!(
+            "\nresidual standard error of the fitted wrench components: {} {unit}",
+            compact(s)
+        )
+    });
+    let com = w.com.map_or(String::new(), |c| {
+        format!(
+            "\ncentre of mass from the tool point (tool axes): [{}, {}, {}] m",
+            fixed(c.x, p),
+            fixed(c.y, p),
+            fixed(c.z, p)
+        )
+    });
+    format!(
+        "Object held by {}, least squares over {} measurements\nmass: {} kg {se}{rse}{com}\n\nWrench the tool exerts in each (world frame):\n\n{t}\n",
+        robot.name,
+        w.measurements.len(),
+        fixed(w.mass, p)
+    )
+}

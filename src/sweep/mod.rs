@@ -1,0 +1,366 @@
+//! Sweeps: the torques across a range of one pose component (inverse kinematics at every
+//! point, each seeded from the last) or of one joint's values. Points are evaluated in
+//! chunks on every core, formatted into rows on the worker threads, and delivered in order;
+//! a stop flag ends the run within a point.
+//!
+//! ```
+//! use statics::input::range::SweepRange;
+//! use statics::report::{Format, RowFormat};
+//! use statics::sweep::{Sweep, Swept};
+//! use statics::{builtin, AngleUnit, Frame, Load};
+//! use std::sync::atomic::AtomicBool;
+//!
+//! // Joint 2 of the vertical 2R arm from 0 to 90 degrees, joint 1 at 0, gravity only.
+//! let robot = builtin::load("vertical-2r")?;
+//! let sweep = Sweep {
+//!     robot: &robot,
+//!     range: SweepRange::parse("q2=0:90:45", None)?,
+//!     swept: Swept::joint(&robot, 1, vec![0.0, 0.0], AngleUnit::Degrees)?,
+//!     wrench: vec![0.0, 0.0],
+//!     frame: Frame::World,
+//!     load: Load::gravity(),
+//!     unit: AngleUnit::Degrees,
+//!     capacity: None,
+//!     on_failure: Default::default(),
+//! };
+//! let format = RowFormat::new(Format::Csv, sweep.columns(), 4);
+//! let mut csv = Vec::new();
+//! let summary = sweep.run(&format, 0, &AtomicBool::new(false), |block| {
+//!     csv.extend_from_slice(&block.bytes);
+//!     Ok(())
+//! })?;
+//! assert_eq!(summary.tally.written, 3);
+//! assert_eq!(String::from_utf8_lossy(&csv).lines().count(), 3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod point;
+mod tally;
+
+pub use tally::{tidy, Tally};
+
+use self::point::PointEvaluator;
+use crate::algo::ik::IkOptions;
+use crate::algo::torques::Load;
+use crate::error::Result;
+use crate::input::pose::{PoseComp, PoseTemplate};
+use crate::input::range::SweepRange;
+use crate::model::{Frame, JointKind, Robot};
+use crate::query::AngleUnit;
+use crate::report::plot::Plot;
+use crate::report::table::fixed;
+use crate::report::RowFormat;
+use std::io;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// What varies along the sweep.
+#[derive(Debug, Clone)]
+pub enum Swept {
+    /// One joint; the others stay at the given values.
+    Joint {
+        /// The swept joint (0-based).
+        index: usize,
+        /// Every joint's value as the caller gave it (the swept one's is ignored).
+        shown: Vec<f64>,
+        /// The same in internal units.
+        internal: Vec<f64>,
+    },
+    /// One pose component; the rest of the pose stays fixed.
+    Pose {
+        /// The swept component.
+        comp: PoseComp,
+        /// The other components.
+        template: PoseTemplate,
+        /// The solver's options (its seed starts the first point).
+        ik: IkOptions,
+    },
+}
+
+impl Swept {
+    /// A sweep of joint `index` (0-based), the others at `values` (in `unit`).
+    pub fn joint(robot: &Robot, index: usize, values: Vec<f64>, unit: AngleUnit) -> Result<Swept> {
+        crate::algo::torques::check_q(robot, &values)?;
+        if index >= robot.dof() {
+            return Err(crate::Error::input(format!(
+                "{} has joints q1..q{}, not q{}",
+                robot.name,
+                robot.dof(),
+                index + 1
+            )));
+        }
+        Ok(Swept::Joint {
+            index,
+            internal: unit.to_internal(robot, &values),
+            shown: values,
+        })
+    }
+}
+
+/// Whether a point that cannot be computed is skipped or ends the run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum OnFailure {
+    /// Skip it (and count it); effort limits only warn.
+    #[default]
+    Skip,
+    /// End the run there, and also at the first point past a joint's `tau_max`.
+    Stop,
+}
+
+/// A sweep, ready to run.
+#[derive(Debug, Clone)]
+pub struct Sweep<'a> {
+    /// The robot.
+    pub robot: &'a Robot,
+    /// The swept variable's name and values.
+    pub range: SweepRange,
+    /// What varies.
+    pub swept: Swept,
+    /// The wrench the tool exerts, task components.
+    pub wrench: Vec<f64>,
+    /// The axes of `wrench`.
+    pub frame: Frame,
+    /// Gravity and payload.
+    pub load: Load,
+    /// The unit of joint values and angles in the rows.
+    pub unit: AngleUnit,
+    /// Adds the force capacity along this direction (task components) as columns.
+    pub capacity: Option<Vec<f64>>,
+    /// Skip or stop at a point that fails.
+    pub on_failure: OnFailure,
+}
+
+/// A plotted point (its index, x and joint efforts) or a break in the lines.
+#[derive(Debug, Clone)]
+pub enum Sample {
+    /// A computed point.
+    Point(u64, f64, Vec<f64>),
+    /// A skipped point.
+    Gap,
+}
+
+/// Consecutive rows, formatted, handed to the caller in order.
+#[derive(Debug, Default)]
+pub struct Block {
+    /// The formatted rows.
+    pub bytes: Vec<u8>,
+    /// How many rows `bytes` holds.
+    pub rows: u64,
+    /// Points kept for a plot.
+    pub samples: Vec<Sample>,
+    /// Points of the sweep handled so far, this block included.
+    pub done: u64,
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum End {
+    /// Every point was handled.
+    Complete,
+    /// [`OnFailure::Stop`]: the first failure, in words.
+    Failed(String),
+    /// The stop flag was raised.
+    Interrupted,
+}
+
+/// What a run came to.
+#[derive(Debug, Clone)]
+pub struct Summary {
+    /// Counts over the points handled.
+    pub tally: Tally,
+    /// How it ended.
+    pub end: End,
+}
+
+/// Points per chunk: large enough to keep threads busy, small enough to bound memory.
+const CHUNK: u64 = 8192;
+
+impl Sweep<'_> {
+    /// The row's column names: the swept variable, `q1..qn`, `tau1..taun`, `g1..gn`,
+    /// `utilK` for the joints with a limit, and `capacity`, `limiting_joint` when asked for.
+    pub fn columns(&self) -> Vec<String> {
+        let n = self.robot.dof();
+        // A joint sweep's variable is also one of the q columns; a distinct name keeps JSON
+        // keys unique.
+        let mut names = vec![match self.swept {
+            Swept::Joint { .. } => format!("swept_{}", self.range.name),
+            Swept::Pose { .. } => self.range.name.clone(),
+        }];
+        names.extend((1..=n).map(|i| format!("q{i}")));
+        names.extend((1..=n).map(|i| format!("tau{i}")));
+        names.extend((1..=n).map(|i| format!("g{i}")));
+        names.extend(self.limited().iter().map(|i| format!("util{}", i + 1)));
+        if self.capacity.is_some() {
+            names.push("capacity".into());
+            names.push("limiting_joint".into());
+        }
+        names
+    }
+
+    /// The joints with a `tau_max`, in column order.
+    fn limited(&self) -> Vec<usize> {
+        (0..self.robot.dof())
+            .filter(|i| self.robot.joints[*i].tau_max.is_some())
+            .collect()
+    }
+
+    /// The unit of the swept variable.
+    pub fn unit_of_swept(&self) -> &'static str {
+        match &self.swept {
+            Swept::Joint { index, .. } => self.unit.joint_symbol(self.robot.joints[*index].kind),
+            Swept::Pose {
+                comp: PoseComp::X | PoseComp::Y | PoseComp::Z,
+                ..
+            } => "m",
+            Swept::Pose { .. } => self.unit.angle_symbol(),
+        }
+    }
+
+    /// An empty plot of the joint efforts against the swept variable, titled with the load.
+    pub fn plot(&self) -> Plot {
+        let robot = self.robot;
+        let wrench: Vec<String> = robot
+            .task_space
+            .components()
+            .iter()
+            .zip(&self.wrench)
+            .filter(|(_, v)| **v != 0.0)
+            .map(|(c, v)| format!("{} = {} {}", c.wrench_name(), fixed(*v, 2), c.wrench_unit()))
+            .collect();
+        let force = if wrench.is_empty() {
+            "no wrench".to_string()
+        } else {
+            wrench.join(", ")
+        };
+        let revolute = robot
+            .joints
+            .iter()
+            .filter(|j| j.kind == JointKind::Revolute)
+            .count();
+        let effort = match revolute {
+            0 => "joint force (N)",
+            r if r == robot.dof() => "joint torque (N m)",
+            _ => "joint torque (N m) or force (N)",
+        };
+        Plot::new(
+            format!("{}: joint efforts, {force} ({} frame)", robot.name, self.frame),
+            format!("{} ({})", self.range.name, self.unit_of_swept()),
+            effort.to_string(),
+            robot
+                .joints
+                .iter()
+                .enumerate()
+                .map(|(i, j)| format!("tau{} ({})", i + 1, j.name))
+                .collect(),
+            self.range.count,
+        )
+    }
+
+    /// True when each point's inverse kinematics starts from the point before, so that the
+    /// points are walked in order by one thread.
+    pub fn sequential(&self) -> bool {
+        matches!(self.swept, Swept::Pose { .. })
+            && !crate::algo::ik::IkWorkspace::new(self.robot).closed_form()
+    }
+
+    /// Runs the sweep: rows formatted with `format` (and every `plot_stride`-th point kept
+    /// for a plot; 0 keeps none) are handed to `deliver` in order. Returns early when
+    /// `stop` is raised or, with [`OnFailure::Stop`], at the first failure; an error from
+    /// `deliver` ends the run with that error.
+    pub fn run(
+        &self,
+        format: &RowFormat,
+        plot_stride: u64,
+        stop: &AtomicBool,
+        mut deliver: impl FnMut(&mut Block) -> io::Result<()>,
+    ) -> io::Result<Summary> {
+        let n = self.robot.dof();
+        let plan = point::Plan::new(self, plot_stride);
+        let count = self.range.count;
+        let sequential = self.sequential();
+        let threads = if sequential || count < 4 * CHUNK {
+            1
+        } else {
+            rayon::current_num_threads().max(1)
+        };
+        // A sequential sweep keeps one evaluator, so that its IK seed carries across chunks.
+        let slots = if sequential { 1 } else { threads * 2 };
+        let mut chunks: Vec<point::Chunk> = (0..slots)
+            .map(|_| point::Chunk::new(PointEvaluator::new(&plan), n))
+            .collect();
+        let mut total = Tally::new(n);
+        let mut next = 0u64;
+        while next < count {
+            for c in chunks.iter_mut() {
+                c.start = next.min(count);
+                c.end = (next + CHUNK).min(count);
+                next = c.end;
+            }
+            if threads > 1 {
+                use rayon::prelude::*;
+                chunks.par_iter_mut().for_each(|c| c.run(&plan, format, stop));
+            } else {
+                for c in chunks.iter_mut() {
+                    c.run(&plan, format, stop);
+                    if c.tally.stop.is_some() || stop.load(Ordering::Relaxed) {
+                        break;
+                    }
+                }
+            }
+            for c in chunks.iter_mut() {
+                c.block.done = c.end.min(next);
+                deliver(&mut c.block)?;
+                c.block.bytes.clear();
+                c.block.samples.clear();
+                c.block.rows = 0;
+                if let Some(why) = c.tally.stop.take() {
+                    total.merge(&mut c.tally);
+                    return Ok(Summary {
+                        tally: total,
+                        end: End::Failed(why),
+                    });
+                }
+                total.merge(&mut c.tally);
+            }
+            if stop.load(Ordering::Relaxed) {
+                return Ok(Summary {
+                    tally: total,
+                    end: End::Interrupted,
+                });
+            }
+        }
+        Ok(Summary {
+            tally: total,
+            end: End::Complete,
+        })
+    }
+}
+
+impl Summary {
+    /// Sentences about skipped points and effort limits, for stderr.
+    pub fn warnings(&self, sweep: &Sweep) -> Vec<String> {
+        let t = &self.tally;
+        let name = &sweep.range.name;
+        let mut out = Vec::new();
+        if let Some((first, reason)) = &t.first_skip {
+            out.push(format!(
+                "{} of {} points skipped (first at {name} = {}, last at {name} = {}): {reason}",
+                t.skipped,
+                sweep.range.count,
+                tidy(*first),
+                tidy(t.last_skip)
+            ));
+        }
+        for (j, (count, first)) in t.over.iter().enumerate() {
+            if *count > 0 {
+                out.push(format!(
+                    "joint {} ({}) exceeds its tau_max at {count} of {} points (first at {name} = {})",
+                    j + 1,
+                    sweep.robot.joints[j].name,
+                    t.written,
+                    tidy(*first)
+                ));
+            }
+        }
+        out
+    }
+}

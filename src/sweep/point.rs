@@ -1,0 +1,198 @@
+//! One point of a sweep, and a chunk of consecutive points evaluated by one thread.
+
+use super::{Block, OnFailure, Sample, Sweep, Swept, Tally};
+use crate::model::JointKind;
+use crate::query::{Evaluator, PoseGoal};
+use crate::report::RowFormat;
+use nalgebra::Vector6;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Everything a point needs, shared read-only by the threads that evaluate points.
+pub(super) struct Plan<'s, 'r> {
+    sweep: &'s Sweep<'r>,
+    /// Joints with a tau_max, in column order.
+    limited: Vec<usize>,
+    direction: Option<Vector6<f64>>,
+    width: usize,
+    /// Every how many points the plot keeps one (0: no plot).
+    plot_stride: u64,
+}
+
+impl<'s, 'r> Plan<'s, 'r> {
+    pub(super) fn new(sweep: &'s Sweep<'r>, plot_stride: u64) -> Plan<'s, 'r> {
+        Plan {
+            sweep,
+            limited: sweep.limited(),
+            direction: sweep.capacity.as_ref().map(|d| sweep.robot.task_space.to_six(d)),
+            width: sweep.columns().len(),
+            plot_stride,
+        }
+    }
+}
+
+/// One thread's scratch space; it carries the inverse-kinematics seed from point to point.
+pub(super) struct PointEvaluator<'r> {
+    eval: Evaluator<'r>,
+    q: Vec<f64>,
+    /// The pose goal whose target is rewritten at every point.
+    goal: Option<PoseGoal>,
+    row: Vec<f64>,
+    numbers: ryu::Buffer,
+}
+
+impl<'r> PointEvaluator<'r> {
+    pub(super) fn new(plan: &Plan<'_, 'r>) -> PointEvaluator<'r> {
+        let robot = plan.sweep.robot;
+        let (q, goal) = match &plan.sweep.swept {
+            Swept::Joint { internal, .. } => (internal.clone(), None),
+            Swept::Pose { template, ik, .. } => (
+                ik.seed.clone().unwrap_or_else(|| vec![0.0; robot.dof()]),
+                Some(PoseGoal {
+                    target: template.target(None),
+                    ik: ik.clone(),
+                    unit: plan.sweep.unit,
+                }),
+            ),
+        };
+        PointEvaluator {
+            eval: Evaluator::tracking(robot),
+            q,
+            goal,
+            row: vec![0.0; plan.width],
+            numbers: ryu::Buffer::new(),
+        }
+    }
+
+    /// Evaluates point `i` into `self.row`; `Err` says why it cannot be computed.
+    fn point(&mut self, plan: &Plan, i: u64, tally: &mut Tally) -> Result<(), String> {
+        let sweep = plan.sweep;
+        let robot = sweep.robot;
+        let n = robot.dof();
+        let v = sweep.range.value(i);
+        match (&sweep.swept, &mut self.goal) {
+            (Swept::Joint { index, .. }, _) => {
+                self.q[*index] = sweep.unit.joint_to_internal(robot.joints[*index].kind, v);
+            }
+            (Swept::Pose { comp, template, .. }, Some(goal)) => {
+                goal.target = template.target(Some((*comp, v)));
+                self.eval
+                    .solve_pose(goal, &mut self.q)
+                    .map_err(|e| e.to_string())?;
+            }
+            (Swept::Pose { .. }, None) => return Err("no pose to solve".into()),
+        }
+        let tau = self
+            .eval
+            .torques(&self.q, &sweep.wrench, sweep.frame, sweep.load)
+            .map_err(|e| e.to_string())?;
+        if !tau.iter().all(|t| t.is_finite()) {
+            return Err("the joint torques are not finite here".into());
+        }
+        let ws = self.eval.workspace();
+        let row = &mut self.row;
+        row[0] = v;
+        for (j, joint) in robot.joints.iter().enumerate() {
+            row[1 + j] = match (&sweep.swept, joint.kind) {
+                // Joint values as the user wrote them, not back from radians.
+                (Swept::Joint { index, .. }, _) if *index == j => v,
+                (Swept::Joint { shown, .. }, _) => shown[j],
+                (_, JointKind::Revolute) => sweep.unit.joint_to_user(JointKind::Revolute, self.q[j]),
+                _ => self.q[j],
+            };
+            row[1 + n + j] = ws.tau[j];
+            row[1 + 2 * n + j] = ws.gravity[j];
+        }
+        for (k, &j) in plan.limited.iter().enumerate() {
+            let u = ws.tau[j].abs() / robot.joints[j].tau_max.unwrap_or(f64::INFINITY);
+            row[1 + 3 * n + k] = u;
+            if u > 1.0 {
+                if sweep.on_failure == OnFailure::Stop {
+                    tally.stop = Some(format!(
+                        "point {} = {}: joint {} ({}) needs {:.1} % of its tau_max",
+                        sweep.range.name,
+                        super::tidy(v),
+                        j + 1,
+                        robot.joints[j].name,
+                        u * 100.0
+                    ));
+                    return Ok(());
+                }
+                if tally.over[j].0 == 0 {
+                    tally.over[j].1 = v;
+                }
+                tally.over[j].0 += 1;
+            }
+        }
+        if let Some(d) = &plan.direction {
+            let c = self
+                .eval
+                .capacity(&self.q, d, sweep.frame, sweep.load.payload)
+                .map_err(|e| e.to_string())?;
+            self.row[plan.width - 2] = c.magnitude;
+            self.row[plan.width - 1] = (c.limiting_joint + 1) as f64;
+        }
+        Ok(())
+    }
+}
+
+/// A block of consecutive points with its own evaluator and output buffer.
+pub(super) struct Chunk<'r> {
+    eval: PointEvaluator<'r>,
+    pub(super) start: u64,
+    pub(super) end: u64,
+    pub(super) block: Block,
+    pub(super) tally: Tally,
+}
+
+impl<'r> Chunk<'r> {
+    pub(super) fn new(eval: PointEvaluator<'r>, joints: usize) -> Chunk<'r> {
+        Chunk {
+            eval,
+            start: 0,
+            end: 0,
+            block: Block::default(),
+            tally: Tally::new(joints),
+        }
+    }
+
+    /// Evaluates and formats points `start..end`, stopping at a failure that ends the run
+    /// or when `stop` is raised.
+    pub(super) fn run(&mut self, plan: &Plan, format: &RowFormat, stop: &AtomicBool) {
+        let sweep = plan.sweep;
+        for i in self.start..self.end {
+            if stop.load(Ordering::Relaxed) {
+                return;
+            }
+            match self.eval.point(plan, i, &mut self.tally) {
+                Ok(()) if self.tally.stop.is_some() => return,
+                Ok(()) => {
+                    // Writing into a Vec cannot fail.
+                    let _ =
+                        format.write_numbers(&mut self.eval.numbers, &mut self.block.bytes, &self.eval.row);
+                    self.block.rows += 1;
+                    self.tally.written += 1;
+                    let last = i + 1 == sweep.range.count;
+                    if plan.plot_stride > 0 && (i % plan.plot_stride == 0 || last) {
+                        let n = sweep.robot.dof();
+                        let row = &self.eval.row;
+                        self.block
+                            .samples
+                            .push(Sample::Point(i, row[0], row[1 + n..1 + 2 * n].to_vec()));
+                    }
+                }
+                Err(why) => {
+                    let v = sweep.range.value(i);
+                    if sweep.on_failure == OnFailure::Stop {
+                        self.tally.stop =
+                            Some(format!("point {} = {}: {why}", sweep.range.name, super::tidy(v)));
+                        return;
+                    }
+                    self.tally.skip(v, why);
+                    if plan.plot_stride > 0 {
+                        self.block.samples.push(Sample::Gap);
+                    }
+                }
+            }
+        }
+    }
+}
