@@ -31,6 +31,23 @@ pub enum Format {
     Json,
 }
 
+impl Format {
+    /// The format a file name's extension names (`.csv`, `.json`, any case), if any.
+    ///
+    /// ```
+    /// use statics::report::Format;
+    /// assert_eq!(Format::from_extension("out.CSV".as_ref()), Some(Format::Csv));
+    /// assert_eq!(Format::from_extension("out.txt".as_ref()), None);
+    /// ```
+    pub fn from_extension(path: &std::path::Path) -> Option<Format> {
+        match path.extension().and_then(|e| e.to_str()) {
+            Some(e) if e.eq_ignore_ascii_case("csv") => Some(Format::Csv),
+            Some(e) if e.eq_ignore_ascii_case("json") => Some(Format::Json),
+            _ => None,
+        }
+    }
+}
+
 /// Shortest representation that reads back as the same f64, with an exponent only for very
 /// large or small magnitudes (`-6.0`, `0.1`, `1e-17`), and `0.0` for `-0.0`.
 ///

@@ -1,0 +1,127 @@
+//! The arguments that say what loads the arm and how results are written: the wrench, its
+//! frame, gravity and payload; the output format and precision.
+
+use super::Result;
+use clap::{Args, ValueEnum};
+use statics::input::values;
+use statics::model::{Frame, Robot};
+use statics::report::{Format, Style};
+use statics::{AngleUnit, Load};
+
+/// Output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// Aligned table for people
+    Table,
+    /// One header row and full-precision values
+    Csv,
+    /// One flat JSON object (a sweep: an array of them)
+    Json,
+}
+
+impl From<FormatArg> for Format {
+    fn from(f: FormatArg) -> Format {
+        match f {
+            FormatArg::Table => Format::Table,
+            FormatArg::Csv => Format::Csv,
+            FormatArg::Json => Format::Json,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FrameArg {
+    /// Base/world axes
+    World,
+    /// The tool frame's axes
+    Tool,
+}
+
+impl From<FrameArg> for Frame {
+    fn from(f: FrameArg) -> Frame {
+        match f {
+            FrameArg::World => Frame::World,
+            FrameArg::Tool => Frame::Tool,
+        }
+    }
+}
+
+/// What loads the arm: the tool's wrench, the axes it is given in, gravity and a payload.
+#[derive(Debug, Args)]
+pub struct LoadingArgs {
+    /// Wrench the tool exerts on its environment, as name=value pairs from the robot's task
+    /// space (fx fy fz in N, mx my mz in N m about the tool point); unnamed components are 0
+    #[arg(long, value_name = "fx=..,mz=..", allow_hyphen_values = true)]
+    pub force: Option<String>,
+    /// Axes the wrench is given in
+    #[arg(long, value_enum, default_value_t = FrameArg::World)]
+    pub frame: FrameArg,
+    /// Mass of an object held at the tool point, kg (adds its weight to G)
+    #[arg(
+        long,
+        value_name = "KG",
+        allow_hyphen_values = true,
+        conflicts_with = "no_gravity"
+    )]
+    pub payload: Option<String>,
+    /// Leave out gravity: tau = J^T F only
+    #[arg(long)]
+    pub no_gravity: bool,
+}
+
+impl LoadingArgs {
+    /// The wrench in the robot's task-space order.
+    pub fn wrench(&self, robot: &Robot) -> Result<Vec<f64>> {
+        Ok(values::wrench("--force", robot, self.force.as_deref())?)
+    }
+
+    /// Gravity and payload.
+    pub fn load(&self) -> Result<Load> {
+        Ok(Load {
+            gravity: gravity(self.no_gravity),
+            payload: values::payload(self.payload.as_deref())?,
+        })
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct OutputArgs {
+    /// Output format
+    #[arg(long, value_enum, default_value_t = FormatArg::Table)]
+    pub format: FormatArg,
+    /// Decimals shown in tables (csv and json always carry full precision)
+    #[arg(long, default_value_t = 4, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=15))]
+    pub precision: u8,
+}
+
+impl OutputArgs {
+    pub fn precision(&self) -> usize {
+        usize::from(self.precision)
+    }
+
+    /// Batch output is rows for programs: CSV unless JSON is asked for.
+    pub fn batch_format(&self) -> Format {
+        match self.format {
+            FormatArg::Json => Format::Json,
+            _ => Format::Csv,
+        }
+    }
+
+    /// How reports show numbers, with joint values in `unit`.
+    pub fn style(&self, unit: AngleUnit) -> Style {
+        Style {
+            precision: self.precision(),
+            unit,
+            pose_text: None,
+        }
+    }
+}
+
+/// Gravity on, or off with `--no-gravity`.
+pub fn gravity(off: bool) -> statics::Gravity {
+    if off {
+        statics::Gravity::Off
+    } else {
+        statics::Gravity::On
+    }
+}
