@@ -53,6 +53,33 @@ pub enum Error {
         source: Option<std::io::Error>,
     },
 
+    /// A chain end named by the caller that the link tree does not have.
+    #[error("{source_name}: no link named '{name}' for the chain's {role}")]
+    NoSuchLink {
+        /// The description.
+        source_name: String,
+        /// `root` or `tip`.
+        role: &'static str,
+        /// The name asked for.
+        name: String,
+    },
+
+    /// A link tree with several leaves and no tip chosen.
+    #[error("{source_name}: the tree has {} leaves ({}): choose the tool link (the chain's tip)", leaves.len(), leaves.join(", "))]
+    AmbiguousTip {
+        /// The description.
+        source_name: String,
+        /// The leaves, sorted.
+        leaves: Vec<String>,
+    },
+
+    /// A root or tip link chosen for a description that is not a tree of links.
+    #[error("the chain's root and tip links are chosen in a URDF; {source_name} is not a URDF robot")]
+    NotATree {
+        /// The description.
+        source_name: String,
+    },
+
     /// A robot name that is neither built in nor a file.
     #[error("no built-in robot or file named '{name}' (built-in robots: {builtins})")]
     UnknownRobot {

@@ -52,6 +52,18 @@ impl fmt::Display for Failure {
                 *condition,
                 "pass --pinv",
             )),
+            Failure::Lib(statics::Error::NoSuchLink { source_name, role, name }) => {
+                write!(f, "{source_name}: --{role}: no link named '{name}'")
+            }
+            Failure::Lib(statics::Error::AmbiguousTip { source_name, leaves }) => write!(
+                f,
+                "{source_name}: the tree has {} leaves ({}): choose the tool link with --tip (or `tip:` in a YAML wrapper)",
+                leaves.len(),
+                leaves.join(", ")
+            ),
+            Failure::Lib(statics::Error::NotATree { source_name }) => {
+                write!(f, "--tip and --root choose links of a URDF; {source_name} is not a URDF robot")
+            }
             Failure::Lib(e) => write!(f, "{e}"),
             Failure::RowsFailed { failed, total } => {
                 write!(

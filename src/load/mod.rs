@@ -48,9 +48,9 @@ pub fn resolve(spec: &str, choice: &ChainChoice) -> Result<Loaded> {
 /// `--tip` and `--root` only mean something for a tree of links.
 pub fn refuse_choice(choice: &ChainChoice, source: &str) -> Result<()> {
     if choice.tip.is_some() || choice.root.is_some() {
-        return Err(Error::input(format!(
-            "--tip and --root choose links of a URDF; {source} is not a URDF robot"
-        )));
+        return Err(Error::NotATree {
+            source_name: source.to_string(),
+        });
     }
     Ok(())
 }

@@ -2,14 +2,16 @@
 
 use super::answer::*;
 use super::tracker::SeedTracker;
-use super::{Joints, PoseGoal, Query};
+use super::{Joints, Measured, PoseGoal, Query};
 use crate::algo::capacity::{capacity, payload_capacity, Capacity};
 use crate::algo::ellipsoid::force_ellipsoid;
 use crate::algo::fk::fk_unchecked;
 use crate::algo::ik::{self, IkWorkspace};
 use crate::algo::jacobian::tool_jacobian;
+use crate::algo::linalg::Inversion;
 use crate::algo::linalg::{condition_number, manipulability};
 use crate::algo::torques::{check_q, check_wrench, torques_unchecked, wrench_from_torques, Load};
+use crate::algo::weighing::ComFit;
 use crate::algo::weighing::{weigh, Measurement};
 use crate::error::{Error, Result};
 use crate::model::transform::rpy_from_rotation;
@@ -174,57 +176,9 @@ impl<'r> Evaluator<'r> {
                 measurements,
                 fit,
                 inversion,
-            } => {
-                let at = measurements
-                    .iter()
-                    .map(|m| self.resolve(&m.joints))
-                    .collect::<Result<Vec<_>>>()?;
-                let ms: Vec<Measurement> = at
-                    .iter()
-                    .zip(measurements)
-                    .map(|(c, m)| Measurement {
-                        q: c.q.clone(),
-                        tau: m.tau.clone(),
-                    })
-                    .collect();
-                let weighing = weigh(robot, &mut self.ws, &ms, *fit, *inversion)?;
-                Answer::Mass(MassAnswer {
-                    at,
-                    tau: measurements.iter().map(|m| m.tau.clone()).collect(),
-                    weighing,
-                })
-            }
-            Query::Jacobian { joints, frame } => {
-                let at = self.resolve(joints)?;
-                fk_unchecked(robot, &mut self.ws, &at.q);
-                tool_jacobian(robot, &mut self.ws, *frame);
-                let matrix = self.ws.task_jacobian.clone();
-                if matrix.iter().any(|v| !v.is_finite()) {
-                    return Err(Error::input("the Jacobian is not finite at this configuration"));
-                }
-                Answer::Jacobian(JacobianAnswer {
-                    at,
-                    condition: condition_number(&matrix),
-                    manipulability: manipulability(&matrix),
-                    matrix,
-                })
-            }
-            Query::Fk { joints } => {
-                let at = self.resolve(joints)?;
-                let tool = *fk_unchecked(robot, &mut self.ws, &at.q);
-                let phi = robot.planar.then(|| {
-                    // In-plane tool angle relative to the base: the planar arm's orientation
-                    // coordinate.
-                    let rel = (robot.base.rotation.inverse() * tool.rotation).to_rotation_matrix();
-                    rel[(1, 0)].atan2(rel[(0, 0)])
-                });
-                Answer::Fk(FkAnswer {
-                    at,
-                    tool,
-                    rpy: rpy_from_rotation(&tool.rotation),
-                    phi,
-                })
-            }
+            } => Answer::Mass(self.mass(measurements, *fit, *inversion)?),
+            Query::Jacobian { joints, frame } => Answer::Jacobian(self.jacobian(joints, *frame)?),
+            Query::Fk { joints } => Answer::Fk(self.fk(joints)?),
             Query::Ik { goal } => {
                 let solutions = ik::solve_all(robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik)?;
                 Answer::Ik(IkAnswer {
@@ -260,6 +214,61 @@ impl<'r> Evaluator<'r> {
                 let ellipsoid = force_ellipsoid(robot, &mut self.ws, &at.q, *frame)?;
                 Answer::Ellipsoid(EllipsoidAnswer { at, ellipsoid })
             }
+        })
+    }
+
+    fn mass(&mut self, measurements: &[Measured], fit: ComFit, inversion: Inversion) -> Result<MassAnswer> {
+        let at = measurements
+            .iter()
+            .map(|m| self.resolve(&m.joints))
+            .collect::<Result<Vec<_>>>()?;
+        let ms: Vec<Measurement> = at
+            .iter()
+            .zip(measurements)
+            .map(|(c, m)| Measurement {
+                q: c.q.clone(),
+                tau: m.tau.clone(),
+            })
+            .collect();
+        let weighing = weigh(self.robot, &mut self.ws, &ms, fit, inversion)?;
+        Ok(MassAnswer {
+            at,
+            tau: measurements.iter().map(|m| m.tau.clone()).collect(),
+            weighing,
+        })
+    }
+
+    fn jacobian(&mut self, joints: &Joints, frame: Frame) -> Result<JacobianAnswer> {
+        let at = self.resolve(joints)?;
+        fk_unchecked(self.robot, &mut self.ws, &at.q);
+        tool_jacobian(self.robot, &mut self.ws, frame);
+        let matrix = self.ws.task_jacobian.clone();
+        if matrix.iter().any(|v| !v.is_finite()) {
+            return Err(Error::input("the Jacobian is not finite at this configuration"));
+        }
+        Ok(JacobianAnswer {
+            at,
+            condition: condition_number(&matrix),
+            manipulability: manipulability(&matrix),
+            matrix,
+        })
+    }
+
+    fn fk(&mut self, joints: &Joints) -> Result<FkAnswer> {
+        let robot = self.robot;
+        let at = self.resolve(joints)?;
+        let tool = *fk_unchecked(robot, &mut self.ws, &at.q);
+        let phi = robot.planar.then(|| {
+            // In-plane tool angle relative to the base: the planar arm's orientation
+            // coordinate.
+            let rel = (robot.base.rotation.inverse() * tool.rotation).to_rotation_matrix();
+            rel[(1, 0)].atan2(rel[(0, 0)])
+        });
+        Ok(FkAnswer {
+            at,
+            tool,
+            rpy: rpy_from_rotation(&tool.rotation),
+            phi,
         })
     }
 }

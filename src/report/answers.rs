@@ -3,10 +3,10 @@
 
 use super::table::{self, compact, fixed};
 use super::{json_number, Cell, Machine, Record, Report, Rows};
-use crate::algo::torques::Gravity;
+use crate::algo::torques::{Gravity, Load};
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot};
-use crate::query::{AngleUnit, Answer, Query};
+use crate::query::{AngleUnit, Answer, Query, TorquesAnswer};
 use serde_json::{json, Value};
 
 /// Forces pointing further than this from straight up suggest contact or a model error.
@@ -55,66 +55,7 @@ pub fn report(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> R
                 wrench, frame, load, ..
             },
             Answer::Torques(a),
-        ) => {
-            let mut record = Record::new();
-            for (i, v) in a.at.shown.iter().enumerate() {
-                record.push(format!("q{}", i + 1), *v);
-            }
-            for (i, v) in a.tau.iter().enumerate() {
-                record.push(format!("tau{}", i + 1), *v);
-            }
-            for (i, v) in a.gravity.iter().enumerate() {
-                record.push(format!("g{}", i + 1), *v);
-            }
-            for (i, u) in a.utilisation.iter().enumerate() {
-                if let Some(u) = u {
-                    record.push(format!("util{}", i + 1), *u);
-                }
-            }
-            let force: Vec<String> = robot
-                .task_space
-                .components()
-                .iter()
-                .zip(wrench)
-                .map(|(c, v)| format!("{} = {} {}", c.wrench_name(), fixed(*v, p), c.wrench_unit()))
-                .collect();
-            let gravity = match (load.gravity, load.payload > 0.0) {
-                (Gravity::Off, _) => "gravity off".to_string(),
-                (Gravity::On, false) => "with gravity".to_string(),
-                (Gravity::On, true) => format!("with gravity and a {} kg payload", fixed(load.payload, p)),
-            };
-            let limited = a.utilisation.iter().any(Option::is_some);
-            let mut header = vec!["joint", "type", "q", "tau", "unit", "of which gravity"];
-            if limited {
-                header.push("of tau_max");
-            }
-            let mut t = table::new(&header, 2);
-            for (i, j) in robot.joints.iter().enumerate() {
-                let mut row = vec![
-                    j.name.clone(),
-                    j.kind.name().to_string(),
-                    format!("{} {}", fixed(a.at.shown[i], p), style.unit.joint_symbol(j.kind)),
-                    fixed(a.tau[i], p),
-                    j.kind.effort_unit().to_string(),
-                    fixed(a.gravity[i], p),
-                ];
-                if limited {
-                    row.push(a.utilisation[i].map_or("-".into(), percent));
-                }
-                t.add_row(row);
-            }
-            let text = format!(
-                "Joint torques of {} at q = {}, {}\nF ({} frame): {}\n\n{t}\n",
-                robot.name,
-                tuple(&a.at.shown, p),
-                gravity,
-                frame,
-                force.join(", ")
-            );
-            let mut r = record_report(record, text);
-            r.warnings = a.over_limits(robot);
-            r
-        }
+        ) => torques(robot, wrench, *frame, *load, a, style),
         (Query::Wrench { tau, frame, .. }, Answer::Wrench(a)) => {
             let mut record = Record::new();
             let t = wrench_rows(robot, a.solution.x.as_slice(), &mut record, p);
@@ -170,6 +111,76 @@ pub fn report(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> R
         }
         _ => return Err(Error::input("the answer does not belong to the query")),
     })
+}
+
+/// The torques as a record (`q`, `tau`, `g`, `util` fields) and a table per joint.
+fn torques(
+    robot: &Robot,
+    wrench: &[f64],
+    frame: Frame,
+    load: Load,
+    a: &TorquesAnswer,
+    style: &Style,
+) -> Report {
+    let p = style.precision;
+    let mut record = Record::new();
+    for (i, v) in a.at.shown.iter().enumerate() {
+        record.push(format!("q{}", i + 1), *v);
+    }
+    for (i, v) in a.tau.iter().enumerate() {
+        record.push(format!("tau{}", i + 1), *v);
+    }
+    for (i, v) in a.gravity.iter().enumerate() {
+        record.push(format!("g{}", i + 1), *v);
+    }
+    for (i, u) in a.utilisation.iter().enumerate() {
+        if let Some(u) = u {
+            record.push(format!("util{}", i + 1), *u);
+        }
+    }
+    let force: Vec<String> = robot
+        .task_space
+        .components()
+        .iter()
+        .zip(wrench)
+        .map(|(c, v)| format!("{} = {} {}", c.wrench_name(), fixed(*v, p), c.wrench_unit()))
+        .collect();
+    let gravity = match (load.gravity, load.payload > 0.0) {
+        (Gravity::Off, _) => "gravity off".to_string(),
+        (Gravity::On, false) => "with gravity".to_string(),
+        (Gravity::On, true) => format!("with gravity and a {} kg payload", fixed(load.payload, p)),
+    };
+    let limited = a.utilisation.iter().any(Option::is_some);
+    let mut header = vec!["joint", "type", "q", "tau", "unit", "of which gravity"];
+    if limited {
+        header.push("of tau_max");
+    }
+    let mut t = table::new(&header, 2);
+    for (i, j) in robot.joints.iter().enumerate() {
+        let mut row = vec![
+            j.name.clone(),
+            j.kind.name().to_string(),
+            format!("{} {}", fixed(a.at.shown[i], p), style.unit.joint_symbol(j.kind)),
+            fixed(a.tau[i], p),
+            j.kind.effort_unit().to_string(),
+            fixed(a.gravity[i], p),
+        ];
+        if limited {
+            row.push(a.utilisation[i].map_or("-".into(), percent));
+        }
+        t.add_row(row);
+    }
+    let text = format!(
+        "Joint torques of {} at q = {}, {}\nF ({} frame): {}\n\n{t}\n",
+        robot.name,
+        tuple(&a.at.shown, p),
+        gravity,
+        frame,
+        force.join(", ")
+    );
+    let mut r = record_report(record, text);
+    r.warnings = a.over_limits(robot);
+    r
 }
 
 /// The wrench as record fields (task components) and a table.
