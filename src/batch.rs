@@ -76,6 +76,9 @@ pub struct Batch<'a> {
     pub fixed: Option<Vec<f64>>,
     /// Go on past a bad row, or stop.
     pub on_error: OnRowError,
+    /// How a library error is put in words in `error` cells and diagnostics (a front end
+    /// names its own options); `|e| e.to_string()` for the library's words.
+    pub explain: fn(&Error) -> String,
 }
 
 /// What a batch run came to.
@@ -231,7 +234,7 @@ impl Batch<'_> {
                     .enumerate()
                     .map(|(k, i)| cell(record, *i, &format!("q{}", k + 1)))
                     .collect::<std::result::Result<_, _>>()?;
-                Joints::given(robot, user, self.unit).map_err(|e| e.to_string())
+                Joints::given(robot, user, self.unit).map_err(|e| (self.explain)(&e))
             }
             JointSource::Pose(cols) => {
                 let pairs: Vec<(String, f64)> = cols
@@ -316,7 +319,7 @@ impl Batch<'_> {
         record: &csv::StringRecord,
     ) -> std::result::Result<Vec<f64>, String> {
         let query = self.query(layout, record)?;
-        let answer = eval.answer(&query).map_err(|e| e.to_string())?;
+        let answer = eval.answer(&query).map_err(|e| (self.explain)(&e))?;
         let (out, checked) = match answer {
             Answer::Torques(a) => {
                 let v: Vec<f64> =

@@ -124,38 +124,7 @@ pub fn weigh(
             angle_off_gravity,
         });
     }
-    let (x, cov_scale) = if unknowns == 1 {
-        // One unknown: the least-squares mass in closed form, m = a.b / a.a.
-        let aa = a.column(0).norm_squared();
-        (
-            DVector::from_element(1, a.column(0).dot(&b) / aa),
-            1.0 / aa.sqrt(),
-        )
-    } else {
-        let svd = a.clone().svd(true, true);
-        let smax = svd.singular_values.max();
-        let rank = svd.singular_values.iter().filter(|s| **s > smax * 1e-9).count();
-        if rank < unknowns {
-            return Err(Error::NoSolution(format!(
-                "the object's centre of mass is not observable from these {} measurement{} of {} (rank {rank} of 4): \
-                 measure with the tool turned to different orientations, with moments in the task space",
-                measurements.len(),
-                if measurements.len() == 1 { "" } else { "s" },
-                robot.name
-            )));
-        }
-        let x = svd
-            .solve(&b, smax * 1e-12)
-            .map_err(|e| Error::NoSolution(e.to_string()))?;
-        // (A^T A)^-1 = V S^-2 V^T: the mass's variance factor is sum_k (V_0k / s_k)^2.
-        let var: f64 = match &svd.v_t {
-            Some(v_t) => (0..unknowns)
-                .map(|k| (v_t[(k, 0)] / svd.singular_values[k]).powi(2))
-                .sum(),
-            None => f64::NAN,
-        };
-        (x, var.sqrt())
-    };
+    let (x, cov_scale) = least_squares(robot, &a, &b, measurements.len())?;
     let residual = &a * &x - &b;
     let dof = a.nrows().saturating_sub(unknowns);
     let residual_std_error = (dof > 0).then(|| (residual.norm_squared() / dof as f64).sqrt());
@@ -171,6 +140,46 @@ pub fn weigh(
         residual_std_error,
         com,
         measurements: per,
+    })
+}
+
+/// The least-squares `x` of `A x = b` and the mass's standard-error factor
+/// `sqrt(((A^T A)^-1)_00)`, refusing a rank-deficient fit (an unobservable centre of mass).
+fn least_squares(
+    robot: &Robot,
+    a: &DMatrix<f64>,
+    b: &DVector<f64>,
+    count: usize,
+) -> Result<(DVector<f64>, f64)> {
+    let unknowns = a.ncols();
+    Ok(if unknowns == 1 {
+        // One unknown: the least-squares mass in closed form, m = a.b / a.a.
+        let aa = a.column(0).norm_squared();
+        (DVector::from_element(1, a.column(0).dot(b) / aa), 1.0 / aa.sqrt())
+    } else {
+        let svd = a.clone().svd(true, true);
+        let smax = svd.singular_values.max();
+        let rank = svd.singular_values.iter().filter(|s| **s > smax * 1e-9).count();
+        if rank < unknowns {
+            return Err(Error::NoSolution(format!(
+                "the object's centre of mass is not observable from these {} measurement{} of {} (rank {rank} of 4): \
+                 measure with the tool turned to different orientations, with moments in the task space",
+                count,
+                if count == 1 { "" } else { "s" },
+                robot.name
+            )));
+        }
+        let x = svd
+            .solve(b, smax * 1e-12)
+            .map_err(|e| Error::NoSolution(e.to_string()))?;
+        // (A^T A)^-1 = V S^-2 V^T: the mass's variance factor is sum_k (V_0k / s_k)^2.
+        let var: f64 = match &svd.v_t {
+            Some(v_t) => (0..unknowns)
+                .map(|k| (v_t[(k, 0)] / svd.singular_values[k]).powi(2))
+                .sum(),
+            None => f64::NAN,
+        };
+        (x, var.sqrt())
     })
 }
 

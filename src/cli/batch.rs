@@ -34,6 +34,7 @@ pub fn run_with(
         ik: joints.ik.options(robot)?,
         fixed: joints.fixed(robot)?,
         on_error: on_error(strict),
+        explain: super::failure::explain,
     };
     run(&batch, input, format)
 }

@@ -145,6 +145,7 @@ pub fn run(args: &MassArgs) -> Result<String> {
             ik: args.options(),
             fixed,
             on_error: super::batch::on_error(args.strict),
+            explain: super::failure::explain,
         };
         return super::batch::run(&batch, input, args.output.batch_format());
     }

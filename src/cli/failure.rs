@@ -37,6 +37,19 @@ impl Failure {
     }
 }
 
+/// A library error in the command line's words.
+pub fn explain(e: &statics::Error) -> String {
+    match e {
+        statics::Error::NotInvertible {
+            joints,
+            task,
+            components,
+            condition,
+        } => not_invertible_message(*joints, task, *components, *condition, "pass --pinv"),
+        other => other.to_string(),
+    }
+}
+
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

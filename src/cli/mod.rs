@@ -25,7 +25,7 @@ pub use failure::{Failure, Result};
 pub use output_args::{gravity, FormatArg, FrameArg, LoadingArgs, OutputArgs};
 
 mod args;
-mod failure;
+pub mod failure;
 mod output_args;
 
 const EXAMPLES: &str = "\

@@ -485,7 +485,7 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
             massless.join(", ")
         ));
     }
-    let robot = Robot {
+    let mut robot = Robot {
         name: urdf.name.clone(),
         convention: "urdf".into(),
         description: None,
@@ -500,6 +500,7 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
             tip,
         }),
     };
+    robot.planar = robot.is_planar();
     robot.validate(source)?;
     Ok(Loaded { robot, warnings })
 }

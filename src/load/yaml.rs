@@ -197,12 +197,7 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
         robot.tool *= deg(t);
     }
     // A chain in a plane with a planar task space is a planar arm: poses take phi.
-    let in_plane_task = robot
-        .task_space
-        .components()
-        .iter()
-        .all(|c| matches!(c, Component::X | Component::Y | Component::Rz));
-    robot.planar = in_plane_task && robot.moves_in_plane();
+    robot.planar = robot.is_planar();
     robot.validate(source_name)?;
     Ok(loaded)
 }
@@ -308,44 +303,7 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         };
         check_keys(convention, jf).map_err(|m| model_err(format!("{at}: {m}")))?;
         check_finite(jf).map_err(|m| model_err(format!("{at}: {m}")))?;
-        let a = jf.a.unwrap_or(0.0);
-        let alpha = jf.alpha.unwrap_or(0.0).to_radians();
-        let d = jf.d.unwrap_or(0.0);
-        let theta = jf.theta.unwrap_or(0.0).to_radians();
-        let offset = jf.offset.unwrap_or(0.0);
-        let (offset_rot, offset_len) = match kind {
-            JointKind::Revolute => (offset.to_radians(), 0.0),
-            JointKind::Prismatic => (0.0, offset),
-        };
-        // (fixed part before the motion, motion axis, fixed part after it)
-        let (before, axis, after) = match (convention, kind) {
-            (Convention::Dh, JointKind::Revolute) => (
-                rot_z(offset_rot),
-                Vector3::z(),
-                trans_z(d) * trans_x(a) * rot_x(alpha),
-            ),
-            (Convention::Dh, JointKind::Prismatic) => (
-                rot_z(theta) * trans_z(offset_len),
-                Vector3::z(),
-                trans_x(a) * rot_x(alpha),
-            ),
-            (Convention::Mdh, JointKind::Revolute) => (
-                rot_x(alpha) * trans_x(a) * rot_z(offset_rot) * trans_z(d),
-                Vector3::z(),
-                Isometry3::identity(),
-            ),
-            (Convention::Mdh, JointKind::Prismatic) => (
-                rot_x(alpha) * trans_x(a) * rot_z(theta) * trans_z(offset_len),
-                Vector3::z(),
-                Isometry3::identity(),
-            ),
-            (Convention::Planar, JointKind::Revolute) => (rot_z(offset_rot), Vector3::z(), trans_x(a)),
-            (Convention::Planar, JointKind::Prismatic) => (
-                rot_z(theta) * trans_x(offset_len),
-                Vector3::x(),
-                Isometry3::identity(),
-            ),
-        };
+        let (before, axis, after) = motion_parts(convention, kind, jf);
         let limits = jf.limits.map(|[lo, hi]| match kind {
             JointKind::Revolute => (lo.to_radians(), hi.to_radians()),
             JointKind::Prismatic => (lo, hi),
@@ -377,12 +335,11 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
     let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
     let base = file.base.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
     let tool = pending * file.tool.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
-    let planar = convention == Convention::Planar;
     let task_space = match &file.task_space {
         Some(names) => parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?,
-        None => default_task_space(planar, joints.len()),
+        None => default_task_space(convention == Convention::Planar, joints.len()),
     };
-    Ok(Robot {
+    let mut robot = Robot {
         name: file.name,
         convention: match convention {
             Convention::Dh => "dh",
@@ -396,9 +353,58 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         tool,
         gravity: Vector3::from(file.gravity.unwrap_or([0.0, 0.0, -9.81])),
         task_space,
-        planar,
+        planar: false,
         chain_ends: None,
-    })
+    };
+    robot.planar = robot.is_planar();
+    Ok(robot)
+}
+
+/// A joint's fixed part before its motion, its motion axis, and its fixed part after it,
+/// in the file's convention (angles in the file are degrees).
+fn motion_parts(
+    convention: Convention,
+    kind: JointKind,
+    jf: &JointFile,
+) -> (Isometry3<f64>, Vector3<f64>, Isometry3<f64>) {
+    let a = jf.a.unwrap_or(0.0);
+    let alpha = jf.alpha.unwrap_or(0.0).to_radians();
+    let d = jf.d.unwrap_or(0.0);
+    let theta = jf.theta.unwrap_or(0.0).to_radians();
+    let offset = jf.offset.unwrap_or(0.0);
+    let (offset_rot, offset_len) = match kind {
+        JointKind::Revolute => (offset.to_radians(), 0.0),
+        JointKind::Prismatic => (0.0, offset),
+    };
+    // (fixed part before the motion, motion axis, fixed part after it)
+    match (convention, kind) {
+        (Convention::Dh, JointKind::Revolute) => (
+            rot_z(offset_rot),
+            Vector3::z(),
+            trans_z(d) * trans_x(a) * rot_x(alpha),
+        ),
+        (Convention::Dh, JointKind::Prismatic) => (
+            rot_z(theta) * trans_z(offset_len),
+            Vector3::z(),
+            trans_x(a) * rot_x(alpha),
+        ),
+        (Convention::Mdh, JointKind::Revolute) => (
+            rot_x(alpha) * trans_x(a) * rot_z(offset_rot) * trans_z(d),
+            Vector3::z(),
+            Isometry3::identity(),
+        ),
+        (Convention::Mdh, JointKind::Prismatic) => (
+            rot_x(alpha) * trans_x(a) * rot_z(theta) * trans_z(offset_len),
+            Vector3::z(),
+            Isometry3::identity(),
+        ),
+        (Convention::Planar, JointKind::Revolute) => (rot_z(offset_rot), Vector3::z(), trans_x(a)),
+        (Convention::Planar, JointKind::Prismatic) => (
+            rot_z(theta) * trans_x(offset_len),
+            Vector3::x(),
+            Isometry3::identity(),
+        ),
+    }
 }
 
 /// A key that the convention gives no meaning for this joint type is refused, because a

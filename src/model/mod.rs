@@ -113,6 +113,18 @@ impl Robot {
             })
     }
 
+    /// True when the arm is planar: it moves in the base's x-y plane
+    /// ([`Robot::moves_in_plane`]) and its task space has only in-plane components (x, y,
+    /// rz), so that its orientation is one angle phi. Every loader sets [`Robot::planar`]
+    /// from this, whatever convention described the arm.
+    pub fn is_planar(&self) -> bool {
+        self.task_space
+            .components()
+            .iter()
+            .all(|c| matches!(c, Component::X | Component::Y | Component::Rz))
+            && self.moves_in_plane()
+    }
+
     /// Checks what the types cannot: a usable chain with finite, physical numbers.
     /// `source_name` names the description in messages.
     pub fn validate(&self, source_name: &str) -> Result<()> {
