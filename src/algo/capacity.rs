@@ -87,6 +87,18 @@ fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], limits: &[f64]) -> Result<
 
 /// Capacity along `direction` (6 components, forces then moments, in `frame` axes; it is
 /// normalised here) at `q`, with gravity and a `payload` at the tool held.
+///
+/// ```
+/// use statics::algo::capacity::capacity;
+/// use statics::{builtin, Frame, Workspace};
+/// // The PR arm's lift pushes straight up until a joint reaches its tau_max.
+/// let robot = builtin::load("planar-pr")?;
+/// let mut ws = Workspace::new(&robot);
+/// let up = nalgebra::Vector6::new(0.0, 1.0, 0.0, 0.0, 0.0, 0.0);
+/// let c = capacity(&robot, &mut ws, &[0.4, 30_f64.to_radians()], &up, Frame::World, 0.0)?;
+/// assert!(c.magnitude > 0.0 && (c.utilisation[c.limiting_joint] - 1.0).abs() < 1e-9);
+/// # Ok::<(), statics::Error>(())
+/// ```
 pub fn capacity(
     robot: &Robot,
     ws: &mut Workspace,

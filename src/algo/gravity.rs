@@ -8,6 +8,18 @@ use nalgebra::Vector3;
 /// first moment: for a revolute joint with world axis `z` through `o`,
 /// `G_i = - z . ((S_i - M_i o) x g)` with `M_i = sum_{k>=i} m_k`, `S_i = sum_{k>=i} m_k c_k`;
 /// for a prismatic joint `G_i = - M_i z . g`. Fills `ws.gravity`.
+///
+/// ```
+/// use statics::algo::gravity::gravity_torques;
+/// use statics::{builtin, forward_kinematics, Workspace};
+/// // Example B: the vertical 2R arm at (60, -90) deg holds G = (562.3142, 169.9142) N m.
+/// let robot = builtin::load("vertical-2r")?;
+/// let mut ws = Workspace::new(&robot);
+/// forward_kinematics(&robot, &mut ws, &[60_f64.to_radians(), -90_f64.to_radians()])?;
+/// gravity_torques(&robot, &mut ws, 0.0);
+/// assert!((ws.gravity[0] - 562.3142).abs() < 1e-4 && (ws.gravity[1] - 169.9142).abs() < 1e-4);
+/// # Ok::<(), statics::Error>(())
+/// ```
 pub fn gravity_torques(robot: &Robot, ws: &mut Workspace, payload: f64) {
     let g = robot.gravity;
     let mut mass = payload;

@@ -21,6 +21,18 @@ pub(crate) fn column(
 /// The tool point's geometric Jacobian after [`crate::algo::fk::forward_kinematics`]:
 /// world axes `J`, or tool axes `blockdiag(R^T, R^T) J` with `R` the tool orientation.
 /// Fills `ws.jacobian` (6 x n) and `ws.task_jacobian` (the task-space rows).
+///
+/// ```
+/// use statics::algo::jacobian::tool_jacobian;
+/// use statics::{builtin, forward_kinematics, Frame, Workspace};
+/// // The stretched planar 3R arm: joint 1 moves the tool 1.1 m/s along y per rad/s.
+/// let robot = builtin::load("planar-3r")?;
+/// let mut ws = Workspace::new(&robot);
+/// forward_kinematics(&robot, &mut ws, &[0.0, 0.0, 0.0])?;
+/// tool_jacobian(&robot, &mut ws, Frame::World);
+/// assert!((ws.task_jacobian[(1, 0)] - 1.1).abs() < 1e-12);
+/// # Ok::<(), statics::Error>(())
+/// ```
 pub fn tool_jacobian(robot: &Robot, ws: &mut Workspace, frame: Frame) {
     let p = ws.tool.translation.vector;
     let to_tool = ws.tool.rotation.inverse();

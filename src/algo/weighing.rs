@@ -21,10 +21,13 @@ pub enum ComFit {
 /// One measurement: joint values (internal units) and measured efforts.
 #[derive(Debug, Clone)]
 pub struct Measurement {
+    /// Joint values, internal units.
     pub q: Vec<f64>,
+    /// Measured joint efforts, N m or N.
     pub tau: Vec<f64>,
 }
 
+/// What one measurement says on its own.
 #[derive(Debug, Clone)]
 pub struct PerMeasurement {
     /// The wrench the tool exerted (task components, world axes).
@@ -33,8 +36,10 @@ pub struct PerMeasurement {
     pub angle_off_gravity: Option<f64>,
 }
 
+/// The estimated mass, its uncertainty, and each measurement's wrench.
 #[derive(Debug, Clone)]
 pub struct Weighing {
+    /// The object's mass, kg.
     pub mass: f64,
     /// Standard error of `mass`, from the residuals; `None` without redundancy.
     pub mass_std_error: Option<f64>,
@@ -42,6 +47,7 @@ pub struct Weighing {
     pub residual_std_error: Option<f64>,
     /// Centre of mass offset from the tool point in tool axes (m), when asked for.
     pub com: Option<Vector3<f64>>,
+    /// Per measurement, in the order given.
     pub measurements: Vec<PerMeasurement>,
 }
 

@@ -11,17 +11,24 @@ use nalgebra::{Isometry3, Translation3};
 /// A pose component as the user names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PoseComp {
+    /// Tool position x, m.
     X,
+    /// Tool position y, m.
     Y,
+    /// Tool position z, m.
     Z,
+    /// Rotation about x (applied first).
     Roll,
+    /// Rotation about y.
     Pitch,
+    /// Rotation about z (applied last).
     Yaw,
     /// The in-plane tool angle of a planar arm (rotation about z).
     Phi,
 }
 
 impl PoseComp {
+    /// The name as written in `--pose` and `--vary`.
     pub fn name(self) -> &'static str {
         match self {
             PoseComp::X => "x",

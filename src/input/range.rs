@@ -10,9 +10,13 @@ pub const MAX_POINTS: u64 = 10_000_000;
 /// exactly when the step lands on it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepRange {
+    /// The swept variable (`x`, `q2`, ...).
     pub name: String,
+    /// The first value.
     pub start: f64,
+    /// The distance between values (negative for a falling range).
     pub step: f64,
+    /// How many values, at least 1.
     pub count: u64,
     /// Replaces the last value when the step lands on STOP, so rounding never moves it.
     last: f64,
@@ -33,6 +37,15 @@ fn decimals(text: &str) -> Option<i32> {
 
 impl SweepRange {
     /// Parses `NAME=START:STOP:STEP`, or `NAME=START:STOP` with `points`.
+    ///
+    /// ```
+    /// use statics::input::range::SweepRange;
+    /// let r = SweepRange::parse("x=0.2:1.1:0.01", None)?;
+    /// assert_eq!((r.name.as_str(), r.count), ("x", 91));
+    /// assert!((r.value(90) - 1.1).abs() < 1e-12);
+    /// assert!(SweepRange::parse("x=0:1:0", None).is_err());
+    /// # Ok::<(), statics::Error>(())
+    /// ```
     pub fn parse(text: &str, points: Option<u64>) -> Result<SweepRange> {
         let bad = |why: &str| Error::input(format!("--vary '{text}': {why}"));
         let (name, spec) = text

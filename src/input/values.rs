@@ -5,6 +5,13 @@ use crate::model::{JointKind, Robot};
 use crate::{Error, Result};
 
 /// A comma-separated list of finite numbers: `-10,20,30` or `1.5, 2`.
+///
+/// ```
+/// use statics::input::values::numbers;
+/// assert_eq!(numbers("--q", "-10, 20,30.5")?, vec![-10.0, 20.0, 30.5]);
+/// assert_eq!(numbers("--q", "1,x").unwrap_err().to_string(), "--q: value 2 'x' is not a number");
+/// # Ok::<(), statics::Error>(())
+/// ```
 pub fn numbers(flag: &str, text: &str) -> Result<Vec<f64>> {
     if text.trim().is_empty() {
         return Err(Error::input(format!("{flag}: no values given")));

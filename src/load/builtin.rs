@@ -13,6 +13,7 @@ const BUILTINS: [(&str, &str); 6] = [
     ("ur5", include_str!("../../robots/ur5.yaml")),
 ];
 
+/// The built-in robots' names.
 pub const NAMES: [&str; 6] = [
     BUILTINS[0].0,
     BUILTINS[1].0,

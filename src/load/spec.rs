@@ -7,6 +7,7 @@ use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::Path;
 
+/// A problem set: defaults and a list of queries.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
@@ -22,33 +23,47 @@ pub struct Spec {
     /// Default elbow branch for poses on planar arms.
     #[serde(default)]
     pub elbow: Option<String>,
+    /// The entries, run in order.
     pub queries: Vec<Entry>,
 }
 
+/// One query of a spec: one command with its parameters, and optional checks.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Entry {
+    /// The entry's name, shown in reports and used by `--only`.
     pub name: String,
+    /// This entry's robot, instead of the spec's.
     #[serde(default)]
     pub robot: Option<String>,
+    /// Default `frame` for this entry.
     #[serde(default)]
     pub frame: Option<String>,
+    /// A `torques` query.
     #[serde(default)]
     pub torques: Option<Params>,
+    /// A `wrench` query.
     #[serde(default)]
     pub wrench: Option<Params>,
+    /// An `estimate-mass` query.
     #[serde(default, rename = "estimate-mass")]
     pub estimate_mass: Option<Params>,
+    /// A `jacobian` query.
     #[serde(default)]
     pub jacobian: Option<Params>,
+    /// An `fk` query.
     #[serde(default)]
     pub fk: Option<Params>,
+    /// An `ik` query.
     #[serde(default)]
     pub ik: Option<Params>,
+    /// A `sweep`, written to `output`.
     #[serde(default)]
     pub sweep: Option<Params>,
+    /// A `capacity` query.
     #[serde(default)]
     pub capacity: Option<Params>,
+    /// An `ellipsoid` query.
     #[serde(default)]
     pub ellipsoid: Option<Params>,
     /// Expected result fields, and `tol` (absolute, default 1e-6).
@@ -67,37 +82,52 @@ pub struct Entry {
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Params {
+    /// Joint values (degrees unless `rad`; metres for prismatic joints).
     #[serde(default)]
     pub q: Option<Vec<f64>>,
+    /// A tool pose by component (`x`, `phi`, `roll`, ...).
     #[serde(default)]
     pub pose: Option<BTreeMap<String, f64>>,
+    /// Measured joint efforts.
     #[serde(default)]
     pub tau: Option<Vec<f64>>,
+    /// The wrench the tool exerts, by component (`fx`, `mz`, ...).
     #[serde(default)]
     pub force: Option<BTreeMap<String, f64>>,
+    /// `world` or `tool`.
     #[serde(default)]
     pub frame: Option<String>,
+    /// A mass held at the tool, kg.
     #[serde(default)]
     pub payload: Option<f64>,
+    /// Leave gravity out.
     #[serde(default)]
     pub no_gravity: Option<bool>,
+    /// Use the pseudo-inverse where J^T is not square or is singular.
     #[serde(default)]
     pub pinv: Option<bool>,
+    /// `up` or `down`, for poses of planar arms.
     #[serde(default)]
     pub elbow: Option<String>,
+    /// Where the numerical inverse kinematics starts.
     #[serde(default)]
     pub seed_q: Option<Vec<f64>>,
+    /// Angles in radians.
     #[serde(default)]
     pub rad: Option<bool>,
+    /// Effort limits (and, in sweeps, unsolvable points) are errors.
     #[serde(default)]
     pub strict: Option<bool>,
+    /// The direction of a capacity query, by wrench component.
     #[serde(default)]
     pub direction: Option<BTreeMap<String, f64>>,
     /// Sweep: one name with [start, stop, step] (or [start, stop] with `points`).
     #[serde(default)]
     pub vary: Option<BTreeMap<String, Vec<f64>>>,
+    /// Evenly spaced sweep points, instead of a step.
     #[serde(default)]
     pub points: Option<u64>,
+    /// Adds the capacity along this direction to a sweep's rows.
     #[serde(default)]
     pub capacity: Option<BTreeMap<String, f64>>,
 }

@@ -18,6 +18,7 @@ use nalgebra::{Isometry3, Unit, Vector3};
 /// making every query slow.
 pub const MAX_JOINTS: usize = 100;
 
+/// How a joint moves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum JointKind {
     /// Rotation about the axis; q in radians, effort in N m.
@@ -27,6 +28,7 @@ pub enum JointKind {
 }
 
 impl JointKind {
+    /// `revolute` or `prismatic`.
     pub fn name(self) -> &'static str {
         match self {
             JointKind::Revolute => "revolute",
@@ -43,9 +45,12 @@ impl JointKind {
     }
 }
 
+/// One joint of the chain and the link it moves.
 #[derive(Debug, Clone)]
 pub struct Joint {
+    /// The joint's name, for reports.
     pub name: String,
+    /// Revolute or prismatic.
     pub kind: JointKind,
     /// From the previous joint's moving frame (or the base) to this joint's frame at q = 0.
     pub placement: Isometry3<f64>,
@@ -61,12 +66,17 @@ pub struct Joint {
     pub tau_max: Option<f64>,
 }
 
+/// A serial arm: the chain of joints, base and tool, gravity and task space. Built once by
+/// a loader and never changed by the algorithms.
 #[derive(Debug, Clone)]
 pub struct Robot {
+    /// The robot's name, for reports.
     pub name: String,
     /// Where the description came from, e.g. "dh" or "planar": for display only.
     pub convention: String,
+    /// A line about the robot and where its numbers come from.
     pub description: Option<String>,
+    /// The joints from the base to the tool.
     pub joints: Vec<Joint>,
     /// World pose of the chain's root.
     pub base: Isometry3<f64>,
@@ -74,6 +84,7 @@ pub struct Robot {
     pub tool: Isometry3<f64>,
     /// Gravitational acceleration in world axes, m/s^2.
     pub gravity: Vector3<f64>,
+    /// The tool-point components the arm acts in (the rows of J that count).
     pub task_space: TaskSpace,
     /// True for arms that move in the x-y plane: their orientation is reported as one angle phi.
     pub planar: bool,
@@ -84,15 +95,19 @@ pub struct Robot {
 /// First and last link of a chain taken from a tree of links.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ChainEnds {
+    /// The base link.
     pub root: String,
+    /// The tool link.
     pub tip: String,
 }
 
 impl Robot {
+    /// Number of joints.
     pub fn dof(&self) -> usize {
         self.joints.len()
     }
 
+    /// Mass of every link the joints carry, kg.
     pub fn total_mass(&self) -> f64 {
         self.joints.iter().map(|j| j.mass).sum()
     }
@@ -117,6 +132,13 @@ impl Robot {
     /// ([`Robot::moves_in_plane`]) and its task space has only in-plane components (x, y,
     /// rz), so that its orientation is one angle phi. Every loader sets [`Robot::planar`]
     /// from this, whatever convention described the arm.
+    ///
+    /// ```
+    /// let planar = statics::builtin::load("planar-3r")?;
+    /// let spatial = statics::builtin::load("puma560")?;
+    /// assert!(planar.is_planar() && !spatial.is_planar());
+    /// # Ok::<(), statics::Error>(())
+    /// ```
     pub fn is_planar(&self) -> bool {
         self.task_space
             .components()

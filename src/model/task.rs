@@ -6,15 +6,22 @@ use std::fmt;
 /// One of the six components of a tool-point twist, in the order of the 6-row Jacobian.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Component {
+    /// Linear velocity along x (force fx).
     X,
+    /// Linear velocity along y (force fy).
     Y,
+    /// Linear velocity along z (force fz).
     Z,
+    /// Angular velocity about x (moment mx).
     Rx,
+    /// Angular velocity about y (moment my).
     Ry,
+    /// Angular velocity about z (moment mz).
     Rz,
 }
 
 impl Component {
+    /// The six components in Jacobian row order.
     pub const ALL: [Component; 6] = [
         Component::X,
         Component::Y,
@@ -39,6 +46,7 @@ impl Component {
         ["fx", "fy", "fz", "mx", "my", "mz"][self.row()]
     }
 
+    /// True for x y z (forces), false for rx ry rz (moments).
     pub fn is_linear(self) -> bool {
         self.row() < 3
     }
@@ -52,10 +60,12 @@ impl Component {
         }
     }
 
+    /// The component named `x` .. `rz`.
     pub fn from_name(name: &str) -> Option<Component> {
         Component::ALL.into_iter().find(|c| c.name() == name)
     }
 
+    /// The component whose wrench is named `fx` .. `mz`.
     pub fn from_wrench_name(name: &str) -> Option<Component> {
         Component::ALL.into_iter().find(|c| c.wrench_name() == name)
     }
@@ -85,6 +95,13 @@ impl TaskSpace {
     }
 
     /// Builds a task space from components in any order; `None` when empty or repeated.
+    ///
+    /// ```
+    /// use statics::model::{Component, TaskSpace};
+    /// let t = TaskSpace::new(&[Component::Rz, Component::X, Component::Y]).unwrap();
+    /// assert_eq!(t.to_string(), "[x, y, rz]");
+    /// assert!(TaskSpace::new(&[Component::X, Component::X]).is_none());
+    /// ```
     pub fn new(components: &[Component]) -> Option<TaskSpace> {
         let mut sorted = [Component::X; 6];
         let mut len = 0;
@@ -104,6 +121,7 @@ impl TaskSpace {
         Some(TaskSpace { comps: sorted, len })
     }
 
+    /// Number of components.
     pub fn len(&self) -> usize {
         self.len
     }
@@ -113,10 +131,12 @@ impl TaskSpace {
         self.len == 0
     }
 
+    /// The components, in canonical order.
     pub fn components(&self) -> &[Component] {
         &self.comps[..self.len]
     }
 
+    /// Where `c` sits in the task space, if it is there.
     pub fn index_of(&self, c: Component) -> Option<usize> {
         self.components().iter().position(|&x| x == c)
     }

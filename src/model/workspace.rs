@@ -4,6 +4,7 @@
 use super::Robot;
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix6xX, Vector3};
 
+/// Scratch space of one robot's evaluations: written by the algorithms, read by callers.
 #[derive(Debug, Clone)]
 pub struct Workspace {
     /// World pose of each joint's moving frame (after its motion).
@@ -26,6 +27,7 @@ pub struct Workspace {
 }
 
 impl Workspace {
+    /// Scratch space sized for `robot`.
     pub fn new(robot: &Robot) -> Workspace {
         let n = robot.dof();
         Workspace {

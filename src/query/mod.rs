@@ -38,6 +38,13 @@ pub enum AngleUnit {
 
 impl AngleUnit {
     /// Joint values in this unit (prismatic in metres) to internal units.
+    ///
+    /// ```
+    /// use statics::{builtin, AngleUnit};
+    /// let robot = builtin::load("planar-pr")?; // a prismatic lift, then a revolute arm
+    /// assert_eq!(AngleUnit::Degrees.to_internal(&robot, &[0.4, 180.0]), vec![0.4, std::f64::consts::PI]);
+    /// # Ok::<(), statics::Error>(())
+    /// ```
     pub fn to_internal(self, robot: &Robot, values: &[f64]) -> Vec<f64> {
         robot
             .joints

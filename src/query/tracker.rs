@@ -40,6 +40,23 @@ impl SeedTracker {
 
     /// Solves `target` into `q` (see [`ik::solve`]), starting from the carried seed where
     /// there is one, and carries the answer.
+    ///
+    /// ```
+    /// use statics::algo::ik::IkWorkspace;
+    /// use statics::query::SeedTracker;
+    /// use statics::{builtin, forward_kinematics, IkOptions, Workspace};
+    /// let robot = builtin::load("puma560")?;
+    /// let (mut ws, mut iws) = (Workspace::new(&robot), IkWorkspace::new(&robot));
+    /// let mut tracker = SeedTracker::new();
+    /// let mut q = [0.0; 6];
+    /// for k in 0..3 {
+    ///     let target = *forward_kinematics(&robot, &mut ws, &[0.1 * k as f64, 0.5, -1.2, 0.3, 0.4, 0.2])?;
+    ///     tracker.solve(&robot, &mut ws, &mut iws, &target, &IkOptions::default(), &mut q)?;
+    ///     // Each answer seeds the next solve.
+    ///     assert_eq!(tracker.seed(), Some(&q[..]));
+    /// }
+    /// # Ok::<(), statics::Error>(())
+    /// ```
     pub fn solve(
         &mut self,
         robot: &Robot,

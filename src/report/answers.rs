@@ -47,6 +47,18 @@ fn record_report(record: Record, table: String) -> Report {
 }
 
 /// The report of `answer`, the answer to `query` on `robot`.
+///
+/// ```
+/// use statics::report::{report, Format, Style};
+/// use statics::{builtin, AngleUnit, Evaluator, Joints, Query};
+/// let robot = builtin::load("planar-3r")?;
+/// let joints = Joints::given(&robot, vec![61.9974, -105.0701, -46.9273], AngleUnit::Degrees)?;
+/// let query = Query::torques(joints, vec![0.0, -10.0, 0.0]);
+/// let answer = Evaluator::new(&robot).answer(&query)?;
+/// let csv = report(&robot, &query, &answer, &Style::default())?.render(Format::Csv)?;
+/// assert!(csv.starts_with("q1,q2,q3,tau1,tau2,tau3,g1,g2,g3\n61.9974,-105.0701,-46.9273,-5.99999"));
+/// # Ok::<(), statics::Error>(())
+/// ```
 pub fn report(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> Result<Report> {
     let p = style.precision;
     Ok(match (query, answer) {

@@ -24,9 +24,13 @@ const COLORS: [RGBColor; 10] = [
 /// A polyline of (x, y) points.
 type Segment = Vec<(f64, f64)>;
 
+/// An SVG line plot of joint efforts against a swept variable, built point by point.
 pub struct Plot {
+    /// Title above the plot.
     pub title: String,
+    /// Label of the horizontal axis, with its unit.
     pub x_label: String,
+    /// Label of the vertical axis, with its unit.
     pub y_label: String,
     /// Per series: its name and its segments (a skipped point breaks the line).
     series: Vec<(String, Vec<Segment>)>,

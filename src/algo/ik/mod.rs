@@ -20,16 +20,20 @@ pub enum Elbow {
     /// The branch of textbook example 6.1: theta2 < 0 when reaching along +x.
     #[default]
     Up,
+    /// The other branch.
     Down,
 }
 
+/// How the inverse kinematics solver works: elbow branch, seed, tolerance and effort.
 #[derive(Debug, Clone)]
 pub struct IkOptions {
+    /// Elbow branch of the closed-form planar solution.
     pub elbow: Elbow,
     /// Start the numerical search here (and prefer the solution nearest to it).
     pub seed: Option<Vec<f64>>,
     /// Largest accepted task-space error norm (m and rad mixed).
     pub tolerance: f64,
+    /// Damped least-squares iterations per start.
     pub max_iterations: usize,
     /// Starts tried after the seed, spread over the joint ranges.
     pub restarts: usize,
@@ -50,6 +54,7 @@ impl Default for IkOptions {
 /// One inverse kinematics answer.
 #[derive(Debug, Clone)]
 pub struct IkSolution {
+    /// Joint values, internal units.
     pub q: Vec<f64>,
     /// Task-space position error, m.
     pub position_error: f64,
@@ -69,6 +74,7 @@ pub struct IkWorkspace {
 }
 
 impl IkWorkspace {
+    /// Scratch space for `robot`, with its closed-form solver where it has one.
     pub fn new(robot: &Robot) -> IkWorkspace {
         let n = robot.dof();
         IkWorkspace {
@@ -131,6 +137,21 @@ fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
 /// One configuration reaching `target`: the closed form's `opts.elbow` branch, or the
 /// numerical solution from `opts.seed` (falling back to the restarts, then preferring the
 /// solution nearest the seed). Writes the answer into `q`.
+///
+/// ```
+/// use statics::algo::ik::{solve, IkWorkspace};
+/// use statics::{builtin, forward_kinematics, IkOptions, Workspace};
+/// // A pose of the PUMA 560 reached by some joint values is found again.
+/// let robot = builtin::load("puma560")?;
+/// let mut ws = Workspace::new(&robot);
+/// let q0 = [0.1, 0.5, -1.2, 0.3, 0.4, 0.2];
+/// let target = *forward_kinematics(&robot, &mut ws, &q0)?;
+/// let mut q = [0.0; 6];
+/// solve(&robot, &mut ws, &mut IkWorkspace::new(&robot), &target, &IkOptions::default(), &mut q)?;
+/// let reached = *forward_kinematics(&robot, &mut ws, &q)?;
+/// assert!((reached.translation.vector - target.translation.vector).norm() < 1e-9);
+/// # Ok::<(), statics::Error>(())
+/// ```
 pub fn solve(
     robot: &Robot,
     ws: &mut Workspace,

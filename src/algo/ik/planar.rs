@@ -65,6 +65,8 @@ pub struct PlanarArm {
 }
 
 impl PlanarArm {
+    /// The closed-form solver of a planar 2R or 3R arm (all joints revolute about z, task space
+    /// x y or x y rz); `None` for any other robot.
     pub fn from_robot(robot: &Robot) -> Option<PlanarArm> {
         let n = robot.dof();
         let task_ok = match n {
