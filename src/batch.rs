@@ -160,10 +160,11 @@ impl Batch<'_> {
         } else if let Some(q) = &self.fixed {
             JointSource::Fixed(q.clone())
         } else {
-            return Err(Error::input(format!(
-                "{source}: the header needs columns q1..q{n} (or the pose columns {}), or give --q or --pose for every row",
-                pose_names.join(", ")
-            )));
+            return Err(Error::MissingColumns {
+                source_name: source.to_string(),
+                columns: format!("q1..q{n} (or the pose columns {})", pose_names.join(", ")),
+                instead: "joint values or a pose",
+            });
         };
         match &joints {
             JointSource::Columns(c) => c.iter().for_each(|i| used[*i] = true),
@@ -174,9 +175,11 @@ impl Batch<'_> {
             Job::Wrench { tau: default, .. } | Job::Mass { tau: default, .. } => {
                 let cols = columns(header, "tau", n);
                 if cols.is_none() && default.is_none() {
-                    return Err(Error::input(format!(
-                        "{source}: the header needs columns tau1..tau{n}, or give --tau for every row"
-                    )));
+                    return Err(Error::MissingColumns {
+                        source_name: source.to_string(),
+                        columns: format!("tau1..tau{n}"),
+                        instead: "joint efforts",
+                    });
                 }
                 cols
             }

@@ -80,6 +80,17 @@ pub enum Error {
         source_name: String,
     },
 
+    /// A batch input whose header lacks the columns a query needs, with no default given.
+    #[error("{source_name}: the header needs columns {columns}, or {instead} for every row from the caller")]
+    MissingColumns {
+        /// The input.
+        source_name: String,
+        /// The columns it needs.
+        columns: String,
+        /// What the caller could give instead: `joint values or a pose`, `joint efforts`.
+        instead: &'static str,
+    },
+
     /// A robot name that is neither built in nor a file.
     #[error("no built-in robot or file named '{name}' (built-in robots: {builtins})")]
     UnknownRobot {

@@ -106,7 +106,7 @@ impl IkArgs {
     /// Solver options from `--elbow` and `--seed-q`.
     pub fn options(&self, robot: &Robot) -> Result<IkOptions> {
         let seed = match &self.seed_q {
-            Some(text) => Some(values::joint_values("--seed-q", robot, text, self.rad)?.1),
+            Some(text) => Some(values::joint_values("--seed-q", robot, text, self.unit())?.1),
             None => None,
         };
         Ok(IkOptions {
@@ -158,7 +158,7 @@ impl JointArgs {
     pub fn joints(&self, robot: &Robot) -> Result<Joints> {
         let rad = self.ik.rad;
         if let Some(text) = &self.q {
-            let (user, internal) = values::joint_values("--q", robot, text, rad)?;
+            let (user, internal) = values::joint_values("--q", robot, text, super::unit(rad))?;
             return Ok(Joints::Values {
                 internal,
                 shown: user,

@@ -73,7 +73,7 @@ impl MassArgs {
         let unit = unit(self.rad);
         Ok(match self.q.get(k) {
             Some(text) => {
-                let (shown, internal) = values::joint_values("--q", robot, text, self.rad)?;
+                let (shown, internal) = values::joint_values("--q", robot, text, unit)?;
                 Joints::Values { internal, shown }
             }
             None => {

@@ -46,6 +46,18 @@ pub fn explain(e: &statics::Error) -> String {
             components,
             condition,
         } => not_invertible_message(*joints, task, *components, *condition, "pass --pinv"),
+        statics::Error::MissingColumns {
+            source_name,
+            columns,
+            instead,
+        } => {
+            let flags = if instead.starts_with("joint values") {
+                "--q or --pose"
+            } else {
+                "--tau"
+            };
+            format!("{source_name}: the header needs columns {columns}, or give {flags} for every row")
+        }
         other => other.to_string(),
     }
 }
@@ -53,18 +65,9 @@ pub fn explain(e: &statics::Error) -> String {
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Failure::Lib(statics::Error::NotInvertible {
-                joints,
-                task,
-                components,
-                condition,
-            }) => f.write_str(&not_invertible_message(
-                *joints,
-                task,
-                *components,
-                *condition,
-                "pass --pinv",
-            )),
+            Failure::Lib(e @ (statics::Error::NotInvertible { .. } | statics::Error::MissingColumns { .. })) => {
+                f.write_str(&explain(e))
+            }
             Failure::Lib(statics::Error::NoSuchLink { source_name, role, name }) => {
                 write!(f, "{source_name}: --{role}: no link named '{name}'")
             }

@@ -77,7 +77,7 @@ fn swept(args: &SweepArgs, robot: &Robot, name: &str) -> Result<Swept> {
             ))
             .into());
         };
-        let (user, _) = values::joint_values("--q", robot, text, rad)?;
+        let (user, _) = values::joint_values("--q", robot, text, super::unit(rad))?;
         return Ok(Swept::joint(robot, k - 1, user, args.ik.unit())?);
     }
     let comps = pose::components(robot)?;

@@ -88,7 +88,7 @@ pub struct PoseTemplate {
     comps: Vec<PoseComp>,
     values: [f64; 7],
     set: [bool; 7],
-    rad: bool,
+    unit: AngleUnit,
     planar: bool,
 }
 
@@ -111,13 +111,12 @@ impl PoseTemplate {
         swept: Option<PoseComp>,
         unit: AngleUnit,
     ) -> Result<PoseTemplate> {
-        let rad = unit == AngleUnit::Radians;
         let comps = components(robot)?;
         let mut t = PoseTemplate {
             comps,
             values: [0.0; 7],
             set: [false; 7],
-            rad,
+            unit,
             planar: robot.planar,
         };
         for (name, value) in pairs.iter().map(|(n, v)| (n.as_str(), *v)) {
@@ -161,7 +160,7 @@ impl PoseTemplate {
         if let Some((c, value)) = swept {
             v[c.slot()] = value;
         }
-        let angle = |a: f64| if self.rad { a } else { a.to_radians() };
+        let angle = |a: f64| self.unit.joint_to_internal(crate::model::JointKind::Revolute, a);
         let rotation = if self.planar {
             rotation_from_rpy(0.0, 0.0, angle(v[PoseComp::Phi.slot()]))
         } else {

@@ -1,7 +1,8 @@
 //! Parsers for command-line values (`--q`, `--tau`, `--force`) and their checks against a
 //! robot, producing internal units. No maths here.
 
-use crate::model::{JointKind, Robot};
+use crate::model::Robot;
+use crate::query::AngleUnit;
 use crate::{Error, Result};
 
 /// A comma-separated list of finite numbers: `-10,20,30` or `1.5, 2`.
@@ -78,29 +79,11 @@ pub fn per_joint(flag: &str, robot: &Robot, values: &[f64], what: &str) -> Resul
 }
 
 /// Joint values given with `flag`, checked against `robot`: as written and in internal units.
-pub fn joint_values(flag: &str, robot: &Robot, text: &str, rad: bool) -> Result<(Vec<f64>, Vec<f64>)> {
+pub fn joint_values(flag: &str, robot: &Robot, text: &str, unit: AngleUnit) -> Result<(Vec<f64>, Vec<f64>)> {
     let user = numbers(flag, text)?;
     per_joint(flag, robot, &user, "joint values")?;
-    let internal = joints_to_internal(robot, &user, rad);
+    let internal = unit.to_internal(robot, &user);
     Ok((user, internal))
-}
-
-/// Joint values in user units (degrees unless `rad`; prismatic in metres) to internal units.
-pub fn joints_to_internal(robot: &Robot, values: &[f64], rad: bool) -> Vec<f64> {
-    robot
-        .joints
-        .iter()
-        .zip(values)
-        .map(|(j, &v)| match j.kind {
-            JointKind::Revolute if !rad => v.to_radians(),
-            _ => v,
-        })
-        .collect()
-}
-
-/// A task-space wrench (or direction) as the six components of the full Jacobian's rows.
-pub fn to_six(robot: &Robot, task: &[f64]) -> nalgebra::Vector6<f64> {
-    robot.task_space.to_six(task)
 }
 
 /// `--payload KG`: a finite mass >= 0 (0 when not given).
@@ -111,28 +94,6 @@ pub fn payload(text: Option<&str>) -> Result<f64> {
         return Err(Error::input(format!("--payload: mass {m} kg is negative")));
     }
     Ok(m)
-}
-
-/// Joint values in internal units back to user units.
-pub fn joints_to_user(robot: &Robot, values: &[f64], rad: bool) -> Vec<f64> {
-    robot
-        .joints
-        .iter()
-        .zip(values)
-        .map(|(j, &v)| match j.kind {
-            JointKind::Revolute if !rad => v.to_degrees(),
-            _ => v,
-        })
-        .collect()
-}
-
-/// Unit of a joint value as the user writes it.
-pub fn joint_unit(kind: JointKind, rad: bool) -> &'static str {
-    match (kind, rad) {
-        (JointKind::Revolute, false) => "deg",
-        (JointKind::Revolute, true) => "rad",
-        (JointKind::Prismatic, _) => "m",
-    }
 }
 
 /// A wrench from `fx=..,mz=..` pairs given with `flag`, in the robot's task-space order;
