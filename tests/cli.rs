@@ -589,3 +589,28 @@ fn near_singular_wrench_warns_with_the_condition_number() {
         out.stderr
     );
 }
+
+/// Every format writes a negative zero as 0.0: the PUMA 560's Jacobian at this pose has
+/// entries that round to -0.0, which the JSON document once printed as `-0.0`.
+#[test]
+fn negative_zero_is_written_as_zero_everywhere() {
+    for format in ["json", "csv"] {
+        for cmd in [
+            format!("jacobian --robot puma560 --q 0,45,-90,0,30,0 --format {format}"),
+            format!("ellipsoid --robot puma560 --q 0,45,-90,0,30,0 --format {format}"),
+            format!("ik --robot planar-3r --pose x=0.6,y=0,phi=-90 --format {format}"),
+            format!("torques --robot puma560 --q 0,45,-90,0,30,0 --force fz=-20 --format {format}"),
+        ] {
+            let out = run_line(&cmd);
+            assert_eq!(out.code, 0, "{cmd}: {}", out.stderr);
+            assert!(
+                !out.stdout.contains("-0.0,")
+                    && !out.stdout.contains("-0.0]")
+                    && !out.stdout.contains("-0.0\n")
+                    && !out.stdout.contains("-0.0}"),
+                "{cmd}: {}",
+                out.stdout
+            );
+        }
+    }
+}
