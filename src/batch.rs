@@ -76,6 +76,8 @@ pub struct Batch<'a> {
     pub fixed: Option<Vec<f64>>,
     /// Go on past a bad row, or stop.
     pub on_error: OnRowError,
+    /// The byte between values (`b','`, or `b';'` and `b'\t'` for other spreadsheets).
+    pub delimiter: u8,
     /// How a library error is put in words in `error` cells and diagnostics (a front end
     /// names its own options); `|e| e.to_string()` for the library's words.
     pub explain: fn(&Error) -> String,
@@ -90,6 +92,10 @@ pub struct Summary {
     pub failed: u64,
     /// With [`OnRowError::Stop`]: the first bad row, `source:line: why`.
     pub stopped: Option<String>,
+    /// Rows where a joint needs more than its `tau_max`.
+    pub over_limit: u64,
+    /// The first of them, `source:line: joint ...`.
+    pub first_over_limit: Option<String>,
 }
 
 /// Where the rows go.
@@ -147,6 +153,20 @@ impl Batch<'_> {
             .iter()
             .filter_map(|p| header.iter().position(|h| h == p).map(|i| (i, p.clone())))
             .collect();
+        if header.len() == 1 {
+            let only = &header[0];
+            if let Some(d) = [';', '\t', '|'].into_iter().find(|d| only.contains(*d)) {
+                let shown = if d == '\t' {
+                    "a tab".to_string()
+                } else {
+                    format!("'{d}'")
+                };
+                return Err(Error::input(format!(
+                    "{source}: the header is one column named `{only}`: the values seem to be separated by {shown}, not ','; \
+                     give the separator (the command line's --delimiter) or convert the file"
+                )));
+            }
+        }
         let joints = if let Some(cols) = columns(header, "q", n) {
             JointSource::Columns(cols)
         } else if !pose_cols.is_empty() {
@@ -212,14 +232,32 @@ impl Batch<'_> {
         let n = robot.dof();
         let comps = robot.task_space.components();
         let wrench = || comps.iter().map(|c| c.wrench_name().to_string());
+        let joint_and_tau = || {
+            (1..=n)
+                .map(|i| format!("q{i}"))
+                .chain((1..=n).map(|i| format!("tau{i}")))
+        };
         match &self.job {
             Job::Torques { .. } => (1..=n)
                 .map(|i| format!("q{i}"))
                 .chain((1..=n).map(|i| format!("tau{i}")))
                 .chain((1..=n).map(|i| format!("g{i}")))
+                .chain(
+                    (0..n)
+                        .filter(|i| robot.joints[*i].tau_max.is_some())
+                        .map(|i| format!("util{}", i + 1)),
+                )
                 .collect(),
-            Job::Wrench { .. } => wrench().collect(),
-            Job::Mass { .. } => std::iter::once("mass".to_string()).chain(wrench()).collect(),
+            // Each row repeats its joint values and efforts, so that results join back.
+            Job::Wrench { .. } => joint_and_tau()
+                .chain(wrench())
+                .chain(["cond".to_string()])
+                .collect(),
+            Job::Mass { .. } => joint_and_tau()
+                .chain(std::iter::once("mass".to_string()))
+                .chain(wrench())
+                .chain(["cond".to_string()])
+                .collect(),
             Job::Jacobian { .. } => comps
                 .iter()
                 .flat_map(|c| (1..=n).map(move |j| format!("{}_q{j}", c.name())))
@@ -314,38 +352,55 @@ impl Batch<'_> {
         })
     }
 
-    /// The result cells of one row, or why it cannot be computed.
+    /// The result cells of one row, or why it cannot be computed; and the first joint past
+    /// its `tau_max`, in words.
     fn compute(
         &self,
         eval: &mut Evaluator,
         layout: &Layout,
         record: &csv::StringRecord,
-    ) -> std::result::Result<Vec<f64>, String> {
+    ) -> std::result::Result<(Vec<f64>, Option<String>), String> {
         let query = self.query(layout, record)?;
         let answer = eval.answer(&query).map_err(|e| (self.explain)(&e))?;
+        let mut over = None;
         let (out, checked) = match answer {
             Answer::Torques(a) => {
-                let v: Vec<f64> =
+                let mut v: Vec<f64> =
                     a.at.shown
                         .iter()
                         .chain(&a.tau)
                         .chain(&a.gravity)
                         .copied()
                         .collect();
+                v.extend(a.utilisation.iter().flatten());
+                over = a.over_limits(self.robot).into_iter().next();
                 let n = v.len();
                 (v, n)
             }
             Answer::Wrench(a) => {
-                let v: Vec<f64> = a.solution.x.iter().copied().collect();
+                let tau: &[f64] = match &query {
+                    Query::Wrench { tau, .. } => tau,
+                    _ => &[],
+                };
+                let mut v: Vec<f64> =
+                    a.at.shown
+                        .iter()
+                        .chain(tau)
+                        .chain(a.solution.x.iter())
+                        .copied()
+                        .collect();
                 let n = v.len();
+                v.push(a.solution.condition);
                 (v, n)
             }
             Answer::Mass(a) => {
                 let w = &a.weighing;
-                let v: Vec<f64> = std::iter::once(w.mass)
-                    .chain(w.measurements[0].wrench.x.iter().copied())
-                    .collect();
+                let wrench = &w.measurements[0].wrench;
+                let mut v: Vec<f64> = a.at[0].shown.iter().chain(&a.tau[0]).copied().collect();
+                v.push(w.mass);
+                v.extend(wrench.x.iter());
                 let n = v.len();
+                v.push(wrench.condition);
                 (v, n)
             }
             Answer::Jacobian(a) => {
@@ -364,7 +419,7 @@ impl Batch<'_> {
         if !out[..checked].iter().all(|v| v.is_finite()) {
             return Err("the result is not finite at this configuration".into());
         }
-        Ok(out)
+        Ok((out, over))
     }
 
     /// Runs the job for every record of `input` (named `source` in messages), writing one
@@ -383,7 +438,10 @@ impl Batch<'_> {
             format,
             flush_each_row,
         } = out;
-        let mut csv_in = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(input);
+        let mut csv_in = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .delimiter(self.delimiter)
+            .from_reader(input);
         let header = csv_in
             .headers()
             .map_err(|e| Error::input(format!("{source}: {e}")))?
@@ -429,7 +487,18 @@ impl Batch<'_> {
                         .map(|i| Cell::Text(record.get(*i).unwrap_or("").to_string()))
                         .collect();
                     match self.compute(&mut eval, &layout, &record) {
-                        Ok(v) => {
+                        Ok((v, over)) => {
+                            if let Some(why) = over {
+                                let message = format!("{source}:{line}: {why}");
+                                if self.on_error == OnRowError::Stop {
+                                    sink.flush().map_err(io_err)?;
+                                    summary.total += 1;
+                                    summary.stopped = Some(message);
+                                    return Ok(summary);
+                                }
+                                summary.over_limit += 1;
+                                summary.first_over_limit.get_or_insert(message);
+                            }
                             cells.extend(v.into_iter().map(Cell::Number));
                             cells.push(Cell::Empty);
                             Ok(cells)

@@ -59,7 +59,8 @@ fn a_long_torque_log_weighs_every_row() {
     let (code, out, err) = run_file(&["estimate-mass", "--robot", "vertical-2r"], &path);
     assert_eq!(code, 0, "{err}");
     let mut lines = out.lines();
-    assert_eq!(lines.next(), Some("t,mass,fx,fy,error"));
+    // Rows repeat their joint values and efforts, then the answer and its conditioning.
+    assert_eq!(lines.next(), Some("t,q1,q2,tau1,tau2,mass,fx,fy,cond,error"));
     let mut count = 0;
     for (i, (line, (_, _, m))) in lines.zip(&truth).enumerate() {
         let cells: Vec<&str> = line.split(',').collect();
@@ -69,9 +70,9 @@ fn a_long_torque_log_weighs_every_row() {
             "the time stamp passes through"
         );
         let (mass, fx, fy): (f64, f64, f64) = (
-            cells[1].parse().unwrap(),
-            cells[2].parse().unwrap(),
-            cells[3].parse().unwrap(),
+            cells[5].parse().unwrap(),
+            cells[6].parse().unwrap(),
+            cells[7].parse().unwrap(),
         );
         // To 1e-9 relative: the log's torques (~1e3 N m) carry rounding of ~1e-13 N m that
         // J^-T amplifies where the arm is less well conditioned.
@@ -81,7 +82,7 @@ fn a_long_torque_log_weighs_every_row() {
             fx.abs() < tol && (fy - m * G).abs() < tol,
             "row {i}: F = ({fx}, {fy})"
         );
-        assert_eq!(cells[4], "");
+        assert_eq!(cells[9], "");
         count += 1;
     }
     assert_eq!(count, truth.len());
@@ -135,7 +136,7 @@ fn a_pipe_is_answered_row_by_row() {
     let mut line = String::new();
     writeln!(stdin, "t,q1,q2,tau1,tau2").unwrap();
     stdout.read_line(&mut line).unwrap();
-    assert_eq!(line, "t,fx,fy,error\n");
+    assert_eq!(line, "t,q1,q2,tau1,tau2,fx,fy,cond,error\n");
     for (k, m) in [(1, 3.0), (2, 4.5)] {
         let (a, b) = torques(60.0, -90.0, m);
         writeln!(stdin, "{k},60,-90,{a:?},{b:?}").unwrap();
@@ -145,7 +146,7 @@ fn a_pipe_is_answered_row_by_row() {
         stdout.read_line(&mut line).unwrap();
         let cells: Vec<&str> = line.trim_end().split(',').collect();
         assert_eq!(cells[0], k.to_string());
-        let fy: f64 = cells[2].parse().unwrap();
+        let fy: f64 = cells[6].parse().unwrap();
         assert!((fy - m * G).abs() < 1e-9, "{line}");
     }
     drop(stdin);
@@ -168,15 +169,15 @@ fn bad_rows_are_carried_through_and_counted() {
     assert_eq!(code, 3, "{err}");
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines.len(), 5);
-    let mass: f64 = lines[1].split(',').nth(1).unwrap().parse().unwrap();
+    let mass: f64 = lines[1].split(',').nth(5).unwrap().parse().unwrap();
     assert!((mass - 5.0).abs() < 1e-9, "{}", lines[1]);
     assert!(
-        lines[2].starts_with("2,,,,") && lines[2].contains("line 3: the Jacobian is singular"),
+        lines[2].starts_with("2,,,,,,,,,") && lines[2].contains("line 3: the Jacobian is singular"),
         "{}",
         lines[2]
     );
     assert!(
-        lines[3].starts_with("3,,,,line 4: q1 'sixty' is not a number"),
+        lines[3].starts_with("3,,,,,,,,,line 4: q1 'sixty' is not a number"),
         "{}",
         lines[3]
     );

@@ -177,7 +177,7 @@ fn example_b_wrench_and_mass_in_every_format() {
 
     let out = run_line("estimate-mass --robot vertical-2r --q 60,-90 --tau 616,204 --format csv");
     let mut lines = out.stdout.lines();
-    assert_eq!(lines.next(), Some("mass,fx,fy"));
+    assert_eq!(lines.next(), Some("mass,fx,fy,cond"));
     let row: Vec<f64> = lines
         .next()
         .unwrap()
@@ -193,7 +193,11 @@ fn example_b_wrench_and_mass_in_every_format() {
         out.stdout
     );
     let out = run_line("wrench --robot vertical-2r --q 60,-90 --tau 616,204 --format csv");
-    assert_eq!(out.stdout.lines().next(), Some("fx,fy"));
+    assert_eq!(out.stdout.lines().next(), Some("fx,fy,cond"));
+    // Equal links at a right-angled elbow: J^T J has eigenvalues in the ratio phi^4, so the
+    // condition number is phi^2 = (3 + sqrt 5) / 2.
+    let cond: f64 = out.stdout.lines().nth(1).unwrap().split(',').nth(2).unwrap().parse().unwrap();
+    assert!((cond - (3.0 + 5f64.sqrt()) / 2.0).abs() < 1e-12, "{cond}");
 }
 
 /// The torques of a payload, fed back to `estimate-mass`, weigh that payload.
@@ -367,11 +371,10 @@ fn singular_inversion_gives_the_condition_number() {
     let out = run_line("wrench --robot vertical-2r --q 60,0 --tau 1,1 --pinv --format json");
     assert_eq!(out.code, 0);
     assert!(out.stderr.contains("minimum-norm"), "{}", out.stderr);
-    assert!(
-        !out.stdout.contains("NaN") && !out.stdout.contains("null"),
-        "{}",
-        out.stdout
-    );
+    assert!(!out.stdout.contains("NaN"), "{}", out.stdout);
+    // The wrench is a number; the condition number at the singularity is infinite: null.
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    assert!(v["fx"].is_number() && v["fy"].is_number() && v["cond"].is_null(), "{v}");
 }
 
 #[test]

@@ -257,6 +257,7 @@ fn batch_engine_answers_rows() {
         ik: IkOptions::default(),
         fixed: None,
         on_error: OnRowError::Continue,
+        delimiter: b',',
         explain: |e| e.to_string(),
     };
     let input = "id,q1,q2,tau1,tau2\na,60,-90,615.9170,203.8970\nb,60,0,1,1\n";
@@ -278,11 +279,11 @@ fn batch_engine_answers_rows() {
     assert_eq!((summary.total, summary.failed), (2, 1));
     let text = String::from_utf8(out).unwrap();
     let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines[0], "id,mass,fx,fy,error");
-    let mass: f64 = lines[1].split(',').nth(1).unwrap().parse().unwrap();
+    assert_eq!(lines[0], "id,q1,q2,tau1,tau2,mass,fx,fy,cond,error");
+    let mass: f64 = lines[1].split(',').nth(5).unwrap().parse().unwrap();
     assert!((mass - 5.0).abs() < 1e-4, "{mass}");
     assert!(
-        lines[2].starts_with("b,,,,\"line 3: the Jacobian is singular"),
+        lines[2].starts_with("b,,,,,,,,,\"line 3: the Jacobian is singular"),
         "{}",
         lines[2]
     );

@@ -41,7 +41,13 @@ pub fn effort_limits(robot: &Robot) -> Result<Vec<f64>> {
 
 /// Solves `max s >= 0 s.t. -T_i <= g_i + s a_i <= T_i` joint by joint: each joint with
 /// `a_i != 0` bounds s by `(T_i - g_i) / a_i` (a_i > 0) or `(T_i + g_i) / -a_i` (a_i < 0).
-fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], limits: &[f64]) -> Result<Capacity> {
+/// A joint with `|a_i| <= NULL_RTOL |J|` does not feel the direction: round-off leaves about
+/// 1e-16 |J| where the true value is zero, and a real lever arm is far above 1e-9 |J|.
+pub const NULL_RTOL: f64 = 1e-9;
+
+/// `jnorm` is the size of the Jacobian (its Frobenius norm), the scale against which an
+/// `a_i` counts as zero.
+fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], limits: &[f64], jnorm: f64) -> Result<Capacity> {
     for (i, (gi, ti)) in g.iter().zip(limits).enumerate() {
         if gi.abs() > *ti {
             return Err(Error::NoSolution(format!(
@@ -51,10 +57,9 @@ fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], limits: &[f64]) -> Result<
             )));
         }
     }
-    let scale = a.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let mut best: Option<(f64, usize)> = None;
     for (i, ((gi, ai), ti)) in g.iter().zip(a).zip(limits).enumerate() {
-        if ai.abs() <= 1e-12 * scale.max(1e-300) {
+        if ai.abs() <= NULL_RTOL * jnorm || *ai == 0.0 {
             continue;
         }
         let s = if *ai > 0.0 {
@@ -117,7 +122,7 @@ pub fn capacity(
     tool_jacobian(robot, ws, frame);
     gravity_torques(robot, ws, payload);
     let a: Vec<f64> = (0..robot.dof()).map(|i| ws.jacobian.column(i).dot(&d)).collect();
-    largest_scale(robot, ws.gravity.as_slice(), &a, &limits)
+    largest_scale(robot, ws.gravity.as_slice(), &a, &limits, ws.jacobian.norm())
 }
 
 /// The heaviest point payload the arm holds still at `q` (kg): the capacity along `-g`
@@ -135,10 +140,11 @@ pub fn payload_capacity(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<
     tool_jacobian(robot, ws, Frame::World);
     gravity_torques(robot, ws, 0.0);
     let a: Vec<f64> = (0..robot.dof()).map(|i| ws.jacobian.column(i).dot(&d)).collect();
-    if a.iter().all(|v| v.abs() < 1e-12) {
+    let jnorm = ws.jacobian.norm();
+    if a.iter().all(|v| v.abs() <= NULL_RTOL * jnorm) {
         return Ok(None);
     }
-    let cap = largest_scale(robot, ws.gravity.as_slice(), &a, &limits)?;
+    let cap = largest_scale(robot, ws.gravity.as_slice(), &a, &limits, jnorm)?;
     Ok(Some((cap.magnitude / g.norm(), cap)))
 }
 
@@ -150,11 +156,13 @@ mod tests {
     fn scale_is_limited_by_the_tightest_joint() {
         let robot = crate::load::builtin::load("planar-pr").unwrap();
         // Joint 1: g = 10, a = 2, T = 30 -> s <= 10; joint 2: g = -1, a = -1, T = 5 -> s <= 4.
-        let c = largest_scale(&robot, &[10.0, -1.0], &[2.0, -1.0], &[30.0, 5.0]).unwrap();
+        let c = largest_scale(&robot, &[10.0, -1.0], &[2.0, -1.0], &[30.0, 5.0], 1.0).unwrap();
         assert_eq!(c.limiting_joint, 1);
         assert!((c.magnitude - 4.0).abs() < 1e-12);
         assert!((c.utilisation[1] - 1.0).abs() < 1e-12 && (c.utilisation[0] - 18.0 / 30.0).abs() < 1e-12);
-        assert!(largest_scale(&robot, &[40.0, 0.0], &[1.0, 1.0], &[30.0, 5.0]).is_err());
-        assert!(largest_scale(&robot, &[0.0, 0.0], &[0.0, 0.0], &[30.0, 5.0]).is_err());
+        assert!(largest_scale(&robot, &[40.0, 0.0], &[1.0, 1.0], &[30.0, 5.0], 1.0).is_err());
+        assert!(largest_scale(&robot, &[0.0, 0.0], &[0.0, 0.0], &[30.0, 5.0], 1.0).is_err());
+        // Round-off of a null direction (1e-16 of |J|) is no lever arm.
+        assert!(largest_scale(&robot, &[0.0, 0.0], &[3e-16, 0.0], &[30.0, 5.0], 1.0).is_err());
     }
 }

@@ -10,12 +10,18 @@ pub fn singular_values(a: &DMatrix<f64>) -> DVector<f64> {
     s
 }
 
+/// A singular value at or below `RANK_RTOL * sigma_max * max(rows, cols)` is zero: what is
+/// left of an exact zero after rounding. Conditioning, rank, the ellipsoid and capacity all
+/// use this one rule, so they agree on which configurations are singular.
+pub const RANK_RTOL: f64 = 1e-12;
+
 /// `sigma_max / sigma_min` over the `min(rows, cols)` singular values; infinite when the
-/// smallest is zero.
+/// smallest is zero by [`RANK_RTOL`].
 pub fn condition_number(a: &DMatrix<f64>) -> f64 {
     let s = singular_values(a);
+    let tol = RANK_RTOL * a.nrows().max(a.ncols()) as f64;
     match (s.iter().next(), s.iter().next_back()) {
-        (Some(&max), Some(&min)) if min > 0.0 => max / min,
+        (Some(&max), Some(&min)) if min > tol * max => max / min,
         _ => f64::INFINITY,
     }
 }

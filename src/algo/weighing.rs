@@ -43,21 +43,32 @@ pub struct Weighing {
     pub mass: f64,
     /// Standard error of `mass`, from the residuals; `None` without redundancy.
     pub mass_std_error: Option<f64>,
-    /// Residual standard error of the fitted wrench components (N, and N m with `com`).
+    /// Residual standard error of the fit: of the joint efforts (N m, N) for several
+    /// measurements; of the wrench components (N, and N m with a centre of mass) for one.
     pub residual_std_error: Option<f64>,
-    /// Centre of mass offset from the tool point in tool axes (m), when asked for.
-    pub com: Option<Vector3<f64>>,
+    /// Centre of mass offset from the tool point in tool axes (m), when asked for; `None`
+    /// for a component the measurements cannot see (a planar arm's z).
+    pub com: Option<[Option<f64>; 3]>,
     /// Per measurement, in the order given.
     pub measurements: Vec<PerMeasurement>,
 }
 
-/// Least squares over all measurements of the model `F_k = [-m g_t ; (g x R_k p)_t]`: the
-/// object's weight `-m g` at the tool point, plus (with `with_com`) the moment of that
-/// weight about the tool point for an offset `r = p / m` fixed in the tool frame (`R_k` the
-/// tool orientation of measurement k). `F_k` comes from `J^-T (tau - G)` (see
-/// [`wrench_from_torques`]), `g_t` is gravity's task-space part. Without `with_com` only
-/// the force components are fitted; with one measurement the mass equals
-/// `- F . g_t / |g_t|^2`.
+/// The mass of a held object. The object's wrench on the tool is `A_k x` with
+/// `A_k = [-g_t, 0; 0, (g x R_k)_t]` and `x = [m; p]`: its weight at the tool point and,
+/// with [`ComFit::Estimate`], the moment of that weight for an offset `r = p / m` fixed in
+/// the tool frame (`R_k` the tool orientation of measurement k, `_t` the task components).
+///
+/// - One measurement: the textbook's estimate. `F = J^-T (tau - G)` (see
+///   [`wrench_from_torques`]), then least squares of `F = A x` over its components; without
+///   a centre of mass, `m = - F . g_t / |g_t|^2`.
+/// - Several: least squares in joint space, where the noise is:
+///   `tau_k - G_k = J_k^T A_k x` over every joint of every measurement. The standard errors
+///   are that fit's ordinary least-squares ones, and no inverse of J^T is needed (each
+///   measurement's wrench is still reported, by the pseudo-inverse where J^T has no
+///   inverse).
+///
+/// Components of `p` that no measurement can see (all of `J^T A` zero, as for a planar
+/// arm's z) are left out and reported as `None`.
 pub fn weigh(
     robot: &Robot,
     ws: &mut Workspace,
@@ -90,56 +101,100 @@ pub fn weigh(
     if measurements.is_empty() {
         return Err(Error::input("no measurements given"));
     }
-    let unknowns = if with_com { 4 } else { 1 };
-    let rows_per = if with_com {
+    let several = measurements.len() > 1;
+    let gx = Matrix3::new(0.0, -g.z, g.y, g.z, 0.0, -g.x, -g.y, g.x, 0.0);
+    let n = robot.dof();
+    // Rows of the fit: the wrench components of one measurement (the textbook's estimate),
+    // or the joint efforts of several, where the measurement noise is.
+    let rows_per = if several {
+        n
+    } else if with_com {
         comps.len()
     } else {
         comps.iter().filter(|c| c.is_linear()).count()
     };
-    let mut a = DMatrix::zeros(rows_per * measurements.len(), unknowns);
+    let mut a = DMatrix::zeros(rows_per * measurements.len(), 4);
     let mut b = DVector::zeros(rows_per * measurements.len());
-    let gx = Matrix3::new(0.0, -g.z, g.y, g.z, 0.0, -g.x, -g.y, g.x, 0.0);
     let mut per = Vec::with_capacity(measurements.len());
     for (k, m) in measurements.iter().enumerate() {
-        let wrench = wrench_from_torques(robot, ws, &m.q, &m.tau, Frame::World, Load::default(), inversion)?;
-        // ws.tool holds this measurement's tool pose after the call above.
+        let wrench =
+            match wrench_from_torques(robot, ws, &m.q, &m.tau, Frame::World, Load::default(), inversion) {
+                // The torque-space fit needs no inverse; the per-measurement wrench is shown
+                // by the pseudo-inverse where J^T has none.
+                Err(Error::NotInvertible { .. }) if several => wrench_from_torques(
+                    robot,
+                    ws,
+                    &m.q,
+                    &m.tau,
+                    Frame::World,
+                    Load::default(),
+                    Inversion::PseudoInverse,
+                )?,
+                other => other?,
+            };
+        // ws holds this measurement's tool pose, task Jacobian and G(q) after the call.
         let moment_map = gx * ws.tool.rotation.to_rotation_matrix().matrix();
-        let mut row = k * rows_per;
-        let (mut up_dot, mut f2, mut g2) = (0.0, 0.0, 0.0);
+        // The wrench of the object per unit mass (column 0) and per unit m*r (columns 1-3).
+        let mut per_unit = DMatrix::<f64>::zeros(comps.len(), 4);
         for (r, c) in comps.iter().enumerate() {
-            let f = wrench.x[r];
             if c.is_linear() {
-                a[(row, 0)] = -g[c.row()];
-                b[row] = f;
-                up_dot -= f * g[c.row()];
-                f2 += f * f;
-                g2 += g[c.row()].powi(2);
-                row += 1;
-            } else if with_com {
+                per_unit[(r, 0)] = -g[c.row()];
+            } else {
                 for col in 0..3 {
-                    a[(row, 1 + col)] = moment_map[(c.row() - 3, col)];
+                    per_unit[(r, 1 + col)] = moment_map[(c.row() - 3, col)];
                 }
-                b[row] = f;
-                row += 1;
             }
         }
-        let angle_off_gravity =
-            (f2 > 0.0).then(|| (up_dot / (f2.sqrt() * g2.sqrt())).clamp(-1.0, 1.0).acos());
+        let row0 = k * rows_per;
+        if several {
+            let jt_a = ws.task_jacobian.transpose() * &per_unit;
+            a.rows_mut(row0, n).copy_from(&jt_a);
+            for i in 0..n {
+                b[row0 + i] = m.tau[i] - ws.gravity[i];
+            }
+        } else {
+            let mut row = row0;
+            for (r, c) in comps.iter().enumerate() {
+                if c.is_linear() || with_com {
+                    a.row_mut(row).copy_from(&per_unit.row(r));
+                    b[row] = wrench.x[r];
+                    row += 1;
+                }
+            }
+        }
         per.push(PerMeasurement {
+            angle_off_gravity: angle_off_gravity(&g, comps, wrench.x.as_slice()),
             wrench,
-            angle_off_gravity,
         });
+    }
+    // Columns the measurements cannot see (a planar arm's com_z) are left out of the fit.
+    let scale = (0..4).map(|c| a.column(c).norm()).fold(0.0, f64::max);
+    let columns: Vec<usize> = std::iter::once(0)
+        .chain((1..4).filter(|c| with_com && a.column(*c).norm() > 1e-9 * scale))
+        .collect();
+    let a = a.select_columns(&columns);
+    if with_com && columns.len() == 1 {
+        return Err(Error::NoSolution(format!(
+            "the object's centre of mass is not observable by {}: its task space {} feels no moment of the weight",
+            robot.name, robot.task_space
+        )));
     }
     let (x, cov_scale) = least_squares(robot, &a, &b, measurements.len())?;
     let residual = &a * &x - &b;
-    let dof = a.nrows().saturating_sub(unknowns);
+    let dof = a.nrows().saturating_sub(a.ncols());
     let residual_std_error = (dof > 0).then(|| (residual.norm_squared() / dof as f64).sqrt());
     // cov(x) = s^2 (A^T A)^-1.
     let mass_std_error = residual_std_error
         .map(|s| s * cov_scale)
         .filter(|v| v.is_finite());
     let mass = x[0];
-    let com = with_com.then(|| Vector3::new(x[1], x[2], x[3]) / mass);
+    let com = with_com.then(|| {
+        let mut c = [None; 3];
+        for (k, col) in columns.iter().enumerate().skip(1) {
+            c[col - 1] = Some(x[k] / mass);
+        }
+        c
+    });
     Ok(Weighing {
         mass,
         mass_std_error,
@@ -147,6 +202,20 @@ pub fn weigh(
         com,
         measurements: per,
     })
+}
+
+/// The angle between a measurement's force and the upward direction -g (rad); `None` for
+/// a zero force.
+fn angle_off_gravity(g: &Vector3<f64>, comps: &[crate::model::Component], f: &[f64]) -> Option<f64> {
+    let (mut up_dot, mut f2, mut g2) = (0.0, 0.0, 0.0);
+    for (c, v) in comps.iter().zip(f) {
+        if c.is_linear() {
+            up_dot -= v * g[c.row()];
+            f2 += v * v;
+            g2 += g[c.row()].powi(2);
+        }
+    }
+    (f2 > 0.0).then(|| (up_dot / (f2.sqrt() * g2.sqrt())).clamp(-1.0, 1.0).acos())
 }
 
 /// The least-squares `x` of `A x = b` and the mass's standard-error factor
@@ -168,7 +237,7 @@ fn least_squares(
         let rank = svd.singular_values.iter().filter(|s| **s > smax * 1e-9).count();
         if rank < unknowns {
             return Err(Error::NoSolution(format!(
-                "the object's centre of mass is not observable from these {} measurement{} of {} (rank {rank} of 4): \
+                "the object's centre of mass is not observable from these {} measurement{} of {} (rank {rank} of {unknowns}): \
                  measure with the tool turned to different orientations, with moments in the task space",
                 count,
                 if count == 1 { "" } else { "s" },
@@ -301,7 +370,8 @@ mod tests {
         }
         let w = weigh(&robot, &mut ws, &ms, ComFit::Estimate, Inversion::Exact).unwrap();
         assert!((w.mass - mass).abs() < 1e-9, "{}", w.mass);
-        assert!((w.com.unwrap() - r_tool).norm() < 1e-9, "{:?}", w.com);
+        let c = w.com.unwrap().map(Option::unwrap);
+        assert!((nalgebra::Vector3::from(c) - r_tool).norm() < 1e-9, "{:?}", w.com);
         // Position-only task space: the offset cannot be seen.
         let planar = builtin::load("vertical-2r").unwrap();
         let mut pws = Workspace::new(&planar);

@@ -57,6 +57,19 @@ pub struct JointArgs {
     /// json) with an `error` column; exit 3 when some rows failed
     #[arg(long, value_name = "FILE|-")]
     pub input: Option<String>,
+    /// With --input: the character between values (',' by default; ';' or tab for files
+    /// from spreadsheets set up that way)
+    #[arg(long, value_name = "CHAR", default_value = ",", value_parser = delimiter)]
+    pub delimiter: u8,
+}
+
+/// One ASCII character, or `tab`.
+pub fn delimiter(text: &str) -> std::result::Result<u8, String> {
+    match text {
+        "tab" | "\\t" | "\t" => Ok(b'\t'),
+        t if t.len() == 1 && t.is_ascii() => Ok(t.as_bytes()[0]),
+        t => Err(format!("'{t}' is not one character (or `tab`)")),
+    }
 }
 
 /// A tool pose and how to solve it: shared by every command that takes `--q`, and by `ik`.

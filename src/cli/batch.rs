@@ -34,6 +34,7 @@ pub fn run_with(
         ik: joints.ik.options(robot)?,
         fixed: joints.fixed(robot)?,
         on_error: on_error(strict),
+        delimiter: joints.delimiter,
         explain: super::failure::explain,
     };
     run(&batch, input, format)
@@ -69,6 +70,12 @@ pub fn run(batch: &Batch, input: &str, format: Format) -> Result<String> {
     let summary = batch.run(reader, &source, out, &mut |m| eprintln!("error: {m}"))?;
     if let Some(stop) = summary.stopped {
         return Err(Error::input(format!("--strict: {stop}")).into());
+    }
+    if let Some(first) = &summary.first_over_limit {
+        warn(&format!(
+            "{} of {} rows need more than a joint's tau_max (first: {first})",
+            summary.over_limit, summary.total
+        ));
     }
     if summary.total == 0 {
         warn(&format!("{source}: no rows after the header"));

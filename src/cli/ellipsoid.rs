@@ -14,6 +14,11 @@ pub struct EllipsoidArgs {
     /// Axes of the ellipsoid's directions
     #[arg(long, value_enum, default_value_t = FrameArg::World)]
     frame: FrameArg,
+    /// Characteristic length, m: moments are divided by it (m / L, in N), so that forces
+    /// and moments compare like with like. Without it a 6-D ellipsoid mixes N and N m as
+    /// they are, and its axes depend on the choice of units
+    #[arg(long, value_name = "M")]
+    length: Option<f64>,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -24,6 +29,7 @@ pub fn run(args: &EllipsoidArgs) -> Result<String> {
     let query = Query::Ellipsoid {
         joints: args.joints.joints(&robot)?,
         frame: Frame::from(args.frame),
+        length: args.length,
     };
     let answer = Evaluator::new(&robot).answer(&query)?;
     let style = args.output.style(args.joints.ik.unit());

@@ -2,7 +2,7 @@
 //! by least squares over several (repeated --q/--tau, or a CSV of measurements).
 
 use super::wrench::{inversion, report_solution};
-use super::{emit, unit, ElbowArg, OutputArgs, Result, RobotArg};
+use super::{unit, ElbowArg, OutputArgs, Result, RobotArg};
 use clap::{ArgAction, Args};
 use statics::input::{pose::PoseTemplate, values};
 use statics::model::Robot;
@@ -12,9 +12,13 @@ use std::path::PathBuf;
 
 #[derive(Debug, Args)]
 pub struct MassArgs {
-    /// With --input: stop with exit 1 at the first row that cannot be computed
+    /// Exit 1 instead of warning (an ill-conditioned Jacobian, see --max-cond; a joint
+    /// outside its limits; a negative or off-vertical weight); with --input, stop at the
+    /// first row that cannot be computed
     #[arg(long)]
     strict: bool,
+    #[command(flatten)]
+    conditioning: super::wrench::ConditioningArgs,
     #[command(flatten)]
     robot: RobotArg,
     /// Joint values of a measurement (repeat with --tau for several poses); degrees for
@@ -37,6 +41,9 @@ pub struct MassArgs {
     /// gives them for every row
     #[arg(long, value_name = "FILE|-", conflicts_with_all = ["measurements", "com"])]
     input: Option<String>,
+    /// With --input: the character between values (',' by default; ';' or tab)
+    #[arg(long, value_name = "CHAR", default_value = ",", value_parser = super::args::delimiter)]
+    delimiter: u8,
     /// Also estimate the object's centre of mass offset from the tool point (tool axes);
     /// needs moments in the task space and several tool orientations
     #[arg(long)]
@@ -145,6 +152,7 @@ pub fn run(args: &MassArgs) -> Result<String> {
             ik: args.options(),
             fixed,
             on_error: super::batch::on_error(args.strict),
+            delimiter: args.delimiter,
             explain: super::failure::explain,
         };
         return super::batch::run(&batch, input, args.output.batch_format());
@@ -164,9 +172,8 @@ pub fn run(args: &MassArgs) -> Result<String> {
             report_solution(&w.wrench);
         }
     }
-    let style = args.output.style(unit(args.rad));
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
-        args.output.format,
-    )
+    let mut style = args.output.style(unit(args.rad));
+    style.max_cond = args.conditioning.max_cond()?;
+    let report = statics::report::report(&robot, &query, &answer, &style)?;
+    super::emit_strict(&report, args.output.format, args.strict)
 }

@@ -111,6 +111,14 @@ enum Command {
     Man,
 }
 
+/// With `--strict`, a report's first warning is an error (exit 1); else as [`emit`].
+pub fn emit_strict(report: &Report, format: impl Into<Format>, strict: bool) -> Result<String> {
+    if let (true, Some(first)) = (strict, report.warnings.first()) {
+        return Err(statics::Error::input(format!("--strict: {first}")).into());
+    }
+    emit(report, format)
+}
+
 /// Prints a report's warnings on stderr and renders it in `format`.
 pub fn emit(report: &Report, format: impl Into<Format>) -> Result<String> {
     for w in &report.warnings {

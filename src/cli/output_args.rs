@@ -112,7 +112,7 @@ impl OutputArgs {
         Style {
             precision: self.precision(),
             unit,
-            pose_text: None,
+            ..Style::default()
         }
     }
 }

@@ -71,7 +71,6 @@ fn answer(
     let query = r.query(&robot, command)?;
     let answer = Evaluator::new(&robot).answer(&query)?;
     let style = Style {
-        precision: 4,
         unit: r.unit(),
         pose_text: entry.ik.as_ref().and_then(|p| p.pose.as_ref()).map(|m| {
             m.iter()
@@ -79,6 +78,7 @@ fn answer(
                 .collect::<Vec<_>>()
                 .join(",")
         }),
+        ..Style::default()
     };
     let report = statics::report::report(&robot, &query, &answer, &style)?;
     if r.strict() {

@@ -63,23 +63,21 @@ pub fn write(
     }
     let count = sweep.range.count;
     let stride = plot.as_ref().map_or(0, |p| p.stride());
-    let summary = sweep
-        .run(&row_format, stride, &INTERRUPTED, |block| {
-            writer.rows_formatted(&block.bytes, block.rows)?;
-            if let Some(p) = &mut plot {
-                for s in block.samples.drain(..) {
-                    match s {
-                        Sample::Point(i, x, ys) => p.add(i, i + 1 == count, x, &ys),
-                        Sample::Gap => p.gap(),
-                    }
+    let summary = sweep.run(&row_format, stride, &INTERRUPTED, |block| {
+        writer.rows_formatted(&block.bytes, block.rows).map_err(io_err)?;
+        if let Some(p) = &mut plot {
+            for s in block.samples.drain(..) {
+                match s {
+                    Sample::Point(i, x, ys) => p.add(i, i + 1 == count, x, &ys),
+                    Sample::Gap => p.gap(),
                 }
             }
-            if let Some(bar) = &progress {
-                bar.set_position(block.done);
-            }
-            Ok(())
-        })
-        .map_err(io_err)?;
+        }
+        if let Some(bar) = &progress {
+            bar.set_position(block.done);
+        }
+        Ok(())
+    })?;
     match summary.end {
         End::Complete => {}
         End::Failed(why) => {

@@ -1,9 +1,9 @@
 //! `statics torques`: tau = J^T F + G(q).
 
-use super::{emit, JointArgs, LoadingArgs, OutputArgs, Result, RobotArg};
+use super::{emit_strict, JointArgs, LoadingArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::model::Frame;
-use statics::{Error, Evaluator, Query};
+use statics::{Evaluator, Query};
 
 #[derive(Debug, Args)]
 pub struct TorquesArgs {
@@ -13,7 +13,8 @@ pub struct TorquesArgs {
     joints: JointArgs,
     #[command(flatten)]
     loading: LoadingArgs,
-    /// Exit 1 when a joint needs more than its tau_max (instead of a warning)
+    /// Exit 1 instead of warning when a joint needs more than its tau_max or a joint value
+    /// is outside its limits
     #[arg(long)]
     strict: bool,
     #[command(flatten)]
@@ -44,10 +45,5 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     };
     let answer = Evaluator::new(&robot).answer(&query)?;
     let report = statics::report::report(&robot, &query, &answer, &args.output.style(args.joints.ik.unit()))?;
-    if args.strict {
-        if let Some(first) = report.warnings.first() {
-            return Err(Error::input(format!("--strict: {first}")).into());
-        }
-    }
-    emit(&report, args.output.format)
+    emit_strict(&report, args.output.format, args.strict)
 }

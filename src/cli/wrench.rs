@@ -1,17 +1,20 @@
 //! `statics wrench`: F = J^-T (tau - G(q)).
 
-use super::{emit, gravity, warn, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
+use super::{gravity, warn, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
-use statics::algo::linalg::{Solution, SolveKind, WARN_CONDITION};
+use statics::algo::linalg::{Solution, SolveKind};
 use statics::input::values;
 use statics::model::{Frame, Robot};
 use statics::{Answer, Evaluator, Inversion, Query};
 
 #[derive(Debug, Args)]
 pub struct WrenchArgs {
-    /// With --input: stop with exit 1 at the first row that cannot be computed
+    /// Exit 1 instead of warning (an ill-conditioned Jacobian, see --max-cond; a joint
+    /// outside its limits); with --input, stop at the first row that cannot be computed
     #[arg(long)]
     strict: bool,
+    #[command(flatten)]
+    conditioning: ConditioningArgs,
     #[command(flatten)]
     robot: RobotArg,
     #[command(flatten)]
@@ -26,6 +29,29 @@ pub struct WrenchArgs {
     no_gravity: bool,
     #[command(flatten)]
     output: OutputArgs,
+}
+
+/// When a wrench from torques is too uncertain to give without a warning.
+#[derive(Debug, Args)]
+pub struct ConditioningArgs {
+    /// Warn (with --strict: exit 1) where the task Jacobian's condition number is above
+    /// COND: a 1 % error in the torques can then change F by up to COND %
+    #[arg(long, value_name = "COND", default_value_t = statics::report::answers::MAX_COND)]
+    pub max_cond: f64,
+}
+
+impl ConditioningArgs {
+    /// The threshold, checked.
+    pub fn max_cond(&self) -> Result<f64> {
+        if !(self.max_cond.is_finite() && self.max_cond >= 1.0) {
+            return Err(statics::Error::input(format!(
+                "--max-cond: {} is not a condition number (a finite number >= 1)",
+                self.max_cond
+            ))
+            .into());
+        }
+        Ok(self.max_cond)
+    }
 }
 
 /// Measured joint efforts and how to invert J^T for them: shared by `wrench` and
@@ -85,12 +111,6 @@ pub fn report_solution(sol: &Solution) {
             sol.residual
         )),
     }
-    if sol.kind == SolveKind::Exact && sol.condition > WARN_CONDITION {
-        warn(&format!(
-            "the Jacobian is near-singular here (condition number {:.3e}): small torque errors give large wrench errors",
-            sol.condition
-        ));
-    }
 }
 
 pub fn run(args: &WrenchArgs) -> Result<String> {
@@ -124,9 +144,8 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
     if let Answer::Wrench(w) = &answer {
         report_solution(&w.solution);
     }
-    let style = args.output.style(args.joints.ik.unit());
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
-        args.output.format,
-    )
+    let mut style = args.output.style(args.joints.ik.unit());
+    style.max_cond = args.conditioning.max_cond()?;
+    let report = statics::report::report(&robot, &query, &answer, &style)?;
+    super::emit_strict(&report, args.output.format, args.strict)
 }

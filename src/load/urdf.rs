@@ -500,6 +500,11 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
             tip,
         }),
     };
+    // A URDF names no task space: an arm whose joints all move in one plane acts in that
+    // plane's components (a wrapper may choose others).
+    if robot.moves_in_plane() {
+        robot.task_space = TaskSpace::planar(robot.dof());
+    }
     robot.planar = robot.is_planar();
     robot.validate(source)?;
     Ok(Loaded { robot, warnings })

@@ -108,7 +108,7 @@ pub fn deserialize<T: serde::de::DeserializeOwned>(text: &str, source_name: &str
             message: "the file is empty".into(),
         });
     }
-    serde_yaml::from_str(text).map_err(|e| parse_error(&e, source_name))
+    serde_yaml::from_str(text).map_err(|e| parse_error(&e, text, source_name))
 }
 
 /// Parses a YAML description read from a file in `dir`: a chain of joints, or a wrapper
@@ -124,7 +124,7 @@ pub fn parse_file(text: &str, source_name: &str, dir: Option<&Path>, choice: &Ch
                 message: "the file is empty: a robot needs at least `name`, `convention` and `joints`".into(),
             };
         }
-        parse_error(&e, source_name)
+        parse_error(&e, text, source_name)
     })?;
     let model_err = |message: String| Error::Model {
         source_name: source_name.to_string(),
@@ -202,6 +202,35 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
     Ok(loaded)
 }
 
+/// The YAML scanner's two most common complaints in the user's words, on the right line:
+/// a tab (YAML indents with spaces only) and a key without its colon (the scanner notices
+/// only on the line after). Returns the line and column to report.
+fn plain_words(message: &mut String, text: &str, line: usize, column: usize) -> (usize, usize) {
+    let lines: Vec<&str> = text.lines().collect();
+    let at = |l: usize| lines.get(l.wrapping_sub(1)).copied().unwrap_or("");
+    if message.starts_with("found character that cannot start any token") {
+        if let Some(tab) = at(line).find('\t') {
+            *message = "a tab character: YAML indents with spaces only; replace the tab with spaces".into();
+            return (line, tab + 1);
+        }
+    }
+    if message.starts_with("could not find expected ':'") {
+        // The key is on the last line before this one that holds something.
+        let key_line = (1..line)
+            .rev()
+            .find(|&l| {
+                let t = at(l).trim();
+                !t.is_empty() && !t.starts_with('#')
+            })
+            .unwrap_or(line);
+        let words = at(key_line).trim();
+        *message = format!("`{words}` needs a ':' after its key (write `key: value`)");
+        let indent = at(key_line).len() - at(key_line).trim_start().len();
+        return (key_line, indent + 1);
+    }
+    (line, column)
+}
+
 /// Deepest nesting accepted; a robot description needs about five levels.
 const MAX_NESTING: usize = 64;
 
@@ -249,7 +278,7 @@ fn is_blank(text: &str) -> bool {
         .all(|l| l.is_empty() || l.starts_with('#') || l == "---" || l == "...")
 }
 
-fn parse_error(e: &serde_yaml::Error, source_name: &str) -> Error {
+fn parse_error(e: &serde_yaml::Error, text: &str, source_name: &str) -> Error {
     let mut message = e.to_string();
     let location = match e.location() {
         Some(loc) => {
@@ -257,7 +286,9 @@ fn parse_error(e: &serde_yaml::Error, source_name: &str) -> Error {
             if let Some(cut) = message.find(" at line ") {
                 message.truncate(cut);
             }
-            format!("{source_name}:{}:{}", loc.line(), loc.column())
+            let (line, column) = (loc.line(), loc.column());
+            let (line, column) = plain_words(&mut message, text, line, column);
+            format!("{source_name}:{line}:{column}")
         }
         None => source_name.to_string(),
     };
@@ -497,12 +528,11 @@ fn parse_task_space(names: &[String]) -> std::result::Result<TaskSpace, String> 
 /// Planar arms with three or more joints control x, y and the tool angle; with fewer, only
 /// the position; spatial arms control all six components.
 fn default_task_space(planar: bool, joints: usize) -> TaskSpace {
-    let comps: &[Component] = match (planar, joints >= 3) {
-        (true, true) => &[Component::X, Component::Y, Component::Rz],
-        (true, false) => &[Component::X, Component::Y],
-        (false, _) => &Component::ALL,
-    };
-    TaskSpace::new(comps).unwrap_or_else(TaskSpace::full)
+    if planar {
+        TaskSpace::planar(joints)
+    } else {
+        TaskSpace::full()
+    }
 }
 
 #[cfg(test)]

@@ -147,6 +147,22 @@ impl Robot {
             && self.moves_in_plane()
     }
 
+    /// The joints whose value in `q` (internal units) lies outside their limits, with the
+    /// value: index, value, limits.
+    pub fn outside_limits(&self, q: &[f64]) -> Vec<(usize, f64, (f64, f64))> {
+        self.joints
+            .iter()
+            .zip(q)
+            .enumerate()
+            .filter_map(|(i, (j, &v))| {
+                let (lo, hi) = j.limits?;
+                // A hair of rounding (a limit given in degrees) is not a violation.
+                let slack = 1e-9 * (hi - lo).abs().max(1.0);
+                (v < lo - slack || v > hi + slack).then_some((i, v, (lo, hi)))
+            })
+            .collect()
+    }
+
     /// Checks what the types cannot: a usable chain with finite, physical numbers.
     /// `source_name` names the description in messages.
     pub fn validate(&self, source_name: &str) -> Result<()> {
@@ -168,6 +184,24 @@ impl Robot {
                 "gravity {:?} is not finite",
                 self.gravity.as_slice()
             )));
+        }
+        if self.moves_in_plane() {
+            let off: Vec<&str> = self
+                .task_space
+                .components()
+                .iter()
+                .filter(|c| matches!(c, Component::Z | Component::Rx | Component::Ry))
+                .map(|c| c.name())
+                .collect();
+            if !off.is_empty() {
+                return Err(err(format!(
+                    "task_space {} asks for {}, which this arm cannot act in: all its joints move in the x-y \
+                     plane, so its Jacobian rows for z, rx and ry are zero in every configuration; it can act \
+                     in x, y and rz",
+                    self.task_space,
+                    off.join(", ")
+                )));
+            }
         }
         for (what, iso) in [("base", &self.base), ("tool", &self.tool)] {
             if !isometry_finite(iso) {

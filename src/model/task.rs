@@ -94,6 +94,17 @@ impl TaskSpace {
         }
     }
 
+    /// The task space of an arm that moves in the x-y plane: x, y and rz with three joints
+    /// or more, x and y with fewer.
+    pub fn planar(joints: usize) -> TaskSpace {
+        let comps: &[Component] = if joints >= 3 {
+            &[Component::X, Component::Y, Component::Rz]
+        } else {
+            &[Component::X, Component::Y]
+        };
+        TaskSpace::new(comps).unwrap_or_else(TaskSpace::full)
+    }
+
     /// Builds a task space from components in any order; `None` when empty or repeated.
     ///
     /// ```

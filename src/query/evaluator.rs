@@ -4,7 +4,7 @@ use super::answer::*;
 use super::tracker::SeedTracker;
 use super::{Joints, Measured, PoseGoal, Query};
 use crate::algo::capacity::{capacity, payload_capacity, Capacity};
-use crate::algo::ellipsoid::force_ellipsoid;
+use crate::algo::ellipsoid::force_ellipsoid_scaled;
 use crate::algo::fk::fk_unchecked;
 use crate::algo::ik::{self, IkWorkspace};
 use crate::algo::jacobian::tool_jacobian;
@@ -83,6 +83,33 @@ impl<'r> Evaluator<'r> {
             Some(t) => t.solve(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q),
             None => ik::solve(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q),
         }
+    }
+
+    /// [`Evaluator::solve_pose`] and then [`Evaluator::torques`] for a caller that checked
+    /// every length once (a sweep): the per-point path, with no check repeated.
+    pub(crate) fn pose_torques_unchecked(
+        &mut self,
+        goal: Option<&PoseGoal>,
+        q: &mut [f64],
+        wrench: &[f64],
+        frame: Frame,
+        load: Load,
+    ) -> Result<&DVector<f64>> {
+        if let Some(goal) = goal {
+            if self.iws.closed_form() {
+                ik::solve_unchecked(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q)?;
+            } else {
+                self.solve_pose(goal, q)?;
+            }
+        }
+        Ok(torques_unchecked(
+            self.robot,
+            &mut self.ws,
+            q,
+            wrench,
+            frame,
+            load,
+        ))
     }
 
     /// The configuration a query's joints stand for.
@@ -209,9 +236,13 @@ impl<'r> Evaluator<'r> {
                     payload: held,
                 })
             }
-            Query::Ellipsoid { joints, frame } => {
+            Query::Ellipsoid {
+                joints,
+                frame,
+                length,
+            } => {
                 let at = self.resolve(joints)?;
-                let ellipsoid = force_ellipsoid(robot, &mut self.ws, &at.q, *frame)?;
+                let ellipsoid = force_ellipsoid_scaled(robot, &mut self.ws, &at.q, *frame, *length)?;
                 Answer::Ellipsoid(EllipsoidAnswer { at, ellipsoid })
             }
         })

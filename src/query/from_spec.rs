@@ -175,6 +175,7 @@ impl<'a> Resolved<'a> {
             "ellipsoid" => Query::Ellipsoid {
                 joints: self.joints(robot)?,
                 frame: self.frame()?,
+                length: None,
             },
             "fk" => Query::Fk {
                 joints: self.joints(robot)?,

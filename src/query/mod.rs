@@ -231,6 +231,9 @@ pub enum Query {
         joints: Joints,
         /// The axes of its directions.
         frame: Frame,
+        /// A characteristic length (m) that turns moments into forces (`m / L`), so that a
+        /// 6-D ellipsoid compares like with like; `None` mixes N and N m unscaled.
+        length: Option<f64>,
     },
 }
 

@@ -66,16 +66,18 @@ impl SeedTracker {
         opts: &IkOptions,
         q: &mut [f64],
     ) -> Result<()> {
+        if iws.closed_form() {
+            // Nothing to carry: the closed form needs no seed.
+            return ik::solve(robot, ws, iws, target, opts, q);
+        }
         if self.opts.as_ref().is_some_and(|o| !same_settings(o, opts)) {
             self.opts = None;
         }
         let o = self.opts.get_or_insert_with(|| opts.clone());
         ik::solve(robot, ws, iws, target, o, q)?;
-        if !iws.closed_form() {
-            match &mut o.seed {
-                Some(seed) => seed.copy_from_slice(q),
-                None => o.seed = Some(q.to_vec()),
-            }
+        match &mut o.seed {
+            Some(seed) => seed.copy_from_slice(q),
+            None => o.seed = Some(q.to_vec()),
         }
         Ok(())
     }

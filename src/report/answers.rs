@@ -2,7 +2,7 @@
 //! kind of [`Answer`]. Field names are the command line's output contract.
 
 use super::table::{self, compact, fixed};
-use super::{json_number, Cell, Machine, Record, Report, Rows};
+use super::{json_number, number, Cell, Machine, Record, Report, Rows};
 use crate::algo::torques::{Gravity, Load};
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot};
@@ -12,8 +12,8 @@ use serde_json::{json, Value};
 /// Forces pointing further than this from straight up suggest contact or a model error.
 const SUSPICIOUS_ANGLE_DEG: f64 = 10.0;
 
-/// How a report shows its numbers.
-#[derive(Debug, Clone, Default)]
+/// How a report shows its numbers, and when it warns.
+#[derive(Debug, Clone)]
 pub struct Style {
     /// Decimals in tables (CSV and JSON always carry full precision).
     pub precision: usize,
@@ -21,6 +21,40 @@ pub struct Style {
     pub unit: AngleUnit,
     /// The pose as the caller wrote it, for the heading of an IK report.
     pub pose_text: Option<String>,
+    /// Condition number of the task Jacobian above which a wrench (or a weighing) comes
+    /// with a warning: a 1 % error in the torques can change the wrench by up to `cond` %.
+    pub max_cond: f64,
+}
+
+/// The default `max_cond`: the built-in arms' ordinary poses are far below it.
+pub const MAX_COND: f64 = 1000.0;
+
+impl Default for Style {
+    fn default() -> Style {
+        Style {
+            precision: 4,
+            unit: AngleUnit::Degrees,
+            pose_text: None,
+            max_cond: MAX_COND,
+        }
+    }
+}
+
+/// The warning for a wrench solved where J is ill-conditioned, if `cond` is above `max`.
+pub fn conditioning_warning(cond: f64, max: f64, what: &str) -> Option<String> {
+    (cond > max).then(|| {
+        let shown = if cond.is_finite() { format!("{cond:.3e}") } else { "infinite".into() };
+        let bound = if cond.is_finite() {
+            format!("a 1 % error in the torques can change F by up to {} %", compact(cond))
+        } else {
+            "the torques do not determine F here".into()
+        };
+        format!(
+            "the Jacobian is near-singular {what} (condition number {shown}, above {}): small torque errors give \
+             large wrench errors; {bound}",
+            number(max)
+        )
+    })
 }
 
 /// `(a, b, c)` with the table precision, for headings.
@@ -71,16 +105,22 @@ pub fn report(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> R
         (Query::Wrench { tau, frame, .. }, Answer::Wrench(a)) => {
             let mut record = Record::new();
             let t = wrench_rows(robot, a.solution.x.as_slice(), &mut record, p);
+            let cond = a.solution.condition;
+            record.push_unbounded("cond", cond);
             let text = format!(
-                "Wrench exerted by the tool of {} at q = {} ({} frame), from tau = {}\n\n{t}\n",
+                "Wrench exerted by the tool of {} at q = {} ({} frame), from tau = {}\n\n{t}\n\ncondition number of J: {}\n",
                 robot.name,
                 tuple(&a.at.shown, p),
                 frame,
-                tuple(tau, p)
+                tuple(tau, p),
+                compact(cond)
             );
-            record_report(record, text)
+            let mut r = record_report(record, text);
+            r.warnings
+                .extend(conditioning_warning(cond, style.max_cond, "here"));
+            r
         }
-        (Query::Mass { .. }, Answer::Mass(a)) => super::weighing::report(robot, a, p)?,
+        (Query::Mass { .. }, Answer::Mass(a)) => super::weighing::report(robot, a, style)?,
         (Query::Jacobian { frame, .. }, Answer::Jacobian(a)) => jacobian(robot, *frame, a, p),
         (Query::Fk { .. }, Answer::Fk(a)) => {
             let angle = |v: f64| style.unit.joint_to_user(crate::model::JointKind::Revolute, v);
@@ -118,8 +158,8 @@ pub fn report(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> R
             },
             Answer::Capacity(a),
         ) => super::solutions::capacity(robot, direction, *frame, *payload, a, p),
-        (Query::Ellipsoid { frame, .. }, Answer::Ellipsoid(a)) => {
-            super::solutions::ellipsoid(robot, *frame, a, p)
+        (Query::Ellipsoid { frame, length, .. }, Answer::Ellipsoid(a)) => {
+            super::solutions::ellipsoid(robot, *frame, *length, a, p)
         }
         _ => return Err(Error::input("the answer does not belong to the query")),
     })

@@ -68,6 +68,9 @@ pub fn json_number(v: f64) -> serde_json::Value {
 #[derive(Debug, Default, Clone)]
 pub struct Record {
     fields: Vec<(String, f64)>,
+    /// Fields that may be infinite (a condition number at a singularity): facts about the
+    /// configuration, not results; they render as `inf` in CSV and `null` in JSON.
+    unbounded: Vec<bool>,
 }
 
 impl Record {
@@ -76,9 +79,16 @@ impl Record {
         Record::default()
     }
 
-    /// Appends a field.
+    /// Appends a field; the record is refused if it is not finite.
     pub fn push(&mut self, name: impl Into<String>, value: f64) {
         self.fields.push((name.into(), value));
+        self.unbounded.push(false);
+    }
+
+    /// Appends a field that may be infinite (never NaN), such as a condition number.
+    pub fn push_unbounded(&mut self, name: impl Into<String>, value: f64) {
+        self.fields.push((name.into(), value));
+        self.unbounded.push(!value.is_nan());
     }
 
     /// The fields in order.
@@ -90,8 +100,9 @@ impl Record {
     pub fn first_non_finite(&self) -> Option<&str> {
         self.fields
             .iter()
-            .find(|(_, v)| !v.is_finite())
-            .map(|(n, _)| n.as_str())
+            .zip(&self.unbounded)
+            .find(|((_, v), unbounded)| !v.is_finite() && !**unbounded)
+            .map(|((n, _), _)| n.as_str())
     }
 
     fn render(&self, format: Format) -> String {

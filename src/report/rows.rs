@@ -34,6 +34,7 @@ impl From<Option<f64>> for Cell {
 }
 
 /// Writes a number in CSV: shortest round trip, `inf`/`-inf`, empty for NaN.
+#[inline(always)]
 fn csv_number(numbers: &mut ryu::Buffer, out: &mut impl Write, v: f64) -> io::Result<()> {
     if v.is_finite() {
         // Adding 0.0 turns -0.0 into 0.0, which scripts compare more happily.
@@ -46,6 +47,7 @@ fn csv_number(numbers: &mut ryu::Buffer, out: &mut impl Write, v: f64) -> io::Re
 }
 
 /// Writes a number in JSON: shortest round trip, `null` when not finite (JSON has no NaN).
+#[inline(always)]
 fn json_number(numbers: &mut ryu::Buffer, out: &mut impl Write, v: f64) -> io::Result<()> {
     if v.is_finite() {
         out.write_all(numbers.format_finite(v + 0.0).as_bytes())

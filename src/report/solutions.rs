@@ -3,7 +3,7 @@
 
 use super::answers::{percent, tuple, Style};
 use super::table::{self, compact, fixed};
-use super::{json_number, Cell, Machine, Record, Report, Rows};
+use super::{json_number, number, Cell, Machine, Record, Report, Rows};
 use crate::model::{Frame, Robot};
 use crate::query::{CapacityAnswer, EllipsoidAnswer, IkAnswer};
 use serde_json::{json, Map, Value};
@@ -159,7 +159,13 @@ pub(crate) fn capacity(
 }
 
 /// The ellipsoid's axes, manipulability and conditioning.
-pub(crate) fn ellipsoid(robot: &Robot, frame: Frame, a: &EllipsoidAnswer, p: usize) -> Report {
+pub(crate) fn ellipsoid(
+    robot: &Robot,
+    frame: Frame,
+    length: Option<f64>,
+    a: &EllipsoidAnswer,
+    p: usize,
+) -> Report {
     let e = &a.ellipsoid;
     let comps = robot.task_space.components();
     let axes: Vec<Value> = e
@@ -181,9 +187,15 @@ pub(crate) fn ellipsoid(robot: &Robot, frame: Frame, a: &EllipsoidAnswer, p: usi
         "manipulability": json_number(e.manipulability),
         "condition_number": json_number(e.condition),
         "singular": e.singular,
+        "length": length.map(json_number),
     });
+    // With a characteristic length the moment components are m / L.
+    let comp_name = |c: &crate::model::Component| match (length, c.is_linear()) {
+        (Some(_), false) => format!("{}_per_length", c.wrench_name()),
+        _ => c.wrench_name().to_string(),
+    };
     let mut names = vec!["axis".to_string()];
-    names.extend(comps.iter().map(|c| c.wrench_name().to_string()));
+    names.extend(comps.iter().map(comp_name));
     names.extend(["force_per_effort".to_string(), "sigma".to_string()]);
     let rows = e
         .axes
@@ -196,10 +208,14 @@ pub(crate) fn ellipsoid(robot: &Robot, frame: Frame, a: &EllipsoidAnswer, p: usi
             row
         })
         .collect();
-    let mut head: Vec<&str> = vec!["axis"];
-    head.extend(comps.iter().map(|c| c.wrench_name()));
-    head.push("wrench per unit effort");
-    head.push("sigma");
+    let mut head: Vec<String> = vec!["axis".into()];
+    head.extend(comps.iter().map(|c| match (length, c.is_linear()) {
+        (Some(_), false) => format!("{}/L", c.wrench_name()),
+        _ => c.wrench_name().to_string(),
+    }));
+    head.push("wrench per unit effort".into());
+    head.push("sigma".into());
+    let head: Vec<&str> = head.iter().map(String::as_str).collect();
     let mut t = table::new(&head, 1);
     for (k, x) in e.axes.iter().enumerate() {
         let mut row = vec![format!("{}", k + 1)];
@@ -208,9 +224,20 @@ pub(crate) fn ellipsoid(robot: &Robot, frame: Frame, a: &EllipsoidAnswer, p: usi
         row.push(compact(x.sigma));
         t.add_row(row);
     }
+    let mixed = comps.iter().any(|c| c.is_linear()) && comps.iter().any(|c| !c.is_linear());
+    let units = match (length, mixed) {
+        (Some(l), _) => format!(
+            ";\nmoments divided by L = {} m, so every component is in N",
+            number(l)
+        ),
+        (None, true) => {
+            ";\nforces in N and moments in N m, unscaled (a length L compares them at a lever arm L)".into()
+        }
+        (None, false) => String::new(),
+    };
     let text = format!(
         "Force ellipsoid of {} at q = {} ({frame} frame): the wrenches balanced by joint efforts of unit norm,\n\
-         F^T (J J^T) F <= 1; axes from the most force per unit effort to the least\n\n{t}\n\n\
+         F^T (J J^T) F <= 1; axes from the most force per unit effort to the least{units}\n\n{t}\n\n\
          manipulability sqrt(det(J J^T)): {}\ncondition number: {}{}\n",
         robot.name,
         tuple(&a.at.shown, p),

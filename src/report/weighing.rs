@@ -1,7 +1,7 @@
 //! The report of a weighing: one measurement as a flat record (the textbook's estimate), or
 //! several as a least-squares fit with its standard errors.
 
-use super::answers::{tuple, weighing_warnings, wrench_rows};
+use super::answers::{conditioning_warning, tuple, weighing_warnings, wrench_rows, Style};
 use super::table::{self, compact, fixed};
 use super::{json_number, Cell, Machine, Record, Report, Rows};
 use crate::algo::weighing::PerMeasurement;
@@ -11,19 +11,32 @@ use crate::query::MassAnswer;
 use serde_json::{Map, Value};
 
 /// The report of `a` on `robot` with `p` decimals in tables.
-pub(crate) fn report(robot: &Robot, a: &MassAnswer, p: usize) -> Result<Report> {
+pub(crate) fn report(robot: &Robot, a: &MassAnswer, style: &Style) -> Result<Report> {
+    let p = style.precision;
     let w = &a.weighing;
-    let warnings = weighing_warnings(w);
+    let mut warnings = weighing_warnings(w);
+    let several = w.measurements.len() > 1;
+    for (k, m) in w.measurements.iter().enumerate() {
+        let at = if several {
+            format!("at measurement {}", k + 1)
+        } else {
+            "here".to_string()
+        };
+        warnings.extend(conditioning_warning(m.wrench.condition, style.max_cond, &at));
+    }
     if a.at.len() == 1 && w.com.is_none() {
         let mut record = Record::new();
         record.push("mass", w.mass);
-        let t = wrench_rows(robot, w.measurements[0].wrench.x.as_slice(), &mut record, p);
+        let wrench = &w.measurements[0].wrench;
+        let t = wrench_rows(robot, wrench.x.as_slice(), &mut record, p);
+        record.push_unbounded("cond", wrench.condition);
         let table = format!(
-            "Object held by {} at q = {}, from tau = {}\nmass: {} kg\n\nWrench the tool exerts to hold it (world frame):\n\n{t}\n",
+            "Object held by {} at q = {}, from tau = {}\nmass: {} kg\n\nWrench the tool exerts to hold it (world frame):\n\n{t}\n\ncondition number of J: {}\n",
             robot.name,
             tuple(&a.at[0].shown, p),
             tuple(&a.tau[0], p),
-            fixed(w.mass, p)
+            fixed(w.mass, p),
+            compact(wrench.condition)
         );
         return Ok(Report {
             machine: Machine::Record(record),
@@ -61,8 +74,8 @@ fn json(robot: &Robot, a: &MassAnswer) -> Value {
     obj.insert("mass_std_error".into(), opt(w.mass_std_error));
     obj.insert("residual_std_error".into(), opt(w.residual_std_error));
     if let Some(c) = w.com {
-        for (name, v) in COM_NAMES.iter().zip(c.iter()) {
-            obj.insert((*name).into(), json_number(*v));
+        for (name, v) in COM_NAMES.iter().zip(c) {
+            obj.insert((*name).into(), opt(v));
         }
     }
     let list: Vec<Value> = w
@@ -74,6 +87,7 @@ fn json(robot: &Robot, a: &MassAnswer) -> Value {
                 o.insert(c.wrench_name().into(), json_number(*v));
             }
             o.insert("angle_off_gravity".into(), opt(angle(m)));
+            o.insert("cond".into(), json_number(m.wrench.condition));
             Value::Object(o)
         })
         .collect();
@@ -84,9 +98,18 @@ fn json(robot: &Robot, a: &MassAnswer) -> Value {
 fn csv(robot: &Robot, a: &MassAnswer) -> Rows {
     let w = &a.weighing;
     let comps = robot.task_space.components();
-    let mut names = vec!["measurement".to_string(), "mass".into(), "mass_std_error".into()];
+    // The fit's fields (as in the JSON) repeat on every row, then the measurement's own.
+    let mut names = vec![
+        "measurement".to_string(),
+        "mass".into(),
+        "mass_std_error".into(),
+        "residual_std_error".into(),
+    ];
+    if w.com.is_some() {
+        names.extend(COM_NAMES.iter().map(|n| n.to_string()));
+    }
     names.extend(comps.iter().map(|c| c.wrench_name().to_string()));
-    names.push("angle_off_gravity".into());
+    names.extend(["angle_off_gravity".to_string(), "cond".to_string()]);
     let rows = w
         .measurements
         .iter()
@@ -96,9 +119,14 @@ fn csv(robot: &Robot, a: &MassAnswer) -> Rows {
                 Cell::Text((k + 1).to_string()),
                 Cell::Number(w.mass),
                 w.mass_std_error.into(),
+                w.residual_std_error.into(),
             ];
+            if let Some(c) = w.com {
+                row.extend(c.iter().map(|v| Cell::from(*v)));
+            }
             row.extend(m.wrench.x.iter().map(|v| Cell::Number(*v)));
             row.push(angle(m).into());
+            row.push(Cell::Number(m.wrench.condition));
             row
         })
         .collect();
@@ -128,19 +156,28 @@ fn table(robot: &Robot, a: &MassAnswer, p: usize) -> String {
         .map_or("(no redundancy to estimate it)".to_string(), |s| {
             format!("+- {} kg (standard error)", fixed(s, p))
         });
-    let unit = if w.com.is_some() { "N and N m" } else { "N" };
     let rse = w.residual_std_error.map_or(String::new(), |s| {
         format!(
-            "\nresidual standard error of the fitted wrench components: {} {unit}",
+            "\nresidual standard error of the fitted joint efforts: {} N m or N",
             compact(s)
         )
     });
     let com = w.com.map_or(String::new(), |c| {
+        let shown: Vec<String> = c.iter().map(|v| v.map_or("-".into(), |v| fixed(v, p))).collect();
+        let unseen: Vec<&str> = COM_NAMES
+            .iter()
+            .zip(c)
+            .filter(|(_, v)| v.is_none())
+            .map(|(n, _)| *n)
+            .collect();
+        let note = if unseen.is_empty() {
+            String::new()
+        } else {
+            format!(" ({} not observable from this task space)", unseen.join(", "))
+        };
         format!(
-            "\ncentre of mass from the tool point (tool axes): [{}, {}, {}] m",
-            fixed(c.x, p),
-            fixed(c.y, p),
-            fixed(c.z, p)
+            "\ncentre of mass from the tool point (tool axes): [{}] m{note}",
+            shown.join(", ")
         )
     });
     format!(

@@ -50,7 +50,6 @@ use crate::query::AngleUnit;
 use crate::report::plot::Plot;
 use crate::report::table::fixed;
 use crate::report::RowFormat;
-use std::io;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// What varies along the sweep.
@@ -262,17 +261,51 @@ impl Sweep<'_> {
             && !crate::algo::ik::IkWorkspace::new(self.robot).closed_form()
     }
 
+    /// Checks every length against the robot, once, so that the points need not.
+    pub fn check(&self) -> Result<()> {
+        let robot = self.robot;
+        crate::algo::torques::check_wrench(robot, &self.wrench)?;
+        if let Some(d) = &self.capacity {
+            crate::algo::torques::check_wrench(robot, d)?;
+        }
+        match &self.swept {
+            Swept::Joint {
+                index,
+                shown,
+                internal,
+            } => {
+                crate::algo::torques::check_q(robot, shown)?;
+                crate::algo::torques::check_q(robot, internal)?;
+                if *index >= robot.dof() {
+                    return Err(crate::Error::input(format!(
+                        "{} has joints q1..q{}, not q{}",
+                        robot.name,
+                        robot.dof(),
+                        index + 1
+                    )));
+                }
+            }
+            Swept::Pose { ik, .. } => {
+                if let Some(seed) = &ik.seed {
+                    crate::algo::torques::check_q(robot, seed)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Runs the sweep: rows formatted with `format` (and every `plot_stride`-th point kept
     /// for a plot; 0 keeps none) are handed to `deliver` in order. Returns early when
     /// `stop` is raised or, with [`OnFailure::Stop`], at the first failure; an error from
-    /// `deliver` ends the run with that error.
+    /// `deliver` ends the run with that error. Lengths are checked first ([`Sweep::check`]).
     pub fn run(
         &self,
         format: &RowFormat,
         plot_stride: u64,
         stop: &AtomicBool,
-        mut deliver: impl FnMut(&mut Block) -> io::Result<()>,
-    ) -> io::Result<Summary> {
+        mut deliver: impl FnMut(&mut Block) -> Result<()>,
+    ) -> Result<Summary> {
+        self.check()?;
         let n = self.robot.dof();
         let plan = point::Plan::new(self, plot_stride);
         let count = self.range.count;

@@ -75,15 +75,13 @@ impl<'r> PointEvaluator<'r> {
             }
             (Swept::Pose { comp, template, .. }, Some(goal)) => {
                 goal.target = template.target(Some((*comp, v)));
-                self.eval
-                    .solve_pose(goal, &mut self.q)
-                    .map_err(|e| e.to_string())?;
             }
             (Swept::Pose { .. }, None) => return Err("no pose to solve".into()),
         }
+        // Lengths were checked once for the whole sweep (Sweep::check).
         let tau = self
             .eval
-            .torques(&self.q, &sweep.wrench, sweep.frame, sweep.load)
+            .pose_torques_unchecked(self.goal.as_ref(), &mut self.q, &sweep.wrench, sweep.frame, sweep.load)
             .map_err(|e| e.to_string())?;
         if !tau.iter().all(|t| t.is_finite()) {
             return Err("the joint torques are not finite here".into());
@@ -160,7 +158,8 @@ impl<'r> Chunk<'r> {
     pub(super) fn run(&mut self, plan: &Plan, format: &RowFormat, stop: &AtomicBool) {
         let sweep = plan.sweep;
         for i in self.start..self.end {
-            if stop.load(Ordering::Relaxed) {
+            // Every 16 points: a prompt stop whatever a point costs, at no measurable price.
+            if i % 16 == 0 && stop.load(Ordering::Relaxed) {
                 return;
             }
             match self.eval.point(plan, i, &mut self.tally) {

@@ -161,6 +161,18 @@ pub fn solve(
     q: &mut [f64],
 ) -> Result<()> {
     check_lengths(robot, opts, q)?;
+    solve_unchecked(robot, ws, iws, target, opts, q)
+}
+
+/// [`solve`] for callers that checked the lengths once (a sweep's points).
+pub(crate) fn solve_unchecked(
+    robot: &Robot,
+    ws: &mut Workspace,
+    iws: &mut IkWorkspace,
+    target: &Isometry3<f64>,
+    opts: &IkOptions,
+    q: &mut [f64],
+) -> Result<()> {
     if let Some(arm) = &iws.planar {
         arm.solve(target, opts.elbow, q)?;
         if let Some(i) = within_limits(robot, q) {
