@@ -214,7 +214,7 @@ fn weighing_from_a_csv_and_warning_on_contact() {
     assert_eq!(out.code, 0, "{}", out.stderr);
     assert!(
         out.stdout
-            .starts_with("measurement,mass,mass_std_error,fx,fy,angle_off_gravity\n"),
+            .starts_with("measurement,mass,mass_std_error,residual_std_error,fx,fy,angle_off_gravity,cond\n"),
         "{}",
         out.stdout
     );
