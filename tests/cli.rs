@@ -196,7 +196,16 @@ fn example_b_wrench_and_mass_in_every_format() {
     assert_eq!(out.stdout.lines().next(), Some("fx,fy,cond"));
     // Equal links at a right-angled elbow: J^T J has eigenvalues in the ratio phi^4, so the
     // condition number is phi^2 = (3 + sqrt 5) / 2.
-    let cond: f64 = out.stdout.lines().nth(1).unwrap().split(',').nth(2).unwrap().parse().unwrap();
+    let cond: f64 = out
+        .stdout
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(2)
+        .unwrap()
+        .parse()
+        .unwrap();
     assert!((cond - (3.0 + 5f64.sqrt()) / 2.0).abs() < 1e-12, "{cond}");
 }
 
@@ -374,7 +383,10 @@ fn singular_inversion_gives_the_condition_number() {
     assert!(!out.stdout.contains("NaN"), "{}", out.stdout);
     // The wrench is a number; the condition number at the singularity is infinite: null.
     let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
-    assert!(v["fx"].is_number() && v["fy"].is_number() && v["cond"].is_null(), "{v}");
+    assert!(
+        v["fx"].is_number() && v["fy"].is_number() && v["cond"].is_null(),
+        "{v}"
+    );
 }
 
 #[test]

@@ -80,7 +80,8 @@ fn record_report(record: Record, table: String) -> Report {
     }
 }
 
-/// The report of `answer`, the answer to `query` on `robot`.
+/// The report of `answer`, the answer to `query` on `robot`. Joint values outside the
+/// robot's limits come with a warning each.
 ///
 /// ```
 /// use statics::report::{report, Format, Style};
@@ -94,6 +95,43 @@ fn record_report(record: Record, table: String) -> Report {
 /// # Ok::<(), statics::Error>(())
 /// ```
 pub fn report(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> Result<Report> {
+    let mut r = report_answer(robot, query, answer, style)?;
+    let mut warnings = match answer {
+        Answer::Mass(m) => {
+            m.at.iter()
+                .flat_map(|c| limit_warnings(robot, &c.q, style.unit))
+                .collect()
+        }
+        Answer::Ik(_) => Vec::new(),
+        other => limit_warnings(robot, other.q(), style.unit),
+    };
+    warnings.append(&mut r.warnings);
+    r.warnings = warnings;
+    Ok(r)
+}
+
+/// One sentence per joint outside its limits, in the caller's unit.
+pub fn limit_warnings(robot: &Robot, q: &[f64], unit: AngleUnit) -> Vec<String> {
+    robot
+        .outside_limits(q)
+        .into_iter()
+        .map(|(i, v, (lo, hi))| {
+            let j = &robot.joints[i];
+            let shown = |x: f64| crate::sweep::tidy(unit.joint_to_user(j.kind, x));
+            let sym = unit.joint_symbol(j.kind);
+            format!(
+                "joint {} ({}) is at {} {sym}, outside its limits [{}, {}] {sym}",
+                i + 1,
+                j.name,
+                shown(v),
+                shown(lo),
+                shown(hi)
+            )
+        })
+        .collect()
+}
+
+fn report_answer(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> Result<Report> {
     let p = style.precision;
     Ok(match (query, answer) {
         (

@@ -81,7 +81,13 @@ impl<'r> PointEvaluator<'r> {
         // Lengths were checked once for the whole sweep (Sweep::check).
         let tau = self
             .eval
-            .pose_torques_unchecked(self.goal.as_ref(), &mut self.q, &sweep.wrench, sweep.frame, sweep.load)
+            .pose_torques_unchecked(
+                self.goal.as_ref(),
+                &mut self.q,
+                &sweep.wrench,
+                sweep.frame,
+                sweep.load,
+            )
             .map_err(|e| e.to_string())?;
         if !tau.iter().all(|t| t.is_finite()) {
             return Err("the joint torques are not finite here".into());

@@ -1,0 +1,432 @@
+//! Questions at the edges, where a calculator could be confidently wrong: ill-conditioned
+//! inversions, null directions, singular ellipsoids, joints outside their limits, task
+//! spaces an arm cannot act in, the uncertainty of a weighing. Expected values come from
+//! hand derivations, SVDs computed here, or a Monte Carlo with a fixed seed.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+use common::{json_line, run, run_line, Rng};
+use nalgebra::{DMatrix, Matrix2};
+use statics::algo::weighing::{weigh, Measurement};
+use statics::{builtin, joint_torques, ComFit, Frame, Inversion, Load, Workspace};
+
+/// The vertical 2R arm's Jacobian by hand (l1 = l2 = 0.8 m).
+fn jacobian_2r(q1: f64, q2: f64) -> Matrix2<f64> {
+    let (l1, l2) = (0.8, 0.8);
+    let (s1, c1, s12, c12) = (q1.sin(), q1.cos(), (q1 + q2).sin(), (q1 + q2).cos());
+    Matrix2::new(-l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12)
+}
+
+fn cond_2x2(j: Matrix2<f64>) -> f64 {
+    let s = j.svd(false, false).singular_values;
+    s.max() / s.min()
+}
+
+/// Item 1: near a singularity the wrench comes with its condition number and a warning that
+/// says what it means; --strict refuses; an ordinary pose is quiet.
+#[test]
+fn ill_conditioned_wrench_warns_and_strict_refuses() {
+    let out = run_line("wrench --robot vertical-2r --q 0,0.001 --tau 100,50 --format json");
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    let want = cond_2x2(jacobian_2r(0.0, 0.001f64.to_radians()));
+    let got = v["cond"].as_f64().unwrap();
+    assert!((got / want - 1.0).abs() < 1e-6, "cond {got} vs {want}");
+    assert!(want > 1e5, "the pose is ill-conditioned: {want}");
+    assert!(
+        out.stderr.contains("near-singular")
+            && out
+                .stderr
+                .contains("a 1 % error in the torques can change F by up to"),
+        "{}",
+        out.stderr
+    );
+    let strict = run_line("wrench --robot vertical-2r --q 0,0.001 --tau 100,50 --strict");
+    assert_eq!(strict.code, 1);
+    assert!(
+        strict
+            .stderr
+            .starts_with("error: --strict: the Jacobian is near-singular"),
+        "{}",
+        strict.stderr
+    );
+    let quiet = run_line("wrench --robot vertical-2r --q 60,-90 --tau 616,204");
+    assert_eq!((quiet.code, quiet.stderr.as_str()), (0, ""));
+    // A looser threshold silences it; estimate-mass reports and warns the same way.
+    let loose = run_line("wrench --robot vertical-2r --q 0,0.001 --tau 100,50 --max-cond 1e9");
+    assert_eq!((loose.code, loose.stderr.as_str()), (0, ""));
+    let mass = run_line("estimate-mass --robot vertical-2r --q 0,0.001 --tau 100,50 --format json");
+    assert!(mass.stderr.contains("near-singular"), "{}", mass.stderr);
+}
+
+/// Item 2: a direction in the null space of J^T is unbounded, not a huge number from
+/// round-off; a direction the joints feel gives the hand-derived capacity.
+#[test]
+fn null_directions_are_unbounded() {
+    let out = run_line("capacity --robot planar-pr --q 0.4,0 --direction fx=1");
+    assert_eq!(out.code, 1, "{}", out.stdout);
+    assert!(out.stderr.contains("unbounded"), "{}", out.stderr);
+    // A stretched 2R arm pushing along itself: no joint resists; across it, joint 1 (lever
+    // 1.6 m) or joint 2 (lever 0.8 m) reaches its limit first.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("arm.yaml");
+    std::fs::write(
+        &path,
+        "name: arm\nconvention: planar\ngravity: [0, 0, -9.81]\njoints:\n  - {type: revolute, a: 0.8, tau_max: 100}\n  - {type: revolute, a: 0.8, tau_max: 30}\n",
+    )
+    .unwrap();
+    let arm = path.to_str().unwrap();
+    let along = run(&["capacity", "--robot", arm, "--q", "0,0", "--direction", "fx=1"]);
+    assert_eq!(along.code, 1);
+    assert!(along.stderr.contains("unbounded"), "{}", along.stderr);
+    let v = common::json(&[
+        "capacity",
+        "--robot",
+        arm,
+        "--q",
+        "0,0",
+        "--direction",
+        "fy=1",
+        "--format",
+        "json",
+    ]);
+    // tau1 = 1.6 F <= 100 -> 62.5 N; tau2 = 0.8 F <= 30 -> 37.5 N.
+    assert!((v["capacity"].as_f64().unwrap() - 37.5).abs() < 1e-9, "{v}");
+    assert_eq!(v["limiting_joint"].as_f64(), Some(2.0));
+}
+
+/// Item 3: the ellipsoid comes from an SVD of J and agrees with `jacobian` and `wrench` on
+/// singularity; its singular values match an SVD computed here.
+#[test]
+fn ellipsoid_jacobian_and_wrench_agree_on_singularity() {
+    let e = json_line("ellipsoid --robot vertical-2r --q -45,0 --format json");
+    assert_eq!(e["singular"], true, "{e}");
+    assert!(e["condition_number"].is_null(), "{e}");
+    let j = json_line("jacobian --robot vertical-2r --q -45,0 --format json");
+    assert!(j["condition_number"].is_null(), "{j}");
+    let w = run_line("wrench --robot vertical-2r --q -45,0 --tau 1,1");
+    assert_eq!(w.code, 1);
+    assert!(w.stderr.contains("singular"), "{}", w.stderr);
+    // A generic pose: sigma from the hand-built Jacobian's SVD.
+    let e = json_line("ellipsoid --robot vertical-2r --q 30,-70 --format json");
+    let s = jacobian_2r(30f64.to_radians(), (-70f64).to_radians())
+        .svd(false, false)
+        .singular_values;
+    let mut want = [s[0], s[1]];
+    want.sort_by(f64::total_cmp);
+    for (axis, w) in e["axes"].as_array().unwrap().iter().zip(want) {
+        let got = axis["sigma"].as_f64().unwrap();
+        assert!((got - w).abs() < 1e-12, "{got} vs {w}");
+    }
+}
+
+/// Item 3: with a characteristic length the 6-D ellipsoid is that of (f, m / L): the SVD
+/// of J with its angular rows times L, computed here from `jacobian`'s own matrix.
+#[test]
+fn scaled_ellipsoid_uses_the_characteristic_length() {
+    let q = "10,40,-100,20,30,40";
+    let j = json_line(&format!("jacobian --robot puma560 --q {q} --format json"));
+    let rows: Vec<Vec<f64>> = j["jacobian"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            r.as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect()
+        })
+        .collect();
+    let length = 0.25;
+    let mut m = DMatrix::zeros(6, 6);
+    for (r, row) in rows.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            m[(r, c)] = if r >= 3 { v * length } else { *v };
+        }
+    }
+    let mut want: Vec<f64> = m.svd(false, false).singular_values.iter().copied().collect();
+    want.sort_by(f64::total_cmp);
+    let e = json_line(&format!(
+        "ellipsoid --robot puma560 --q {q} --length {length} --format json"
+    ));
+    assert_eq!(e["length"].as_f64(), Some(length));
+    for (axis, w) in e["axes"].as_array().unwrap().iter().zip(&want) {
+        let got = axis["sigma"].as_f64().unwrap();
+        assert!((got - w).abs() < 1e-9 * w.max(1.0), "{got} vs {w}");
+    }
+    let plain = run_line(&format!("ellipsoid --robot puma560 --q {q}"));
+    assert!(
+        plain.stdout.contains("forces in N and moments in N m, unscaled"),
+        "{}",
+        plain.stdout
+    );
+}
+
+/// Item 4: joint values outside the limits are named with their limits; --strict refuses.
+#[test]
+fn joints_outside_their_limits_are_named() {
+    let out = run_line("torques --robot puma560 --q 0,400,0,0,0,0");
+    assert_eq!(out.code, 0);
+    assert!(
+        out.stderr
+            .contains("warning: joint 2 (j2) is at 400 deg, outside its limits [-45, 225] deg"),
+        "{}",
+        out.stderr
+    );
+    let strict = run_line("torques --robot puma560 --q 0,400,0,0,0,0 --strict");
+    assert_eq!(strict.code, 1);
+    assert!(
+        strict
+            .stderr
+            .starts_with("error: --strict: joint 2 (j2) is at 400 deg"),
+        "{}",
+        strict.stderr
+    );
+    // A quill with limits [0, 0.2] m given 50 (millimetres meant as metres).
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scara.yaml");
+    std::fs::write(
+        &path,
+        "name: scara\nconvention: dh\njoints:\n  - {type: revolute, a: 0.35, limits: [-130, 130]}\n  - {type: revolute, a: 0.3, alpha: 180, limits: [-145, 145]}\n  - {name: quill, type: prismatic, limits: [0, 0.2]}\n  - {type: revolute, limits: [-360, 360]}\n",
+    )
+    .unwrap();
+    let out = run(&["fk", "--robot", path.to_str().unwrap(), "--q", "0,0,50,0"]);
+    assert!(
+        out.stderr
+            .contains("joint 3 (quill) is at 50 m, outside its limits [0, 0.2] m"),
+        "{}",
+        out.stderr
+    );
+    let inside = run_line("torques --robot puma560 --q 0,45,-90,0,30,0");
+    assert_eq!(inside.stderr, "");
+}
+
+/// Item 6: a planar arm cannot act in z: such a task space is refused at load time.
+#[test]
+fn a_task_space_the_arm_cannot_act_in_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("flat.yaml");
+    std::fs::write(
+        &path,
+        "name: flat\nconvention: planar\ntask_space: [x, y, z]\njoints:\n  - {type: revolute, a: 0.5}\n  - {type: revolute, a: 0.5}\n  - {type: revolute, a: 0.1}\n",
+    )
+    .unwrap();
+    let out = run(&["check", "--robot", path.to_str().unwrap()]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr.contains("asks for z, which this arm cannot act in")
+            && out.stderr.contains("it can act in x, y and rz"),
+        "{}",
+        out.stderr
+    );
+}
+
+/// Item 8: several measurements are fitted where the noise is, in joint space, and the
+/// standard error means what it says: over many noisy weighings with independent torque
+/// errors, the true mass lies within one standard error about 68 % of the time.
+#[test]
+fn weighing_standard_errors_are_calibrated() {
+    for name in ["vertical-2r", "puma560", "ur5"] {
+        let robot = builtin::load(name).unwrap();
+        let mut ws = Workspace::new(&robot);
+        let mut rng = Rng(0x5eed_0000 + name.len() as u64);
+        let (mass, sigma, trials, poses) = (5.0, 0.3, 400, 6);
+        let (mut inside, mut rse_sum) = (0, 0.0);
+        for _ in 0..trials {
+            let ms: Vec<Measurement> = (0..poses)
+                .map(|_| {
+                    let q = rng.q(&robot);
+                    let zero = vec![0.0; robot.task_space.len()];
+                    let tau =
+                        joint_torques(&robot, &mut ws, &q, &zero, Frame::World, Load::with_payload(mass))
+                            .unwrap()
+                            .clone();
+                    // Gaussian noise by Box-Muller.
+                    let noisy = tau
+                        .iter()
+                        .map(|t| {
+                            let (u1, u2) = (rng.next().max(1e-300), rng.next());
+                            t + sigma * (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+                        })
+                        .collect();
+                    Measurement { q, tau: noisy }
+                })
+                .collect();
+            let w = weigh(&robot, &mut ws, &ms, ComFit::AtTool, Inversion::Exact).unwrap();
+            let se = w.mass_std_error.unwrap();
+            if (w.mass - mass).abs() <= se {
+                inside += 1;
+            }
+            rse_sum += w.residual_std_error.unwrap();
+        }
+        // The residual standard error estimates the noise (N m) it came from.
+        let rse = rse_sum / f64::from(trials);
+        assert!(
+            (rse / sigma - 1.0).abs() < 0.1,
+            "{name}: mean residual {rse} vs noise {sigma}"
+        );
+        let share = f64::from(inside) / f64::from(trials);
+        assert!(
+            (0.60..=0.76).contains(&share),
+            "{name}: {share} of weighings within one standard error"
+        );
+    }
+}
+
+/// Item 9: a planar arm's weighing fits the centre of mass in its plane from the moment
+/// about z, and says it cannot see the offset along z.
+#[test]
+fn planar_arms_fit_the_in_plane_centre_of_mass() {
+    let robot = statics::load::yaml::parse(
+        "name: v3r\nconvention: planar\ngravity: [0, -9.81, 0]\njoints:\n  - {type: revolute, a: 0.5, mass: 3, com: [-0.25, 0, 0]}\n  - {type: revolute, a: 0.4, mass: 2, com: [-0.2, 0, 0]}\n  - {type: revolute, a: 0.1, mass: 0.5, com: [-0.05, 0, 0]}\n",
+        "v3r",
+    )
+    .unwrap();
+    let mut ws = Workspace::new(&robot);
+    let (m, r) = (2.0, [0.05, -0.03, 0.02]);
+    let g = robot.gravity;
+    let ms: Vec<Measurement> = [
+        [10.0, 20.0, -40.0],
+        [40.0, -30.0, 60.0],
+        [-20.0, 70.0, 10.0],
+        [5.0, 5.0, 95.0],
+    ]
+    .iter()
+    .map(|deg| {
+        let q: Vec<f64> = deg.iter().map(|d: &f64| d.to_radians()).collect();
+        // The wrench the tool exerts to hold the object, by hand: it supports the weight,
+        // -m g, and the weight's moment about the tool point, (R r) x (-m g) along z.
+        let phi: f64 = q.iter().sum();
+        let (c, s) = (phi.cos(), phi.sin());
+        let rw = [c * r[0] - s * r[1], s * r[0] + c * r[1]];
+        let mz = -(rw[0] * (m * g.y) - rw[1] * (m * g.x));
+        let f = [-m * g.x, -m * g.y, mz];
+        let tau = joint_torques(&robot, &mut ws, &q, &f, Frame::World, Load::gravity())
+            .unwrap()
+            .clone();
+        Measurement {
+            q,
+            tau: tau.as_slice().to_vec(),
+        }
+    })
+    .collect();
+    let w = weigh(&robot, &mut ws, &ms, ComFit::Estimate, Inversion::Exact).unwrap();
+    assert!((w.mass - m).abs() < 1e-9, "{}", w.mass);
+    let com = w.com.unwrap();
+    assert!(
+        (com[0].unwrap() - r[0]).abs() < 1e-9 && (com[1].unwrap() - r[1]).abs() < 1e-9,
+        "{com:?}"
+    );
+    assert_eq!(com[2], None, "a planar arm cannot see the offset along z");
+}
+
+/// Item 10: with several measurements CSV carries the fit's fields as JSON does.
+#[test]
+fn several_measurements_carry_the_same_fields_in_csv_and_json() {
+    let args = "estimate-mass --robot vertical-2r --q 60,-90 --tau 615.9,203.9 --q 20,45 --tau 874.1,99.3 --q -30,100 --tau 794.0,80.8";
+    let json = json_line(&format!("{args} --format json"));
+    let csv = run_line(&format!("{args} --format csv")).stdout;
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    for field in ["mass", "mass_std_error", "residual_std_error"] {
+        assert!(
+            json[field].is_number() && header.contains(&field),
+            "{field}: {header:?} {json}"
+        );
+    }
+    for field in ["fx", "fy", "angle_off_gravity", "cond"] {
+        assert!(
+            json["measurements"][0][field].is_number() && header.contains(&field),
+            "{field}"
+        );
+    }
+}
+
+/// Item 11: batch torques carry util columns and stop under --strict at a row over a limit;
+/// a ';'-separated file gets a message that says what was seen and how to read it.
+#[test]
+fn batch_torques_know_their_limits_and_delimiters() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("log.csv");
+    std::fs::write(&path, "t,q1,q2\n1,0.4,30\n2,0.4,30\n").unwrap();
+    let p = path.to_str().unwrap();
+    let ok = run(&["torques", "--robot", "planar-pr", "--input", p]);
+    assert_eq!(ok.code, 0, "{}", ok.stderr);
+    assert!(
+        ok.stdout
+            .starts_with("t,q1,q2,tau1,tau2,g1,g2,util1,util2,error\n"),
+        "{}",
+        ok.stdout
+    );
+    let over = run(&[
+        "torques",
+        "--robot",
+        "planar-pr",
+        "--input",
+        p,
+        "--payload",
+        "200",
+    ]);
+    assert_eq!(over.code, 0);
+    assert!(
+        over.stderr
+            .contains("2 of 2 rows need more than a joint's tau_max"),
+        "{}",
+        over.stderr
+    );
+    let strict = run(&[
+        "torques",
+        "--robot",
+        "planar-pr",
+        "--input",
+        p,
+        "--payload",
+        "200",
+        "--strict",
+    ]);
+    assert_eq!(strict.code, 1);
+    assert!(
+        strict.stderr.contains("--strict: ") && strict.stderr.contains("log.csv:2: joint"),
+        "{}",
+        strict.stderr
+    );
+    std::fs::write(&path, "q1;q2\n0.4;30\n").unwrap();
+    let semi = run(&["torques", "--robot", "planar-pr", "--input", p]);
+    assert_eq!(semi.code, 1);
+    assert!(
+        semi.stderr.contains("one column named `q1;q2`") && semi.stderr.contains("--delimiter"),
+        "{}",
+        semi.stderr
+    );
+    let read = run(&[
+        "torques",
+        "--robot",
+        "planar-pr",
+        "--input",
+        p,
+        "--delimiter",
+        ";",
+    ]);
+    assert_eq!(read.code, 0, "{}", read.stderr);
+}
+
+/// Item 12: a key without its colon is reported on its own line, in plain words.
+#[test]
+fn a_missing_colon_is_reported_on_its_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("r.yaml");
+    std::fs::write(
+        &path,
+        "name: x\nconvention planar\njoints:\n  - {type: revolute, a: 1}\n",
+    )
+    .unwrap();
+    let out = run(&["check", "--robot", path.to_str().unwrap()]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr
+            .contains("r.yaml:2:1: `convention planar` needs a ':' after its key"),
+        "{}",
+        out.stderr
+    );
+}
