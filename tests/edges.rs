@@ -27,10 +27,10 @@ fn cond_2x2(j: Matrix2<f64>) -> f64 {
 /// says what it means; --strict refuses; an ordinary pose is quiet.
 #[test]
 fn ill_conditioned_wrench_warns_and_strict_refuses() {
-    let out = run_line("wrench --robot vertical-2r --q 0,0.001 --tau 100,50 --format json");
+    let out = run_line("wrench --robot vertical-2r --q 30,0.001 --tau 100,50 --format json");
     assert_eq!(out.code, 0, "{}", out.stderr);
     let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
-    let want = cond_2x2(jacobian_2r(0.0, 0.001f64.to_radians()));
+    let want = cond_2x2(jacobian_2r(30f64.to_radians(), 0.001f64.to_radians()));
     let got = v["cond"].as_f64().unwrap();
     assert!((got / want - 1.0).abs() < 1e-6, "cond {got} vs {want}");
     assert!(want > 1e5, "the pose is ill-conditioned: {want}");
@@ -42,7 +42,7 @@ fn ill_conditioned_wrench_warns_and_strict_refuses() {
         "{}",
         out.stderr
     );
-    let strict = run_line("wrench --robot vertical-2r --q 0,0.001 --tau 100,50 --strict");
+    let strict = run_line("wrench --robot vertical-2r --q 30,0.001 --tau 100,50 --strict");
     assert_eq!(strict.code, 1);
     assert!(
         strict
@@ -54,9 +54,9 @@ fn ill_conditioned_wrench_warns_and_strict_refuses() {
     let quiet = run_line("wrench --robot vertical-2r --q 60,-90 --tau 616,204");
     assert_eq!((quiet.code, quiet.stderr.as_str()), (0, ""));
     // A looser threshold silences it; estimate-mass reports and warns the same way.
-    let loose = run_line("wrench --robot vertical-2r --q 0,0.001 --tau 100,50 --max-cond 1e9");
+    let loose = run_line("wrench --robot vertical-2r --q 30,0.001 --tau 100,50 --max-cond 1e9");
     assert_eq!((loose.code, loose.stderr.as_str()), (0, ""));
-    let mass = run_line("estimate-mass --robot vertical-2r --q 0,0.001 --tau 100,50 --format json");
+    let mass = run_line("estimate-mass --robot vertical-2r --q 30,0.001 --tau 100,50 --format json");
     assert!(mass.stderr.contains("near-singular"), "{}", mass.stderr);
 }
 
@@ -426,6 +426,68 @@ fn a_missing_colon_is_reported_on_its_line() {
     assert!(
         out.stderr
             .contains("r.yaml:2:1: `convention planar` needs a ':' after its key"),
+        "{}",
+        out.stderr
+    );
+}
+
+/// Item 5: units may be written on joint and pose values; degrees that look like radians,
+/// on the command line or in a DH table, draw a hint.
+#[test]
+fn units_can_be_written_and_radians_are_noticed() {
+    // Example A with its angles in radians, its pose in millimetres: the same torques.
+    let deg =
+        json_line("torques --robot planar-3r --q 61.9974,-105.0701,-46.9273 --force fy=-10 --format json");
+    let q_rad: Vec<String> = [61.9974f64, -105.0701, -46.9273]
+        .iter()
+        .map(|d| format!("{}rad", d.to_radians()))
+        .collect();
+    let rad = json_line(&format!(
+        "torques --robot planar-3r --q {} --force fy=-10 --format json",
+        q_rad.join(",")
+    ));
+    for k in ["tau1", "tau2", "tau3"] {
+        assert!(
+            (deg[k].as_f64().unwrap() - rad[k].as_f64().unwrap()).abs() < 1e-12,
+            "{k}"
+        );
+    }
+    let mm =
+        json_line("torques --robot planar-3r --pose x=600mm,y=0mm,phi=-90deg --force fy=-10 --format json");
+    assert!((mm["tau1"].as_f64().unwrap() + 6.0).abs() < 1e-9, "{mm}");
+    let pr = json_line("torques --robot planar-pr --q 400mm,30deg --format json");
+    assert_eq!((pr["q1"].as_f64(), pr["q2"].as_f64()), (Some(0.4), Some(30.0)));
+    let wrong = run_line("torques --robot planar-pr --q 400deg,30");
+    assert_eq!(wrong.code, 1);
+    assert!(
+        wrong
+            .stderr
+            .contains("has the unit of a revolute joint, but joint 1 (lift) is prismatic"),
+        "{}",
+        wrong.stderr
+    );
+    let hint = run_line("torques --robot planar-3r --q 1.08,-1.83,-0.82");
+    assert!(
+        hint.stderr
+            .starts_with("hint: the joint values 1.08,-1.83,-0.82 are read as degrees"),
+        "{}",
+        hint.stderr
+    );
+    for quiet in [
+        "torques --robot planar-3r --q 10,20,30",
+        "torques --robot planar-3r --q 1.08rad,-1.83rad,-0.82rad",
+        "torques --robot planar-3r --q 1.08,-1.83,-0.82 --rad",
+    ] {
+        assert_eq!(run_line(quiet).stderr, "", "{quiet}");
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("dh.yaml");
+    std::fs::write(&path, "name: dh\nconvention: dh\njoints:\n  - {type: revolute, d: 0.3, alpha: 1.5708}\n  - {type: revolute, a: 0.4}\n").unwrap();
+    let out = run(&["check", "--robot", path.to_str().unwrap()]);
+    assert!(
+        out.stderr
+            .contains("joints[0] (j1): alpha 1.5708 looks like radians (1 pi/2)")
+            && out.stderr.contains("write 90"),
         "{}",
         out.stderr
     );

@@ -63,6 +63,17 @@ pub struct JointArgs {
     pub delimiter: u8,
 }
 
+/// A hint on stderr when degrees given without units look like radians.
+pub fn radian_hint(robot: &Robot, text: &str, values: &[f64], rad: bool) {
+    let suffixed = text.contains(|c: char| c.is_ascii_alphabetic() && c != 'e' && c != 'E');
+    if !rad && !suffixed && values::looks_like_radians(robot, values) {
+        eprintln!(
+            "hint: the joint values {text} are read as degrees but look like radians (all within +-pi and \
+             fractional): add --rad, or write the unit (e.g. 1.08rad)"
+        );
+    }
+}
+
 /// One ASCII character, or `tab`.
 pub fn delimiter(text: &str) -> std::result::Result<u8, String> {
     match text {
@@ -172,6 +183,7 @@ impl JointArgs {
         let rad = self.ik.rad;
         if let Some(text) = &self.q {
             let (user, internal) = values::joint_values("--q", robot, text, super::unit(rad))?;
+            radian_hint(robot, text, &user, rad);
             return Ok(Joints::Values {
                 internal,
                 shown: user,

@@ -95,13 +95,37 @@ pub struct PoseTemplate {
 impl PoseTemplate {
     /// Parses `--pose` for `robot`. Every task component must be given, except `swept`,
     /// which the sweep supplies; angles are in `unit`.
+    /// A value may carry its unit: `x=600mm`, `phi=-1.5708rad`.
     pub fn parse(
         robot: &Robot,
         text: Option<&str>,
         swept: Option<PoseComp>,
         unit: AngleUnit,
     ) -> Result<PoseTemplate> {
-        PoseTemplate::from_pairs(robot, &values::named("--pose", text.unwrap_or(""))?, swept, unit)
+        let mut pairs = Vec::new();
+        for (name, value, suffix) in values::named_quantities("--pose", text.unwrap_or(""))? {
+            let length = matches!(name.as_str(), "x" | "y" | "z");
+            let v = match suffix {
+                None => value,
+                Some(s) if s.is_angle() != length => {
+                    let internal = s.to_internal(value);
+                    if length {
+                        internal
+                    } else {
+                        unit.joint_to_user(crate::model::JointKind::Revolute, internal)
+                    }
+                }
+                Some(_) => {
+                    return Err(Error::input(format!(
+                        "--pose: '{name}' is {}, so it takes {}",
+                        if length { "a position" } else { "an angle" },
+                        if length { "m or mm" } else { "deg or rad" }
+                    )))
+                }
+            };
+            pairs.push((name, v));
+        }
+        PoseTemplate::from_pairs(robot, &pairs, swept, unit)
     }
 
     /// A pose from `name = value` pairs (`x`, `phi`, `roll`, ...), checked like [`Self::parse`].

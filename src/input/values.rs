@@ -1,7 +1,7 @@
 //! Parsers for command-line values (`--q`, `--tau`, `--force`) and their checks against a
 //! robot, producing internal units. No maths here.
 
-use crate::model::Robot;
+use crate::model::{JointKind, Robot};
 use crate::query::AngleUnit;
 use crate::{Error, Result};
 
@@ -63,6 +63,26 @@ pub fn named(flag: &str, text: &str) -> Result<Vec<(String, f64)>> {
     Ok(out)
 }
 
+/// `name=value` pairs whose values may carry a unit (`x=600mm,phi=-90deg`), checked like
+/// [`named`].
+pub fn named_quantities(flag: &str, text: &str) -> Result<Vec<(String, f64, Option<Suffix>)>> {
+    let mut out: Vec<(String, f64, Option<Suffix>)> = Vec::new();
+    for item in text.split(',').map(str::trim).filter(|i| !i.is_empty()) {
+        let Some((name, value)) = item.split_once('=') else {
+            return Err(Error::input(format!(
+                "{flag}: '{item}' needs a value: write it as name=value, e.g. x=0.6"
+            )));
+        };
+        let name = name.trim().to_ascii_lowercase();
+        let (v, suffix) = quantity(flag, &format!("'{name}'"), value)?;
+        if out.iter().any(|(n, _, _)| *n == name) {
+            return Err(Error::input(format!("{flag}: '{name}' is given twice")));
+        }
+        out.push((name, v, suffix));
+    }
+    Ok(out)
+}
+
 /// Checks that `values` has one entry per joint of `robot`; `what` names the quantity.
 pub fn per_joint(flag: &str, robot: &Robot, values: &[f64], what: &str) -> Result<()> {
     if values.len() != robot.dof() {
@@ -78,12 +98,123 @@ pub fn per_joint(flag: &str, robot: &Robot, values: &[f64], what: &str) -> Resul
     Ok(())
 }
 
-/// Joint values given with `flag`, checked against `robot`: as written and in internal units.
+/// A unit written after a number: `61.9974deg`, `1.08rad`, `400mm`, `0.4m`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Suffix {
+    /// Degrees.
+    Deg,
+    /// Radians.
+    Rad,
+    /// Metres.
+    M,
+    /// Millimetres.
+    Mm,
+}
+
+impl Suffix {
+    /// True for an angle's units.
+    pub fn is_angle(self) -> bool {
+        matches!(self, Suffix::Deg | Suffix::Rad)
+    }
+
+    /// The value in internal units (rad, m).
+    pub fn to_internal(self, v: f64) -> f64 {
+        match self {
+            Suffix::Deg => v.to_radians(),
+            Suffix::Rad | Suffix::M => v,
+            Suffix::Mm => v / 1000.0,
+        }
+    }
+}
+
+/// A number with an optional unit suffix.
+pub fn quantity(flag: &str, what: &str, item: &str) -> Result<(f64, Option<Suffix>)> {
+    let t = item.trim();
+    for (text, suffix) in [
+        ("deg", Suffix::Deg),
+        ("rad", Suffix::Rad),
+        ("mm", Suffix::Mm),
+        ("m", Suffix::M),
+    ] {
+        if let Some(num) = t.strip_suffix(text) {
+            // "1e-3m" and "5m" have a number before the unit; "deg" alone does not.
+            if num.trim().parse::<f64>().is_ok() {
+                return Ok((number(flag, what, num)?, Some(suffix)));
+            }
+        }
+    }
+    Ok((number(flag, what, t)?, None))
+}
+
+/// Joint values given with `flag`, checked against `robot`: as the reports show them (in
+/// `unit`) and in internal units. A value may carry its unit (`1.08rad`, `400mm`); one
+/// that does not is in `unit` (degrees or radians for revolute joints, metres otherwise).
 pub fn joint_values(flag: &str, robot: &Robot, text: &str, unit: AngleUnit) -> Result<(Vec<f64>, Vec<f64>)> {
-    let user = numbers(flag, text)?;
-    per_joint(flag, robot, &user, "joint values")?;
-    let internal = unit.to_internal(robot, &user);
+    if text.trim().is_empty() {
+        return Err(Error::input(format!("{flag}: no values given")));
+    }
+    let items: Vec<(f64, Option<Suffix>)> = text
+        .split(',')
+        .enumerate()
+        .map(|(i, item)| quantity(flag, &format!("value {}", i + 1), item))
+        .collect::<Result<_>>()?;
+    let plain: Vec<f64> = items.iter().map(|(v, _)| *v).collect();
+    per_joint(flag, robot, &plain, "joint values")?;
+    let mut user = Vec::with_capacity(items.len());
+    let mut internal = Vec::with_capacity(items.len());
+    for (k, ((v, suffix), joint)) in items.iter().zip(&robot.joints).enumerate() {
+        let q = match suffix {
+            None => unit.joint_to_internal(joint.kind, *v),
+            Some(s) if s.is_angle() == (joint.kind == JointKind::Revolute) => s.to_internal(*v),
+            Some(_) => {
+                return Err(Error::input(format!(
+                    "{flag}: value {} '{}' has the unit of a {} joint, but joint {} ({}) is {}",
+                    k + 1,
+                    text.split(',').nth(k).unwrap_or("").trim(),
+                    if joint.kind == JointKind::Revolute {
+                        "prismatic"
+                    } else {
+                        "revolute"
+                    },
+                    k + 1,
+                    joint.name,
+                    joint.kind.name()
+                )))
+            }
+        };
+        internal.push(q);
+        // A value in the unit the reports use is shown as written, not back from radians.
+        let as_written = matches!(
+            (suffix, unit),
+            (None, _)
+                | (Some(Suffix::Deg), AngleUnit::Degrees)
+                | (Some(Suffix::Rad), AngleUnit::Radians)
+                | (Some(Suffix::M), _)
+        );
+        user.push(if as_written {
+            *v
+        } else {
+            unit.joint_to_user(joint.kind, q)
+        });
+    }
     Ok((user, internal))
+}
+
+/// True when joint values read as degrees look like radians: every revolute value is
+/// within +-pi and every non-zero one is fractional (`1.08,-1.83,-0.82`), and at least one
+/// is non-zero. Prismatic values do not count.
+pub fn looks_like_radians(robot: &Robot, values: &[f64]) -> bool {
+    let revolute: Vec<f64> = robot
+        .joints
+        .iter()
+        .zip(values)
+        .filter(|(j, _)| j.kind == JointKind::Revolute)
+        .map(|(_, v)| *v)
+        .collect();
+    let nonzero: Vec<f64> = revolute.iter().copied().filter(|v| *v != 0.0).collect();
+    !nonzero.is_empty()
+        && revolute.iter().all(|v| v.abs() <= std::f64::consts::PI + 1e-9)
+        && nonzero.iter().all(|v| v.fract() != 0.0)
 }
 
 /// `--payload KG`: a finite mass >= 0 (0 when not given).

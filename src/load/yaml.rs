@@ -139,12 +139,35 @@ pub fn parse_file(text: &str, source_name: &str, dir: Option<&Path>, choice: &Ch
         ));
     }
     super::refuse_choice(choice, source_name)?;
+    let warnings = radian_looking_angles(&file, source_name);
     let robot = build(file, source_name)?;
     robot.validate(source_name)?;
-    Ok(Loaded {
-        robot,
-        warnings: Vec::new(),
-    })
+    Ok(Loaded { robot, warnings })
+}
+
+/// Angles of a DH or MDH table that look like radians (within 1e-3 of pi/2, pi, 3 pi/2
+/// or 2 pi): the file's angles are degrees, so 1.5708 is a twist of 1.57 degrees.
+fn radian_looking_angles(file: &RobotFile, source_name: &str) -> Vec<String> {
+    if !matches!(file.convention, Some(Convention::Dh | Convention::Mdh)) {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    for (i, jf) in file.joints.iter().flatten().enumerate() {
+        for (key, value) in [("alpha", jf.alpha), ("theta", jf.theta), ("offset", jf.offset)] {
+            let Some(v) = value else { continue };
+            if let Some(k) =
+                (1..=4).find(|k| (v.abs() - f64::from(*k) * std::f64::consts::FRAC_PI_2).abs() < 1e-3)
+            {
+                let name = jf.name.clone().unwrap_or_else(|| format!("j{}", i + 1));
+                out.push(format!(
+                    "{source_name}: joints[{i}] ({name}): {key} {v} looks like radians ({k} pi/2); the file's angles \
+                     are degrees, so it is read as {v} deg (write {} for {k} pi/2)",
+                    crate::report::number(v.signum() * 90.0 * f64::from(k))
+                ));
+            }
+        }
+    }
+    out
 }
 
 /// A URDF wrapped in YAML: the URDF's chain, with the wrapper's name, gravity, task space,
