@@ -96,6 +96,7 @@ fn kernels(c: &mut Criterion) {
     let q0 = [0.2, 0.7, -1.2, 0.3, 0.5, -0.4];
     let target = *forward_kinematics(&puma, &mut ws, &q0).unwrap();
     let opts = IkOptions {
+        strategy: ik::Strategy::Continue,
         seed: Some(q0.iter().map(|v| v + 0.005).collect()),
         tolerance: 1e-6,
         ..IkOptions::default()

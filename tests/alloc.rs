@@ -84,6 +84,7 @@ fn warm_started_ik_does_not_allocate() {
     let q0 = [0.2, 0.7, -1.2, 0.3, 0.5, -0.4];
     let target = *forward_kinematics(&robot, &mut ws, &q0).unwrap();
     let opts = IkOptions {
+        strategy: ik::Strategy::Continue,
         seed: Some(q0.iter().map(|v| v + 0.01).collect()),
         ..IkOptions::default()
     };

@@ -492,3 +492,207 @@ fn units_can_be_written_and_radians_are_noticed() {
         out.stderr
     );
 }
+
+const PLANAR_4R: &str = "name: p4r\nconvention: planar\ntask_space: [x, y, rz]\njoints:\n  - {type: revolute, a: 0.3, limits: [-170, 170]}\n  - {type: revolute, a: 0.3, limits: [-170, 170]}\n  - {type: revolute, a: 0.2, limits: [-170, 170]}\n  - {type: revolute, a: 0.1, limits: [-170, 170]}\n";
+
+fn wrapped_distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            let d = (x - y).to_radians().rem_euclid(std::f64::consts::TAU);
+            d.min(std::f64::consts::TAU - d)
+        })
+        .map(|d| d * d)
+        .sum::<f64>()
+        .sqrt()
+}
+
+fn solutions(v: &serde_json::Value, n: usize) -> Vec<Vec<f64>> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|s| (1..=n).map(|i| s[format!("q{i}")].as_f64().unwrap()).collect())
+        .collect()
+}
+
+/// Item 7: a redundant arm's ik says so and lists a few well-separated solutions, nearest
+/// to home first, none repeated modulo a turn.
+#[test]
+fn redundant_arms_list_well_separated_solutions() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("p4r.yaml");
+    std::fs::write(&path, PLANAR_4R).unwrap();
+    let arm = path.to_str().unwrap();
+    let table = run(&["ik", "--robot", arm, "--pose", "x=0.6,y=0.3,phi=0"]);
+    assert_eq!(table.code, 0, "{}", table.stderr);
+    assert!(
+        table
+            .stdout
+            .contains("the arm is redundant (4 joints for 3 task components)"),
+        "{}",
+        table.stdout
+    );
+    let v = common::json(&[
+        "ik",
+        "--robot",
+        arm,
+        "--pose",
+        "x=0.6,y=0.3,phi=0",
+        "--format",
+        "json",
+    ]);
+    let sols = solutions(&v, 4);
+    assert!(!sols.is_empty() && sols.len() <= 8, "{}", sols.len());
+    let home = [0.0; 4];
+    for pair in sols.windows(2) {
+        assert!(
+            wrapped_distance(&pair[0], &home) <= wrapped_distance(&pair[1], &home) + 1e-9,
+            "{sols:?}"
+        );
+    }
+    for (i, a) in sols.iter().enumerate() {
+        for b in &sols[i + 1..] {
+            assert!(wrapped_distance(a, b) > 0.05, "near-duplicates {a:?} {b:?}");
+        }
+    }
+    let three = common::json(&[
+        "ik",
+        "--robot",
+        arm,
+        "--pose",
+        "x=0.6,y=0.3,phi=0",
+        "--max-solutions",
+        "3",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(three.as_array().unwrap().len(), 3);
+}
+
+/// Item 7: the same pose gives the same joints in every command: torques, ik's first
+/// solution, a batch row of pose columns and a sweep's first point; with `home` in the
+/// description, the solution nearest to it.
+#[test]
+fn the_same_pose_gives_the_same_joints_everywhere() {
+    let dir = tempfile::tempdir().unwrap();
+    let p4r = dir.path().join("p4r.yaml");
+    std::fs::write(&p4r, PLANAR_4R).unwrap();
+    let homed = dir.path().join("homed.yaml");
+    std::fs::write(&homed, format!("{PLANAR_4R}home: [60, -60, -30, 30]\n")).unwrap();
+    for (arm, pose, n) in [
+        (p4r.to_str().unwrap(), ["x", "0.6", "y", "0.3", "phi", "0"], 4),
+        (homed.to_str().unwrap(), ["x", "0.6", "y", "0.3", "phi", "0"], 4),
+        ("puma560", ["x", "0.5", "y", "0.2", "z", "0.3"], 6),
+    ] {
+        let full = if n == 6 {
+            format!(
+                "{}={},{}={},{}={},roll=0,pitch=90,yaw=0",
+                pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]
+            )
+        } else {
+            format!(
+                "{}={},{}={},{}={}",
+                pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]
+            )
+        };
+        let ik = solutions(
+            &common::json(&["ik", "--robot", arm, "--pose", &full, "--format", "json"]),
+            n,
+        )[0]
+        .clone();
+        let t = common::json(&["torques", "--robot", arm, "--pose", &full, "--format", "json"]);
+        let tq: Vec<f64> = (1..=n).map(|i| t[format!("q{i}")].as_f64().unwrap()).collect();
+        assert!(
+            wrapped_distance(&ik, &tq) < 1e-6,
+            "{arm}: ik {ik:?} vs torques {tq:?}"
+        );
+        // A batch row with the pose as columns (used, so not passed through: q1 comes first).
+        let names: Vec<&str> = full.split(',').map(|kv| kv.split('=').next().unwrap()).collect();
+        let vals: Vec<&str> = full.split(',').map(|kv| kv.split('=').nth(1).unwrap()).collect();
+        let log = dir.path().join("poses.csv");
+        std::fs::write(&log, format!("{}\n{}\n", names.join(","), vals.join(","))).unwrap();
+        let b = run(&["torques", "--robot", arm, "--input", log.to_str().unwrap()]);
+        assert_eq!(b.code, 0, "{}", b.stderr);
+        let row: Vec<f64> = b
+            .stdout
+            .lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .take(n)
+            .map(|c| c.parse().unwrap())
+            .collect();
+        assert!(
+            wrapped_distance(&ik, &row) < 1e-6,
+            "{arm}: ik {ik:?} vs batch {row:?}"
+        );
+        // A sweep whose first point is this pose.
+        let (swept, rest): (Vec<&str>, Vec<&str>) = (vec![names[0]], full.split(',').skip(1).collect());
+        let vary = format!(
+            "{}={}:{}:0.01",
+            swept[0],
+            vals[0],
+            vals[0].parse::<f64>().unwrap() + 0.02
+        );
+        let s = run(&[
+            "sweep",
+            "--robot",
+            arm,
+            "--vary",
+            &vary,
+            "--pose",
+            &rest.join(","),
+            "--format",
+            "csv",
+        ]);
+        assert_eq!(s.code, 0, "{}", s.stderr);
+        let first: Vec<f64> = s
+            .stdout
+            .lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .skip(1)
+            .take(n)
+            .map(|c| c.parse().unwrap())
+            .collect();
+        assert!(
+            wrapped_distance(&ik, &first) < 1e-6,
+            "{arm}: ik {ik:?} vs sweep {first:?}"
+        );
+    }
+    // The home configuration decides which of the solutions comes first.
+    let plain = solutions(
+        &common::json(&[
+            "ik",
+            "--robot",
+            p4r.to_str().unwrap(),
+            "--pose",
+            "x=0.6,y=0.3,phi=0",
+            "--format",
+            "json",
+        ]),
+        4,
+    );
+    let near_home = solutions(
+        &common::json(&[
+            "ik",
+            "--robot",
+            homed.to_str().unwrap(),
+            "--pose",
+            "x=0.6,y=0.3,phi=0",
+            "--format",
+            "json",
+        ]),
+        4,
+    );
+    let home = [60.0, -60.0, -30.0, 30.0];
+    assert!(
+        wrapped_distance(&near_home[0], &home)
+            <= plain
+                .iter()
+                .map(|s| wrapped_distance(s, &home))
+                .fold(f64::INFINITY, f64::min)
+                + 1e-9
+    );
+}

@@ -10,6 +10,10 @@ pub struct IkCmdArgs {
     robot: RobotArg,
     #[command(flatten)]
     ik: IkArgs,
+    /// A redundant arm's pose has a continuum of solutions: show at most N well-separated
+    /// ones
+    #[arg(long, value_name = "N", default_value_t = 8, value_parser = clap::value_parser!(u16).range(1..))]
+    max_solutions: u16,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -24,9 +28,10 @@ pub fn run(args: &IkCmdArgs) -> Result<String> {
         ))
         .into());
     };
-    let Joints::Pose(goal) = args.ik.pose(&robot, text)? else {
+    let Joints::Pose(mut goal) = args.ik.pose(&robot, text)? else {
         return Err(Error::input("--pose: not a pose").into());
     };
+    goal.ik.max_solutions = usize::from(args.max_solutions);
     let query = Query::Ik { goal };
     let answer = Evaluator::new(&robot).answer(&query)?;
     let mut style = args.output.style(args.ik.unit());

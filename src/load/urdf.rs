@@ -495,6 +495,7 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
         gravity: Vector3::new(0.0, 0.0, -9.81),
         task_space: TaskSpace::full(),
         planar: false,
+        home: None,
         chain_ends: Some(ChainEnds {
             root: root.to_string(),
             tip,

@@ -41,6 +41,9 @@ struct RobotFile {
     tool: Option<PlacementFile>,
     #[serde(default)]
     task_space: Option<Vec<String>>,
+    /// The configuration inverse kinematics prefers without a seed (degrees, metres).
+    #[serde(default)]
+    home: Option<Vec<f64>>,
     #[serde(default)]
     joints: Option<Vec<JointFile>>,
 }
@@ -202,6 +205,7 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
     if let Some(names) = &file.task_space {
         robot.task_space = parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?;
     }
+    robot.home = home(robot, file.home.as_deref()).map_err(model_err)?;
     for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
         if let Some(p) = p {
             if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) {
@@ -409,9 +413,33 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         task_space,
         planar: false,
         chain_ends: None,
+        home: None,
     };
     robot.planar = robot.is_planar();
+    robot.home = home(&robot, file.home.as_deref()).map_err(model_err)?;
     Ok(robot)
+}
+
+/// `home` (degrees for revolute joints, metres otherwise) in internal units, checked: one
+/// finite value per joint, within the limits.
+fn home(robot: &Robot, values: Option<&[f64]>) -> std::result::Result<Option<Vec<f64>>, String> {
+    let Some(values) = values else { return Ok(None) };
+    if values.len() != robot.dof() || !values.iter().all(|v| v.is_finite()) {
+        return Err(format!(
+            "home: {} finite values needed (one per joint), {} given",
+            robot.dof(),
+            values.len()
+        ));
+    }
+    let q = crate::query::AngleUnit::Degrees.to_internal(robot, values);
+    if let Some((i, _, _)) = robot.outside_limits(&q).first() {
+        return Err(format!(
+            "home: joint {} ({}) is outside its limits",
+            i + 1,
+            robot.joints[*i].name
+        ));
+    }
+    Ok(Some(q))
 }
 
 /// A joint's fixed part before its motion, its motion axis, and its fixed part after it,

@@ -90,6 +90,9 @@ pub struct Robot {
     pub planar: bool,
     /// The links the chain runs between, for descriptions made of links (URDF).
     pub chain_ends: Option<ChainEnds>,
+    /// The configuration inverse kinematics prefers when no seed is given (internal
+    /// units); all zeros when `None`.
+    pub home: Option<Vec<f64>>,
 }
 
 /// First and last link of a chain taken from a tree of links.

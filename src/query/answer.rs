@@ -108,6 +108,9 @@ pub struct IkAnswer {
     pub solutions: Vec<IkSolution>,
     /// True when solved in closed form.
     pub closed_form: bool,
+    /// True when the arm has more joints than task components: `solutions` are then
+    /// representatives of a continuum.
+    pub redundant: bool,
 }
 
 /// Force capacity and payload capacity.

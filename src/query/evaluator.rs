@@ -211,6 +211,7 @@ impl<'r> Evaluator<'r> {
                 Answer::Ik(IkAnswer {
                     solutions,
                     closed_form: self.iws.closed_form(),
+                    redundant: crate::algo::ik::choice::redundant(robot),
                 })
             }
             Query::Capacity {

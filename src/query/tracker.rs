@@ -79,6 +79,8 @@ impl SeedTracker {
             Some(seed) => seed.copy_from_slice(q),
             None => o.seed = Some(q.to_vec()),
         }
+        // From here on each solve continues from the last answer.
+        o.strategy = ik::Strategy::Continue;
         Ok(())
     }
 }

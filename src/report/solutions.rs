@@ -63,12 +63,28 @@ pub(crate) fn ik(robot: &Robot, a: &IkAnswer, style: &Style) -> Report {
         t.add_row(row);
     }
     let n = a.solutions.len();
-    let text = format!(
-        "Inverse kinematics of {} for {} ({method}): {n} solution{}\n\n{t}\n",
-        robot.name,
-        style.pose_text.as_deref().unwrap_or(""),
-        if n == 1 { "" } else { "s" }
-    );
+    let order = if robot.home.is_some() {
+        "nearest to the seed (else the home configuration) first"
+    } else {
+        "nearest to the seed (else to all joints at zero) first"
+    };
+    let text = if a.redundant {
+        format!(
+            "Inverse kinematics of {} for {} ({method}): the arm is redundant ({} joints for {} task components), so \
+             the pose has a continuum of solutions;\n{n} well-separated representatives, {order}\n\n{t}\n",
+            robot.name,
+            style.pose_text.as_deref().unwrap_or(""),
+            robot.dof(),
+            robot.task_space.len()
+        )
+    } else {
+        format!(
+            "Inverse kinematics of {} for {} ({method}): {n} solution{}\n\n{t}\n",
+            robot.name,
+            style.pose_text.as_deref().unwrap_or(""),
+            if n == 1 { "" } else { "s" }
+        )
+    };
     Report {
         machine: Machine::Document {
             json: Value::Array(list),

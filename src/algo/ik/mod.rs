@@ -3,6 +3,7 @@
 //! branches); damped least squares (Levenberg-Marquardt) with joint limits and deterministic
 //! restarts for every other robot. A failure is reported, never a wrong q.
 
+pub mod choice;
 mod numeric;
 pub mod planar;
 
@@ -29,8 +30,13 @@ pub enum Elbow {
 pub struct IkOptions {
     /// Elbow branch of the closed-form planar solution.
     pub elbow: Elbow,
-    /// Start the numerical search here (and prefer the solution nearest to it).
+    /// Start the numerical search here, and prefer the solution nearest to it (without a
+    /// seed: nearest to the robot's home configuration).
     pub seed: Option<Vec<f64>>,
+    /// Take the solution the seed leads to, or search for the nearest one.
+    pub strategy: Strategy,
+    /// A redundant arm's `solve_all` keeps at most this many well-separated solutions.
+    pub max_solutions: usize,
     /// Largest accepted task-space error norm (m and rad mixed).
     pub tolerance: f64,
     /// Damped least-squares iterations per start.
@@ -47,8 +53,22 @@ impl Default for IkOptions {
             tolerance: 1e-12,
             max_iterations: 100,
             restarts: 64,
+            strategy: Strategy::Nearest,
+            max_solutions: 8,
         }
     }
+}
+
+/// How [`solve`] picks among the solutions of a pose.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Strategy {
+    /// The solution nearest to the seed (or to the home configuration) among every start
+    /// that converges: the rule for a single pose.
+    #[default]
+    Nearest,
+    /// The solution the seed leads to when it converges (else as `Nearest`): the rule for
+    /// a path of poses, where each starts from the last and the branch stays continuous.
+    Continue,
 }
 
 /// One inverse kinematics answer.
@@ -130,10 +150,6 @@ fn within_limits(robot: &Robot, q: &[f64]) -> Option<usize> {
     })
 }
 
-fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
-}
-
 /// One configuration reaching `target`: the closed form's `opts.elbow` branch, or the
 /// numerical solution from `opts.seed` (falling back to the restarts, then preferring the
 /// solution nearest the seed). Writes the answer into `q`.
@@ -188,7 +204,7 @@ pub(crate) fn solve_unchecked(
         }
         return Ok(());
     }
-    if let Some(seed) = &opts.seed {
+    if let (Some(seed), Strategy::Continue) = (&opts.seed, opts.strategy) {
         iws.q.copy_from_slice(seed);
         if descend(robot, ws, iws, target, opts) <= opts.tolerance {
             normalize(robot, &mut iws.q);
@@ -196,20 +212,22 @@ pub(crate) fn solve_unchecked(
             return Ok(());
         }
     }
+    // The nearest to the reference among the reference's own descent and every restart.
+    let zeros = vec![0.0; robot.dof()];
+    let reference = choice::reference(robot, opts.seed.as_deref(), &zeros).to_vec();
     let mut best: Option<(f64, Vec<f64>)> = None;
     let mut best_err = f64::INFINITY;
-    for k in 0..=opts.restarts {
-        start(robot, k, &mut iws.q);
+    for k in 0..=opts.restarts + 1 {
+        match k {
+            0 => iws.q.copy_from_slice(&reference),
+            _ => start(robot, k - 1, &mut iws.q),
+        }
         let err = descend(robot, ws, iws, target, opts);
         best_err = best_err.min(err);
-        if err <= opts.tolerance {
+        if err <= opts.tolerance && within_limits(robot, &iws.q).is_none() {
             normalize(robot, &mut iws.q);
-            let Some(seed) = &opts.seed else {
-                q.copy_from_slice(&iws.q);
-                return Ok(());
-            };
-            let d = max_abs_diff(&iws.q, seed);
-            if best.as_ref().is_none_or(|(bd, _)| d < *bd) {
+            let d = choice::distance(robot, &iws.q, &reference);
+            if best.as_ref().is_none_or(|(bd, _)| d < *bd - 1e-9) {
                 best = Some((d, iws.q.clone()));
             }
         }
@@ -255,10 +273,12 @@ pub fn solve_all(
     }
     let mut found: Vec<Vec<f64>> = Vec::new();
     let push = |q: &[f64], found: &mut Vec<Vec<f64>>| {
-        if !found.iter().any(|f| max_abs_diff(f, q) < 1e-6) {
+        if !found.iter().any(|f| choice::same(robot, f, q)) {
             found.push(q.to_vec());
         }
     };
+    let zeros = vec![0.0; robot.dof()];
+    let reference = choice::reference(robot, opts.seed.as_deref(), &zeros).to_vec();
     let mut first_err = None;
     if let Some(arm) = &iws.planar {
         let mut q = vec![0.0; robot.dof()];
@@ -273,15 +293,14 @@ pub fn solve_all(
         }
     } else {
         let mut best_err = f64::INFINITY;
-        let seeds = opts.seed.iter().count();
-        for k in 0..seeds + opts.restarts + 1 {
-            match (&opts.seed, k) {
-                (Some(seed), 0) => iws.q.copy_from_slice(seed),
-                _ => start(robot, k - seeds, &mut iws.q),
+        for k in 0..opts.restarts + 2 {
+            match k {
+                0 => iws.q.copy_from_slice(&reference),
+                _ => start(robot, k - 1, &mut iws.q),
             }
             let err = descend(robot, ws, iws, target, opts);
             best_err = best_err.min(err);
-            if err <= opts.tolerance {
+            if err <= opts.tolerance && within_limits(robot, &iws.q).is_none() {
                 normalize(robot, &mut iws.q);
                 let q = iws.q.clone();
                 push(&q, &mut found);
@@ -296,17 +315,19 @@ pub fn solve_all(
             Error::NoSolution("every solution lies outside the joint limits".to_string())
         }));
     }
-    Ok(found
-        .into_iter()
-        .map(|q| {
-            let (position_error, orientation_error) = residual(robot, ws, target, &q);
-            IkSolution {
-                q,
-                position_error,
-                orientation_error,
-            }
-        })
-        .collect())
+    Ok(
+        choice::representatives(robot, found, &reference, opts.max_solutions)
+            .into_iter()
+            .map(|q| {
+                let (position_error, orientation_error) = residual(robot, ws, target, &q);
+                IkSolution {
+                    q,
+                    position_error,
+                    orientation_error,
+                }
+            })
+            .collect(),
+    )
 }
 
 /// Runs the numerical solver even where a closed form exists: for cross-checks.
