@@ -165,7 +165,7 @@ fn radian_looking_angles(file: &RobotFile, source_name: &str) -> Vec<String> {
                 out.push(format!(
                     "{source_name}: joints[{i}] ({name}): {key} {v} looks like radians ({k} pi/2); the file's angles \
                      are degrees, so it is read as {v} deg (write {} for {k} pi/2)",
-                    crate::report::number(v.signum() * 90.0 * f64::from(k))
+                    crate::sweep::tidy(v.signum() * 90.0 * f64::from(k))
                 ));
             }
         }

@@ -2,7 +2,7 @@
 //! kind of [`Answer`]. Field names are the command line's output contract.
 
 use super::table::{self, compact, fixed};
-use super::{json_number, number, Cell, Machine, Record, Report, Rows};
+use super::{json_number, Cell, Machine, Record, Report, Rows};
 use crate::algo::torques::{Gravity, Load};
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot};
@@ -45,14 +45,15 @@ pub fn conditioning_warning(cond: f64, max: f64, what: &str) -> Option<String> {
     (cond > max).then(|| {
         let shown = if cond.is_finite() { format!("{cond:.3e}") } else { "infinite".into() };
         let bound = if cond.is_finite() {
-            format!("a 1 % error in the torques can change F by up to {} %", compact(cond))
+            let pct = if cond >= 1e4 { format!("{cond:.3e}") } else { format!("{cond:.0}") };
+            format!("a 1 % error in the torques can change F by up to {pct} %")
         } else {
             "the torques do not determine F here".into()
         };
         format!(
             "the Jacobian is near-singular {what} (condition number {shown}, above {}): small torque errors give \
              large wrench errors; {bound}",
-            number(max)
+            crate::sweep::tidy(max)
         )
     })
 }

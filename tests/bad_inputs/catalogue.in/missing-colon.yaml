@@ -1,0 +1,4 @@
+name: x
+convention planar
+joints:
+  - {type: revolute, a: 1}
