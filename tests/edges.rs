@@ -228,7 +228,7 @@ fn a_task_space_the_arm_cannot_act_in_is_refused() {
 /// errors, the true mass lies within one standard error about 68 % of the time.
 #[test]
 fn weighing_standard_errors_are_calibrated() {
-    for name in ["vertical-2r", "puma560", "ur5"] {
+    for name in ["vertical-2r", "puma560", "ur5", "stanford"] {
         let robot = builtin::load(name).unwrap();
         let mut ws = Workspace::new(&robot);
         let mut rng = Rng(0x5eed_0000 + name.len() as u64);
@@ -695,4 +695,42 @@ fn the_same_pose_gives_the_same_joints_everywhere() {
                 .fold(f64::INFINITY, f64::min)
                 + 1e-9
     );
+}
+
+/// Item 2 at a spatial singularity: the UR5 with its elbow straight loses a direction; the
+/// null direction of J^T (from an SVD computed here) is unbounded, not a round-off number.
+#[test]
+fn ur5_elbow_singularity_has_an_unbounded_direction() {
+    let q = "10,-60,0,-30,45,20";
+    let j = json_line(&format!("jacobian --robot ur5 --q {q} --format json"));
+    assert!(
+        j["condition_number"].is_null(),
+        "the straight elbow is singular: {j}"
+    );
+    let mut m = DMatrix::zeros(6, 6);
+    for (r, row) in j["jacobian"].as_array().unwrap().iter().enumerate() {
+        for (c, v) in row.as_array().unwrap().iter().enumerate() {
+            m[(r, c)] = v.as_f64().unwrap();
+        }
+    }
+    let svd = m.svd(true, false);
+    let k = svd.singular_values.imin();
+    let u = svd.u.unwrap().column(k).into_owned();
+    let names = ["fx", "fy", "fz", "mx", "my", "mz"];
+    let dir: Vec<String> = names
+        .iter()
+        .zip(u.iter())
+        .map(|(n, v)| format!("{n}={v}"))
+        .collect();
+    let out = run(&[
+        "capacity",
+        "--robot",
+        "ur5",
+        "--q",
+        q,
+        "--direction",
+        &dir.join(","),
+    ]);
+    assert_eq!(out.code, 1, "{}", out.stdout);
+    assert!(out.stderr.contains("unbounded"), "{}", out.stderr);
 }
