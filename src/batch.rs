@@ -12,7 +12,7 @@ use crate::input::values;
 use crate::model::{Frame, Robot};
 use crate::query::{AngleUnit, Answer, Evaluator, Joints, Measured, Query};
 use crate::report::{Cell, Format, RowFormat, RowWriter};
-use std::io::{BufRead, Write};
+use std::io::{BufRead, Read, Write};
 
 /// What each row computes, with the defaults for values the rows do not give.
 #[derive(Debug, Clone)]
@@ -352,6 +352,25 @@ impl Batch<'_> {
         })
     }
 
+    /// Why a record cannot be read as a row of the table: a field count other than the
+    /// header's, or a quoted field running over several lines (an unterminated quote).
+    fn shape(&self, record: &csv::StringRecord, fields: usize) -> std::result::Result<(), String> {
+        if let Some(f) = record.iter().find(|f| f.contains('\n')) {
+            let lines = f.lines().count();
+            return Err(format!(
+                "a quoted field runs over {lines} lines (an unterminated quote?): {:?}",
+                f.chars().take(40).collect::<String>()
+            ));
+        }
+        if record.len() != fields {
+            return Err(format!(
+                "the record has {} fields where the header has {fields}",
+                record.len()
+            ));
+        }
+        Ok(())
+    }
+
     /// The result cells of one row, or why it cannot be computed; and the first joint past
     /// its `tau_max`, in words.
     fn compute(
@@ -438,10 +457,13 @@ impl Batch<'_> {
             format,
             flush_each_row,
         } = out;
+        // Flexible: a record with the wrong number of fields still gets its row (and an
+        // error); the cap keeps a record without line breaks (/dev/zero) from eating memory.
         let mut csv_in = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
             .delimiter(self.delimiter)
-            .from_reader(input);
+            .flexible(true)
+            .from_reader(Capped::new(input, MAX_LINE_BYTES));
         let header = csv_in
             .headers()
             .map_err(|e| Error::input(format!("{source}: {e}")))?
@@ -486,7 +508,10 @@ impl Batch<'_> {
                         .iter()
                         .map(|i| Cell::Text(record.get(*i).unwrap_or("").to_string()))
                         .collect();
-                    match self.compute(&mut eval, &layout, &record) {
+                    match self
+                        .shape(&record, header.len())
+                        .and_then(|()| self.compute(&mut eval, &layout, &record))
+                    {
                         Ok((v, over)) => {
                             if let Some(why) = over {
                                 let message = format!("{source}:{line}: {why}");
@@ -510,8 +535,24 @@ impl Batch<'_> {
                         }
                     }
                 }
-                // A malformed record (wrong field count): reported, not written.
-                Err(e) => Err((line, e.to_string(), None)),
+                // Unreadable (not UTF-8, or over the length cap): the row still appears, with
+                // only its error; a cap or a read failure ends the input.
+                Err(e) => {
+                    let fatal = matches!(e.kind(), csv::ErrorKind::Io(_));
+                    let mut cells: Vec<Cell> = vec![Cell::Empty; layout.passthrough.len() + results.len()];
+                    let why = match e.kind() {
+                        csv::ErrorKind::Io(io) => io.to_string(),
+                        csv::ErrorKind::Utf8 { .. } => "the record is not UTF-8 text".to_string(),
+                        _ => e.to_string(),
+                    };
+                    cells.push(Cell::Text(format!("line {line}: {why}")));
+                    if fatal {
+                        summary.total += 1;
+                        summary.failed += 1;
+                        return Err(Error::input(format!("{source}:{line}: {why}")));
+                    }
+                    Err((line, why, Some(cells)))
+                }
             };
             summary.total += 1;
             match row {
@@ -536,6 +577,54 @@ impl Batch<'_> {
         }
         sink.finish().map_err(io_err)?;
         Ok(summary)
+    }
+}
+
+/// Longest input line accepted: far beyond any row of numbers, small enough that a file
+/// without line breaks is refused long before it fills memory.
+pub const MAX_LINE_BYTES: usize = 1 << 20;
+
+/// A reader that fails once a line grows past `max` bytes, naming the line.
+struct Capped<R> {
+    inner: R,
+    max: usize,
+    line: u64,
+    len: usize,
+}
+
+impl<R: Read> Capped<R> {
+    fn new(inner: R, max: usize) -> Capped<R> {
+        Capped {
+            inner,
+            max,
+            line: 1,
+            len: 0,
+        }
+    }
+}
+
+impl<R: Read> Read for Capped<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        for b in &buf[..n] {
+            if *b == b'\n' {
+                self.line += 1;
+                self.len = 0;
+            } else {
+                self.len += 1;
+                if self.len > self.max {
+                    return Err(std::io::Error::new(
+                        std::io::ErrorKind::InvalidData,
+                        format!(
+                            "line {} is longer than {} MiB: not a table of numbers",
+                            self.line,
+                            self.max >> 20
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(n)
     }
 }
 

@@ -25,6 +25,8 @@ fn main() -> ExitCode {
                 }
             }
         }
+        // A reader that stopped reading (`statics sweep ... | head`) ends the run quietly.
+        Err(e) if e.is_broken_pipe() => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(e.exit_code())

@@ -26,6 +26,18 @@ impl From<statics::Error> for Failure {
 }
 
 impl Failure {
+    /// True for a write to stdout that failed because the reader closed the pipe.
+    pub fn is_broken_pipe(&self) -> bool {
+        use std::error::Error as _;
+        match self {
+            Failure::Lib(e @ statics::Error::Write { path, .. }) if path == "stdout" => e
+                .source()
+                .and_then(|s| s.downcast_ref::<std::io::Error>())
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe),
+            _ => false,
+        }
+    }
+
     /// The process exit code.
     pub fn exit_code(&self) -> u8 {
         match self {

@@ -92,8 +92,15 @@ fn answer(
     Ok((report.json()?, report.render(Format::Table)?))
 }
 
-fn run_entry(spec: &Spec, entry: &Entry, dir: &Path, text: &str, source: &str, show_table: bool) -> Outcome {
-    let line = spec::entry_line(text, &entry.name);
+fn run_entry(
+    spec: &Spec,
+    entry: &Entry,
+    dir: &Path,
+    lines: &std::collections::HashMap<String, usize>,
+    source: &str,
+    show_table: bool,
+) -> Outcome {
+    let line = lines.get(&entry.name).copied();
     let at = match line {
         Some(l) => format!("{source}:{l}: entry '{}'", entry.name),
         None => format!("{source}: entry '{}'", entry.name),
@@ -196,10 +203,22 @@ pub fn run(args: &RunArgs) -> Result<String> {
         }
         return Ok(out);
     }
-    let outcomes: Vec<Outcome> = entries
-        .iter()
-        .map(|e| run_entry(&spec, e, &dir, &text, &source, args.format == FormatArg::Table))
-        .collect();
+    let lines = spec::entry_lines(&text);
+    let mut outcomes: Vec<Outcome> = Vec::with_capacity(entries.len());
+    for e in &entries {
+        outcomes.push(run_entry(
+            &spec,
+            e,
+            &dir,
+            &lines,
+            &source,
+            args.format == FormatArg::Table,
+        ));
+        // Ctrl-C (or SIGTERM) during a sweep entry ends the whole run, printing nothing more.
+        if super::sweep_output::interrupted() {
+            return Err(super::Failure::Interrupted { what: None });
+        }
+    }
     let rendered = render(&outcomes, args.format.into());
     let mut stdout = std::io::stdout().lock();
     stdout

@@ -135,6 +135,15 @@ fn plan<'r>(args: &SweepArgs, robot: &'r Robot) -> Result<Sweep<'r>> {
 }
 
 pub fn run(args: &SweepArgs) -> Result<String> {
+    for out in args.out_file.iter().chain(args.plot.iter()) {
+        if super::sweep_output::same_file(out, std::path::Path::new(&args.robot.robot)) {
+            return Err(Error::input(format!(
+                "{} is the robot description: an output may not replace an input",
+                out.display()
+            ))
+            .into());
+        }
+    }
     let robot = args.robot.load()?;
     let sweep = plan(args, &robot)?;
     super::sweep_output::write(

@@ -8,6 +8,7 @@ use statics::report::{Format, RowFormat, RowWriter};
 use statics::sweep::{End, Sample, Sweep};
 use statics::Error;
 use std::io::{IsTerminal, Write};
+use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The format asked for, else the one the -o file's extension names, else a table.
@@ -16,6 +17,65 @@ pub fn format_for(format: Option<FormatArg>, out: Option<&std::path::Path>) -> F
         || out.and_then(Format::from_extension).unwrap_or(Format::Table),
         Format::from,
     )
+}
+
+/// Refuses, before anything runs, an output whose extension says another format than the
+/// one written, and the same file named twice.
+fn check_paths(out: Option<&Path>, plot: Option<&Path>, format: Option<FormatArg>) -> Result<()> {
+    if let Some(o) = out {
+        let ext = o
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        let written = format_for(format, out);
+        let fits = match ext.as_deref() {
+            None => true,
+            Some("csv") => written == Format::Csv,
+            Some("json") => written == Format::Json,
+            Some("txt" | "md") => written == Format::Table,
+            Some(_) => false,
+        };
+        if !fits {
+            return Err(Error::input(format!(
+                "-o {}: the extension does not match the {} that would be written; use .csv, .json, or .txt/.md \
+                 for a table (or no extension)",
+                o.display(),
+                match written {
+                    Format::Csv => "CSV",
+                    Format::Json => "JSON",
+                    Format::Table => "table",
+                }
+            ))
+            .into());
+        }
+    }
+    if let Some(p) = plot {
+        let svg = p
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_none_or(|e| e.eq_ignore_ascii_case("svg"));
+        if !svg {
+            return Err(Error::input(format!(
+                "--plot {}: plots are SVG; name the file .svg",
+                p.display()
+            ))
+            .into());
+        }
+    }
+    if let (Some(o), Some(p)) = (out, plot) {
+        if same_file(o, p) {
+            return Err(Error::input(format!("-o and --plot name the same file, {}", o.display())).into());
+        }
+    }
+    Ok(())
+}
+
+/// True when two paths name one file (after resolving links), or are the same text.
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => a == b,
+    }
 }
 
 fn progress_bar(count: u64) -> Option<indicatif::ProgressBar> {
@@ -33,6 +93,11 @@ fn progress_bar(count: u64) -> Option<indicatif::ProgressBar> {
 /// output file is replaced by a partial one.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
+/// True once the user has interrupted the run (SIGINT, SIGTERM or SIGHUP during a sweep).
+pub fn interrupted() -> bool {
+    INTERRUPTED.load(Ordering::Relaxed)
+}
+
 /// Runs `sweep`, writing its rows to `out` (or stdout) and its plot to `plot`; files are
 /// replaced only when the whole sweep succeeds.
 pub fn write(
@@ -42,6 +107,7 @@ pub fn write(
     format: Option<FormatArg>,
     precision: u8,
 ) -> Result<String> {
+    check_paths(out, plot_path, format)?;
     let file = out.map(AtomicFile::create).transpose()?;
     let plot_file = plot_path.map(AtomicFile::create).transpose()?;
     let sink: Box<dyn Write> = match &file {
@@ -102,6 +168,14 @@ pub fn write(
     for w in summary.warnings(sweep) {
         warn(&w);
     }
+    if summary.tally.written == 0 {
+        // Nothing computed: the targets keep what they held (the temporaries are dropped).
+        return Err(Error::NoSolution(format!(
+            "no point of the sweep could be computed ({} of {} skipped)",
+            summary.tally.skipped, count
+        ))
+        .into());
+    }
     if let (Some(p), Some(target), Some(path)) = (&plot, plot_file, plot_path) {
         let svg = p.render()?;
         let mut w = target.writer()?;
@@ -113,13 +187,6 @@ pub fn write(
     }
     if let Some(file) = file {
         file.commit()?;
-    }
-    if summary.tally.written == 0 {
-        return Err(Error::NoSolution(format!(
-            "no point of the sweep could be computed ({} of {} skipped)",
-            summary.tally.skipped, count
-        ))
-        .into());
     }
     Ok(String::new())
 }

@@ -23,6 +23,9 @@ pub struct SweepRange {
     /// Decimal places of START and STEP as written: values are rounded to them, so that
     /// 0.2 + 7 x 0.01 prints as 0.27 and not 0.27000000000000002.
     decimals: Option<i32>,
+    /// With `--points`: values are interpolated between START and this STOP (no step is
+    /// formed, so no difference can overflow).
+    interpolate_to: Option<f64>,
 }
 
 /// Digits after the point in a plain decimal number; `None` with an exponent or too many.
@@ -82,7 +85,9 @@ impl SweepRange {
                 }
                 let count = intervals as u64 + 1;
                 let end = start + intervals * step;
-                let last = if (end - stop).abs() <= 1e-9 * step.abs() {
+                // STOP replaces the last value only when the step lands on it; a single
+                // point is START.
+                let last = if intervals >= 1.0 && (end - stop).abs() <= 1e-9 * step.abs() {
                     stop
                 } else {
                     end
@@ -95,6 +100,7 @@ impl SweepRange {
                     count,
                     last,
                     decimals,
+                    interpolate_to: None,
                 })
             }
             ([a, b], Some(n)) => {
@@ -105,11 +111,20 @@ impl SweepRange {
                 if n == 1 && start != stop {
                     return Err(bad("one point needs START = STOP; ask for at least 2 points"));
                 }
+                let intervals = n.saturating_sub(1) as f64;
+                // Halves first, so that the spacing of +-1e308 ranges does not overflow.
                 let step = if n == 1 {
                     0.0
                 } else {
-                    (stop - start) / (n - 1) as f64
+                    (stop / 2.0 - start / 2.0) / intervals * 2.0
                 };
+                let ulp = start.abs().max(stop.abs()) * f64::EPSILON;
+                if n > 1 && step.abs() <= ulp {
+                    return Err(bad(&format!(
+                        "{n} points between {start} and {stop} are closer together than a double can tell apart; \
+                         ask for fewer points"
+                    )));
+                }
                 Ok(SweepRange {
                     name,
                     start,
@@ -117,6 +132,7 @@ impl SweepRange {
                     count: n,
                     last: stop,
                     decimals: None,
+                    interpolate_to: Some(stop),
                 })
             }
             ([_, _, _], Some(_)) => Err(bad("give either a STEP or --points, not both")),
@@ -131,6 +147,10 @@ impl SweepRange {
     pub fn value(&self, i: u64) -> f64 {
         if i + 1 == self.count {
             return self.last;
+        }
+        if let Some(stop) = self.interpolate_to {
+            let t = i as f64 / (self.count - 1) as f64;
+            return self.start * (1.0 - t) + stop * t;
         }
         let v = self.start + i as f64 * self.step;
         match self.decimals {
@@ -171,6 +191,18 @@ mod tests {
         assert_eq!(r.count, 1);
         let r = SweepRange::parse("x=0:1", Some(5)).unwrap();
         assert_eq!((r.count, r.value(1), r.value(4)), (5, 0.25, 1.0));
+    }
+
+    /// Ranges at the edges of the doubles: a step longer than the range gives START, not
+    /// STOP; the widest range has no NaN; points too close to tell apart are refused.
+    #[test]
+    fn ranges_do_not_overflow() {
+        let r = SweepRange::parse("x=0.5:0.6:1e9", None).unwrap();
+        assert_eq!((r.count, r.value(0)), (1, 0.5));
+        let r = SweepRange::parse("q1=-1e308:1e308", Some(3)).unwrap();
+        assert_eq!((r.value(0), r.value(1), r.value(2)), (-1e308, 0.0, 1e308));
+        assert!(SweepRange::parse("x=0.5:0.6", Some(1 << 63)).is_err());
+        assert!(SweepRange::parse("x=-1e308:1e308:1", None).is_err());
     }
 
     #[test]

@@ -288,20 +288,36 @@ pub fn parse(text: &str, source: &str) -> Result<Spec> {
     if spec.queries.is_empty() {
         return Err(Error::input(format!("{source}: `queries` is empty")));
     }
+    for e in &spec.queries {
+        if let Some(c) = e.name.chars().find(|c| c.is_control()) {
+            return Err(Error::input(format!(
+                "{source}: entry {:?}: the name holds a control character (U+{:04X}); names must be printable",
+                e.name,
+                u32::from(c)
+            )));
+        }
+    }
     Ok(spec)
 }
 
-/// The line of the entry called `name` in the spec text (1-based), for messages about it.
-pub fn entry_line(text: &str, name: &str) -> Option<usize> {
-    text.lines()
-        .position(|l| {
-            let l = l.trim_start().trim_start_matches('-').trim_start();
-            l.strip_prefix("name:").is_some_and(|rest| {
-                let v = rest.trim();
-                v == name || v.trim_matches('"') == name || v.trim_matches('\'') == name
-            })
-        })
-        .map(|i| i + 1)
+/// The line (1-based) of every entry name in the spec text, the first where a name repeats:
+/// one pass over the text, however many entries (a line per entry looked up by rescanning
+/// the text made a spec of 40,000 entries take most of a minute).
+pub fn entry_lines(text: &str) -> std::collections::HashMap<String, usize> {
+    let mut lines = std::collections::HashMap::new();
+    for (i, l) in text.lines().enumerate() {
+        let l = l.trim_start().trim_start_matches('-').trim_start();
+        if let Some(rest) = l.strip_prefix("name:") {
+            let v = rest.trim();
+            let v = v.strip_prefix('"').and_then(|v| v.strip_suffix('"')).unwrap_or(v);
+            let v = v
+                .strip_prefix('\'')
+                .and_then(|v| v.strip_suffix('\''))
+                .unwrap_or(v);
+            lines.entry(v.to_string()).or_insert(i + 1);
+        }
+    }
+    lines
 }
 
 fn list(v: &[f64]) -> String {

@@ -176,6 +176,25 @@ impl Robot {
         if self.joints.is_empty() {
             return Err(err("the robot has no joints".into()));
         }
+        // A newline or an escape in a name would forge lines in tables, CSV, SVG and man
+        // pages: names are printable text.
+        let texts = std::iter::once(("the robot's name", self.name.as_str()))
+            .chain(self.description.as_deref().map(|d| ("the description", d)))
+            .chain(self.joints.iter().map(|j| ("a joint name", j.name.as_str())))
+            .chain(self.chain_ends.iter().flat_map(|c| {
+                [
+                    ("the root link", c.root.as_str()),
+                    ("the tip link", c.tip.as_str()),
+                ]
+            }));
+        for (what, text) in texts {
+            if let Some(c) = text.chars().find(|c| c.is_control()) {
+                return Err(err(format!(
+                    "{what} {text:?} holds a control character (U+{:04X}); names must be printable",
+                    u32::from(c)
+                )));
+            }
+        }
         if self.joints.len() > MAX_JOINTS {
             return Err(err(format!(
                 "the robot has {} joints; at most {MAX_JOINTS} are supported",
@@ -252,7 +271,16 @@ pub fn unit_axis(v: Vector3<f64>) -> Option<Unit<Vector3<f64>>> {
     if !all_finite(v.iter()) {
         return None;
     }
-    Unit::try_new(v, 1e-9)
+    // Scaled by its largest component first, so that 1e200 1e200 0 does not overflow.
+    let m = v.amax();
+    if m == 0.0 {
+        return None;
+    }
+    let scaled = v / m;
+    if scaled.norm() * m < 1e-9 {
+        return None;
+    }
+    Some(Unit::new_normalize(scaled))
 }
 
 #[cfg(test)]
@@ -265,5 +293,10 @@ mod tests {
         assert!(unit_axis(Vector3::new(0.0, f64::NAN, 1.0)).is_none());
         let a = unit_axis(Vector3::new(0.0, 0.0, 2.0)).unwrap();
         assert_eq!(a.into_inner(), Vector3::z());
+        // Huge components normalise without overflow; tiny ones are too short to mean a
+        // direction.
+        let h = unit_axis(Vector3::new(1e200, 1e200, 0.0)).unwrap();
+        assert!((h.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-15 && (h.y - h.x).abs() < 1e-15);
+        assert!(unit_axis(Vector3::new(1e-200, 1e-200, 0.0)).is_none());
     }
 }

@@ -30,6 +30,10 @@ impl AtomicFile {
         if path.is_dir() {
             return Err(io("it is a directory; give a file name".into()));
         }
+        // As the shell would: a read-only file is not replaced.
+        if std::fs::metadata(path).is_ok_and(|m| m.permissions().readonly()) {
+            return Err(io("it is read-only".into()));
+        }
         let dir = match path.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
@@ -80,6 +84,11 @@ impl AtomicFile {
             // Best effort: a file system without permissions still gets the data.
             let _ = self.tmp.as_file().set_permissions(perms);
         }
+        // The data is on disk before the name points at it.
+        self.tmp
+            .as_file()
+            .sync_all()
+            .map_err(|e| Error::write(target.display().to_string(), e))?;
         self.tmp
             .persist(&target)
             .map(|_| ())
@@ -90,7 +99,17 @@ impl AtomicFile {
 #[cfg(unix)]
 fn default_permissions() -> Option<std::fs::Permissions> {
     use std::os::unix::fs::PermissionsExt;
-    Some(std::fs::Permissions::from_mode(0o644))
+    // rw-rw-rw- less the process's umask, as for any file the shell creates (the kernel
+    // reports the umask in /proc; 022 where it cannot be read).
+    let umask = std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("Umask:"))
+                .and_then(|v| u32::from_str_radix(v.trim(), 8).ok())
+        })
+        .unwrap_or(0o022);
+    Some(std::fs::Permissions::from_mode(0o666 & !umask))
 }
 
 #[cfg(not(unix))]

@@ -1,0 +1,302 @@
+//! Hostile files and faults: signals, closed pipes, outputs that would replace inputs or
+//! carry the wrong extension, names with control characters, batch inputs that are not
+//! tables, numbers at the edges of the doubles.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+use common::{run, run_line};
+use std::io::{BufRead, BufReader, Read};
+use std::process::{Command, Stdio};
+
+fn statics() -> Command {
+    Command::new(assert_cmd::cargo::cargo_bin("statics"))
+}
+
+const LONG_SWEEP: [&str; 9] = [
+    "sweep",
+    "--robot",
+    "planar-3r",
+    "--vary",
+    "x=0.2:1.1",
+    "--points",
+    "100000000",
+    "--pose",
+    "y=0,phi=0",
+];
+
+/// SIGTERM and SIGHUP stop a sweep like Ctrl-C: exit 130, the target untouched, no
+/// temporary file left.
+#[test]
+fn termination_signals_leave_no_litter() {
+    for signal in ["-TERM", "-HUP"] {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("long.csv");
+        std::fs::write(&path, "precious\n").unwrap();
+        let child = statics()
+            .args(LONG_SWEEP)
+            .arg("-o")
+            .arg(&path)
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let started = std::time::Instant::now();
+        while std::fs::read_dir(dir.path()).unwrap().count() < 2 && started.elapsed().as_secs() < 20 {
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(200));
+        assert!(Command::new("kill")
+            .args([signal, &child.id().to_string()])
+            .status()
+            .unwrap()
+            .success());
+        let stopped = std::time::Instant::now();
+        let out = child.wait_with_output().unwrap();
+        assert!(
+            stopped.elapsed().as_millis() < 2000,
+            "{signal}: stopping took {:?}",
+            stopped.elapsed()
+        );
+        assert_eq!(
+            out.status.code(),
+            Some(130),
+            "{signal}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "precious\n");
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            1,
+            "{signal}: a temporary file was left"
+        );
+    }
+}
+
+/// A reader that closes the pipe early (`| head`) ends the run quietly with exit 0.
+#[test]
+fn a_closed_pipe_is_a_quiet_end() {
+    let mut child = statics()
+        .args(LONG_SWEEP)
+        .args(["--format", "csv"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    let mut line = String::new();
+    stdout.read_line(&mut line).unwrap();
+    assert!(line.starts_with("x,q1"), "{line}");
+    drop(stdout);
+    let status = child.wait().unwrap();
+    let mut err = String::new();
+    child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    assert_eq!((status.code(), err.as_str()), (Some(0), ""));
+}
+
+/// -o and --plot write what their extension says, never replace an input, and a sweep with
+/// nothing computed leaves the target as it was.
+#[test]
+fn outputs_are_checked_before_anything_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let at = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let sweep = [
+        "sweep",
+        "--robot",
+        "planar-3r",
+        "--vary",
+        "x=0.2:1.1:0.1",
+        "--pose",
+        "y=0,phi=0",
+    ];
+    let with = |extra: &[&str]| {
+        let mut v: Vec<String> = sweep.iter().map(|s| s.to_string()).collect();
+        v.extend(extra.iter().map(|s| s.to_string()));
+        let refs: Vec<&str> = v.iter().map(String::as_str).collect();
+        run(&refs)
+    };
+    let out = with(&["-o", &at("out.xlsx")]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr.contains("the extension does not match") && out.stderr.contains(".csv, .json"),
+        "{}",
+        out.stderr
+    );
+    let out = with(&["--plot", &at("plot.png")]);
+    assert!(
+        out.code == 1 && out.stderr.contains("plots are SVG"),
+        "{}",
+        out.stderr
+    );
+    let out = with(&["-o", &at("rows.csv"), "--format", "json"]);
+    assert!(
+        out.code == 1 && out.stderr.contains("the extension does not match the JSON"),
+        "{}",
+        out.stderr
+    );
+    let out = with(&["-o", &at("same"), "--plot", &at("same")]);
+    assert!(
+        out.code == 1 && out.stderr.contains("name the same file"),
+        "{}",
+        out.stderr
+    );
+    // The robot file as the output.
+    let arm = at("arm.yaml");
+    std::fs::write(&arm, statics::load::builtin::source("planar-3r").unwrap()).unwrap();
+    let out = run(&[
+        "sweep",
+        "--robot",
+        &arm,
+        "--vary",
+        "x=0.2:1.1:0.1",
+        "--pose",
+        "y=0,phi=0",
+        "-o",
+        &arm,
+    ]);
+    assert!(
+        out.code == 1 && out.stderr.contains("is the robot description"),
+        "{}",
+        out.stderr
+    );
+    assert_eq!(
+        std::fs::read_to_string(&arm).unwrap(),
+        statics::load::builtin::source("planar-3r").unwrap()
+    );
+    // Nothing computed: the old file stays.
+    let keep = at("keep.csv");
+    std::fs::write(&keep, "old rows\n").unwrap();
+    let out = run(&[
+        "sweep",
+        "--robot",
+        "planar-3r",
+        "--vary",
+        "x=5:6:0.5",
+        "--pose",
+        "y=0,phi=0",
+        "-o",
+        &keep,
+    ]);
+    assert_eq!(out.code, 1, "{}", out.stderr);
+    assert_eq!(std::fs::read_to_string(&keep).unwrap(), "old rows\n");
+    // A read-only target is refused, as the shell would.
+    let ro = at("ro.csv");
+    std::fs::write(&ro, "mine\n").unwrap();
+    let mut perms = std::fs::metadata(&ro).unwrap().permissions();
+    perms.set_readonly(true);
+    std::fs::set_permissions(&ro, perms).unwrap();
+    let out = with(&["-o", &ro]);
+    assert!(
+        out.code == 1 && out.stderr.contains("it is read-only"),
+        "{}",
+        out.stderr
+    );
+    assert_eq!(std::fs::read_to_string(&ro).unwrap(), "mine\n");
+}
+
+/// A new output file gets the permissions of the umask, like any file the shell creates.
+#[cfg(unix)]
+#[test]
+fn new_files_honour_the_umask() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("private.csv");
+    let bin = assert_cmd::cargo::cargo_bin("statics");
+    let status = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "umask 077 && '{}' sweep --robot planar-3r --vary x=0.2:1.1:0.1 --pose y=0,phi=0 -o '{}'",
+            bin.display(),
+            path.display()
+        ))
+        .status()
+        .unwrap();
+    assert!(status.success());
+    assert_eq!(
+        std::fs::metadata(&path).unwrap().permissions().mode() & 0o777,
+        0o600
+    );
+}
+
+/// A name with a newline could forge a line in any output: it is refused at load time.
+#[test]
+fn control_characters_in_names_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("r.yaml");
+    std::fs::write(
+        &path,
+        "name: \"evil\\nssh-ed25519 AAAA\"\nconvention: planar\njoints:\n  - {type: revolute, a: 1}\n",
+    )
+    .unwrap();
+    let out = run(&["check", "--robot", path.to_str().unwrap()]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr.contains("holds a control character (U+000A)"),
+        "{}",
+        out.stderr
+    );
+    assert_eq!(out.stderr.lines().count(), 1, "one line: {}", out.stderr);
+}
+
+/// Batch input that is not a table: a line without end (/dev/zero) is refused with its line
+/// number instead of filling memory; a short record and an unterminated quote each get their
+/// row with an error.
+#[test]
+fn batch_input_that_is_not_a_table() {
+    if std::path::Path::new("/dev/zero").exists() {
+        let out = run_line("torques --robot planar-3r --input /dev/zero");
+        assert_eq!(out.code, 1);
+        assert!(
+            out.stderr.contains("line 1 is longer than 1 MiB"),
+            "{}",
+            out.stderr
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("log.csv");
+    std::fs::write(
+        &path,
+        "t,q1,q2,q3\n1,10,20,30\n2,10,20\n3,\"10,20,30\n4,10,20,30\n",
+    )
+    .unwrap();
+    let out = run(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--input",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 3, "{}", out.stderr);
+    let lines: Vec<&str> = out.stdout.lines().collect();
+    assert!(lines[1].starts_with("1,10.0,20.0,30.0,"), "{}", out.stdout);
+    assert!(
+        lines[2].starts_with("2,") && lines[2].contains("the record has 3 fields where the header has 4"),
+        "{}",
+        out.stdout
+    );
+    assert!(out.stdout.contains("unterminated quote"), "{}", out.stdout);
+}
+
+/// A URDF axis of huge components is the same direction, not a zero axis.
+#[test]
+fn a_huge_urdf_axis_is_normalised_without_overflow() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("a.urdf");
+    std::fs::write(
+        &path,
+        r#"<robot name="a"><link name="base"/><link name="tip"><inertial><mass value="1"/><origin xyz="0.5 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+<joint name="j" type="revolute"><parent link="base"/><child link="tip"/><axis xyz="0 1e200 1e200"/><limit lower="-3" upper="3" effort="10" velocity="1"/></joint></robot>"#,
+    )
+    .unwrap();
+    let v = common::json(&[
+        "torques",
+        "--robot",
+        path.to_str().unwrap(),
+        "--q",
+        "0",
+        "--format",
+        "json",
+    ]);
+    // Gravity -9.81 z on 1 kg at 0.5 m along x, axis (0, 1, 1)/sqrt 2: G = 0.5 * 9.81 / sqrt 2.
+    let want = 0.5 * 9.81 / 2f64.sqrt();
+    assert!((v["tau1"].as_f64().unwrap().abs() - want).abs() < 1e-9, "{v}");
+}
