@@ -300,3 +300,62 @@ fn a_huge_urdf_axis_is_normalised_without_overflow() {
     let want = 0.5 * 9.81 / 2f64.sqrt();
     assert!((v["tau1"].as_f64().unwrap().abs() - want).abs() < 1e-9, "{v}");
 }
+
+/// -o writes through devices and FIFOs instead of replacing them, and follows a link to the
+/// file it names.
+#[cfg(unix)]
+#[test]
+fn special_files_are_written_through() {
+    use std::os::unix::fs::FileTypeExt;
+    let sweep = [
+        "sweep",
+        "--robot",
+        "planar-3r",
+        "--vary",
+        "x=0.2:1.1:0.1",
+        "--pose",
+        "y=0,phi=0",
+        "--format",
+        "csv",
+        "-o",
+    ];
+    let mut args: Vec<&str> = sweep.to_vec();
+    args.push("/dev/null");
+    let out = run(&args);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        std::fs::metadata("/dev/null")
+            .unwrap()
+            .file_type()
+            .is_char_device(),
+        "/dev/null is still a device"
+    );
+    // A link: the file it names gets the rows; the link stays a link.
+    let dir = tempfile::tempdir().unwrap();
+    let real = dir.path().join("real.csv");
+    let link = dir.path().join("link.csv");
+    std::fs::write(&real, "old\n").unwrap();
+    std::os::unix::fs::symlink(&real, &link).unwrap();
+    let mut args: Vec<&str> = sweep.to_vec();
+    let l = link.to_str().unwrap().to_string();
+    args.push(&l);
+    assert_eq!(run(&args).code, 0);
+    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert!(std::fs::read_to_string(&real).unwrap().starts_with("x,q1"));
+    // A FIFO: a reader on the other end gets the rows.
+    let fifo = dir.path().join("pipe");
+    if Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .is_ok_and(|s| s.success())
+    {
+        let reader_path = fifo.clone();
+        let reader = std::thread::spawn(move || std::fs::read_to_string(reader_path).unwrap());
+        let mut args: Vec<&str> = sweep.to_vec();
+        let f = fifo.to_str().unwrap().to_string();
+        args.push(&f);
+        assert_eq!(run(&args).code, 0);
+        assert!(reader.join().unwrap().starts_with("x,q1"));
+        assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
+    }
+}

@@ -1,6 +1,10 @@
 //! Output files that appear whole or not at all: rows go to a temporary file in the target's
 //! folder, renamed over the target only when the run succeeds. A failed or interrupted run
 //! leaves an existing file untouched and no partial file under the target name.
+//!
+//! Only regular files (and new names) are replaced that way. A device, a FIFO or a terminal
+//! (`-o /dev/null`, `-o /dev/stdout` into a pipe) is written through, never replaced; a
+//! symbolic link is followed, and the file it points to is replaced atomically.
 
 use crate::load::describe_io;
 use crate::{Error, Result};
@@ -9,9 +13,11 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use tempfile::NamedTempFile;
 
-/// A file being written beside its target, renamed over it by [`AtomicFile::commit`].
+/// A file being written beside its target, renamed over it by [`AtomicFile::commit`]; or a
+/// device or FIFO written in place.
 pub struct AtomicFile {
-    tmp: NamedTempFile,
+    tmp: Option<NamedTempFile>,
+    direct: Option<File>,
     target: PathBuf,
 }
 
@@ -27,6 +33,26 @@ impl AtomicFile {
             reason,
             source: None,
         };
+        // Follow links to what they name: the link itself is never replaced.
+        let resolved = match std::fs::symlink_metadata(path) {
+            Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(path).ok(),
+            _ => None,
+        };
+        let path: &Path = resolved.as_deref().unwrap_or(path);
+        if let Ok(m) = std::fs::metadata(path) {
+            if !m.is_file() && !m.is_dir() {
+                // A device, FIFO or socket: write through, as the shell's `>` would.
+                let f = std::fs::OpenOptions::new()
+                    .write(true)
+                    .open(path)
+                    .map_err(|e| io(describe_io(&e)))?;
+                return Ok(AtomicFile {
+                    tmp: None,
+                    direct: Some(f),
+                    target: path.to_path_buf(),
+                });
+            }
+        }
         if path.is_dir() {
             return Err(io("it is a directory; give a file name".into()));
         }
@@ -57,16 +83,20 @@ impl AtomicFile {
                 ))
             })?;
         Ok(AtomicFile {
-            tmp,
+            tmp: Some(tmp),
+            direct: None,
             target: path.to_path_buf(),
         })
     }
 
     /// A buffered writer on the temporary file.
     pub fn writer(&self) -> Result<BufWriter<File>> {
-        let f = self
-            .tmp
-            .as_file()
+        let file = match (&self.tmp, &self.direct) {
+            (Some(t), _) => t.as_file(),
+            (None, Some(d)) => d,
+            (None, None) => return Err(Error::input("no output file")),
+        };
+        let f = file
             .try_clone()
             .map_err(|e| Error::write(self.target.display().to_string(), e))?;
         Ok(BufWriter::with_capacity(BUFFER_BYTES, f))
@@ -76,21 +106,23 @@ impl AtomicFile {
     /// (or the usual rw-r--r-- for a new one, not the temporary file's owner-only mode).
     pub fn commit(self) -> Result<()> {
         let target = self.target;
+        let Some(tmp) = self.tmp else {
+            // Written through: nothing to move into place.
+            return Ok(());
+        };
         let perms = std::fs::metadata(&target)
             .map(|m| m.permissions())
             .ok()
             .or_else(default_permissions);
         if let Some(perms) = perms {
             // Best effort: a file system without permissions still gets the data.
-            let _ = self.tmp.as_file().set_permissions(perms);
+            let _ = tmp.as_file().set_permissions(perms);
         }
         // The data is on disk before the name points at it.
-        self.tmp
-            .as_file()
+        tmp.as_file()
             .sync_all()
             .map_err(|e| Error::write(target.display().to_string(), e))?;
-        self.tmp
-            .persist(&target)
+        tmp.persist(&target)
             .map(|_| ())
             .map_err(|e| Error::write(target.display().to_string(), e.error))
     }
