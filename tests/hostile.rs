@@ -359,3 +359,60 @@ fn special_files_are_written_through() {
         assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
     }
 }
+
+/// A spec writes only inside its own folder (unless allowed), and never over its inputs.
+#[test]
+fn a_spec_writes_only_where_its_owner_allows() {
+    let root = tempfile::tempdir().unwrap();
+    let specs = root.path().join("specs");
+    let victim = root.path().join("victim");
+    std::fs::create_dir_all(&specs).unwrap();
+    std::fs::create_dir_all(&victim).unwrap();
+    let keys = victim.join("authorized_keys");
+    std::fs::write(&keys, "ssh-ed25519 mine\n").unwrap();
+    let sweep = "    sweep: {vary: {x: [0.2, 1.1, 0.1]}, pose: {y: 0, phi: 0}}\n";
+    let spec = specs.join("s.yaml");
+    std::fs::write(
+        &spec,
+        format!("robot: planar-3r\nqueries:\n  - name: escape\n{sweep}    output: ok.csv\n    plot: ../victim/authorized_keys\n"),
+    )
+    .unwrap();
+    let out = run(&["run", spec.to_str().unwrap()]);
+    assert_eq!(out.code, 1, "{}", out.stdout);
+    assert!(
+        out.stdout.contains("is outside the spec's folder"),
+        "{}",
+        out.stdout
+    );
+    assert_eq!(std::fs::read_to_string(&keys).unwrap(), "ssh-ed25519 mine\n");
+    // The spec may not overwrite itself.
+    std::fs::write(
+        &spec,
+        format!("robot: planar-3r\nqueries:\n  - name: self\n{sweep}    output: s.yaml\n"),
+    )
+    .unwrap();
+    let out = run(&["run", spec.to_str().unwrap()]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stdout.contains("one of the spec's own inputs"),
+        "{}",
+        out.stdout
+    );
+    assert!(std::fs::read_to_string(&spec)
+        .unwrap()
+        .starts_with("robot: planar-3r"));
+    // Allowed explicitly, a folder outside is fine.
+    std::fs::write(
+        &spec,
+        format!("robot: planar-3r\nqueries:\n  - name: allowed\n{sweep}    output: ../victim/rows.csv\n"),
+    )
+    .unwrap();
+    let out = run(&[
+        "run",
+        spec.to_str().unwrap(),
+        "--allow-output-dir",
+        victim.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    assert!(victim.join("rows.csv").exists());
+}

@@ -23,9 +23,48 @@ pub struct RunArgs {
     /// Run only the entry with this name
     #[arg(long, value_name = "NAME")]
     only: Option<String>,
-    /// Print each entry's equivalent command line instead of running it
+    /// Print each entry's equivalent command line (with where it writes) instead of
+    /// running it
     #[arg(long)]
     commands: bool,
+    /// Let sweep entries write in DIR too (repeatable); without it a spec writes only inside
+    /// its own folder
+    #[arg(long, value_name = "DIR")]
+    allow_output_dir: Vec<PathBuf>,
+}
+
+/// Where a spec may write: its own folder and the folders the user allowed; never over
+/// its own inputs.
+struct Confinement {
+    dirs: Vec<PathBuf>,
+    inputs: Vec<PathBuf>,
+}
+
+impl Confinement {
+    /// `path` (relative to the spec's folder) resolved, or why the spec may not write there.
+    fn check(&self, path: &Path) -> statics::Result<()> {
+        let refuse = |why: String| Error::input(format!("output {}: {why}", path.display()));
+        let parent = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        let folder = std::fs::canonicalize(parent).map_err(|_| refuse("its folder does not exist".into()))?;
+        let mut resolved = folder.join(path.file_name().unwrap_or_default());
+        if let Ok(target) = std::fs::canonicalize(&resolved) {
+            // An existing link is followed to where it points.
+            resolved = target;
+        }
+        if !self.dirs.iter().any(|d| resolved.starts_with(d)) {
+            return Err(refuse(format!(
+                "{} is outside the spec's folder; a spec writes only there unless --allow-output-dir names the folder",
+                resolved.display()
+            )));
+        }
+        if self.inputs.iter().any(|i| *i == resolved) {
+            return Err(refuse("it is one of the spec's own inputs".into()));
+        }
+        Ok(())
+    }
 }
 
 /// The entry's robot: its own, or the spec's (a built-in name or a path beside the spec).
@@ -55,12 +94,16 @@ fn answer(
     at: &str,
     command: &str,
     r: &Resolved,
+    confinement: &Confinement,
 ) -> Result<(serde_json::Value, String)> {
     let robot = robot(spec, entry, dir, at)?;
     if command == "sweep" {
         let sweep = r.sweep(&robot)?;
         let out = entry.output.as_ref().map(|o| PathBuf::from(beside(dir, o)));
         let plot = entry.plot.as_ref().map(|p| PathBuf::from(beside(dir, p)));
+        for p in out.iter().chain(plot.iter()) {
+            confinement.check(p)?;
+        }
         super::sweep_output::write(&sweep, out.as_deref(), plot.as_deref(), None, 4)?;
         let json = serde_json::json!({
             "output": entry.output.as_ref().map(|o| beside(dir, o)),
@@ -92,14 +135,26 @@ fn answer(
     Ok((report.json()?, report.render(Format::Table)?))
 }
 
-fn run_entry(
-    spec: &Spec,
-    entry: &Entry,
-    dir: &Path,
-    lines: &std::collections::HashMap<String, usize>,
-    source: &str,
+/// What every entry of a run shares.
+struct Run<'a> {
+    spec: &'a Spec,
+    dir: &'a Path,
+    lines: std::collections::HashMap<String, usize>,
+    source: &'a str,
     show_table: bool,
-) -> Outcome {
+    confinement: Confinement,
+}
+
+fn run_entry(run: &Run, entry: &Entry) -> Outcome {
+    let Run {
+        spec,
+        dir,
+        lines,
+        source,
+        show_table,
+        confinement,
+    } = run;
+    let (spec, dir, source, show_table) = (*spec, *dir, *source, *show_table);
     let line = lines.get(&entry.name).copied();
     let at = match line {
         Some(l) => format!("{source}:{l}: entry '{}'", entry.name),
@@ -129,6 +184,7 @@ fn run_entry(
         &at,
         command,
         &Resolved::new(spec, entry, params),
+        confinement,
     ) {
         Ok(v) => v,
         Err(e) => {
@@ -203,17 +259,39 @@ pub fn run(args: &RunArgs) -> Result<String> {
         }
         return Ok(out);
     }
-    let lines = spec::entry_lines(&text);
+    let canonical_dir = std::fs::canonicalize(if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        &dir
+    })
+    .map_err(|e| Error::read(dir.display().to_string(), e))?;
+    let mut dirs = vec![canonical_dir.clone()];
+    for d in &args.allow_output_dir {
+        dirs.push(std::fs::canonicalize(d).map_err(|e| Error::read(d.display().to_string(), e))?);
+    }
+    // The spec itself and every robot file it names are inputs, never outputs.
+    let mut inputs: Vec<PathBuf> = std::fs::canonicalize(&args.spec).into_iter().collect();
+    for name in spec
+        .queries
+        .iter()
+        .filter_map(|e| e.robot.as_ref())
+        .chain(spec.robot.iter())
+    {
+        if let Ok(p) = std::fs::canonicalize(dir.join(name)) {
+            inputs.push(p);
+        }
+    }
+    let run = Run {
+        spec: &spec,
+        dir: &dir,
+        lines: spec::entry_lines(&text),
+        source: &source,
+        show_table: args.format == FormatArg::Table,
+        confinement: Confinement { dirs, inputs },
+    };
     let mut outcomes: Vec<Outcome> = Vec::with_capacity(entries.len());
     for e in &entries {
-        outcomes.push(run_entry(
-            &spec,
-            e,
-            &dir,
-            &lines,
-            &source,
-            args.format == FormatArg::Table,
-        ));
+        outcomes.push(run_entry(&run, e));
         // Ctrl-C (or SIGTERM) during a sweep entry ends the whole run, printing nothing more.
         if super::sweep_output::interrupted() {
             return Err(super::Failure::Interrupted { what: None });
