@@ -60,7 +60,7 @@ impl Confinement {
                 resolved.display()
             )));
         }
-        if self.inputs.iter().any(|i| *i == resolved) {
+        if self.inputs.contains(&resolved) {
             return Err(refuse("it is one of the spec's own inputs".into()));
         }
         Ok(())
