@@ -441,6 +441,58 @@ impl Batch<'_> {
         Ok((out, over))
     }
 
+    /// The CSV reader on `input` and its header row.
+    #[allow(clippy::type_complexity)]
+    fn open<R: Read>(&self, input: R, source: &str) -> Result<(csv::Reader<Capped<R>>, csv::StringRecord)> {
+        // Flexible: a record with the wrong number of fields still gets its row (and an
+        // error); the cap keeps a record without line breaks (/dev/zero) from eating memory.
+        let mut csv_in = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .delimiter(self.delimiter)
+            .flexible(true)
+            .from_reader(Capped::new(input, MAX_LINE_BYTES));
+        let header = csv_in
+            .headers()
+            .map_err(|e| Error::input(format!("{source}: {e}")))?
+            .clone();
+        if header.is_empty() {
+            return Err(Error::input(format!("{source}: no header row")));
+        }
+        Ok((csv_in, header))
+    }
+
+    /// One record's cells (passed-through text, then results and an empty error) and the
+    /// first joint past its limit; or why it failed, with the cells so far (results empty).
+    #[allow(clippy::type_complexity)]
+    fn row(
+        &self,
+        eval: &mut Evaluator,
+        layout: &Layout,
+        record: &csv::StringRecord,
+        fields: usize,
+        results: usize,
+    ) -> std::result::Result<(Vec<Cell>, Option<String>), (String, Vec<Cell>)> {
+        let mut cells: Vec<Cell> = layout
+            .passthrough
+            .iter()
+            .map(|i| Cell::Text(record.get(*i).unwrap_or("").to_string()))
+            .collect();
+        match self
+            .shape(record, fields)
+            .and_then(|()| self.compute(eval, layout, record))
+        {
+            Ok((v, over)) => {
+                cells.extend(v.into_iter().map(Cell::Number));
+                cells.push(Cell::Empty);
+                Ok((cells, over))
+            }
+            Err(why) => {
+                cells.extend(std::iter::repeat_n(Cell::Empty, results));
+                Err((why, cells))
+            }
+        }
+    }
+
     /// Runs the job for every record of `input` (named `source` in messages), writing one
     /// row per record to `out`. `diagnostic` hears about every bad row, as
     /// `source:line: why`.
@@ -457,38 +509,10 @@ impl Batch<'_> {
             format,
             flush_each_row,
         } = out;
-        // Flexible: a record with the wrong number of fields still gets its row (and an
-        // error); the cap keeps a record without line breaks (/dev/zero) from eating memory.
-        let mut csv_in = csv::ReaderBuilder::new()
-            .trim(csv::Trim::All)
-            .delimiter(self.delimiter)
-            .flexible(true)
-            .from_reader(Capped::new(input, MAX_LINE_BYTES));
-        let header = csv_in
-            .headers()
-            .map_err(|e| Error::input(format!("{source}: {e}")))?
-            .clone();
-        if header.is_empty() {
-            return Err(Error::input(format!("{source}: no header row")));
-        }
+        let (mut csv_in, header) = self.open(input, source)?;
         let layout = self.layout(&header, source)?;
         let results = self.result_names();
-        // A passed-through column named like a result (tau1 in a torques log) keeps its data
-        // under a distinct name.
-        let mut names: Vec<String> = layout
-            .passthrough
-            .iter()
-            .map(|i| {
-                let h = &header[*i];
-                if results.iter().any(|r| r == h) || h == "error" {
-                    format!("input_{h}")
-                } else {
-                    h.to_string()
-                }
-            })
-            .collect();
-        names.extend(results.iter().cloned());
-        names.push("error".into());
+        let names = output_names(&header, &layout, &results);
         let io_err = |e: std::io::Error| Error::write(out_name, e);
         let mut sink = RowWriter::new(out, RowFormat::new(format, names, 4)).map_err(io_err)?;
         if flush_each_row {
@@ -503,33 +527,21 @@ impl Batch<'_> {
                 Ok(false) => break,
                 Ok(true) => {
                     let line = record.position().map_or(line, |p| p.line());
-                    let mut cells: Vec<Cell> = layout
-                        .passthrough
-                        .iter()
-                        .map(|i| Cell::Text(record.get(*i).unwrap_or("").to_string()))
-                        .collect();
-                    match self
-                        .shape(&record, header.len())
-                        .and_then(|()| self.compute(&mut eval, &layout, &record))
-                    {
-                        Ok((v, over)) => {
-                            if let Some(why) = over {
-                                let message = format!("{source}:{line}: {why}");
-                                if self.on_error == OnRowError::Stop {
-                                    sink.flush().map_err(io_err)?;
-                                    summary.total += 1;
-                                    summary.stopped = Some(message);
-                                    return Ok(summary);
-                                }
-                                summary.over_limit += 1;
-                                summary.first_over_limit.get_or_insert(message);
+                    match self.row(&mut eval, &layout, &record, header.len(), results.len()) {
+                        Ok((cells, Some(why))) => {
+                            let message = format!("{source}:{line}: {why}");
+                            if self.on_error == OnRowError::Stop {
+                                sink.flush().map_err(io_err)?;
+                                summary.total += 1;
+                                summary.stopped = Some(message);
+                                return Ok(summary);
                             }
-                            cells.extend(v.into_iter().map(Cell::Number));
-                            cells.push(Cell::Empty);
+                            summary.over_limit += 1;
+                            summary.first_over_limit.get_or_insert(message);
                             Ok(cells)
                         }
-                        Err(why) => {
-                            cells.extend(std::iter::repeat_n(Cell::Empty, results.len()));
+                        Ok((cells, None)) => Ok(cells),
+                        Err((why, mut cells)) => {
                             cells.push(Cell::Text(format!("line {line}: {why}")));
                             Err((line, why, Some(cells)))
                         }
@@ -538,19 +550,14 @@ impl Batch<'_> {
                 // Unreadable (not UTF-8, or over the length cap): the row still appears, with
                 // only its error; a cap or a read failure ends the input.
                 Err(e) => {
-                    let fatal = matches!(e.kind(), csv::ErrorKind::Io(_));
-                    let mut cells: Vec<Cell> = vec![Cell::Empty; layout.passthrough.len() + results.len()];
-                    let why = match e.kind() {
-                        csv::ErrorKind::Io(io) => io.to_string(),
-                        csv::ErrorKind::Utf8 { .. } => "the record is not UTF-8 text".to_string(),
-                        _ => e.to_string(),
-                    };
-                    cells.push(Cell::Text(format!("line {line}: {why}")));
+                    let (why, fatal) = unreadable(&e);
                     if fatal {
                         summary.total += 1;
                         summary.failed += 1;
                         return Err(Error::input(format!("{source}:{line}: {why}")));
                     }
+                    let mut cells: Vec<Cell> = vec![Cell::Empty; layout.passthrough.len() + results.len()];
+                    cells.push(Cell::Text(format!("line {line}: {why}")));
                     Err((line, why, Some(cells)))
                 }
             };
@@ -577,6 +584,36 @@ impl Batch<'_> {
         }
         sink.finish().map_err(io_err)?;
         Ok(summary)
+    }
+}
+
+/// The output's column names: the passed-through columns (renamed `input_NAME` where a
+/// result has that name, as tau1 in a torques log), the results, and `error`.
+fn output_names(header: &csv::StringRecord, layout: &Layout, results: &[String]) -> Vec<String> {
+    let mut names: Vec<String> = layout
+        .passthrough
+        .iter()
+        .map(|i| {
+            let h = &header[*i];
+            if results.iter().any(|r| r == h) || h == "error" {
+                format!("input_{h}")
+            } else {
+                h.to_string()
+            }
+        })
+        .collect();
+    names.extend(results.iter().cloned());
+    names.push("error".into());
+    names
+}
+
+/// Why a record could not be read, and whether the input ends there (a read failure or
+/// the length cap) rather than at this record only (text that is not UTF-8).
+fn unreadable(e: &csv::Error) -> (String, bool) {
+    match e.kind() {
+        csv::ErrorKind::Io(io) => (io.to_string(), true),
+        csv::ErrorKind::Utf8 { .. } => ("the record is not UTF-8 text".to_string(), false),
+        _ => (e.to_string(), false),
     }
 }
 

@@ -77,30 +77,9 @@ pub fn weigh(
     inversion: Inversion,
 ) -> Result<Weighing> {
     let with_com = fit == ComFit::Estimate;
-    for m in measurements {
-        check_q(robot, &m.q)?;
-        check_tau(robot, &m.tau)?;
-    }
+    check(robot, measurements)?;
     let g = robot.gravity;
     let comps = robot.task_space.components();
-    let g_task_norm = comps
-        .iter()
-        .filter(|c| c.is_linear())
-        .map(|c| g[c.row()].powi(2))
-        .sum::<f64>()
-        .sqrt();
-    if g.norm() == 0.0 || g_task_norm < 1e-9 * g.norm() {
-        return Err(Error::input(format!(
-            "the mass is not observable: gravity {:?} m/s^2 has no component in the task space {} of {} \
-             (its joints do not feel the object's weight)",
-            g.as_slice(),
-            robot.task_space,
-            robot.name
-        )));
-    }
-    if measurements.is_empty() {
-        return Err(Error::input("no measurements given"));
-    }
     let several = measurements.len() > 1;
     let gx = Matrix3::new(0.0, -g.z, g.y, g.z, 0.0, -g.x, -g.y, g.x, 0.0);
     let n = robot.dof();
@@ -133,18 +112,7 @@ pub fn weigh(
                 other => other?,
             };
         // ws holds this measurement's tool pose, task Jacobian and G(q) after the call.
-        let moment_map = gx * ws.tool.rotation.to_rotation_matrix().matrix();
-        // The wrench of the object per unit mass (column 0) and per unit m*r (columns 1-3).
-        let mut per_unit = DMatrix::<f64>::zeros(comps.len(), 4);
-        for (r, c) in comps.iter().enumerate() {
-            if c.is_linear() {
-                per_unit[(r, 0)] = -g[c.row()];
-            } else {
-                for col in 0..3 {
-                    per_unit[(r, 1 + col)] = moment_map[(c.row() - 3, col)];
-                }
-            }
-        }
+        let per_unit = per_unit_wrench(robot, &gx, ws);
         let row0 = k * rows_per;
         if several {
             let jt_a = ws.task_jacobian.transpose() * &per_unit;
@@ -180,7 +148,21 @@ pub fn weigh(
         )));
     }
     let (x, cov_scale) = least_squares(robot, &a, &b, measurements.len())?;
-    let residual = &a * &x - &b;
+    Ok(fitted(&a, &b, &x, cov_scale, with_com.then_some(&columns), per))
+}
+
+/// The weighing from the fit `a x = b`: the residual standard error, the mass's standard
+/// error, and the centre of mass from the fitted columns (`columns`: which of m, p_x, p_y,
+/// p_z were fitted, when a centre of mass was asked for).
+fn fitted(
+    a: &DMatrix<f64>,
+    b: &DVector<f64>,
+    x: &DVector<f64>,
+    cov_scale: f64,
+    columns: Option<&Vec<usize>>,
+    per: Vec<PerMeasurement>,
+) -> Weighing {
+    let residual = a * x - b;
     let dof = a.nrows().saturating_sub(a.ncols());
     let residual_std_error = (dof > 0).then(|| (residual.norm_squared() / dof as f64).sqrt());
     // cov(x) = s^2 (A^T A)^-1.
@@ -188,20 +170,69 @@ pub fn weigh(
         .map(|s| s * cov_scale)
         .filter(|v| v.is_finite());
     let mass = x[0];
-    let com = with_com.then(|| {
+    let com = columns.map(|columns| {
         let mut c = [None; 3];
         for (k, col) in columns.iter().enumerate().skip(1) {
             c[col - 1] = Some(x[k] / mass);
         }
         c
     });
-    Ok(Weighing {
+    Weighing {
         mass,
         mass_std_error,
         residual_std_error,
         com,
         measurements: per,
-    })
+    }
+}
+
+/// The wrench of the object per unit mass (column 0) and per unit of mass times offset
+/// (columns 1-3, tool axes) at the tool pose in `ws`: `A = [-g_t, 0; 0, (g x R)_t]`.
+fn per_unit_wrench(robot: &Robot, gx: &Matrix3<f64>, ws: &Workspace) -> DMatrix<f64> {
+    let g = robot.gravity;
+    let comps = robot.task_space.components();
+    let moment_map = gx * ws.tool.rotation.to_rotation_matrix().matrix();
+    let mut per_unit = DMatrix::<f64>::zeros(comps.len(), 4);
+    for (r, c) in comps.iter().enumerate() {
+        if c.is_linear() {
+            per_unit[(r, 0)] = -g[c.row()];
+        } else {
+            for col in 0..3 {
+                per_unit[(r, 1 + col)] = moment_map[(c.row() - 3, col)];
+            }
+        }
+    }
+    per_unit
+}
+
+/// Refuses measurements of the wrong length, none at all, and a gravity the task space
+/// cannot feel.
+fn check(robot: &Robot, measurements: &[Measurement]) -> Result<()> {
+    for m in measurements {
+        check_q(robot, &m.q)?;
+        check_tau(robot, &m.tau)?;
+    }
+    let g = robot.gravity;
+    let comps = robot.task_space.components();
+    let g_task_norm = comps
+        .iter()
+        .filter(|c| c.is_linear())
+        .map(|c| g[c.row()].powi(2))
+        .sum::<f64>()
+        .sqrt();
+    if g.norm() == 0.0 || g_task_norm < 1e-9 * g.norm() {
+        return Err(Error::input(format!(
+            "the mass is not observable: gravity {:?} m/s^2 has no component in the task space {} of {} \
+             (its joints do not feel the object's weight)",
+            g.as_slice(),
+            robot.task_space,
+            robot.name
+        )));
+    }
+    if measurements.is_empty() {
+        return Err(Error::input("no measurements given"));
+    }
+    Ok(())
 }
 
 /// The angle between a measurement's force and the upward direction -g (rad); `None` for

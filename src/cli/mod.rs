@@ -11,6 +11,7 @@ mod ik;
 mod jacobian;
 mod robots;
 mod run_spec;
+mod spec_files;
 mod spec_outcomes;
 mod sweep;
 mod sweep_output;

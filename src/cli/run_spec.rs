@@ -2,13 +2,14 @@
 //! (or sweep) and answered once by the same evaluator as the commands, with optional checks
 //! of the results.
 
+use super::spec_files::{robot, Confinement};
 use super::spec_outcomes::{render, Checked, Outcome};
 use super::{warn, FormatArg, Result};
 use clap::Args;
 use statics::load::spec::{self, beside, command_line, Entry, Spec};
 use statics::query::from_spec::Resolved;
 use statics::report::{number, Format, Style};
-use statics::{Error, Evaluator, Robot};
+use statics::{Error, Evaluator};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -31,59 +32,6 @@ pub struct RunArgs {
     /// its own folder
     #[arg(long, value_name = "DIR")]
     allow_output_dir: Vec<PathBuf>,
-}
-
-/// Where a spec may write: its own folder and the folders the user allowed; never over
-/// its own inputs.
-struct Confinement {
-    dirs: Vec<PathBuf>,
-    inputs: Vec<PathBuf>,
-}
-
-impl Confinement {
-    /// `path` (relative to the spec's folder) resolved, or why the spec may not write there.
-    fn check(&self, path: &Path) -> statics::Result<()> {
-        let refuse = |why: String| Error::input(format!("output {}: {why}", path.display()));
-        let parent = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p,
-            _ => Path::new("."),
-        };
-        let folder = std::fs::canonicalize(parent).map_err(|_| refuse("its folder does not exist".into()))?;
-        let mut resolved = folder.join(path.file_name().unwrap_or_default());
-        if let Ok(target) = std::fs::canonicalize(&resolved) {
-            // An existing link is followed to where it points.
-            resolved = target;
-        }
-        if !self.dirs.iter().any(|d| resolved.starts_with(d)) {
-            return Err(refuse(format!(
-                "{} is outside the spec's folder; a spec writes only there unless --allow-output-dir names the folder",
-                resolved.display()
-            )));
-        }
-        if self.inputs.contains(&resolved) {
-            return Err(refuse("it is one of the spec's own inputs".into()));
-        }
-        Ok(())
-    }
-}
-
-/// The entry's robot: its own, or the spec's (a built-in name or a path beside the spec).
-fn robot(spec: &Spec, entry: &Entry, dir: &Path, at: &str) -> statics::Result<Robot> {
-    let name = entry.robot.as_ref().or(spec.robot.as_ref()).ok_or_else(|| {
-        Error::input(format!(
-            "{at}: no robot: give `robot:` at the top of the spec or in the entry"
-        ))
-    })?;
-    let name = if statics::load::builtin::source(name).is_some() {
-        name.clone()
-    } else {
-        beside(dir, name)
-    };
-    let loaded = statics::load::resolve(&name, &Default::default())?;
-    for w in &loaded.warnings {
-        warn(w);
-    }
-    Ok(loaded.robot)
 }
 
 /// Answers one entry: its JSON result and, for people, its table.

@@ -174,15 +174,13 @@ pub(crate) fn capacity(
     }
 }
 
-/// The ellipsoid's axes, manipulability and conditioning.
-pub(crate) fn ellipsoid(
+/// The ellipsoid as a JSON document.
+fn ellipsoid_json(
     robot: &Robot,
     frame: Frame,
     length: Option<f64>,
-    a: &EllipsoidAnswer,
-    p: usize,
-) -> Report {
-    let e = &a.ellipsoid;
+    e: &crate::algo::ellipsoid::Ellipsoid,
+) -> Value {
     let comps = robot.task_space.components();
     let axes: Vec<Value> = e
         .axes
@@ -196,7 +194,7 @@ pub(crate) fn ellipsoid(
             })
         })
         .collect();
-    let doc = json!({
+    json!({
         "frame": frame.to_string(),
         "components": comps.iter().map(|c| c.wrench_name()).collect::<Vec<_>>(),
         "axes": axes,
@@ -204,7 +202,20 @@ pub(crate) fn ellipsoid(
         "condition_number": json_number(e.condition),
         "singular": e.singular,
         "length": length.map(json_number),
-    });
+    })
+}
+
+/// The ellipsoid's axes, manipulability and conditioning.
+pub(crate) fn ellipsoid(
+    robot: &Robot,
+    frame: Frame,
+    length: Option<f64>,
+    a: &EllipsoidAnswer,
+    p: usize,
+) -> Report {
+    let e = &a.ellipsoid;
+    let comps = robot.task_space.components();
+    let doc = ellipsoid_json(robot, frame, length, e);
     // With a characteristic length the moment components are m / L.
     let comp_name = |c: &crate::model::Component| match (length, c.is_linear()) {
         (Some(_), false) => format!("{}_per_length", c.wrench_name()),

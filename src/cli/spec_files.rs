@@ -1,0 +1,60 @@
+//! Where a spec reads and writes: the robot each entry uses, and the folders its outputs
+//! may go to (its own, and those the user allows), never over its own inputs.
+
+use super::warn;
+use statics::load::spec::{beside, Entry, Spec};
+use statics::{Error, Robot};
+use std::path::{Path, PathBuf};
+
+/// Where a spec may write: its own folder and the folders the user allowed; never over
+/// its own inputs.
+pub struct Confinement {
+    pub dirs: Vec<PathBuf>,
+    pub inputs: Vec<PathBuf>,
+}
+
+impl Confinement {
+    /// `path` (relative to the spec's folder) resolved, or why the spec may not write there.
+    pub fn check(&self, path: &Path) -> statics::Result<()> {
+        let refuse = |why: String| Error::input(format!("output {}: {why}", path.display()));
+        let parent = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        let folder = std::fs::canonicalize(parent).map_err(|_| refuse("its folder does not exist".into()))?;
+        let mut resolved = folder.join(path.file_name().unwrap_or_default());
+        if let Ok(target) = std::fs::canonicalize(&resolved) {
+            // An existing link is followed to where it points.
+            resolved = target;
+        }
+        if !self.dirs.iter().any(|d| resolved.starts_with(d)) {
+            return Err(refuse(format!(
+                "{} is outside the spec's folder; a spec writes only there unless --allow-output-dir names the folder",
+                resolved.display()
+            )));
+        }
+        if self.inputs.contains(&resolved) {
+            return Err(refuse("it is one of the spec's own inputs".into()));
+        }
+        Ok(())
+    }
+}
+
+/// The entry's robot: its own, or the spec's (a built-in name or a path beside the spec).
+pub fn robot(spec: &Spec, entry: &Entry, dir: &Path, at: &str) -> statics::Result<Robot> {
+    let name = entry.robot.as_ref().or(spec.robot.as_ref()).ok_or_else(|| {
+        Error::input(format!(
+            "{at}: no robot: give `robot:` at the top of the spec or in the entry"
+        ))
+    })?;
+    let name = if statics::load::builtin::source(name).is_some() {
+        name.clone()
+    } else {
+        beside(dir, name)
+    };
+    let loaded = statics::load::resolve(&name, &Default::default())?;
+    for w in &loaded.warnings {
+        warn(w);
+    }
+    Ok(loaded.robot)
+}
