@@ -6,7 +6,7 @@ use super::spec_files::{robot, Confinement};
 use super::spec_outcomes::{render, Checked, Outcome};
 use super::{warn, FormatArg, Result};
 use clap::Args;
-use statics::load::spec::{self, beside, command_line, Entry, Spec};
+use statics::load::spec::{self, beside, Entry, Spec};
 use statics::query::from_spec::Resolved;
 use statics::report::{number, Format, Style};
 use statics::{Error, Evaluator};
@@ -188,54 +188,16 @@ pub fn run(args: &RunArgs) -> Result<String> {
         .into());
     }
     if args.commands {
-        let mut out = String::new();
-        for e in entries {
-            let at = format!("{source}: entry '{}'", e.name);
-            let (command, params) = e.command(&at)?;
-            let line = command_line(&spec, e, command, params, &dir, &at)?;
-            let quoted: Vec<String> = line
-                .iter()
-                .map(|w| {
-                    if w.contains(' ') {
-                        format!("'{w}'")
-                    } else {
-                        w.clone()
-                    }
-                })
-                .collect();
-            out.push_str(&format!("statics {}\n", quoted.join(" ")));
-        }
-        return Ok(out);
+        return Ok(super::spec_files::command_lines(&spec, &entries, &dir, &source)?);
     }
-    let canonical_dir = std::fs::canonicalize(if dir.as_os_str().is_empty() {
-        Path::new(".")
-    } else {
-        &dir
-    })
-    .map_err(|e| Error::read(dir.display().to_string(), e))?;
-    let mut dirs = vec![canonical_dir.clone()];
-    for d in &args.allow_output_dir {
-        dirs.push(std::fs::canonicalize(d).map_err(|e| Error::read(d.display().to_string(), e))?);
-    }
-    // The spec itself and every robot file it names are inputs, never outputs.
-    let mut inputs: Vec<PathBuf> = std::fs::canonicalize(&args.spec).into_iter().collect();
-    for name in spec
-        .queries
-        .iter()
-        .filter_map(|e| e.robot.as_ref())
-        .chain(spec.robot.iter())
-    {
-        if let Ok(p) = std::fs::canonicalize(dir.join(name)) {
-            inputs.push(p);
-        }
-    }
+    let confinement = Confinement::new(&spec, &args.spec, &dir, &args.allow_output_dir)?;
     let run = Run {
         spec: &spec,
         dir: &dir,
         lines: spec::entry_lines(&text),
         source: &source,
         show_table: args.format == FormatArg::Table,
-        confinement: Confinement { dirs, inputs },
+        confinement,
     };
     let mut outcomes: Vec<Outcome> = Vec::with_capacity(entries.len());
     for e in &entries {

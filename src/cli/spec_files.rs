@@ -14,6 +14,39 @@ pub struct Confinement {
 }
 
 impl Confinement {
+    /// The spec's own folder and the `allowed` ones; the spec file and its robot files as
+    /// inputs.
+    pub fn new(
+        spec: &Spec,
+        spec_path: &Path,
+        dir: &Path,
+        allowed: &[PathBuf],
+    ) -> statics::Result<Confinement> {
+        let canonical_dir = std::fs::canonicalize(if dir.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            dir
+        })
+        .map_err(|e| Error::read(dir.display().to_string(), e))?;
+        let mut dirs = vec![canonical_dir.clone()];
+        for d in allowed {
+            dirs.push(std::fs::canonicalize(d).map_err(|e| Error::read(d.display().to_string(), e))?);
+        }
+        // The spec itself and every robot file it names are inputs, never outputs.
+        let mut inputs: Vec<PathBuf> = std::fs::canonicalize(spec_path).into_iter().collect();
+        for name in spec
+            .queries
+            .iter()
+            .filter_map(|e| e.robot.as_ref())
+            .chain(spec.robot.iter())
+        {
+            if let Ok(p) = std::fs::canonicalize(dir.join(name)) {
+                inputs.push(p);
+            }
+        }
+        Ok(Confinement { dirs, inputs })
+    }
+
     /// `path` (relative to the spec's folder) resolved, or why the spec may not write there.
     pub fn check(&self, path: &Path) -> statics::Result<()> {
         let refuse = |why: String| Error::input(format!("output {}: {why}", path.display()));
@@ -38,6 +71,28 @@ impl Confinement {
         }
         Ok(())
     }
+}
+
+/// Each entry's equivalent command line, quoted for a shell, with where it writes.
+pub fn command_lines(spec: &Spec, entries: &[&Entry], dir: &Path, source: &str) -> statics::Result<String> {
+    let mut out = String::new();
+    for e in entries {
+        let at = format!("{source}: entry '{}'", e.name);
+        let (command, params) = e.command(&at)?;
+        let line = statics::load::spec::command_line(spec, e, command, params, dir, &at)?;
+        let quoted: Vec<String> = line
+            .iter()
+            .map(|w| {
+                if w.contains(' ') {
+                    format!("'{w}'")
+                } else {
+                    w.clone()
+                }
+            })
+            .collect();
+        out.push_str(&format!("statics {}\n", quoted.join(" ")));
+    }
+    Ok(out)
 }
 
 /// The entry's robot: its own, or the spec's (a built-in name or a path beside the spec).
