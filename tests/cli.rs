@@ -466,7 +466,7 @@ fn bad_robot_files_name_file_line_and_what() {
 #[test]
 fn binary_and_oversized_files_are_refused() {
     let mut f = tempfile::Builder::new().suffix(".yaml").tempfile().unwrap();
-    f.write_all(&[0xff, 0xfe, 0x00, 0x13, 0x37]).unwrap();
+    f.write_all(&[0xff, 0xfe, 0x13, 0x37]).unwrap();
     let e = error_line(&["check", "--robot", f.path().to_str().unwrap()], 1);
     assert!(e.contains("not UTF-8"), "{e}");
     let mut f = tempfile::Builder::new().suffix(".yaml").tempfile().unwrap();

@@ -78,6 +78,11 @@ pub fn read_text(path: &Path) -> Result<String> {
             MAX_FILE_BYTES / (1024 * 1024)
         )));
     }
+    // A NUL never occurs in YAML, URDF or MJCF text; such a file is binary, and nothing
+    // of it is quoted back.
+    if let Some(at) = bytes.iter().position(|&b| b == 0) {
+        return Err(io(format!("it is not text (a NUL byte at offset {at})")));
+    }
     String::from_utf8(bytes).map_err(|e| {
         io(format!(
             "it is not UTF-8 text (invalid byte at offset {})",

@@ -229,6 +229,31 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
     Ok(loaded)
 }
 
+/// Every `` `...` `` and `"..."` quotation in `message` cut to 24 characters, control
+/// characters escaped, so that an error never echoes a line of someone's file.
+fn excerpts_shortened(message: &str) -> String {
+    let mut out = String::new();
+    let mut rest = message;
+    while let Some(start) = rest.find(['`', '"']) {
+        let quote = rest[start..].chars().next().unwrap_or('"');
+        let Some(len) = rest[start + 1..].find(quote) else {
+            break;
+        };
+        let inner = &rest[start + 1..start + 1 + len];
+        out.push_str(&rest[..start]);
+        out.push(quote);
+        let mut shown: String = inner.chars().take(24).flat_map(char::escape_default).collect();
+        if inner.chars().count() > 24 {
+            shown.push_str("...");
+        }
+        out.push_str(&shown);
+        out.push(quote);
+        rest = &rest[start + len + 2..];
+    }
+    out.push_str(rest);
+    out
+}
+
 /// The YAML scanner's two most common complaints in the user's words, on the right line:
 /// a tab (YAML indents with spaces only) and a key without its colon (the scanner notices
 /// only on the line after). Returns the line and column to report.
@@ -319,6 +344,9 @@ fn parse_error(e: &serde_yaml::Error, text: &str, source_name: &str) -> Error {
         }
         None => source_name.to_string(),
     };
+    // A file that is not a description may hold secrets: quote at most a short, printable
+    // excerpt of what was found.
+    message = excerpts_shortened(&message);
     // serde names Rust types; say what the file should hold instead.
     for (rust, yaml) in [
         (
