@@ -64,13 +64,15 @@ pub enum Error {
         name: String,
     },
 
-    /// A link tree with several leaves and no tip chosen.
-    #[error("{source_name}: the tree has {} leaves ({}): choose the tool link (the chain's tip)", leaves.len(), leaves.join(", "))]
+    /// A link tree whose tool link no rule settles: several leaves tie.
+    #[error("{source_name}: no single tool link: {} leaves tie with {movable} movable joints above each ({}): choose the tool link (the chain's tip)", leaves.len(), name_list(leaves))]
     AmbiguousTip {
         /// The description.
         source_name: String,
-        /// The leaves, sorted.
+        /// The tied leaves, sorted.
         leaves: Vec<String>,
+        /// How many movable joints each has above it.
+        movable: usize,
     },
 
     /// A root or tip link chosen for a description that is not a tree of links.
@@ -218,4 +220,17 @@ pub(crate) fn check_len(
         });
     }
     Ok(())
+}
+
+/// Names for a message: all of them when few, else the first eight and how many more, so
+/// that a file with thousands of links still gives a short line.
+pub fn name_list<S: AsRef<str>>(names: &[S]) -> String {
+    const SHOWN: usize = 8;
+    let mut out: Vec<&str> = names.iter().take(SHOWN).map(AsRef::as_ref).collect();
+    let more = names.len().saturating_sub(SHOWN);
+    let tail = format!("and {more} more");
+    if more > 0 {
+        out.push(&tail);
+    }
+    out.join(", ")
 }

@@ -227,13 +227,12 @@ fn urdf_limits_and_effort_become_limits_and_tau_max() {
 
 #[test]
 fn choosing_the_chain() {
-    let out = run_line(&format!("check --robot {ARM}"));
-    assert_eq!(out.code, 1);
+    // Two leaves (camera, tool0): the tool0 link is the tool flange by convention.
+    let v = json_line(&format!("check --robot {ARM} --format json"));
+    assert_eq!(v["tip"], "tool0");
     assert!(
-        out.stderr
-            .contains("the tree has 2 leaves (camera, tool0): choose the tool link with --tip"),
-        "{}",
-        out.stderr
+        v["tip_rule"].as_str().unwrap().starts_with("the tool0 link"),
+        "{v}"
     );
     let v = json_line(&format!(
         "check --robot {ARM} --root base --tip camera --format json"

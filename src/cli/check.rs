@@ -62,6 +62,7 @@ fn json(robot: &Robot) -> serde_json::Value {
         "dof": robot.dof(),
         "root": robot.chain_ends.as_ref().map(|c| c.root.clone()),
         "tip": robot.chain_ends.as_ref().map(|c| c.tip.clone()),
+        "tip_rule": robot.chain_ends.as_ref().map(|c| c.tip_rule.clone()),
         "task_space": robot.task_space.components().iter().map(|c| c.name()).collect::<Vec<_>>(),
         "gravity": robot.gravity.as_slice(),
         "total_mass": json_number(robot.total_mass()),
@@ -136,8 +137,8 @@ pub fn run(args: &CheckArgs) -> Result<String> {
                 robot.name,
                 robot.description.as_ref().map_or(String::new(), |d| format!("{d}\n")),
                 robot.chain_ends.as_ref().map_or(String::new(), |c| format!(
-                    "chain: {} -> {} (axes in each joint's frame; masses of every link each joint carries)\n",
-                    c.root, c.tip
+                    "chain: {} -> {} (axes in each joint's frame; masses of every link each joint carries)\ntip: {}\n",
+                    c.root, c.tip, c.tip_rule
                 )),
                 robot.convention,
                 robot.dof(),

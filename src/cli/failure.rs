@@ -83,11 +83,11 @@ impl fmt::Display for Failure {
             Failure::Lib(statics::Error::NoSuchLink { source_name, role, name }) => {
                 write!(f, "{source_name}: --{role}: no link named '{name}'")
             }
-            Failure::Lib(statics::Error::AmbiguousTip { source_name, leaves }) => write!(
+            Failure::Lib(statics::Error::AmbiguousTip { source_name, leaves, movable }) => write!(
                 f,
-                "{source_name}: the tree has {} leaves ({}): choose the tool link with --tip (or `tip:` in a YAML wrapper)",
+                "{source_name}: no single tool link: {} leaves tie with {movable} movable joints above each ({}): choose one with --tip (or `tip:` in a YAML wrapper)",
                 leaves.len(),
-                leaves.join(", ")
+                statics::error::name_list(leaves)
             ),
             Failure::Lib(statics::Error::NotATree { source_name }) => {
                 write!(f, "--tip and --root choose links of a URDF; {source_name} is not a URDF robot")

@@ -191,6 +191,10 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
     let rel = file.urdf.as_deref().unwrap_or_default();
     let path = dir.join(rel);
     let text = super::read_text(&path)?;
+    let format = super::Format::of(&text);
+    if format != super::Format::Urdf {
+        return Err(format.refusal(&path.display().to_string()));
+    }
     let merged = ChainChoice {
         tip: choice.tip.clone().or(file.tip.clone()),
         root: choice.root.clone().or(file.root.clone()),

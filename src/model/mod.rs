@@ -102,6 +102,8 @@ pub struct ChainEnds {
     pub root: String,
     /// The tool link.
     pub tip: String,
+    /// Why that link is the tip: `chosen`, or the rule that picked it.
+    pub tip_rule: String,
 }
 
 impl Robot {

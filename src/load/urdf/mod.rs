@@ -1,0 +1,216 @@
+//! URDF robots: the links and joints that statics uses, read from the XML tree
+//! ([`read`]), indexed as a tree whose chain ends are chosen by [`tree`], then reduced to
+//! the serial chain from the root link to the tip link. Fixed joints fold into placements;
+//! every link's mass is carried by the joint that moves it, including links on branches
+//! off the path (held at their zero position) and links beyond the tip.
+
+mod read;
+mod tree;
+
+use crate::error::{Error, Result};
+use crate::model::{unit_axis, ChainEnds, Joint, JointKind, Robot, TaskSpace};
+use nalgebra::{Isometry3, Point3, Vector3};
+use read::{Kind, UrdfJoint};
+use std::collections::HashSet;
+use tree::Tree;
+
+/// Which part of the tree becomes the chain.
+#[derive(Debug, Clone, Default)]
+pub struct ChainChoice {
+    /// The tool link; default: the single leaf of the tree.
+    pub tip: Option<String>,
+    /// The base link; default: the root of the tree.
+    pub root: Option<String>,
+}
+
+/// A model and what the user should hear about how it was built.
+#[derive(Debug, Clone)]
+pub struct Loaded {
+    /// The model.
+    pub robot: Robot,
+    /// One sentence each, e.g. links taken as massless.
+    pub warnings: Vec<String>,
+}
+
+/// A path link: its name, the model joint that moves it (None before the first movable
+/// joint), and its pose in that joint's moving frame.
+type LinkBody<'a> = (&'a str, Option<usize>, Isometry3<f64>);
+
+/// The model joints along `path`: fixed joints fold into the next placement; what is left
+/// after the last movable joint is the tool transform.
+fn chain<'a>(
+    path: &[&UrdfJoint<'a>],
+    root: &'a str,
+    (skimmed, source): (&crate::load::xml::Skimmed, &str),
+    model_err: &dyn Fn(String) -> Error,
+) -> Result<(Vec<Joint>, Vec<LinkBody<'a>>, Isometry3<f64>)> {
+    let mut joints: Vec<Joint> = Vec::new();
+    let mut pending = Isometry3::identity();
+    let mut link_body: Vec<LinkBody> = vec![(root, None, Isometry3::identity())];
+    for j in path {
+        let kind = match j.kind {
+            Kind::Revolute | Kind::Continuous => JointKind::Revolute,
+            Kind::Prismatic => JointKind::Prismatic,
+            Kind::Unsupported(t) => {
+                return Err(Error::Parse {
+                    location: skimmed.location(source, j.at),
+                    message: format!(
+                        "joint '{}' is {t}: only revolute, continuous, prismatic and fixed joints form a serial arm",
+                        j.name
+                    ),
+                })
+            }
+            Kind::Fixed => {
+                pending *= j.origin;
+                let body = link_body.last().and_then(|b| b.1);
+                link_body.push((j.child, body, pending));
+                continue;
+            }
+        };
+        let axis = unit_axis(Vector3::from(j.axis))
+            .ok_or_else(|| model_err(format!("joint '{}' has a zero-length axis {:?}", j.name, j.axis)))?;
+        let written = j.limit.unwrap_or_default();
+        let limits = match (j.kind, written.lower, written.upper) {
+            (Kind::Continuous, ..) => None,
+            (_, Some(lo), Some(hi)) if lo < hi => Some((lo, hi)),
+            _ => None,
+        };
+        joints.push(Joint {
+            name: j.name.to_string(),
+            kind,
+            placement: pending * j.origin,
+            axis,
+            mass: 0.0,
+            com: Vector3::zeros(),
+            limits,
+            tau_max: written.effort.filter(|e| *e > 0.0),
+        });
+        pending = Isometry3::identity();
+        link_body.push((j.child, Some(joints.len() - 1), Isometry3::identity()));
+    }
+    Ok((joints, link_body, pending))
+}
+
+/// Gives each joint the mass and centre of mass of every link it carries: the path links,
+/// and everything hanging off them that is not on the path (branches, and the links beyond
+/// the tip), at zero joint values. Returns the carried links that have no `<inertial>`.
+fn carry_masses(
+    tree: &Tree,
+    link_body: &[LinkBody],
+    on_path: &HashSet<&str>,
+    joints: &mut [Joint],
+) -> Vec<String> {
+    let mut bodies: Vec<(f64, Vector3<f64>)> = vec![(0.0, Vector3::zeros()); joints.len()];
+    let mut massless = Vec::new();
+    let mut stack: Vec<LinkBody> = link_body.to_vec();
+    while let Some((name, body, frame)) = stack.pop() {
+        if let Some(link) = tree.links.get(name) {
+            match (link.inertial, body) {
+                (None, Some(_)) => massless.push(name.to_string()),
+                // Links fixed to the root move no joint.
+                (Some((m, com)), Some(b)) if m > 0.0 => {
+                    let c = frame.transform_point(&Point3::from(com)).coords;
+                    bodies[b].0 += m;
+                    bodies[b].1 += c * m;
+                }
+                _ => {}
+            }
+        }
+        for child in tree.children.get(name).into_iter().flatten() {
+            if !on_path.contains(child.child) {
+                stack.push((child.child, body, frame * child.origin));
+            }
+        }
+    }
+    for (joint, (m, moment)) in joints.iter_mut().zip(&bodies) {
+        joint.mass = *m;
+        joint.com = if *m > 0.0 { moment / *m } else { Vector3::zeros() };
+    }
+    massless.sort_unstable();
+    massless
+}
+
+/// The elements [`read`] looks at: links with their `<inertial>`, and joints. Visual and
+/// collision geometry, materials, gazebo, transmission and ros2_control blocks are never
+/// parsed, which keeps a large description about as cheap to load as a small one.
+fn used_by_statics(open: &[&[u8]], name: &[u8]) -> bool {
+    match open {
+        [] => true,
+        [_] => matches!(name, b"link" | b"joint"),
+        [_, b"link"] => name == b"inertial",
+        [_, b"link", b"inertial"] => matches!(name, b"origin" | b"mass"),
+        [_, b"joint"] => matches!(
+            name,
+            b"origin" | b"parent" | b"child" | b"axis" | b"limit" | b"mimic"
+        ),
+        _ => true,
+    }
+}
+
+/// Parses a URDF into the chain from `choice.root` (or the tree's root) to `choice.tip` (or
+/// the link the tip rules of [`tree`] choose). Gravity is the default [0, 0, -9.81] and the
+/// task space all six components (the in-plane three for an arm that moves in a plane); a
+/// YAML wrapper may set both.
+pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
+    let skimmed = crate::load::xml::skim(text, source, &used_by_statics)?;
+    let doc = skimmed.parse(source)?;
+    let urdf = read::description(&doc, &skimmed, source)?;
+    let model_err = |message: String| Error::Model {
+        source_name: source.to_string(),
+        message,
+    };
+    let tree = Tree::new(&urdf, &model_err)?;
+    let (root, tip, tip_rule) = tree.ends(choice, source)?;
+    let path = tree.path(root, &tip, &model_err)?;
+    let on_path: HashSet<&str> = std::iter::once(root)
+        .chain(path.iter().map(|j| j.child))
+        .collect();
+    let (mut joints, link_body, tool) = chain(&path, root, (&skimmed, source), &model_err)?;
+    let massless = carry_masses(&tree, &link_body, &on_path, &mut joints);
+    if joints.is_empty() {
+        return Err(model_err(format!(
+            "no revolute, continuous or prismatic joint between '{root}' and '{tip}'"
+        )));
+    }
+    let mut warnings = Vec::new();
+    if !massless.is_empty() {
+        warnings.push(format!(
+            "{source}: no <inertial> on link{} {}: taken as massless",
+            if massless.len() == 1 { "" } else { "s" },
+            crate::error::name_list(&massless)
+        ));
+    }
+    for j in path.iter().filter(|j| j.kind.is_movable()) {
+        if let Some(master) = j.mimic {
+            warnings.push(format!(
+                "{source}: joint '{}' mimics '{master}' in the robot; statics treats it as an independent joint of the chain, with its own value in --q",
+                j.name
+            ));
+        }
+    }
+    let mut robot = Robot {
+        name: urdf.name.to_string(),
+        convention: "urdf".into(),
+        description: None,
+        joints,
+        base: Isometry3::identity(),
+        tool,
+        gravity: Vector3::new(0.0, 0.0, -9.81),
+        task_space: TaskSpace::full(),
+        planar: false,
+        home: None,
+        chain_ends: Some(ChainEnds {
+            root: root.to_string(),
+            tip,
+            tip_rule,
+        }),
+    };
+    // A URDF names no task space: an arm whose joints all move in one plane acts in that
+    // plane's components (a wrapper may choose others).
+    if robot.moves_in_plane() {
+        robot.task_space = TaskSpace::planar(robot.dof());
+    }
+    robot.planar = robot.is_planar();
+    robot.validate(source)?;
+    Ok(Loaded { robot, warnings })
+}

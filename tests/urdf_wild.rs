@@ -1,0 +1,261 @@
+//! URDF files as they come from robot-description packages: everything statics does not
+//! use is ignored, what it uses is checked with its line, the format is told from the
+//! content, the tool link is chosen by stated rules, and hostile files are refused quickly.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+use common::{field, json, run};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// A two-link vertical arm; `extra` goes inside the first link, `top` beside the links.
+fn arm(extra: &str, top: &str) -> String {
+    format!(
+        r#"<?xml version="1.0"?>
+<robot name="two" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  {top}
+  <link name="base"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/>
+    <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="100" velocity="1"/>
+  </joint>
+  <link name="l1">
+    {extra}
+    <inertial><origin xyz="0.5 0 0"/><mass value="2"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+  </link>
+  <joint name="j2" type="revolute">
+    <parent link="l1"/><child link="l2"/>
+    <origin xyz="1 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="100" velocity="1"/>
+  </joint>
+  <link name="l2">
+    <inertial><origin xyz="0.25 0 0"/><mass value="1"/></inertial>
+  </link>
+</robot>
+"#
+    )
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn tau(path: &Path) -> (f64, f64) {
+    let v = json(&[
+        "torques",
+        "--robot",
+        path.to_str().unwrap(),
+        "--q",
+        "0,0",
+        "--format",
+        "json",
+    ]);
+    (field(&v, "tau1"), field(&v, "tau2"))
+}
+
+fn error(args: &[&str]) -> String {
+    let out = run(args);
+    assert_eq!(out.code, 1, "{}", out.stderr);
+    assert_eq!(out.stderr.lines().count(), 1, "{}", out.stderr);
+    out.stderr
+}
+
+#[test]
+fn what_statics_does_not_use_never_refuses_a_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let plain = write(dir.path(), "plain.urdf", &arm("", ""));
+    // Held along +x with gravity along -z and the axes along +y: weight m g at distance d
+    // turns the link by (d, 0, 0) x (0, 0, -m g) = +m g d about y, so holding it takes
+    // -m g d: tau2 = -1 * 0.25 g, tau1 = -(2 * 0.5 + 1 * 1.25) g.
+    let (t1, t2) = tau(&plain);
+    let g = 9.81;
+    assert!((t1 + (2.0 * 0.5 + 1.25) * g).abs() < 1e-9, "{t1}");
+    assert!((t2 + 0.25 * g).abs() < 1e-9, "{t2}");
+    let visual = r#"<visual><origin xyz="nan 0 0"/><geometry><mesh filename="package://x.dae"/></geometry>
+        <material><texture/></material></visual>
+        <collision><geometry><box size="a b c"/></geometry></collision>"#;
+    let top = r#"<material name="grey"><texture/></material>
+        <gazebo reference="l1"><plugin name="p"><deep><deeper x="1"/></deep></plugin></gazebo>
+        <transmission name="t"><type>x</type><joint name="j1"/></transmission>
+        <ros2_control name="r" type="system"><hardware><plugin>h</plugin></hardware></ros2_control>
+        <!-- <joint name="commented" type="ball"/> -->"#;
+    let noisy = write(dir.path(), "noisy.urdf", &arm(visual, top));
+    assert_eq!(tau(&noisy), (t1, t2));
+}
+
+#[test]
+fn what_statics_uses_is_checked_with_its_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = arm("", "").replace(r#"<mass value="1"/>"#, r#"<mass value="one"/>"#);
+    let p = write(dir.path(), "bad-mass.urdf", &text);
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(e.contains("bad-mass.urdf:18:39:"), "{e}");
+    assert!(
+        e.contains(r#"<mass> in <inertial> of link 'l2': value="one" must be a finite number"#),
+        "{e}"
+    );
+    // A second <origin> (seen in a published xArm7 description) is ambiguous.
+    let text = arm("", "").replace(
+        r#"<origin xyz="1 0 0"/>"#,
+        "<origin xyz=\"1 0 0\"/>\n    <origin xyz=\"0 0 1\"/>",
+    );
+    let p = write(dir.path(), "two-origins.urdf", &text);
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(
+        e.contains("two-origins.urdf:16:5: joint 'j2' has a second <origin> here"),
+        "{e}"
+    );
+    let text = arm("", "").replace(r#"<link name="l2">"#, "<link>");
+    let p = write(dir.path(), "nameless.urdf", &text);
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(
+        e.contains("nameless.urdf:17:3: <link> of robot 'two' has no name=\"...\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_format_comes_from_the_content() {
+    let dir = tempfile::tempdir().unwrap();
+    let reference = tau(&write(dir.path(), "arm.urdf", &arm("", "")));
+    assert_eq!(tau(&write(dir.path(), "arm.xml", &arm("", ""))), reference);
+    assert_eq!(tau(&write(dir.path(), "arm", &arm("", ""))), reference);
+    let xacro = arm("", r#"<xacro:property name="l" value="1"/>"#);
+    let p = write(dir.path(), "arm.urdf.xacro", &xacro);
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(e.contains("expand it first, e.g. `xacro "), "{e}");
+    assert!(e.contains("statics never runs xacro"), "{e}");
+    let p = write(
+        dir.path(),
+        "model.xml",
+        "<mujoco model='m'><worldbody/></mujoco>\n",
+    );
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(e.contains("MuJoCo (MJCF)"), "{e}");
+    // A wrapper that names a xacro file says the same.
+    let w = write(dir.path(), "w.yaml", "name: w\nurdf: arm.urdf.xacro\n");
+    let e = error(&["check", "--robot", w.to_str().unwrap()]);
+    assert!(e.contains("expand it first"), "{e}");
+}
+
+/// A tree: base -j1(rev)- a -j2(rev)- b, with leaves hung below as `leaves` says (name,
+/// parent, type).
+fn tree(leaves: &[(&str, &str, &str)]) -> String {
+    let mut s = String::from(
+        r#"<robot name="t"><link name="base"/><link name="a"/><link name="b"/>
+<joint name="j1" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
+<joint name="j2" type="revolute"><parent link="a"/><child link="b"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint>
+"#,
+    );
+    for (name, parent, kind) in leaves {
+        s += &format!(
+            "<link name=\"{name}\"/><joint name=\"to_{name}\" type=\"{kind}\"><parent link=\"{parent}\"/><child link=\"{name}\"/><origin xyz=\"0.1 0 0\"/><axis xyz=\"0 0 1\"/></joint>\n"
+        );
+    }
+    s + "</robot>\n"
+}
+
+fn tip_of(path: &Path) -> (String, String) {
+    let v = json(&["check", "--robot", path.to_str().unwrap(), "--format", "json"]);
+    (
+        v["tip"].as_str().unwrap().into(),
+        v["tip_rule"].as_str().unwrap().into(),
+    )
+}
+
+#[test]
+fn the_tool_link_is_chosen_by_stated_rules() {
+    let dir = tempfile::tempdir().unwrap();
+    // The ROS-Industrial layout: a fixed `base` frame off the root and tool0 at the end.
+    let p = write(
+        dir.path(),
+        "rosi.urdf",
+        &tree(&[("base_frame", "base", "fixed"), ("tool0", "b", "fixed")]),
+    );
+    let (tip, rule) = tip_of(&p);
+    assert_eq!(tip, "tool0");
+    assert!(rule.contains("tool flange"), "{rule}");
+    // The leaf with the most movable joints above it.
+    let p = write(
+        dir.path(),
+        "most.urdf",
+        &tree(&[("camera", "a", "fixed"), ("c", "b", "revolute")]),
+    );
+    assert_eq!(tip_of(&p).0, "c");
+    // Tied leaves that all hang by fixed joints from b: b.
+    let p = write(
+        dir.path(),
+        "fixed-tie.urdf",
+        &tree(&[("ee", "b", "fixed"), ("ee_kuka", "b", "fixed")]),
+    );
+    let (tip, rule) = tip_of(&p);
+    assert_eq!(tip, "b");
+    assert!(rule.contains("hang from by fixed joints (ee, ee_kuka)"), "{rule}");
+    let text = std::process::Command::new(assert_cmd::cargo::cargo_bin("statics"))
+        .args(["check", "--robot", p.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(text.stdout).unwrap();
+    assert!(text.contains("\ntip: the link that the 2 leaves"), "{text}");
+    // Two fingers that move: a real tie, listed.
+    let p = write(
+        dir.path(),
+        "fingers.urdf",
+        &tree(&[("left", "b", "prismatic"), ("right", "b", "prismatic")]),
+    );
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(e.contains("no single tool link: 2 leaves tie with 3 movable joints above each (left, right): choose one with --tip"), "{e}");
+}
+
+#[test]
+fn a_mimic_joint_on_the_chain_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = tree(&[("f", "b", "revolute")]).replace(
+        "<axis xyz=\"0 0 1\"/></joint>\n</robot>",
+        "<axis xyz=\"0 0 1\"/><mimic joint=\"j2\" multiplier=\"2\"/></joint>\n</robot>",
+    );
+    let p = write(dir.path(), "mimic.urdf", &text);
+    let out = run(&["check", "--robot", p.to_str().unwrap()]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(out.stderr.contains("joint 'to_f' mimics 'j2'"), "{}", out.stderr);
+}
+
+/// Files built to exhaust a parser are refused within a second, with one short line.
+#[test]
+fn hostile_urdfs_are_refused_quickly() {
+    let dir = tempfile::tempdir().unwrap();
+    let deep = format!(
+        "<robot name='d'>{}{}</robot>",
+        "<a>".repeat(20_000),
+        "</a>".repeat(20_000)
+    );
+    let many_attributes: String = (0..200_000).map(|k| format!(" a{k}=\"1\"")).collect();
+    let wide = format!("<robot name='w'><link name='x'{many_attributes}/></robot>");
+    let mut leaves = String::from("<robot name='l'><link name='root'/>");
+    for k in 0..40_000 {
+        leaves += &format!("<link name='leaf{k}'/><joint name='j{k}' type='revolute'><parent link='root'/><child link='leaf{k}'/></joint>");
+    }
+    leaves += "</robot>";
+    for (name, text, says) in [
+        ("deep.urdf", deep, "nested deeper than 256 levels"),
+        ("wide.urdf", wide, "more than 256 attributes"),
+        (
+            "leaves.urdf",
+            leaves,
+            "40000 leaves tie with 1 movable joints above each (leaf0, leaf1,",
+        ),
+    ] {
+        let p = write(dir.path(), name, &text);
+        let start = Instant::now();
+        let e = error(&["check", "--robot", p.to_str().unwrap()]);
+        assert!(
+            start.elapsed() < Duration::from_secs(3),
+            "{name}: {:?}",
+            start.elapsed()
+        );
+        assert!(e.contains(says), "{name}: {e}");
+        assert!(e.len() < 400, "{name}: {} bytes", e.len());
+    }
+}
