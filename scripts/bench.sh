@@ -34,6 +34,36 @@ else
   done
 fi
 
+# Loading a large URDF against a built-in robot: robots/ur5.urdf padded to about 200 kB with
+# the visual, collision and gazebo blocks that vendor descriptions carry.
+BIG_URDF="$OUT/ur5-big.urdf"
+python3 - "$BIG_URDF" <<'PY'
+import sys
+text = open("robots/ur5.urdf").read()
+blocks = []
+while sum(map(len, blocks)) < 100_000:
+    k = len(blocks)
+    blocks.append(
+        f'  <gazebo reference="base_link"><material>Gazebo/Grey</material>'
+        f'<plugin name="p{k}" filename="libp.so"><rate>100</rate></plugin></gazebo>\n'
+        f'  <!-- visual and collision meshes, {k} -->\n'
+        f'  <material name="m{k}"><color rgba="0.7 0.7 0.7 1"/></material>\n'
+    )
+visual = (
+    '<visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://ur/base.dae"/>'
+    '</geometry><material name="grey"/></visual><collision><geometry><cylinder radius="0.1" length="0.2"/>'
+    '</geometry></collision>\n'
+)
+text = text.replace('<link name="shoulder_link">', '<link name="shoulder_link">\n' + visual * (100_000 // len(visual)), 1)
+text = text.replace("</robot>", "".join(blocks) + "</robot>")
+open(sys.argv[1], "w").write(text)
+PY
+if command -v hyperfine >/dev/null 2>&1; then
+  hyperfine --warmup 10 --runs 100 -N \
+    "$S torques --robot puma560 --q 0,0,0,0,0,0" \
+    "$S torques --robot $BIG_URDF --q 0,0,0,0,0,0"
+fi
+
 echo "peak RSS of the planar-3r sweep (kB), 1e5 / 1e6 / 1e7 points:"
 for n in 100000 1000000 10000000; do
   printf '  %s points: %s kB\n' "$n" "$(peak_rss $S sweep --robot planar-3r --vary x=0.2:1.1 --points $n --pose y=0,phi=0 --force fy=10 --format csv)"
