@@ -453,8 +453,9 @@ impl Batch<'_> {
             .from_reader(Capped::new(input, MAX_LINE_BYTES));
         let header = csv_in
             .headers()
-            .map_err(|e| Error::input(format!("{source}: {e}")))?
+            .map_err(|e| Error::input(format!("{source}:1: {e}")))?
             .clone();
+        csv_in.get_mut().record_start = csv_in.position().byte();
         if header.is_empty() {
             return Err(Error::input(format!("{source}: no header row")));
         }
@@ -522,11 +523,11 @@ impl Batch<'_> {
         let mut summary = Summary::default();
         let mut record = csv::StringRecord::new();
         loop {
-            let line = csv_in.position().line();
+            let next = csv_in.position().byte();
             let row = match csv_in.read_record(&mut record) {
                 Ok(false) => break,
                 Ok(true) => {
-                    let line = record.position().map_or(line, |p| p.line());
+                    let line = record_line(&mut csv_in, &record);
                     match self.row(&mut eval, &layout, &record, header.len(), results.len()) {
                         Ok((cells, Some(why))) => {
                             let message = format!("{source}:{line}: {why}");
@@ -550,6 +551,8 @@ impl Batch<'_> {
                 // Unreadable (not UTF-8, or over the length cap): the row still appears, with
                 // only its error; a cap or a read failure ends the input.
                 Err(e) => {
+                    // The record after `next`: past the terminator of the one before.
+                    let line = csv_in.get_mut().line_at(next + 1);
                     let (why, fatal) = unreadable(&e);
                     if fatal {
                         summary.total += 1;
@@ -617,52 +620,86 @@ fn unreadable(e: &csv::Error) -> (String, bool) {
     }
 }
 
-/// Longest input line accepted: far beyond any row of numbers, small enough that a file
-/// without line breaks is refused long before it fills memory.
+/// Longest input record accepted (a line, or several where a quoted field holds line
+/// breaks): far beyond any row of numbers, small enough that a file without line breaks or
+/// with a runaway quote is refused long before it fills memory.
 pub const MAX_LINE_BYTES: usize = 1 << 20;
 
-/// A reader that fails once a line grows past `max` bytes, naming the line.
+/// The reader under the CSV parser: it fails once the record being read grows past `max`
+/// bytes, and knows the file's line at any byte offset it has passed (the CSV parser's own
+/// line count skips blank lines).
 struct Capped<R> {
     inner: R,
-    max: usize,
-    line: u64,
-    len: usize,
+    max: u64,
+    /// Bytes read so far.
+    offset: u64,
+    /// Where the record being read starts.
+    record_start: u64,
+    /// Offsets of the line breaks read but not yet passed by [`Capped::line_at`].
+    breaks: std::collections::VecDeque<u64>,
+    /// Line breaks before the last offset asked about.
+    lines_passed: u64,
 }
 
 impl<R: Read> Capped<R> {
     fn new(inner: R, max: usize) -> Capped<R> {
         Capped {
             inner,
-            max,
-            line: 1,
-            len: 0,
+            max: max as u64,
+            offset: 0,
+            record_start: 0,
+            breaks: std::collections::VecDeque::new(),
+            lines_passed: 0,
         }
+    }
+
+    /// The 1-based line of byte `at`; offsets must be asked in increasing order.
+    fn line_at(&mut self, at: u64) -> u64 {
+        while self.breaks.front().is_some_and(|b| *b < at) {
+            self.breaks.pop_front();
+            self.lines_passed += 1;
+        }
+        self.lines_passed + 1
     }
 }
 
 impl<R: Read> Read for Capped<R> {
     fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
-        let n = self.inner.read(buf)?;
-        for b in &buf[..n] {
-            if *b == b'\n' {
-                self.line += 1;
-                self.len = 0;
-            } else {
-                self.len += 1;
-                if self.len > self.max {
-                    return Err(std::io::Error::new(
-                        std::io::ErrorKind::InvalidData,
-                        format!(
-                            "line {} is longer than {} MiB: not a table of numbers",
-                            self.line,
-                            self.max >> 20
-                        ),
-                    ));
-                }
-            }
+        // The parser reads ahead by one buffer at most, so a record over the cap shows as
+        // bytes read far past its start.
+        if self.offset.saturating_sub(self.record_start) > self.max {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                format!(
+                    "the record here is longer than {} MiB (a line without an end, or an unterminated quote): not a table of numbers",
+                    self.max >> 20
+                ),
+            ));
         }
+        let n = self.inner.read(buf)?;
+        for k in memchr::memchr_iter(b'\n', &buf[..n]) {
+            self.breaks.push_back(self.offset + k as u64);
+        }
+        self.offset += n as u64;
         Ok(n)
     }
+}
+
+/// The file's line where the record just read starts. The parser stands just past the
+/// record's `\n` (or on the `\n` after its `\r`), and a quoted field may hold line breaks.
+fn record_line<R: Read>(csv_in: &mut csv::Reader<Capped<R>>, record: &csv::StringRecord) -> u64 {
+    let end = csv_in.position().byte();
+    // The next record starts here, for the length cap.
+    csv_in.get_mut().record_start = end;
+    let inside: usize = record
+        .iter()
+        .map(|f| memchr::memchr_iter(b'\n', f.as_bytes()).count())
+        .sum();
+    csv_in
+        .get_mut()
+        .line_at(end.saturating_sub(1))
+        .saturating_sub(inside as u64)
+        .max(1)
 }
 
 /// One number from a row; the message names the column.
@@ -681,7 +718,7 @@ pub fn measurements_from_csv(
 ) -> Result<Vec<Measured>> {
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
+        .from_reader(Capped::new(text.as_bytes(), MAX_LINE_BYTES));
     let header = reader
         .headers()
         .map_err(|e| Error::input(format!("{shown}: {e}")))?
@@ -699,9 +736,18 @@ pub fn measurements_from_csv(
         .map(|i| column(&format!("tau{i}")))
         .collect::<Result<_>>()?;
     let mut out = Vec::new();
-    for (k, record) in reader.records().enumerate() {
-        let line = k + 2;
-        let record = record.map_err(|e| Error::input(format!("{shown}:{line}: {e}")))?;
+    let mut record = csv::StringRecord::new();
+    loop {
+        let next = reader.position().byte();
+        match reader.read_record(&mut record) {
+            Ok(true) => {}
+            Ok(false) => break,
+            Err(e) => {
+                let line = reader.get_mut().line_at(next + 1);
+                return Err(Error::input(format!("{shown}:{line}: {e}")));
+            }
+        }
+        let line = record_line(&mut reader, &record);
         let cell = |c: usize, name: String| -> Result<f64> {
             let text = record.get(c).unwrap_or("");
             values::number(&format!("{shown}:{line}"), &name, text)

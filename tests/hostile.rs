@@ -246,7 +246,8 @@ fn batch_input_that_is_not_a_table() {
         let out = run_line("torques --robot planar-3r --input /dev/zero");
         assert_eq!(out.code, 1);
         assert!(
-            out.stderr.contains("line 1 is longer than 1 MiB"),
+            out.stderr
+                .contains("/dev/zero:1: the record here is longer than 1 MiB"),
             "{}",
             out.stderr
         );
@@ -415,4 +416,88 @@ fn a_spec_writes_only_where_its_owner_allows() {
     ]);
     assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
     assert!(victim.join("rows.csv").exists());
+}
+
+/// Every line number in a batch or measurements message is the file's line, with CRLF line
+/// ends, blank lines and quoted fields that hold line breaks.
+#[test]
+fn batch_line_numbers_are_the_files_lines() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        ("crlf.csv", "q1,q2\r\n10,20\r\nx,20\r\n30,40\r\n", 3),
+        ("blank.csv", "q1,q2\n\n10,20\n\nx,20\n30,40\n", 5),
+        ("blank-crlf.csv", "q1,q2\r\n\r\n10,20\r\n\r\nx,20\r\n30,40", 5),
+        ("quoted.csv", "q1,q2\n\"1\n0\",20\nx,20\n", 4),
+    ];
+    for (name, text, line) in cases {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        let out = run(&[
+            "torques",
+            "--robot",
+            "vertical-2r",
+            "--input",
+            path.to_str().unwrap(),
+        ]);
+        assert_eq!(out.code, 3, "{name}: {}", out.stderr);
+        assert!(
+            out.stderr
+                .contains(&format!("{name}:{line}: q1 'x' is not a number")),
+            "{name}: {}",
+            out.stderr
+        );
+        assert!(
+            out.stdout.contains(&format!("line {line}: q1 'x'")),
+            "{name}: {}",
+            out.stdout
+        );
+    }
+    let path = dir.path().join("m.csv");
+    std::fs::write(&path, "q1,q2,tau1,tau2\r\n\r\n60,-90,616,204\r\n\r\n30,x,1,2\r\n").unwrap();
+    let out = run(&[
+        "estimate-mass",
+        "--robot",
+        "vertical-2r",
+        "--measurements",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr.contains("m.csv:5: q2 'x' is not a number"),
+        "{}",
+        out.stderr
+    );
+}
+
+/// A record that never ends (a runaway quote over millions of lines, a header of millions
+/// of columns) is refused at its line once it passes 1 MiB, in little memory.
+#[test]
+fn records_are_capped_whatever_their_line_breaks() {
+    let dir = tempfile::tempdir().unwrap();
+    let quoted = format!("q1,q2\n10,20\n\"{}\",1\n", "a\n".repeat(3_000_000));
+    let header = format!("q1,q2{}\n1,2\n", ",x".repeat(2_000_000));
+    for (name, text, says) in [
+        (
+            "quote.csv",
+            quoted,
+            "quote.csv:3: the record here is longer than 1 MiB",
+        ),
+        (
+            "header.csv",
+            header,
+            "header.csv:1: the record here is longer than 1 MiB",
+        ),
+    ] {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        let out = run(&[
+            "torques",
+            "--robot",
+            "vertical-2r",
+            "--input",
+            path.to_str().unwrap(),
+        ]);
+        assert_eq!(out.code, 1, "{name}");
+        assert!(out.stderr.contains(says), "{name}: {}", out.stderr);
+    }
 }
