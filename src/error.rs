@@ -126,6 +126,10 @@ pub enum Error {
     #[error("{0}")]
     NoSolution(String),
 
+    /// A search given up because its cancel flag was raised (see `IkOptions::cancel`).
+    #[error("stopped: the run was interrupted")]
+    Cancelled,
+
     /// A result that is not a finite number at this configuration.
     #[error("{field} is not a finite number at this configuration; nothing printed")]
     NotFinite {

@@ -501,3 +501,69 @@ fn records_are_capped_whatever_their_line_breaks() {
         assert!(out.stderr.contains(says), "{name}: {}", out.stderr);
     }
 }
+
+/// A spec's cost grows with its entries, not with their square: eight times the entries
+/// take well under twenty-four times as long (a line per entry found by rescanning the text
+/// made it sixty-four).
+#[test]
+fn a_long_spec_runs_in_linear_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let time = |n: usize| {
+        let mut text = String::from("robot: planar-3r\nqueries:\n");
+        for k in 0..n {
+            text += &format!("  - name: e{k}\n    torques: {{q: [10, 20, 30], force: {{fy: 10}}}}\n");
+        }
+        let path = dir.path().join(format!("s{n}.yaml"));
+        std::fs::write(&path, text).unwrap();
+        let start = std::time::Instant::now();
+        let out = run(&["run", path.to_str().unwrap(), "--format", "csv"]);
+        assert_eq!(out.code, 0, "{}", out.stderr);
+        assert_eq!(out.stdout.lines().count(), 9 * n + 1, "a row per field");
+        start.elapsed().as_secs_f64()
+    };
+    let (small, large) = (time(500), time(4000));
+    assert!(
+        large < 24.0 * small + 0.5,
+        "500 entries: {small:.2} s, 4000: {large:.2} s"
+    );
+}
+
+/// Ctrl-C stops a sweep within 100 ms even where one point costs far more: every point of
+/// this sweep is out of reach, so each runs the whole numerical search (65 starts, most of
+/// a second in a debug build) before it fails.
+#[test]
+fn an_interrupt_stops_a_slow_sweep_promptly() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("slow.csv");
+    let child = statics()
+        .args([
+            "sweep", "--robot", "puma560", "--vary", "x=5:6", "--points", "100000",
+        ])
+        .args(["--pose", "y=0.2,z=0.3,roll=0,pitch=90,yaw=0", "-o"])
+        .arg(&path)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let start = std::time::Instant::now();
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let out = child.wait_with_output().unwrap();
+    let took = start.elapsed();
+    assert_eq!(
+        out.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(took < std::time::Duration::from_millis(100), "took {took:?}");
+    assert!(!path.exists());
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "no temporary file left"
+    );
+}

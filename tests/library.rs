@@ -289,3 +289,20 @@ fn batch_engine_answers_rows() {
     );
     assert!(bad[0].starts_with("log:3: "), "{bad:?}");
 }
+
+/// A raised cancel flag ends a numerical search between starts, with its own error.
+#[test]
+fn a_cancelled_search_says_so() {
+    static RAISED: AtomicBool = AtomicBool::new(true);
+    let robot = statics::builtin::load("puma560").unwrap();
+    let mut ws = Workspace::new(&robot);
+    let mut iws = IkWorkspace::new(&robot);
+    let target = nalgebra::Isometry3::translation(5.0, 0.0, 0.0);
+    let opts = statics::IkOptions {
+        cancel: Some(&RAISED),
+        ..Default::default()
+    };
+    let mut q = vec![0.0; 6];
+    let e = ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q).unwrap_err();
+    assert!(matches!(e, Error::Cancelled), "{e}");
+}

@@ -136,6 +136,7 @@ impl IkArgs {
         Ok(IkOptions {
             elbow: self.elbow.into(),
             seed,
+            cancel: Some(super::sweep_output::stop_flag()),
             ..IkOptions::default()
         })
     }

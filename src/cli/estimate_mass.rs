@@ -71,6 +71,7 @@ impl MassArgs {
     fn options(&self) -> IkOptions {
         IkOptions {
             elbow: self.elbow.into(),
+            cancel: Some(super::sweep_output::stop_flag()),
             ..IkOptions::default()
         }
     }

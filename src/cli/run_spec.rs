@@ -2,7 +2,7 @@
 //! (or sweep) and answered once by the same evaluator as the commands, with optional checks
 //! of the results.
 
-use super::spec_files::{robot, Confinement};
+use super::spec_files::{robot, Confinement, RobotCache};
 use super::spec_outcomes::{render, Checked, Outcome};
 use super::{warn, FormatArg, Result};
 use clap::Args;
@@ -42,11 +42,14 @@ fn answer(
     at: &str,
     command: &str,
     r: &Resolved,
-    confinement: &Confinement,
+    (confinement, robots, want_table): (&Confinement, &RobotCache, bool),
 ) -> Result<(serde_json::Value, String)> {
-    let robot = robot(spec, entry, dir, at)?;
+    let robot = robot(spec, entry, dir, at, robots)?;
     if command == "sweep" {
-        let sweep = r.sweep(&robot)?;
+        let mut sweep = r.sweep(&robot)?;
+        if let statics::sweep::Swept::Pose { ik, .. } = &mut sweep.swept {
+            ik.cancel = Some(super::sweep_output::stop_flag());
+        }
         let out = entry.output.as_ref().map(|o| PathBuf::from(beside(dir, o)));
         let plot = entry.plot.as_ref().map(|p| PathBuf::from(beside(dir, p)));
         for p in out.iter().chain(plot.iter()) {
@@ -80,7 +83,12 @@ fn answer(
     for w in &report.warnings {
         warn(w);
     }
-    Ok((report.json()?, report.render(Format::Table)?))
+    let table = if want_table {
+        report.render(Format::Table)?
+    } else {
+        String::new()
+    };
+    Ok((report.json()?, table))
 }
 
 /// What every entry of a run shares.
@@ -91,6 +99,7 @@ struct Run<'a> {
     source: &'a str,
     show_table: bool,
     confinement: Confinement,
+    robots: RobotCache,
 }
 
 fn run_entry(run: &Run, entry: &Entry) -> Outcome {
@@ -101,6 +110,7 @@ fn run_entry(run: &Run, entry: &Entry) -> Outcome {
         source,
         show_table,
         confinement,
+        robots,
     } = run;
     let (spec, dir, source, show_table) = (*spec, *dir, *source, *show_table);
     let line = lines.get(&entry.name).copied();
@@ -132,7 +142,7 @@ fn run_entry(run: &Run, entry: &Entry) -> Outcome {
         &at,
         command,
         &Resolved::new(spec, entry, params),
-        confinement,
+        (confinement, robots, show_table && command != "sweep"),
     ) {
         Ok(v) => v,
         Err(e) => {
@@ -198,6 +208,7 @@ pub fn run(args: &RunArgs) -> Result<String> {
         source: &source,
         show_table: args.format == FormatArg::Table,
         confinement,
+        robots: RobotCache::default(),
     };
     let mut outcomes: Vec<Outcome> = Vec::with_capacity(entries.len());
     for e in &entries {

@@ -95,8 +95,12 @@ pub fn command_lines(spec: &Spec, entries: &[&Entry], dir: &Path, source: &str) 
     Ok(out)
 }
 
+/// The robots a run has loaded, by name: each is read (and its warnings told) once,
+/// however many entries use it.
+pub type RobotCache = std::cell::RefCell<std::collections::HashMap<String, Robot>>;
+
 /// The entry's robot: its own, or the spec's (a built-in name or a path beside the spec).
-pub fn robot(spec: &Spec, entry: &Entry, dir: &Path, at: &str) -> statics::Result<Robot> {
+pub fn robot(spec: &Spec, entry: &Entry, dir: &Path, at: &str, cache: &RobotCache) -> statics::Result<Robot> {
     let name = entry.robot.as_ref().or(spec.robot.as_ref()).ok_or_else(|| {
         Error::input(format!(
             "{at}: no robot: give `robot:` at the top of the spec or in the entry"
@@ -107,9 +111,13 @@ pub fn robot(spec: &Spec, entry: &Entry, dir: &Path, at: &str) -> statics::Resul
     } else {
         beside(dir, name)
     };
+    if let Some(robot) = cache.borrow().get(&name) {
+        return Ok(robot.clone());
+    }
     let loaded = statics::load::resolve(&name, &Default::default())?;
     for w in &loaded.warnings {
         warn(w);
     }
+    cache.borrow_mut().insert(name, loaded.robot.clone());
     Ok(loaded.robot)
 }

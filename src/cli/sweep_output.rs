@@ -93,6 +93,12 @@ fn progress_bar(count: u64) -> Option<indicatif::ProgressBar> {
 /// output file is replaced by a partial one.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
+/// The flag the signal handler raises, for searches that should give up when it is
+/// (`IkOptions::cancel`).
+pub fn stop_flag() -> &'static AtomicBool {
+    &INTERRUPTED
+}
+
 /// True once the user has interrupted the run (SIGINT, SIGTERM or SIGHUP during a sweep).
 pub fn interrupted() -> bool {
     INTERRUPTED.load(Ordering::Relaxed)

@@ -164,8 +164,9 @@ impl<'r> Chunk<'r> {
     pub(super) fn run(&mut self, plan: &Plan, format: &RowFormat, stop: &AtomicBool) {
         let sweep = plan.sweep;
         for i in self.start..self.end {
-            // Every 16 points: a prompt stop whatever a point costs, at no measurable price.
-            if i % 16 == 0 && stop.load(Ordering::Relaxed) {
+            // At every point: a prompt stop whatever a point costs (a relaxed load is free
+            // beside a point's work).
+            if stop.load(Ordering::Relaxed) {
                 return;
             }
             match self.eval.point(plan, i, &mut self.tally) {

@@ -14,6 +14,7 @@ use crate::error::{Error, Result};
 use crate::model::transform::wrap_angle;
 use crate::model::{JointKind, Robot, Workspace};
 use nalgebra::{DMatrix, Isometry3};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Which of the two planar elbow branches to take.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -43,6 +44,19 @@ pub struct IkOptions {
     pub max_iterations: usize,
     /// Starts tried after the seed, spread over the joint ranges.
     pub restarts: usize,
+    /// Raised from elsewhere (a Ctrl-C handler) to give up between starts: one search
+    /// can take many milliseconds, and a stop should not wait for it.
+    pub cancel: Option<&'static AtomicBool>,
+}
+
+impl IkOptions {
+    /// Fails with [`Error::Cancelled`] once `cancel` is raised.
+    fn check_cancel(&self) -> Result<()> {
+        match self.cancel {
+            Some(flag) if flag.load(Ordering::Relaxed) => Err(Error::Cancelled),
+            _ => Ok(()),
+        }
+    }
 }
 
 impl Default for IkOptions {
@@ -55,6 +69,7 @@ impl Default for IkOptions {
             restarts: 64,
             strategy: Strategy::Nearest,
             max_solutions: 8,
+            cancel: None,
         }
     }
 }
@@ -218,6 +233,7 @@ pub(crate) fn solve_unchecked(
     let mut best: Option<(f64, Vec<f64>)> = None;
     let mut best_err = f64::INFINITY;
     for k in 0..=opts.restarts + 1 {
+        opts.check_cancel()?;
         match k {
             0 => iws.q.copy_from_slice(&reference),
             _ => start(robot, k - 1, &mut iws.q),
@@ -294,6 +310,7 @@ pub fn solve_all(
     } else {
         let mut best_err = f64::INFINITY;
         for k in 0..opts.restarts + 2 {
+            opts.check_cancel()?;
             match k {
                 0 => iws.q.copy_from_slice(&reference),
                 _ => start(robot, k - 1, &mut iws.q),
