@@ -2,6 +2,7 @@
 //! `--robot` takes a built-in name or a file path; [`resolve`] decides which.
 
 pub mod builtin;
+pub mod mjcf;
 pub mod spec;
 pub mod urdf;
 pub mod xml;
@@ -42,6 +43,7 @@ pub fn resolve(spec: &str, choice: &ChainChoice) -> Result<Loaded> {
     let text = read_text(path)?;
     match Format::of(&text) {
         Format::Urdf => urdf::parse(&text, spec, choice),
+        Format::Mjcf => mjcf::parse(&text, spec, Some(path), choice),
         Format::Yaml => yaml::parse_file(&text, spec, path.parent(), choice),
         other => Err(other.refusal(spec)),
     }
@@ -70,7 +72,7 @@ impl Format {
             Format::Xacro => format!(
                 "this is a xacro file, not yet a URDF: expand it first, e.g. `xacro {spec} > robot.urdf` (statics never runs xacro, which evaluates Python from the file)"
             ),
-            Format::Mjcf => "this is a MuJoCo (MJCF) model, which statics cannot read yet; a URDF or a DH table in YAML describes the same arm".into(),
+            Format::Mjcf => "this is a MuJoCo (MJCF) model: load it directly with --robot (a YAML wrapper wraps URDF files only)".into(),
             Format::OtherXml(root) => format!(
                 "an XML file whose top element is <{root}>: statics reads URDF (<robot>) and YAML descriptions"
             ),

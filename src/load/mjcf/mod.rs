@@ -1,0 +1,504 @@
+//! MuJoCo (MJCF) models: the body tree under `<worldbody>` read with its default classes,
+//! compiler settings and includes, then reduced to the serial chain from the world (or a
+//! root body) to a tip body or site, as the URDF loader does for links. Hinge joints become
+//! revolute and slide joints prismatic, in path order; every body the chain carries counts
+//! in G, including bodies off the path (held at qpos0) and beyond the tip.
+
+mod attrs;
+mod inertia;
+mod tree;
+
+use crate::error::{Error, Result};
+use crate::load::urdf::{ChainChoice, Loaded};
+use crate::model::{unit_axis, ChainEnds, Joint, JointKind, Robot, TaskSpace};
+use attrs::{Compiler, Defaults};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use std::path::Path;
+use tree::El;
+
+/// How a MuJoCo joint moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Hinge,
+    Slide,
+    Ball,
+    Free,
+}
+
+/// A joint of a body: its axis through `pos`, both in the body frame.
+struct MjJoint {
+    name: String,
+    kind: Kind,
+    axis: Vector3<f64>,
+    pos: Vector3<f64>,
+    /// The joint value at which the body sits where the file puts it (rad or m).
+    reference: f64,
+    /// Range in internal units, where the joint is limited.
+    range: Option<(f64, f64)>,
+    at: String,
+}
+
+/// A body: where it sits in its parent at qpos0, its joints, its mass, its sites.
+struct Body {
+    name: String,
+    parent: Option<usize>,
+    frame: Isometry3<f64>,
+    joints: Vec<MjJoint>,
+    /// Mass and centre of mass in the body frame, or why they cannot be known: an error
+    /// only where the chain carries the body (a mesh-only base fixed to the world is fine).
+    mass: std::result::Result<Option<(f64, Vector3<f64>)>, String>,
+    sites: Vec<(String, Isometry3<f64>)>,
+    gravcomp: bool,
+    children: Vec<usize>,
+}
+
+/// What the reading of the body tree needs at hand.
+struct Reader<'m> {
+    compiler: Compiler,
+    defaults: Defaults,
+    bodies: Vec<Body>,
+    source: &'m str,
+}
+
+impl Reader<'_> {
+    fn body(&mut self, el: &El, parent: usize, childclass: &str) -> Result<()> {
+        let name = el
+            .get("name")
+            .map_or_else(|| format!("body{}", self.bodies.len()), str::to_string);
+        let childclass = el.get("childclass").unwrap_or(childclass).to_string();
+        if !self.defaults.has(&childclass) {
+            return Err(el.error(format!(
+                "body '{name}' has childclass '{childclass}', which is not defined"
+            )));
+        }
+        let frame = self.defaults.resolve(el, "main")?.frame(&self.compiler)?;
+        let mut joints = Vec::new();
+        for j in el
+            .children
+            .iter()
+            .filter(|c| c.tag == "joint" || c.tag == "freejoint")
+        {
+            joints.push(self.joint(j, &name, &childclass, joints.len())?);
+        }
+        let mass = self.mass(el, &name, &childclass).map_err(|e| e.to_string());
+        let mut sites = Vec::new();
+        for s in el.all("site") {
+            let r = self.defaults.resolve(s, &childclass)?;
+            let site_name = s
+                .get("name")
+                .map_or_else(|| format!("{name}_site{}", sites.len()), str::to_string);
+            sites.push((site_name, r.frame(&self.compiler)?));
+        }
+        let gravcomp = attrs::numbers::<1>(el, "gravcomp", el.get("gravcomp"))?.is_some_and(|[g]| g != 0.0);
+        let index = self.bodies.len();
+        self.bodies.push(Body {
+            name,
+            parent: Some(parent),
+            frame,
+            joints,
+            mass,
+            sites,
+            gravcomp,
+            children: Vec::new(),
+        });
+        self.bodies[parent].children.push(index);
+        for child in el.all("body") {
+            self.body(child, index, &childclass)?;
+        }
+        Ok(())
+    }
+
+    fn joint(&self, el: &El, body: &str, childclass: &str, k: usize) -> Result<MjJoint> {
+        let r = self.defaults.resolve(el, childclass)?;
+        let name = el
+            .get("name")
+            .map_or_else(|| format!("{body}_joint{k}"), str::to_string);
+        let kind = match (el.tag.as_str(), r.get("type").unwrap_or("hinge")) {
+            ("freejoint", _) | (_, "free") => Kind::Free,
+            (_, "hinge") => Kind::Hinge,
+            (_, "slide") => Kind::Slide,
+            (_, "ball") => Kind::Ball,
+            (_, other) => return Err(el.error(format!("joint '{name}' has unknown type '{other}'"))),
+        };
+        let axis = Vector3::from(r.numbers::<3>("axis")?.unwrap_or([0.0, 0.0, 1.0]));
+        let axis = match kind {
+            Kind::Hinge | Kind::Slide => unit_axis(axis)
+                .ok_or_else(|| el.error(format!("joint '{name}' has a zero-length axis")))?
+                .into_inner(),
+            _ => axis,
+        };
+        let to_internal = |v: f64| {
+            if kind == Kind::Hinge {
+                self.compiler.angle(v)
+            } else {
+                v
+            }
+        };
+        let reference = to_internal(r.numbers::<1>("ref")?.map_or(0.0, |[v]| v));
+        let range = r.numbers::<2>("range")?;
+        let limited = match r.get("limited").unwrap_or("auto") {
+            "true" => true,
+            "false" => false,
+            _ => range.is_some(),
+        };
+        let range = match range {
+            Some([lo, hi]) if limited && lo < hi => Some((to_internal(lo), to_internal(hi))),
+            Some([lo, hi]) if limited => {
+                return Err(el.error(format!("joint '{name}': range {lo} {hi} is empty")))
+            }
+            _ => None,
+        };
+        Ok(MjJoint {
+            name,
+            kind,
+            axis,
+            pos: Vector3::from(r.numbers::<3>("pos")?.unwrap_or_default()),
+            reference,
+            range,
+            at: el.at.clone(),
+        })
+    }
+
+    /// The body's `<inertial>`, or what its geoms weigh (per `inertiafromgeom`).
+    fn mass(&self, el: &El, name: &str, childclass: &str) -> Result<Option<(f64, Vector3<f64>)>> {
+        let mut inertials = el.all("inertial");
+        let stated = match inertials.next() {
+            Some(i) => {
+                if let Some(second) = inertials.next() {
+                    return Err(second.error(format!("body '{name}' has a second <inertial>")));
+                }
+                let Some([m]) = attrs::numbers::<1>(i, "mass", i.get("mass"))? else {
+                    return Err(i.error(format!("<inertial> of body '{name}' has no mass")));
+                };
+                if m < 0.0 {
+                    return Err(i.error(format!("<inertial> of body '{name}': mass {m} is negative")));
+                }
+                let pos = attrs::numbers::<3>(i, "pos", i.get("pos"))?
+                    .ok_or_else(|| i.error(format!("<inertial> of body '{name}' has no pos")))?;
+                Some((m, Vector3::from(pos)))
+            }
+            None => None,
+        };
+        match (self.compiler.inertia_from_geom.as_str(), stated) {
+            ("false", s) => Ok(s),
+            ("true", _) | ("auto", None) => {
+                inertia::from_geoms(el, name, childclass, &self.defaults, &self.compiler)
+            }
+            (_, s) => Ok(s),
+        }
+    }
+}
+
+/// Reads a model; `path` is its file, for `<include>`s beside it.
+pub fn parse(text: &str, source: &str, path: Option<&Path>, choice: &ChainChoice) -> Result<Loaded> {
+    let root = tree::read(text, source, path)?;
+    let mut reader = Reader {
+        compiler: Compiler::read(&root)?,
+        defaults: Defaults::read(&root)?,
+        bodies: vec![world()],
+        source,
+    };
+    let mut gravity = Vector3::new(0.0, 0.0, -9.81);
+    for option in root.all("option") {
+        if let Some(g) = attrs::numbers::<3>(option, "gravity", option.get("gravity"))? {
+            gravity = Vector3::from(g);
+        }
+    }
+    for wb in root.all("worldbody") {
+        for b in wb.all("body") {
+            reader.body(b, 0, "main")?;
+        }
+    }
+    let name = root.get("model").map_or_else(|| stem(source), str::to_string);
+    build(reader, name, gravity, choice)
+}
+
+fn world() -> Body {
+    Body {
+        name: "world".into(),
+        parent: None,
+        frame: Isometry3::identity(),
+        joints: Vec::new(),
+        mass: Ok(None),
+        sites: Vec::new(),
+        gravcomp: false,
+        children: Vec::new(),
+    }
+}
+
+fn stem(source: &str) -> String {
+    Path::new(source)
+        .file_stem()
+        .map_or("mjcf".into(), |s| s.to_string_lossy().into_owned())
+}
+
+/// The tip: a body or a site, and the body that carries it.
+struct Tip {
+    name: String,
+    body: usize,
+    /// The site's frame in its body, for a site.
+    offset: Isometry3<f64>,
+    rule: String,
+}
+
+/// Hinge and slide joints from `root` (exclusive) down to `body`, or None if `body` does not
+/// hang from `root`.
+fn movable_between(bodies: &[Body], root: usize, mut body: usize) -> Option<usize> {
+    let mut n = 0;
+    while body != root {
+        n += bodies[body]
+            .joints
+            .iter()
+            .filter(|j| matches!(j.kind, Kind::Hinge | Kind::Slide))
+            .count();
+        body = bodies[body].parent?;
+    }
+    Some(n)
+}
+
+fn choose_tip(bodies: &[Body], root: usize, choice: &ChainChoice, source: &str) -> Result<Tip> {
+    if let Some(t) = &choice.tip {
+        if let Some(b) = bodies.iter().position(|b| &b.name == t) {
+            return Ok(Tip {
+                name: t.clone(),
+                body: b,
+                offset: Isometry3::identity(),
+                rule: "chosen".into(),
+            });
+        }
+        for (b, body) in bodies.iter().enumerate() {
+            if let Some((_, f)) = body.sites.iter().find(|(n, _)| n == t) {
+                return Ok(Tip {
+                    name: t.clone(),
+                    body: b,
+                    offset: *f,
+                    rule: "chosen (a site)".into(),
+                });
+            }
+        }
+        return Err(Error::NoSuchLink {
+            source_name: source.into(),
+            role: "tip",
+            name: t.clone(),
+        });
+    }
+    let leaves: Vec<(usize, usize)> = (0..bodies.len())
+        .filter(|&b| bodies[b].children.is_empty() && b != root)
+        .filter_map(|b| movable_between(bodies, root, b).map(|n| (n, b)))
+        .collect();
+    let most = leaves.iter().map(|l| l.0).max().unwrap_or(0);
+    let tied: Vec<usize> = leaves.iter().filter(|l| l.0 == most).map(|l| l.1).collect();
+    // The body a leaf is fixed to: itself where it has joints, else the nearest one up
+    // that has (or the root).
+    let fixed_to = |mut b: usize| {
+        while b != root && bodies[b].joints.is_empty() {
+            b = bodies[b].parent.unwrap_or(root);
+        }
+        b
+    };
+    if tied.len() > 1 && tied.iter().all(|&l| fixed_to(l) == fixed_to(tied[0])) {
+        let anchor = fixed_to(tied[0]);
+        let names: Vec<&str> = tied.iter().map(|&l| bodies[l].name.as_str()).collect();
+        return Ok(Tip {
+            name: bodies[anchor].name.clone(),
+            body: anchor,
+            offset: Isometry3::identity(),
+            rule: format!(
+                "the body that the {} leaf bodies with the most hinge and slide joints ({most}) are fixed to ({})",
+                tied.len(),
+                crate::error::name_list(&names)
+            ),
+        });
+    }
+    match tied.as_slice() {
+        [one] => Ok(Tip {
+            name: bodies[*one].name.clone(),
+            body: *one,
+            offset: Isometry3::identity(),
+            rule: if leaves.len() == 1 {
+                "the only leaf body".into()
+            } else {
+                format!(
+                    "of {} leaf bodies, the one with the most hinge and slide joints ({most}) above it",
+                    leaves.len()
+                )
+            },
+        }),
+        [] => Err(Error::Model {
+            source_name: source.into(),
+            message: format!("no body hangs from '{}'", bodies[root].name),
+        }),
+        _ => Err(Error::AmbiguousTip {
+            source_name: source.into(),
+            leaves: tied.iter().map(|b| bodies[*b].name.clone()).collect(),
+            movable: most,
+        }),
+    }
+}
+
+/// The motion of a joint at its reference value undone: the file places the body at
+/// q = ref, and statics counts q from the joint's zero (MuJoCo's qpos).
+fn unreferenced(j: &MjJoint) -> Isometry3<f64> {
+    match j.kind {
+        Kind::Hinge => Isometry3::from_parts(
+            Translation3::identity(),
+            UnitQuaternion::from_scaled_axis(j.axis * -j.reference),
+        ),
+        _ => Isometry3::from_parts(
+            Translation3::from(j.axis * -j.reference),
+            UnitQuaternion::identity(),
+        ),
+    }
+}
+
+fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoice) -> Result<Loaded> {
+    let Reader { bodies, source, .. } = reader;
+    let root = match &choice.root {
+        Some(r) => bodies
+            .iter()
+            .position(|b| &b.name == r)
+            .ok_or_else(|| Error::NoSuchLink {
+                source_name: source.into(),
+                role: "root",
+                name: r.clone(),
+            })?,
+        None => 0,
+    };
+    let tip = choose_tip(&bodies, root, choice, source)?;
+    let mut path = Vec::new();
+    let mut at = tip.body;
+    while at != root {
+        path.push(at);
+        at = bodies[at].parent.ok_or_else(|| Error::Model {
+            source_name: source.into(),
+            message: format!(
+                "the tip '{}' does not hang from the root body '{}'",
+                tip.name, bodies[root].name
+            ),
+        })?;
+    }
+    path.reverse();
+    // The root's pose in the world at qpos0: the chain is placed there.
+    let mut base = Isometry3::identity();
+    let mut b = root;
+    while let Some(p) = bodies[b].parent {
+        base = bodies[b].frame * base;
+        b = p;
+    }
+    let mut joints: Vec<Joint> = Vec::new();
+    let mut pending = Isometry3::identity();
+    // Each path body: the model joint that moves it, and its frame in that joint's frame.
+    let mut carried: Vec<(usize, Option<usize>, Isometry3<f64>)> = Vec::new();
+    for &b in &path {
+        pending *= bodies[b].frame;
+        for j in &bodies[b].joints {
+            let kind = match j.kind {
+                Kind::Hinge => JointKind::Revolute,
+                Kind::Slide => JointKind::Prismatic,
+                k => {
+                    return Err(Error::Parse {
+                        location: j.at.clone(),
+                        message: format!(
+                            "joint '{}' on the chain is a {} joint: only hinge and slide joints form a serial arm",
+                            j.name,
+                            if k == Kind::Ball { "ball" } else { "free" }
+                        ),
+                    })
+                }
+            };
+            let through = Isometry3::translation(j.pos.x, j.pos.y, j.pos.z);
+            joints.push(Joint {
+                name: j.name.clone(),
+                kind,
+                placement: pending * through * unreferenced(j),
+                axis: nalgebra::Unit::new_unchecked(j.axis),
+                mass: 0.0,
+                com: Vector3::zeros(),
+                limits: j.range,
+                tau_max: None,
+            });
+            pending = through.inverse();
+        }
+        carried.push((b, joints.len().checked_sub(1), pending));
+    }
+    let tool = pending * tip.offset;
+    let on_path: std::collections::HashSet<usize> = path.iter().copied().collect();
+    let (bodies_mass, gravcomp) = carry(&bodies, &carried, &on_path, joints.len())?;
+    for (joint, (m, moment)) in joints.iter_mut().zip(&bodies_mass) {
+        joint.mass = *m;
+        joint.com = if *m > 0.0 { moment / *m } else { Vector3::zeros() };
+    }
+    if joints.is_empty() {
+        return Err(Error::Model {
+            source_name: source.into(),
+            message: format!(
+                "no hinge or slide joint between '{}' and '{}'",
+                bodies[root].name, tip.name
+            ),
+        });
+    }
+    let mut warnings = Vec::new();
+    if !gravcomp.is_empty() {
+        warnings.push(format!(
+            "{source}: gravcomp on bod{} {} is ignored: G is the torque that holds the arm against gravity",
+            if gravcomp.len() == 1 { "y" } else { "ies" },
+            crate::error::name_list(&gravcomp)
+        ));
+    }
+    let mut robot = Robot {
+        name,
+        convention: "mjcf".into(),
+        description: None,
+        joints,
+        base,
+        tool,
+        gravity,
+        task_space: TaskSpace::full(),
+        planar: false,
+        home: None,
+        chain_ends: Some(ChainEnds {
+            root: bodies[root].name.clone(),
+            tip: tip.name,
+            tip_rule: tip.rule,
+        }),
+    };
+    if robot.moves_in_plane() {
+        robot.task_space = TaskSpace::planar(robot.dof());
+    }
+    robot.planar = robot.is_planar();
+    robot.validate(source)?;
+    Ok(Loaded { robot, warnings })
+}
+
+/// The mass each model joint carries, and the bodies with gravcomp: the path bodies and
+/// every body hanging off them at qpos0, except below a free joint (which does not hang).
+#[allow(clippy::type_complexity)]
+fn carry(
+    bodies: &[Body],
+    carried: &[(usize, Option<usize>, Isometry3<f64>)],
+    on_path: &std::collections::HashSet<usize>,
+    n: usize,
+) -> Result<(Vec<(f64, Vector3<f64>)>, Vec<String>)> {
+    let mut out = vec![(0.0, Vector3::zeros()); n];
+    let mut gravcomp = Vec::new();
+    let mut stack: Vec<(usize, Option<usize>, Isometry3<f64>)> = carried.to_vec();
+    while let Some((b, joint, frame)) = stack.pop() {
+        let body = &bodies[b];
+        let Some(joint) = joint else { continue };
+        if body.gravcomp {
+            gravcomp.push(body.name.clone());
+        }
+        if let Some((m, com)) = body.mass.clone().map_err(Error::input)? {
+            out[joint].0 += m;
+            out[joint].1 += frame.transform_point(&Point3::from(com)).coords * m;
+        }
+        for &c in &body.children {
+            let free = bodies[c].joints.iter().any(|j| j.kind == Kind::Free);
+            if !on_path.contains(&c) && !free {
+                stack.push((c, Some(joint), frame * bodies[c].frame));
+            }
+        }
+    }
+    gravcomp.sort_unstable();
+    Ok((out, gravcomp))
+}
