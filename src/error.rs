@@ -76,7 +76,7 @@ pub enum Error {
     },
 
     /// A root or tip link chosen for a description that is not a tree of links.
-    #[error("the chain's root and tip links are chosen in a URDF; {source_name} is not a URDF robot")]
+    #[error("the chain's root and tip are chosen in a URDF or MJCF model; {source_name} is neither")]
     NotATree {
         /// The description.
         source_name: String,

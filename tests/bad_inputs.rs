@@ -24,6 +24,12 @@ fn generate(dir: &Path) {
         writeln!(many, "  - {{type: revolute, a: 0.01}}").unwrap();
     }
     std::fs::write(dir.join("many-joints.yaml"), many).unwrap();
+    let deep = format!(
+        "<mujoco><worldbody>{}{}</worldbody></mujoco>\n",
+        "<body>".repeat(20_000),
+        "</body>".repeat(20_000)
+    );
+    std::fs::write(dir.join("deep.xml"), deep).unwrap();
 }
 
 #[test]

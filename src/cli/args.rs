@@ -10,14 +10,16 @@ use statics::{AngleUnit, Joints};
 
 #[derive(Debug, Args)]
 pub struct RobotArg {
-    /// Built-in robot name (see `statics robots`), or a description file: YAML (.yaml, may
-    /// wrap a URDF) or URDF (.urdf)
+    /// Built-in robot name (see `statics robots`), or a description file, read as what its
+    /// content is: YAML (a DH table, or a wrapper around a URDF), URDF (<robot>) or MuJoCo
+    /// MJCF (<mujoco>)
     #[arg(long, short = 'r', value_name = "NAME|FILE")]
     pub robot: String,
-    /// URDF only: the tool link [default: the single leaf of the link tree]
+    /// URDF and MJCF: the tool link, body or site [default: tool0 where there is one
+    /// (URDF), else the leaf with the most movable joints above it]
     #[arg(long, value_name = "LINK")]
     pub tip: Option<String>,
-    /// URDF only: the base link [default: the root of the link tree]
+    /// URDF and MJCF: the base link or body [default: the root of the tree, or MJCF's world]
     #[arg(long, value_name = "LINK")]
     pub root: Option<String>,
 }

@@ -90,7 +90,7 @@ impl fmt::Display for Failure {
                 statics::error::name_list(leaves)
             ),
             Failure::Lib(statics::Error::NotATree { source_name }) => {
-                write!(f, "--tip and --root choose links of a URDF; {source_name} is not a URDF robot")
+                write!(f, "--tip and --root choose links or bodies of a URDF or MJCF model; {source_name} is neither")
             }
             Failure::Lib(e) => write!(f, "{e}"),
             Failure::RowsFailed { failed, total } => {

@@ -3,6 +3,9 @@
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use assert_cmd::Command;
+use statics::algo::torques::{joint_torques, wrench_from_torques, Load};
+use statics::algo::{fk::forward_kinematics, jacobian::tool_jacobian, linalg::condition_number};
+use statics::model::{Frame, Robot, Workspace};
 
 /// What a run of the binary gave.
 pub struct Out {
@@ -79,5 +82,74 @@ impl Rng {
                 self.range(lo, hi)
             })
             .collect()
+    }
+}
+
+struct XorShift(u64);
+
+impl XorShift {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Torques, Jacobian and wrench of two descriptions of one arm agree to 1e-9 at 30 random
+/// configurations, in world and tool frames.
+pub fn assert_same_arm(a: &Robot, b: &Robot, seed: u64) {
+    assert_eq!(a.dof(), b.dof());
+    assert_eq!(a.task_space, b.task_space);
+    let (mut wa, mut wb) = (Workspace::new(a), Workspace::new(b));
+    let mut rng = XorShift(seed);
+    let mut checked = 0;
+    while checked < 30 {
+        let q: Vec<f64> = (0..a.dof()).map(|_| -3.0 + 6.0 * rng.next()).collect();
+        let wrench: Vec<f64> = (0..a.task_space.len())
+            .map(|_| -20.0 + 40.0 * rng.next())
+            .collect();
+        for frame in [Frame::World, Frame::Tool] {
+            let ta = joint_torques(a, &mut wa, &q, &wrench, frame, Load::default())
+                .unwrap()
+                .clone();
+            let tb = joint_torques(b, &mut wb, &q, &wrench, frame, Load::default())
+                .unwrap()
+                .clone();
+            assert!((&ta - &tb).amax() < 1e-9, "{} {frame} tau: {ta} vs {tb}", a.name);
+            forward_kinematics(a, &mut wa, &q).unwrap();
+            forward_kinematics(b, &mut wb, &q).unwrap();
+            tool_jacobian(a, &mut wa, frame);
+            tool_jacobian(b, &mut wb, frame);
+            assert!(
+                (&wa.task_jacobian - &wb.task_jacobian).amax() < 1e-9,
+                "{} {frame} J",
+                a.name
+            );
+            if a.dof() == a.task_space.len() && condition_number(&wa.task_jacobian) < 1e4 {
+                let fa = wrench_from_torques(
+                    a,
+                    &mut wa,
+                    &q,
+                    ta.as_slice(),
+                    frame,
+                    Load::default(),
+                    statics::Inversion::Exact,
+                )
+                .unwrap();
+                let fb = wrench_from_torques(
+                    b,
+                    &mut wb,
+                    &q,
+                    ta.as_slice(),
+                    frame,
+                    Load::default(),
+                    statics::Inversion::Exact,
+                )
+                .unwrap();
+                assert!((&fa.x - &fb.x).amax() < 1e-9, "{} {frame} wrench", a.name);
+            }
+        }
+        checked += 1;
     }
 }

@@ -1,0 +1,3 @@
+<mujoco model="loop">
+  <include file="mj-loop-b.xml"/>
+</mujoco>

@@ -1,0 +1,3 @@
+<mujoco>
+  <include file="mj-loop-a.xml"/>
+</mujoco>

@@ -1,0 +1,3 @@
+<mujoco model="m">
+  <include file="parts/missing.xml"/>
+</mujoco>
