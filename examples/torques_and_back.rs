@@ -16,6 +16,7 @@ fn main() -> Result<(), statics::Error> {
         wrench: push.clone(),
         frame: Frame::World,
         load: Load::gravity(),
+        currents: false,
     };
     let Answer::Torques(t) = eval.answer(&query)? else {
         unreachable!("a torques query has a torques answer")
@@ -29,6 +30,7 @@ fn main() -> Result<(), statics::Error> {
         frame: Frame::World,
         gravity: Gravity::On,
         inversion: Inversion::Exact,
+        bands: None,
     };
     let Answer::Wrench(w) = eval.answer(&back)? else {
         unreachable!("a wrench query has a wrench answer")

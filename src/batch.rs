@@ -323,6 +323,7 @@ impl Batch<'_> {
                     wrench,
                     frame: *frame,
                     load: *load,
+                    currents: false,
                 }
             }
             Job::Wrench {
@@ -336,6 +337,7 @@ impl Batch<'_> {
                 frame: *frame,
                 gravity: *gravity,
                 inversion: *inversion,
+                bands: None,
             },
             Job::Mass { tau, inversion } => Query::Mass {
                 measurements: vec![Measured {
@@ -344,6 +346,7 @@ impl Batch<'_> {
                 }],
                 fit: crate::algo::weighing::ComFit::AtTool,
                 inversion: *inversion,
+                bands: None,
             },
             Job::Jacobian { frame } => Query::Jacobian {
                 joints,

@@ -2,6 +2,7 @@
 //! Each function's doc comment states its formula.
 
 pub mod capacity;
+pub mod drive;
 pub mod ellipsoid;
 pub mod fk;
 pub mod gravity;

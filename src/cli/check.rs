@@ -53,6 +53,10 @@ fn json(robot: &Robot) -> serde_json::Value {
                     JointKind::Prismatic => [lo, hi],
                 }),
                 "tau_max": j.tau_max,
+                "gear_ratio": j.drive.gear_ratio,
+                "torque_constant": j.drive.torque_constant,
+                "efficiency": j.drive.efficiency,
+                "friction": j.drive.friction,
             })
         })
         .collect();
@@ -114,12 +118,30 @@ pub fn run(args: &CheckArgs) -> Result<String> {
         Format::Json => format!("{}\n", json(&robot)),
         Format::Csv => csv(&robot)?,
         Format::Table => {
-            let mut t = table::new(
-                &["joint", "name", "type", "axis", "mass (kg)", "limits", "tau_max"],
-                4,
-            );
+            let driven = robot
+                .joints
+                .iter()
+                .any(|j| j.drive != statics::model::Drive::default());
+            let mut header = vec!["joint", "name", "type", "axis", "mass (kg)", "limits", "tau_max"];
+            if driven {
+                header.push("drive (N, kt, eta, friction)");
+            }
+            let mut t = table::new(&header, 4);
             for (i, j) in robot.joints.iter().enumerate() {
-                t.add_row(vec![
+                let d = &j.drive;
+                let drive = format!(
+                    "{}:1, {}, {} %, +/-{} {}",
+                    number(d.gear_ratio),
+                    d.torque_constant.map_or("no kt".into(), |k| format!(
+                        "{} {}/A",
+                        number(k),
+                        j.kind.effort_unit()
+                    )),
+                    number(d.efficiency * 100.0),
+                    number(d.friction),
+                    j.kind.effort_unit()
+                );
+                let mut row = vec![
                     format!("{}", i + 1),
                     j.name.clone(),
                     j.kind.name().to_string(),
@@ -129,7 +151,11 @@ pub fn run(args: &CheckArgs) -> Result<String> {
                     j.tau_max.map_or("-".into(), |v| {
                         format!("{} {}", table::fixed(v, p), j.kind.effort_unit())
                     }),
-                ]);
+                ];
+                if driven {
+                    row.push(drive);
+                }
+                t.add_row(row);
             }
             let g = robot.gravity;
             format!(

@@ -32,6 +32,8 @@ pub struct MassArgs {
     /// N m (revolute), N (prismatic)
     #[arg(long, value_name = "T1,T2,..", allow_hyphen_values = true, action = ArgAction::Append)]
     tau: Vec<String>,
+    #[command(flatten)]
+    drive: super::drive_args::DriveArgs,
     /// A CSV of measurements with a header naming columns q1..qn and tau1..taun (others are
     /// ignored), one row per pose, instead of --q/--tau
     #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["q", "pose", "tau"])]
@@ -103,6 +105,24 @@ fn measurements(args: &MassArgs, robot: &Robot) -> Result<Vec<Measured>> {
         )?);
     }
     let poses = args.q.len() + args.pose.len();
+    if !args.drive.current.is_empty() {
+        if args.drive.current.len() != poses {
+            return Err(Error::input(format!(
+                "{poses} pose{} but {} --current: give one --current per --q or --pose, in the same order",
+                if poses == 1 { "" } else { "s" },
+                args.drive.current.len()
+            ))
+            .into());
+        }
+        return (0..poses)
+            .map(|k| {
+                Ok(Measured {
+                    joints: args.joints(robot, k)?,
+                    tau: args.drive.efforts(robot, k)?.unwrap_or_default(),
+                })
+            })
+            .collect();
+    }
     if poses == 0 {
         return Err(Error::input(
             "give --q (or --pose) and --tau for each measurement, or --measurements FILE.csv",
@@ -132,6 +152,9 @@ fn measurements(args: &MassArgs, robot: &Robot) -> Result<Vec<Measured>> {
 pub fn run(args: &MassArgs) -> Result<String> {
     let robot = args.robot.load()?;
     if let Some(input) = &args.input {
+        if !args.drive.current.is_empty() || args.drive.tau_error.is_some() {
+            return Err(Error::input("--current and --tau-error are not available with --input yet").into());
+        }
         if args.q.len() > 1 || args.tau.len() > 1 || args.pose.len() > 1 {
             return Err(Error::input(
                 "--input takes at most one --q (or --pose) and one --tau, applied to every row",
@@ -166,6 +189,7 @@ pub fn run(args: &MassArgs) -> Result<String> {
             ComFit::AtTool
         },
         inversion: inversion(args.pinv),
+        bands: args.drive.bands(&robot)?,
     };
     let answer = Evaluator::new(&robot).answer(&query)?;
     if let Answer::Mass(m) = &answer {

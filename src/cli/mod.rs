@@ -4,6 +4,7 @@
 mod batch;
 mod capacity;
 mod check;
+mod drive_args;
 mod ellipsoid;
 mod estimate_mass;
 mod fk;

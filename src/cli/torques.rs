@@ -17,6 +17,11 @@ pub struct TorquesArgs {
     /// is outside its limits
     #[arg(long)]
     strict: bool,
+    /// Also give the motor currents that make the joints exert these torques (open-loop
+    /// force control), i = tau / (N * eta * kt), from each joint's gear_ratio, efficiency
+    /// and torque_constant; the true effort differs by up to each joint's friction band
+    #[arg(long)]
+    currents: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -27,6 +32,12 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     let frame = Frame::from(args.loading.frame);
     let load = args.loading.load()?;
     if let Some(input) = &args.joints.input {
+        if args.currents {
+            return Err(statics::Error::input(
+                "--currents is not available with --input yet: run the rows one by one",
+            )
+            .into());
+        }
         let job = statics::batch::Job::Torques { force, frame, load };
         return super::batch::run_with(
             &robot,
@@ -42,6 +53,7 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
         wrench: force,
         frame,
         load,
+        currents: args.currents,
     };
     let answer = Evaluator::new(&robot).answer(&query)?;
     let report = statics::report::report(&robot, &query, &answer, &args.output.style(args.joints.ik.unit()))?;

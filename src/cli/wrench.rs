@@ -63,9 +63,11 @@ pub struct MeasuredArgs {
         long,
         value_name = "T1,T2,..",
         allow_hyphen_values = true,
-        required_unless_present = "input"
+        required_unless_present_any = ["input", "current"]
     )]
     tau: Option<String>,
+    #[command(flatten)]
+    pub drive: super::drive_args::DriveArgs,
     /// Answer with the pseudo-inverse where J^T is not square or is singular: the
     /// least-squares wrench (more joints than task components) or the minimum-norm one
     #[arg(long)]
@@ -118,6 +120,12 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
     let frame = Frame::from(args.frame);
     let inversion = inversion(args.measured.pinv);
     if let Some(input) = &args.joints.input {
+        if !args.measured.drive.current.is_empty() || args.measured.drive.tau_error.is_some() {
+            return Err(statics::Error::input(
+                "--current and --tau-error are not available with --input yet",
+            )
+            .into());
+        }
         let job = statics::batch::Job::Wrench {
             tau: args.measured.tau_opt(&robot)?,
             frame,
@@ -133,12 +141,17 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
             args.strict,
         );
     }
+    let tau = match args.measured.drive.efforts(&robot, 0)? {
+        Some(tau) => tau,
+        None => args.measured.tau(&robot)?,
+    };
     let query = Query::Wrench {
         joints: args.joints.joints(&robot)?,
-        tau: args.measured.tau(&robot)?,
+        tau,
         frame,
         gravity: gravity(args.no_gravity),
         inversion,
+        bands: args.measured.drive.bands(&robot)?,
     };
     let answer = Evaluator::new(&robot).answer(&query)?;
     if let Answer::Wrench(w) = &answer {

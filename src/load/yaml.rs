@@ -46,6 +46,41 @@ struct RobotFile {
     home: Option<Vec<f64>>,
     #[serde(default)]
     joints: Option<Vec<JointFile>>,
+    /// A wrapped URDF's joints' drives, by joint name.
+    #[serde(default)]
+    joint_properties: Option<std::collections::BTreeMap<String, JointProperties>>,
+}
+
+/// What a URDF does not say about a joint: its drive.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct JointProperties {
+    #[serde(default)]
+    gear_ratio: Option<f64>,
+    #[serde(default)]
+    torque_constant: Option<f64>,
+    #[serde(default)]
+    efficiency: Option<f64>,
+    #[serde(default)]
+    friction: Option<f64>,
+}
+
+/// The drive from its written fields (defaults: direct drive, no torque constant, lossless,
+/// no friction), or why they cannot be one.
+fn drive_of(
+    (gear_ratio, torque_constant, efficiency, friction): (Option<f64>, Option<f64>, Option<f64>, Option<f64>),
+    at: &str,
+) -> std::result::Result<crate::model::Drive, String> {
+    let d = crate::model::Drive {
+        gear_ratio: gear_ratio.unwrap_or(1.0),
+        torque_constant,
+        efficiency: efficiency.unwrap_or(1.0),
+        friction: friction.unwrap_or(0.0),
+    };
+    match d.problem() {
+        Some(p) => Err(format!("{at}: {p}")),
+        None => Ok(d),
+    }
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
@@ -93,6 +128,29 @@ struct JointFile {
     limits: Option<[f64; 2]>,
     #[serde(default)]
     tau_max: Option<f64>,
+    // The drive (section 6.4.1), all optional.
+    #[serde(default)]
+    gear_ratio: Option<f64>,
+    #[serde(default)]
+    torque_constant: Option<f64>,
+    #[serde(default)]
+    efficiency: Option<f64>,
+    #[serde(default)]
+    friction: Option<f64>,
+}
+
+impl JointFile {
+    fn drive(&self, at: &str) -> std::result::Result<crate::model::Drive, String> {
+        drive_of(
+            (
+                self.gear_ratio,
+                self.torque_constant,
+                self.efficiency,
+                self.friction,
+            ),
+            at,
+        )
+    }
 }
 
 /// Parses and validates a YAML robot description. `source_name` (a path or `builtin:NAME`)
@@ -210,6 +268,18 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
         robot.task_space = parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?;
     }
     robot.home = home(robot, file.home.as_deref()).map_err(model_err)?;
+    for (name, p) in file.joint_properties.iter().flatten() {
+        let Some(joint) = robot.joints.iter_mut().find(|j| &j.name == name) else {
+            let names: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
+            return Err(model_err(format!(
+                "joint_properties: no joint '{name}' on the chain (its joints: {})",
+                crate::error::name_list(&names)
+            )));
+        };
+        let at = format!("joint_properties.{name}");
+        joint.drive =
+            drive_of((p.gear_ratio, p.torque_constant, p.efficiency, p.friction), &at).map_err(model_err)?;
+    }
     for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
         if let Some(p) = p {
             if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) {
@@ -376,6 +446,11 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
             "missing `convention` (dh, mdh or planar), or `urdf:` naming a URDF file to wrap".into(),
         ));
     };
+    if file.joint_properties.is_some() {
+        return Err(model_err(
+            "`joint_properties` belongs to a URDF wrapper (with `urdf:`); a DH table gives each joint's drive in its entry".into(),
+        ));
+    }
     let Some(joint_files) = &file.joints else {
         return Err(model_err(
             "missing `joints`, the list of the robot's joints".into(),
@@ -400,6 +475,7 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         });
         let com_link = nalgebra::Point3::from(Vector3::from(jf.com));
         let axis = unit_axis(axis).ok_or_else(|| model_err(format!("{at}: zero-length axis")))?;
+        let drive = jf.drive(&at).map_err(model_err)?;
         joints.push(Joint {
             name,
             kind,
@@ -409,6 +485,7 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
             com: after.transform_point(&com_link).coords,
             limits,
             tau_max: jf.tau_max,
+            drive,
         });
         pending = after;
     }

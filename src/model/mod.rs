@@ -4,10 +4,12 @@
 //!
 //! Internal units are SI and radians throughout; degrees live only in loaders and the CLI.
 
+pub mod drive;
 pub mod task;
 pub mod transform;
 mod workspace;
 
+pub use drive::Drive;
 pub use task::{Component, Frame, TaskSpace};
 pub use workspace::Workspace;
 
@@ -64,6 +66,8 @@ pub struct Joint {
     pub limits: Option<(f64, f64)>,
     /// Largest |effort| the joint can deliver (N m or N), if known.
     pub tau_max: Option<f64>,
+    /// The motor and gearbox behind the joint.
+    pub drive: Drive,
 }
 
 /// A serial arm: the chain of joints, base and tool, gravity and task space. Built once by

@@ -29,6 +29,8 @@ pub struct TorquesAnswer {
     pub gravity: Vec<f64>,
     /// `|tau_i| / tau_max_i` for the joints that have a limit.
     pub utilisation: Vec<Option<f64>>,
+    /// The motor currents that give `tau` (A), where asked for.
+    pub currents: Option<Vec<f64>>,
 }
 
 impl TorquesAnswer {
@@ -62,6 +64,8 @@ pub struct WrenchAnswer {
     pub at: Configuration,
     /// The wrench (task components) and how it was solved.
     pub solution: Solution,
+    /// Each component's exact worst-case error, where the efforts' bands were given.
+    pub err: Option<Vec<f64>>,
 }
 
 /// The mass of a held object.
@@ -73,6 +77,8 @@ pub struct MassAnswer {
     pub tau: Vec<Vec<f64>>,
     /// The fit.
     pub weighing: Weighing,
+    /// The mass's exact worst-case error, where the efforts' bands were given.
+    pub mass_err: Option<f64>,
 }
 
 /// The task-space Jacobian.

@@ -167,9 +167,14 @@ impl<'r> Evaluator<'r> {
                 wrench,
                 frame,
                 load,
+                currents,
             } => {
                 let at = self.resolve(joints)?;
                 let tau = self.torques(&at.q, wrench, *frame, *load)?.as_slice().to_vec();
+                let currents = match currents {
+                    true => Some(crate::algo::drive::currents(robot, &tau)?),
+                    false => None,
+                };
                 let utilisation = robot
                     .joints
                     .iter()
@@ -181,6 +186,7 @@ impl<'r> Evaluator<'r> {
                     tau,
                     gravity: self.ws.gravity.as_slice().to_vec(),
                     utilisation,
+                    currents,
                 })
             }
             Query::Wrench {
@@ -189,6 +195,7 @@ impl<'r> Evaluator<'r> {
                 frame,
                 gravity,
                 inversion,
+                bands,
             } => {
                 let at = self.resolve(joints)?;
                 let load = Load {
@@ -197,13 +204,38 @@ impl<'r> Evaluator<'r> {
                 };
                 let solution =
                     wrench_from_torques(robot, &mut self.ws, &at.q, tau, *frame, load, *inversion)?;
-                Answer::Wrench(WrenchAnswer { at, solution })
+                let err = match bands {
+                    Some(bands) => {
+                        crate::algo::torques::check_tau(robot, bands)?;
+                        // F is linear in tau: column i of its sensitivity is what a unit
+                        // change of effort i does (gravity cancels in the difference).
+                        let mut columns = Vec::with_capacity(robot.dof());
+                        for i in 0..robot.dof() {
+                            let mut t = tau.clone();
+                            t[i] += 1.0;
+                            let moved = wrench_from_torques(
+                                robot,
+                                &mut self.ws,
+                                &at.q,
+                                &t,
+                                *frame,
+                                load,
+                                *inversion,
+                            )?;
+                            columns.push((&moved.x - &solution.x).as_slice().to_vec());
+                        }
+                        Some(crate::algo::drive::worst_case(&columns, bands))
+                    }
+                    None => None,
+                };
+                Answer::Wrench(WrenchAnswer { at, solution, err })
             }
             Query::Mass {
                 measurements,
                 fit,
                 inversion,
-            } => Answer::Mass(self.mass(measurements, *fit, *inversion)?),
+                bands,
+            } => Answer::Mass(self.mass(measurements, *fit, *inversion, bands.as_deref())?),
             Query::Jacobian { joints, frame } => Answer::Jacobian(self.jacobian(joints, *frame)?),
             Query::Fk { joints } => Answer::Fk(self.fk(joints)?),
             Query::Ik { goal } => {
@@ -249,7 +281,13 @@ impl<'r> Evaluator<'r> {
         })
     }
 
-    fn mass(&mut self, measurements: &[Measured], fit: ComFit, inversion: Inversion) -> Result<MassAnswer> {
+    fn mass(
+        &mut self,
+        measurements: &[Measured],
+        fit: ComFit,
+        inversion: Inversion,
+        bands: Option<&[f64]>,
+    ) -> Result<MassAnswer> {
         let at = measurements
             .iter()
             .map(|m| self.resolve(&m.joints))
@@ -263,10 +301,29 @@ impl<'r> Evaluator<'r> {
             })
             .collect();
         let weighing = weigh(self.robot, &mut self.ws, &ms, fit, inversion)?;
+        let mass_err = match bands {
+            Some(bands) => {
+                crate::algo::torques::check_tau(self.robot, bands)?;
+                // The fitted mass is linear in every measured effort: its worst case adds
+                // |d mass / d tau| times each effort's band, over measurements and joints.
+                let mut err = 0.0;
+                for k in 0..ms.len() {
+                    for (i, band) in bands.iter().enumerate() {
+                        let mut moved = ms.clone();
+                        moved[k].tau[i] += 1.0;
+                        let m = weigh(self.robot, &mut self.ws, &moved, fit, inversion)?.mass;
+                        err += (m - weighing.mass).abs() * band;
+                    }
+                }
+                Some(err)
+            }
+            None => None,
+        };
         Ok(MassAnswer {
             at,
             tau: measurements.iter().map(|m| m.tau.clone()).collect(),
             weighing,
+            mass_err,
         })
     }
 

@@ -152,6 +152,7 @@ impl<'a> Resolved<'a> {
                 wrench: self.wrench(robot, &self.params.force, "force")?,
                 frame: self.frame()?,
                 load: self.load()?,
+                currents: false,
             },
             "wrench" => Query::Wrench {
                 joints: self.joints(robot)?,
@@ -159,6 +160,7 @@ impl<'a> Resolved<'a> {
                 frame: self.frame()?,
                 gravity: self.gravity(),
                 inversion: self.inversion(),
+                bands: None,
             },
             "estimate-mass" => Query::Mass {
                 measurements: vec![Measured {
@@ -167,6 +169,7 @@ impl<'a> Resolved<'a> {
                 }],
                 fit: ComFit::AtTool,
                 inversion: self.inversion(),
+                bands: None,
             },
             "jacobian" => Query::Jacobian {
                 joints: self.joints(robot)?,

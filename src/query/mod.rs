@@ -173,6 +173,9 @@ pub enum Query {
         frame: Frame,
         /// Gravity and payload.
         load: Load,
+        /// Also the motor currents that give these efforts (every joint needs its drive's
+        /// torque constant).
+        currents: bool,
     },
     /// `F = J^-T (tau - G(q))`, reported in `frame` axes.
     Wrench {
@@ -186,6 +189,10 @@ pub enum Query {
         gravity: Gravity,
         /// Exact inverse or pseudo-inverse.
         inversion: Inversion,
+        /// Half-widths of the intervals the true efforts lie in (see
+        /// [`crate::algo::drive::effort_bands`]): the answer then gives each component's
+        /// exact worst-case error.
+        bands: Option<Vec<f64>>,
     },
     /// The mass of a held object from one or several measurements.
     Mass {
@@ -195,6 +202,9 @@ pub enum Query {
         fit: ComFit,
         /// Exact inverse or pseudo-inverse.
         inversion: Inversion,
+        /// Half-widths of every measured effort's interval, per joint (the same for every
+        /// measurement): the answer then gives the mass's exact worst-case error.
+        bands: Option<Vec<f64>>,
     },
     /// The task-space Jacobian, its condition number and manipulability.
     Jacobian {
@@ -245,6 +255,7 @@ impl Query {
             wrench,
             frame: Frame::World,
             load: Load::gravity(),
+            currents: false,
         }
     }
 
@@ -256,6 +267,7 @@ impl Query {
             frame: Frame::World,
             gravity: Gravity::On,
             inversion: Inversion::Exact,
+            bands: None,
         }
     }
 
@@ -265,6 +277,7 @@ impl Query {
             measurements,
             fit: ComFit::AtTool,
             inversion: Inversion::Exact,
+            bands: None,
         }
     }
 

@@ -143,7 +143,7 @@ fn report_answer(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -
         ) => torques(robot, wrench, *frame, *load, a, style),
         (Query::Wrench { tau, frame, .. }, Answer::Wrench(a)) => {
             let mut record = Record::new();
-            let t = wrench_rows(robot, a.solution.x.as_slice(), &mut record, p);
+            let t = wrench_rows(robot, a.solution.x.as_slice(), a.err.as_deref(), &mut record, p);
             let cond = a.solution.condition;
             record.push_unbounded("cond", cond);
             let text = format!(
@@ -229,6 +229,9 @@ fn torques(
             record.push(format!("util{}", i + 1), *u);
         }
     }
+    for (i, c) in a.currents.iter().flatten().enumerate() {
+        record.push(format!("i{}", i + 1), *c);
+    }
     let force: Vec<String> = robot
         .task_space
         .components()
@@ -246,6 +249,9 @@ fn torques(
     if limited {
         header.push("of tau_max");
     }
+    if a.currents.is_some() {
+        header.push("current (A)");
+    }
     let mut t = table::new(&header, 2);
     for (i, j) in robot.joints.iter().enumerate() {
         let mut row = vec![
@@ -258,6 +264,9 @@ fn torques(
         ];
         if limited {
             row.push(a.utilisation[i].map_or("-".into(), percent));
+        }
+        if let Some(c) = &a.currents {
+            row.push(fixed(c[i], p));
         }
         t.add_row(row);
     }
@@ -275,13 +284,26 @@ fn torques(
 }
 
 /// The wrench as record fields (task components) and a table.
-pub fn wrench_rows(robot: &Robot, f: &[f64], record: &mut Record, precision: usize) -> comfy_table::Table {
+/// A wrench's rows (`component, value, unit`) and fields, with each component's
+/// worst-case error (`fx_err`, ..., `value +/- err`) where known.
+pub fn wrench_rows(
+    robot: &Robot,
+    f: &[f64],
+    err: Option<&[f64]>,
+    record: &mut Record,
+    precision: usize,
+) -> comfy_table::Table {
     let mut t = table::new(&["component", "value", "unit"], 1);
-    for (c, v) in robot.task_space.components().iter().zip(f) {
+    for (k, (c, v)) in robot.task_space.components().iter().zip(f).enumerate() {
         record.push(c.wrench_name(), *v);
+        let mut value = fixed(*v, precision);
+        if let Some(e) = err.map(|e| e[k]) {
+            record.push(format!("{}_err", c.wrench_name()), e);
+            value = format!("{value} +/- {}", fixed(e, precision));
+        }
         t.add_row(vec![
             c.wrench_name().to_string(),
-            fixed(*v, precision),
+            value,
             c.wrench_unit().to_string(),
         ]);
     }

@@ -27,15 +27,19 @@ pub(crate) fn report(robot: &Robot, a: &MassAnswer, style: &Style) -> Result<Rep
     if a.at.len() == 1 && w.com.is_none() {
         let mut record = Record::new();
         record.push("mass", w.mass);
+        if let Some(e) = a.mass_err {
+            record.push("mass_err", e);
+        }
         let wrench = &w.measurements[0].wrench;
-        let t = wrench_rows(robot, wrench.x.as_slice(), &mut record, p);
+        let t = wrench_rows(robot, wrench.x.as_slice(), None, &mut record, p);
         record.push_unbounded("cond", wrench.condition);
         let table = format!(
-            "Object held by {} at q = {}, from tau = {}\nmass: {} kg\n\nWrench the tool exerts to hold it (world frame):\n\n{t}\n\ncondition number of J: {}\n",
+            "Object held by {} at q = {}, from tau = {}\nmass: {} kg{}\n\nWrench the tool exerts to hold it (world frame):\n\n{t}\n\ncondition number of J: {}\n",
             robot.name,
             tuple(&a.at[0].shown, p),
             tuple(&a.tau[0], p),
             fixed(w.mass, p),
+            a.mass_err.map_or(String::new(), |e| format!(" +/- {} kg (worst case over the effort bands)", fixed(e, p))),
             compact(wrench.condition)
         );
         return Ok(Report {
@@ -71,6 +75,9 @@ fn json(robot: &Robot, a: &MassAnswer) -> Value {
     let opt = |v: Option<f64>| v.map_or(Value::Null, json_number);
     let mut obj = Map::new();
     obj.insert("mass".into(), json_number(w.mass));
+    if let Some(e) = a.mass_err {
+        obj.insert("mass_err".into(), json_number(e));
+    }
     obj.insert("mass_std_error".into(), opt(w.mass_std_error));
     obj.insert("residual_std_error".into(), opt(w.residual_std_error));
     if let Some(c) = w.com {
@@ -99,12 +106,11 @@ fn csv(robot: &Robot, a: &MassAnswer) -> Rows {
     let w = &a.weighing;
     let comps = robot.task_space.components();
     // The fit's fields (as in the JSON) repeat on every row, then the measurement's own.
-    let mut names = vec![
-        "measurement".to_string(),
-        "mass".into(),
-        "mass_std_error".into(),
-        "residual_std_error".into(),
-    ];
+    let mut names = vec!["measurement".to_string(), "mass".into()];
+    if a.mass_err.is_some() {
+        names.push("mass_err".into());
+    }
+    names.extend(["mass_std_error".into(), "residual_std_error".into()]);
     if w.com.is_some() {
         names.extend(COM_NAMES.iter().map(|n| n.to_string()));
     }
@@ -115,12 +121,11 @@ fn csv(robot: &Robot, a: &MassAnswer) -> Rows {
         .iter()
         .enumerate()
         .map(|(k, m)| {
-            let mut row = vec![
-                Cell::Text((k + 1).to_string()),
-                Cell::Number(w.mass),
-                w.mass_std_error.into(),
-                w.residual_std_error.into(),
-            ];
+            let mut row = vec![Cell::Text((k + 1).to_string()), Cell::Number(w.mass)];
+            if let Some(e) = a.mass_err {
+                row.push(Cell::Number(e));
+            }
+            row.extend([w.mass_std_error.into(), w.residual_std_error.into()]);
             if let Some(c) = w.com {
                 row.extend(c.iter().map(|v| Cell::from(*v)));
             }
@@ -180,8 +185,11 @@ fn table(robot: &Robot, a: &MassAnswer, p: usize) -> String {
             shown.join(", ")
         )
     });
+    let worst = a.mass_err.map_or(String::new(), |e| {
+        format!("\nworst case over the effort bands: +/- {} kg", fixed(e, p))
+    });
     format!(
-        "Object held by {}, least squares over {} measurements\nmass: {} kg {se}{rse}{com}\n\nWrench the tool exerts in each (world frame):\n\n{t}\n",
+        "Object held by {}, least squares over {} measurements\nmass: {} kg {se}{worst}{rse}{com}\n\nWrench the tool exerts in each (world frame):\n\n{t}\n",
         robot.name,
         w.measurements.len(),
         fixed(w.mass, p)

@@ -416,6 +416,7 @@ fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoi
                 com: Vector3::zeros(),
                 limits: j.range,
                 tau_max: None,
+                drive: Default::default(),
             });
             pending = through.inverse();
         }

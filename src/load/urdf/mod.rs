@@ -84,6 +84,7 @@ fn chain<'a>(
             com: Vector3::zeros(),
             limits,
             tau_max: written.effort.filter(|e| *e > 0.0),
+            drive: Default::default(),
         });
         pending = Isometry3::identity();
         link_body.push((j.child, Some(joints.len() - 1), Isometry3::identity()));

@@ -1,0 +1,4 @@
+name: m
+convention: planar
+joints:
+  - {type: revolute, a: 1, mass: 1, torque_constant: 0.1, friction: -3}
