@@ -9,7 +9,7 @@ mod common;
 use common::{field, json_line};
 
 /// 100:1 gears at 80 %, 0.1 N m/A motors: 8 N m per ampere; friction 5 and 2 N m.
-const ARM: &str = "tests/data/vertical-2r-motors.yaml";
+const ARM: &str = "robots/vertical-2r-motors.yaml";
 const PER_AMPERE: f64 = 100.0 * 0.8 * 0.1;
 const FRICTION: [f64; 2] = [5.0, 2.0];
 const G: f64 = 9.81;
@@ -168,4 +168,38 @@ fn a_urdf_wrapper_gives_the_drives_by_joint_name() {
         "{}",
         out.stderr
     );
+}
+
+#[test]
+fn a_spec_asks_for_currents_and_intervals() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(ARM, dir.path().join("arm.yaml")).unwrap();
+    let spec = dir.path().join("spec.yaml");
+    std::fs::write(
+        &spec,
+        "robot: arm.yaml\nqueries:\n  - name: push\n    torques: {q: [60, -90], force: {fx: 10}, currents: true}\n  - name: weigh\n    estimate-mass: {q: [60, -90], current: [77, 25.5], tau_error: [1, 1]}\n",
+    )
+    .unwrap();
+    let out = common::run(&["run", spec.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    let push = &v[0]["result"];
+    assert!(
+        (push["i1"].as_f64().unwrap() * PER_AMPERE - push["tau1"].as_f64().unwrap()).abs() < 1e-12,
+        "{push}"
+    );
+    let direct = json_line(&format!(
+        "estimate-mass --robot {ARM} --q 60,-90 --current 77,25.5 --tau-error 1,1 --format json"
+    ));
+    assert!(
+        (v[1]["result"]["mass_err"].as_f64().unwrap() - field(&direct, "mass_err")).abs() < 1e-12,
+        "{v}"
+    );
+    let out = common::run(&["run", spec.to_str().unwrap(), "--commands"]);
+    assert!(
+        out.stdout.contains("--current 77.0,25.5 --tau-error 1.0,1.0"),
+        "{}",
+        out.stdout
+    );
+    assert!(out.stdout.contains("--currents"), "{}", out.stdout);
 }

@@ -130,6 +130,15 @@ pub struct Params {
     /// Adds the capacity along this direction to a sweep's rows.
     #[serde(default)]
     pub capacity: Option<BTreeMap<String, f64>>,
+    /// Also give the motor currents of the torques.
+    #[serde(default)]
+    pub currents: Option<bool>,
+    /// Measured motor currents (A), instead of `tau`.
+    #[serde(default)]
+    pub current: Option<Vec<f64>>,
+    /// Measurement error of each effort (N m or N).
+    #[serde(default)]
+    pub tau_error: Option<Vec<f64>>,
 }
 
 /// The parameters each command takes (its flags, `seed_q` for `--seed-q`).
@@ -146,6 +155,7 @@ pub fn allowed(command: &str) -> &'static [&'static str] {
             "payload",
             "no_gravity",
             "strict",
+            "currents",
         ],
         "wrench" => &[
             "q",
@@ -154,11 +164,13 @@ pub fn allowed(command: &str) -> &'static [&'static str] {
             "seed_q",
             "rad",
             "tau",
+            "current",
+            "tau_error",
             "frame",
             "no_gravity",
             "pinv",
         ],
-        "estimate-mass" => &["q", "pose", "elbow", "rad", "tau", "pinv"],
+        "estimate-mass" => &["q", "pose", "elbow", "rad", "tau", "current", "tau_error", "pinv"],
         "jacobian" | "ellipsoid" => &["q", "pose", "elbow", "seed_q", "rad", "frame"],
         "fk" => &["q", "pose", "elbow", "seed_q", "rad"],
         "ik" => &["pose", "elbow", "seed_q", "rad"],
@@ -211,6 +223,9 @@ impl Params {
             ("vary", self.vary.is_some()),
             ("points", self.points.is_some()),
             ("capacity", self.capacity.is_some()),
+            ("currents", self.currents.is_some()),
+            ("current", self.current.is_some()),
+            ("tau_error", self.tau_error.is_some()),
         ];
         set.into_iter().filter(|(_, on)| *on).map(|(n, _)| n).collect()
     }
@@ -377,6 +392,8 @@ pub fn command_line(
     flag("q", p.q.as_deref().map(list));
     flag("pose", p.pose.as_ref().map(pairs));
     flag("tau", p.tau.as_deref().map(list));
+    flag("current", p.current.as_deref().map(list));
+    flag("tau-error", p.tau_error.as_deref().map(list));
     flag("force", p.force.as_ref().map(pairs));
     flag("direction", p.direction.as_ref().map(pairs));
     flag("capacity", p.capacity.as_ref().map(pairs));
@@ -393,6 +410,7 @@ pub fn command_line(
         ("no-gravity", p.no_gravity),
         ("pinv", p.pinv),
         ("strict", p.strict),
+        ("currents", p.currents),
         ("rad", p.rad.or(spec.rad)),
     ] {
         if on == Some(true) {

@@ -134,6 +134,36 @@ impl<'a> Resolved<'a> {
         }
     }
 
+    /// The efforts and their bands: from `current` (with the drives' friction) or `tau`,
+    /// plus `tau_error`.
+    fn efforts(&self, robot: &Robot) -> Result<(Vec<f64>, Option<Vec<f64>>)> {
+        if self.params.current.is_some() && self.params.tau.is_some() {
+            return Err(Error::input("give `tau` or `current`, not both"));
+        }
+        let tau = match &self.params.current {
+            Some(i) => {
+                values::per_joint("current", robot, i, "motor currents")?;
+                crate::algo::drive::efforts(robot, i)?
+            }
+            None => self.tau(robot)?,
+        };
+        let from_currents = self.params.current.is_some();
+        let bands = match (&self.params.tau_error, from_currents) {
+            (None, false) => None,
+            (errors, _) => {
+                if let Some(e) = errors {
+                    values::per_joint("tau_error", robot, e, "effort errors")?;
+                }
+                Some(crate::algo::drive::effort_bands(
+                    robot,
+                    from_currents,
+                    errors.as_deref(),
+                )?)
+            }
+        };
+        Ok((tau, bands))
+    }
+
     fn tau(&self, robot: &Robot) -> Result<Vec<f64>> {
         let tau = self
             .params
@@ -152,25 +182,31 @@ impl<'a> Resolved<'a> {
                 wrench: self.wrench(robot, &self.params.force, "force")?,
                 frame: self.frame()?,
                 load: self.load()?,
-                currents: false,
+                currents: flag_on(self.params.currents),
             },
-            "wrench" => Query::Wrench {
-                joints: self.joints(robot)?,
-                tau: self.tau(robot)?,
-                frame: self.frame()?,
-                gravity: self.gravity(),
-                inversion: self.inversion(),
-                bands: None,
-            },
-            "estimate-mass" => Query::Mass {
-                measurements: vec![Measured {
+            "wrench" => {
+                let (tau, bands) = self.efforts(robot)?;
+                Query::Wrench {
                     joints: self.joints(robot)?,
-                    tau: self.tau(robot)?,
-                }],
-                fit: ComFit::AtTool,
-                inversion: self.inversion(),
-                bands: None,
-            },
+                    tau,
+                    frame: self.frame()?,
+                    gravity: self.gravity(),
+                    inversion: self.inversion(),
+                    bands,
+                }
+            }
+            "estimate-mass" => {
+                let (tau, bands) = self.efforts(robot)?;
+                Query::Mass {
+                    measurements: vec![Measured {
+                        joints: self.joints(robot)?,
+                        tau,
+                    }],
+                    fit: ComFit::AtTool,
+                    inversion: self.inversion(),
+                    bands,
+                }
+            }
             "jacobian" => Query::Jacobian {
                 joints: self.joints(robot)?,
                 frame: self.frame()?,
