@@ -9,5 +9,6 @@ pub mod gravity;
 pub mod ik;
 pub mod jacobian;
 pub mod linalg;
+pub mod stiffness;
 pub mod torques;
 pub mod weighing;

@@ -14,6 +14,7 @@ mod robots;
 mod run_spec;
 mod spec_files;
 mod spec_outcomes;
+mod stiffness;
 mod sweep;
 mod sweep_output;
 mod torques;
@@ -90,6 +91,9 @@ enum Command {
     Capacity(capacity::CapacityArgs),
     /// Force ellipsoid: principal axes, manipulability and condition number
     Ellipsoid(ellipsoid::EllipsoidArgs),
+    /// Tool compliance C = J K^-1 J^T and stiffness from joint springs; with --force, how
+    /// far the tool yields
+    Stiffness(stiffness::StiffnessArgs),
     /// Task-space Jacobian of the tool point, its condition number and manipulability
     Jacobian(jacobian::JacobianArgs),
     /// Inverse kinematics: every joint solution found for a tool pose, with its residual
@@ -138,6 +142,7 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Sweep(a) => sweep::run(&a),
         Command::Capacity(a) => capacity::run(&a),
         Command::Ellipsoid(a) => ellipsoid::run(&a),
+        Command::Stiffness(a) => stiffness::run(&a),
         Command::Jacobian(a) => jacobian::run(&a),
         Command::Ik(a) => ik::run(&a),
         Command::Fk(a) => fk::run(&a),

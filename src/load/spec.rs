@@ -66,6 +66,9 @@ pub struct Entry {
     /// An `ellipsoid` query.
     #[serde(default)]
     pub ellipsoid: Option<Params>,
+    /// A `stiffness` query.
+    #[serde(default)]
+    pub stiffness: Option<Params>,
     /// Expected result fields, and `tol` (absolute, default 1e-6).
     #[serde(default)]
     pub expect: Option<BTreeMap<String, f64>>,
@@ -172,6 +175,7 @@ pub fn allowed(command: &str) -> &'static [&'static str] {
         ],
         "estimate-mass" => &["q", "pose", "elbow", "rad", "tau", "current", "tau_error", "pinv"],
         "jacobian" | "ellipsoid" => &["q", "pose", "elbow", "seed_q", "rad", "frame"],
+        "stiffness" => &["q", "pose", "elbow", "seed_q", "rad", "frame", "force"],
         "fk" => &["q", "pose", "elbow", "seed_q", "rad"],
         "ik" => &["pose", "elbow", "seed_q", "rad"],
         "sweep" => &[
@@ -234,7 +238,7 @@ impl Params {
 impl Entry {
     /// The entry's one command and its parameters; `at` names the entry in messages.
     pub fn command(&self, at: &str) -> Result<(&'static str, &Params)> {
-        let all: [(&'static str, &Option<Params>); 9] = [
+        let all: [(&'static str, &Option<Params>); 10] = [
             ("torques", &self.torques),
             ("wrench", &self.wrench),
             ("estimate-mass", &self.estimate_mass),
@@ -244,6 +248,7 @@ impl Entry {
             ("sweep", &self.sweep),
             ("capacity", &self.capacity),
             ("ellipsoid", &self.ellipsoid),
+            ("stiffness", &self.stiffness),
         ];
         let named: Vec<(&'static str, &Params)> = all
             .iter()
@@ -253,7 +258,7 @@ impl Entry {
             [one] => *one,
             [] => {
                 return Err(Error::input(format!(
-                    "{at}: names no command (one of torques, wrench, estimate-mass, jacobian, fk, ik, sweep, capacity, ellipsoid)"
+                    "{at}: names no command (one of torques, wrench, estimate-mass, jacobian, fk, ik, sweep, capacity, ellipsoid, stiffness)"
                 )))
             }
             many => {

@@ -63,12 +63,15 @@ struct JointProperties {
     efficiency: Option<f64>,
     #[serde(default)]
     friction: Option<f64>,
+    #[serde(default)]
+    stiffness: Option<f64>,
 }
 
 /// The drive from its written fields (defaults: direct drive, no torque constant, lossless,
 /// no friction), or why they cannot be one.
 fn drive_of(
     (gear_ratio, torque_constant, efficiency, friction): (Option<f64>, Option<f64>, Option<f64>, Option<f64>),
+    stiffness: Option<f64>,
     at: &str,
 ) -> std::result::Result<crate::model::Drive, String> {
     let d = crate::model::Drive {
@@ -76,6 +79,7 @@ fn drive_of(
         torque_constant,
         efficiency: efficiency.unwrap_or(1.0),
         friction: friction.unwrap_or(0.0),
+        stiffness,
     };
     match d.problem() {
         Some(p) => Err(format!("{at}: {p}")),
@@ -137,6 +141,8 @@ struct JointFile {
     efficiency: Option<f64>,
     #[serde(default)]
     friction: Option<f64>,
+    #[serde(default)]
+    stiffness: Option<f64>,
 }
 
 impl JointFile {
@@ -148,6 +154,7 @@ impl JointFile {
                 self.efficiency,
                 self.friction,
             ),
+            self.stiffness,
             at,
         )
     }
@@ -277,8 +284,12 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
             )));
         };
         let at = format!("joint_properties.{name}");
-        joint.drive =
-            drive_of((p.gear_ratio, p.torque_constant, p.efficiency, p.friction), &at).map_err(model_err)?;
+        joint.drive = drive_of(
+            (p.gear_ratio, p.torque_constant, p.efficiency, p.friction),
+            p.stiffness,
+            &at,
+        )
+        .map_err(model_err)?;
     }
     for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
         if let Some(p) = p {

@@ -16,6 +16,9 @@ pub struct Drive {
     pub efficiency: f64,
     /// Half-width of the Coulomb friction band at the joint output (N m or N).
     pub friction: f64,
+    /// Joint stiffness (N m/rad or N/m: gearbox and servo springs); `None` for a rigid
+    /// joint.
+    pub stiffness: Option<f64>,
 }
 
 impl Default for Drive {
@@ -25,6 +28,7 @@ impl Default for Drive {
             torque_constant: None,
             efficiency: 1.0,
             friction: 0.0,
+            stiffness: None,
         }
     }
 }
@@ -54,6 +58,13 @@ impl Drive {
         }
         if !(self.friction.is_finite() && self.friction >= 0.0) {
             return Some(format!("friction {} must be zero or positive", self.friction));
+        }
+        if let Some(k) = self.stiffness {
+            if !(k.is_finite() && k > 0.0) {
+                return Some(format!(
+                    "stiffness {k} must be positive (leave it out for a rigid joint)"
+                ));
+            }
         }
         None
     }

@@ -159,6 +159,19 @@ pub enum Answer {
     Capacity(CapacityAnswer),
     /// For [`super::Query::Ellipsoid`].
     Ellipsoid(EllipsoidAnswer),
+    /// For [`super::Query::Stiffness`].
+    Stiffness(StiffnessAnswer),
+}
+
+/// The tool's compliance, stiffness and deflection.
+#[derive(Debug, Clone)]
+pub struct StiffnessAnswer {
+    /// Where.
+    pub at: Configuration,
+    /// Compliance, stiffness and principal stiffnesses.
+    pub compliance: crate::algo::stiffness::Compliance,
+    /// The first-order deflection under the wrench, where one was given.
+    pub deflection: Option<crate::algo::stiffness::Deflection>,
 }
 
 impl Answer {
@@ -174,6 +187,7 @@ impl Answer {
             Answer::Ik(a) => a.solutions.first().map_or(&[], |s| &s.q),
             Answer::Capacity(a) => &a.at.q,
             Answer::Ellipsoid(a) => &a.at.q,
+            Answer::Stiffness(a) => &a.at.q,
         }
     }
 }

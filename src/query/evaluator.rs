@@ -278,6 +278,29 @@ impl<'r> Evaluator<'r> {
                 let ellipsoid = force_ellipsoid_scaled(robot, &mut self.ws, &at.q, *frame, *length)?;
                 Answer::Ellipsoid(EllipsoidAnswer { at, ellipsoid })
             }
+            Query::Stiffness {
+                joints,
+                frame,
+                wrench,
+            } => {
+                let at = self.resolve(joints)?;
+                let compliance = crate::algo::stiffness::compliance(robot, &mut self.ws, &at.q, *frame)?;
+                let deflection = match wrench {
+                    Some(w) => Some(crate::algo::stiffness::deflection(
+                        robot,
+                        &mut self.ws,
+                        &at.q,
+                        w,
+                        *frame,
+                    )?),
+                    None => None,
+                };
+                Answer::Stiffness(super::StiffnessAnswer {
+                    at,
+                    compliance,
+                    deflection,
+                })
+            }
         })
     }
 

@@ -207,6 +207,14 @@ impl<'a> Resolved<'a> {
                     bands,
                 }
             }
+            "stiffness" => Query::Stiffness {
+                joints: self.joints(robot)?,
+                frame: self.frame()?,
+                wrench: match &self.params.force {
+                    Some(_) => Some(self.wrench(robot, &self.params.force, "force")?),
+                    None => None,
+                },
+            },
             "jacobian" => Query::Jacobian {
                 joints: self.joints(robot)?,
                 frame: self.frame()?,

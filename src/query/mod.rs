@@ -13,7 +13,7 @@ mod tracker;
 
 pub use answer::{
     Answer, CapacityAnswer, Configuration, EllipsoidAnswer, FkAnswer, IkAnswer, JacobianAnswer, MassAnswer,
-    TorquesAnswer, WrenchAnswer,
+    StiffnessAnswer, TorquesAnswer, WrenchAnswer,
 };
 pub use evaluator::Evaluator;
 pub use tracker::SeedTracker;
@@ -245,6 +245,16 @@ pub enum Query {
         /// 6-D ellipsoid compares like with like; `None` mixes N and N m unscaled.
         length: Option<f64>,
     },
+    /// The tool's compliance and stiffness from the joints' springs and, with a wrench,
+    /// how far the tool yields under the environment's reaction.
+    Stiffness {
+        /// The configuration.
+        joints: Joints,
+        /// The axes of the matrices, of the wrench and of the tool's motion.
+        frame: Frame,
+        /// The wrench the tool exerts (task components), for the deflection.
+        wrench: Option<Vec<f64>>,
+    },
 }
 
 impl Query {
@@ -292,6 +302,7 @@ impl Query {
             Query::Ik { .. } => "ik",
             Query::Capacity { .. } => "capacity",
             Query::Ellipsoid { .. } => "ellipsoid",
+            Query::Stiffness { .. } => "stiffness",
         }
     }
 }

@@ -197,6 +197,9 @@ fn report_answer(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -
             },
             Answer::Capacity(a),
         ) => super::solutions::capacity(robot, direction, *frame, *payload, a, p),
+        (Query::Stiffness { frame, .. }, Answer::Stiffness(a)) => {
+            super::stiffness::report(robot, *frame, a, style)
+        }
         (Query::Ellipsoid { frame, length, .. }, Answer::Ellipsoid(a)) => {
             super::solutions::ellipsoid(robot, *frame, *length, a, p)
         }

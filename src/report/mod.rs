@@ -11,6 +11,7 @@ pub mod atomic;
 pub mod plot;
 pub mod rows;
 mod solutions;
+mod stiffness;
 pub mod table;
 mod weighing;
 

@@ -1,0 +1,145 @@
+//! The report of a stiffness query: the tool's compliance and stiffness matrices, its
+//! principal stiffnesses and, under a wrench, the joints' and the tool's deflection.
+
+use super::answers::{tuple, Style};
+use super::table::{self, fixed};
+use super::{json_number, Cell, Machine, Report, Rows};
+use crate::model::{Frame, JointKind, Robot};
+use crate::query::StiffnessAnswer;
+use nalgebra::DMatrix;
+use serde_json::{json, Map, Value};
+
+fn matrix_json(m: &DMatrix<f64>) -> Value {
+    Value::Array(
+        (0..m.nrows())
+            .map(|r| Value::Array(m.row(r).iter().map(|v| json_number(*v)).collect()))
+            .collect(),
+    )
+}
+
+fn matrix_table(names: &[&str], m: &DMatrix<f64>, p: usize) -> String {
+    let mut header = vec![""];
+    header.extend(names);
+    let mut t = table::new(&header, 1);
+    for (r, name) in names.iter().enumerate() {
+        let mut row = vec![name.to_string()];
+        row.extend(m.row(r).iter().map(|v| format!("{v:.p$e}")));
+        t.add_row(row);
+    }
+    t.to_string()
+}
+
+/// `dx`, `drz`, ... for a task component's motion.
+fn motion_name(component: &str) -> String {
+    format!("d{component}")
+}
+
+pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &Style) -> Report {
+    let p = style.precision;
+    let comps: Vec<&str> = robot.task_space.components().iter().map(|c| c.name()).collect();
+    let c = &a.compliance;
+    let principal: Vec<Value> = c
+        .principal
+        .iter()
+        .map(|(k, d)| json!({"stiffness": json_number(*k), "direction": d}))
+        .collect();
+    let mut doc = Map::new();
+    doc.insert("frame".into(), json!(frame.to_string()));
+    doc.insert("rows".into(), json!(comps));
+    doc.insert("compliance".into(), matrix_json(&c.compliance));
+    doc.insert(
+        "stiffness".into(),
+        c.stiffness.as_ref().map_or(Value::Null, matrix_json),
+    );
+    doc.insert("principal".into(), Value::Array(principal));
+    // Flat fields, for CSV too: the principal stiffnesses, then the deflection.
+    let mut names: Vec<String> = (1..=c.principal.len()).map(|k| format!("k{k}")).collect();
+    let mut cells: Vec<Cell> = c.principal.iter().map(|(k, _)| Cell::Number(*k)).collect();
+    let angle = |kind: JointKind, v: f64| style.unit.joint_to_user(kind, v);
+    let comp_value = |name: &str, v: f64| match name {
+        "rx" | "ry" | "rz" => angle(JointKind::Revolute, v),
+        _ => v,
+    };
+    let mut text = format!(
+        "Tool compliance of {} at q = {} ({frame} frame; SI units with radians: m/N, m/(N m), rad/(N m))\n\n{}\n",
+        robot.name,
+        tuple(&a.at.shown, p),
+        matrix_table(&comps, &c.compliance, p)
+    );
+    match &c.stiffness {
+        Some(k) => text += &format!("\nStiffness K_x = C^-1 (N/m, N/rad, N m/m, N m/rad):\n\n{}\n", matrix_table(&comps, k, p)),
+        None => text += "\nStiffness: none, C is singular: the tool is rigid along some direction (no compliant joint moves it that way)\n",
+    }
+    let mut pt = table::new(&["principal stiffness", "direction"], 1);
+    for (k, d) in &c.principal {
+        let dir: Vec<String> = d.iter().map(|v| fixed(*v, p)).collect();
+        pt.add_row(vec![
+            if k.is_finite() {
+                format!("{k:.p$e}")
+            } else {
+                "rigid".into()
+            },
+            format!("[{}]", dir.join(", ")),
+        ]);
+    }
+    text += &format!("\n{pt}\n(the matrix mixes N/m and N m/rad: a direction mixes forces and moments)\n");
+    if let Some(d) = &a.deflection {
+        let mut dt = table::new(&["joint", "dq", "dq with K_g = 0", "unit"], 1);
+        for (i, j) in robot.joints.iter().enumerate() {
+            let unit = style.unit.joint_symbol(j.kind);
+            names.push(format!("dq{}", i + 1));
+            cells.push(Cell::Number(angle(j.kind, d.dq[i])));
+            dt.add_row(vec![
+                j.name.clone(),
+                fixed(angle(j.kind, d.dq[i]), p + 2),
+                fixed(angle(j.kind, d.dq_classical[i]), p + 2),
+                unit.to_string(),
+            ]);
+        }
+        let mut xt = table::new(&["component", "motion", "with K_g = 0", "unit"], 1);
+        let unit = style.unit.angle_symbol();
+        for (k, name) in comps.iter().enumerate() {
+            names.push(motion_name(name));
+            cells.push(Cell::Number(comp_value(name, d.dx[k])));
+            let u = if name.starts_with('r') { unit } else { "m" };
+            xt.add_row(vec![
+                motion_name(name),
+                fixed(comp_value(name, d.dx[k]), p + 2),
+                fixed(comp_value(name, d.dx_classical[k]), p + 2),
+                u.to_string(),
+            ]);
+        }
+        for (i, j) in robot.joints.iter().enumerate() {
+            names.push(format!("dq{}_classical", i + 1));
+            cells.push(Cell::Number(angle(j.kind, d.dq_classical[i])));
+        }
+        for (k, name) in comps.iter().enumerate() {
+            names.push(format!("{}_classical", motion_name(name)));
+            cells.push(Cell::Number(comp_value(name, d.dx_classical[k])));
+        }
+        doc.insert("loaded_compliance".into(), matrix_json(&d.loaded_compliance));
+        doc.insert(
+            "loaded_stiffness".into(),
+            d.loaded_stiffness.as_ref().map_or(Value::Null, matrix_json),
+        );
+        text += &format!(
+            "\nDeflection under the environment's reaction -F (fixed in world axes; gravity is held by the controller, so this is the wrench's alone):\n\n{dt}\n\n{xt}\n"
+        );
+    }
+    for (name, cell) in names.iter().zip(&cells) {
+        if let Cell::Number(v) = cell {
+            doc.insert(name.clone(), json_number(*v));
+        }
+    }
+    Report {
+        machine: Machine::Document {
+            json: Value::Object(doc),
+            csv: Rows {
+                names,
+                rows: vec![cells],
+            },
+        },
+        table: text,
+        warnings: Vec::new(),
+    }
+}

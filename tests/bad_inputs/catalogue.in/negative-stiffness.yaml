@@ -1,0 +1,4 @@
+name: m
+convention: planar
+joints:
+  - {type: revolute, a: 1, stiffness: -50}
