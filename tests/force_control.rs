@@ -3,7 +3,12 @@
 //! and measurement errors give, checked against a hand derivation on the vertical 2R arm
 //! and against every corner of the effort intervals.
 
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::needless_range_loop)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::needless_range_loop
+)]
 
 mod common;
 use common::{field, json_line};

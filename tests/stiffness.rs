@@ -3,7 +3,12 @@
 //! the first-order deflection against the exact static equilibrium K dq = J(q0 + dq)^T (-F)
 //! solved by Newton's method.
 
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::needless_range_loop)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::needless_range_loop
+)]
 
 mod common;
 use common::{field, json_line, run};

@@ -9,6 +9,7 @@ pub mod gravity;
 pub mod ik;
 pub mod jacobian;
 pub mod linalg;
+pub mod sensor;
 pub mod stiffness;
 pub mod torques;
 pub mod weighing;

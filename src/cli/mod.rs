@@ -12,6 +12,7 @@ mod ik;
 mod jacobian;
 mod robots;
 mod run_spec;
+mod sensor;
 mod spec_files;
 mod spec_outcomes;
 mod stiffness;
@@ -94,6 +95,12 @@ enum Command {
     /// Tool compliance C = J K^-1 J^T and stiffness from joint springs; with --force, how
     /// far the tool yields
     Stiffness(stiffness::StiffnessArgs),
+    /// Contact wrench the tool exerts, from a wrist force/torque sensor's reading (bias and
+    /// end-effector weight removed)
+    Sensor(sensor::SensorArgs),
+    /// Sensor bias and end-effector mass and centre of mass from readings in free air
+    #[command(name = "sensor-calibrate")]
+    SensorCalibrate(sensor::CalibrateArgs),
     /// Task-space Jacobian of the tool point, its condition number and manipulability
     Jacobian(jacobian::JacobianArgs),
     /// Inverse kinematics: every joint solution found for a tool pose, with its residual
@@ -143,6 +150,8 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Capacity(a) => capacity::run(&a),
         Command::Ellipsoid(a) => ellipsoid::run(&a),
         Command::Stiffness(a) => stiffness::run(&a),
+        Command::Sensor(a) => sensor::run(&a),
+        Command::SensorCalibrate(a) => sensor::calibrate(&a),
         Command::Jacobian(a) => jacobian::run(&a),
         Command::Ik(a) => ik::run(&a),
         Command::Fk(a) => fk::run(&a),

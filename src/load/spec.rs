@@ -69,6 +69,9 @@ pub struct Entry {
     /// A `stiffness` query.
     #[serde(default)]
     pub stiffness: Option<Params>,
+    /// A `sensor` query.
+    #[serde(default)]
+    pub sensor: Option<Params>,
     /// Expected result fields, and `tol` (absolute, default 1e-6).
     #[serde(default)]
     pub expect: Option<BTreeMap<String, f64>>,
@@ -142,6 +145,9 @@ pub struct Params {
     /// Measurement error of each effort (N m or N).
     #[serde(default)]
     pub tau_error: Option<Vec<f64>>,
+    /// A force/torque sensor's reading, by wrench component (sensor axes).
+    #[serde(default)]
+    pub reading: Option<BTreeMap<String, f64>>,
 }
 
 /// The parameters each command takes (its flags, `seed_q` for `--seed-q`).
@@ -176,6 +182,7 @@ pub fn allowed(command: &str) -> &'static [&'static str] {
         "estimate-mass" => &["q", "pose", "elbow", "rad", "tau", "current", "tau_error", "pinv"],
         "jacobian" | "ellipsoid" => &["q", "pose", "elbow", "seed_q", "rad", "frame"],
         "stiffness" => &["q", "pose", "elbow", "seed_q", "rad", "frame", "force"],
+        "sensor" => &["q", "pose", "elbow", "seed_q", "rad", "frame", "reading"],
         "fk" => &["q", "pose", "elbow", "seed_q", "rad"],
         "ik" => &["pose", "elbow", "seed_q", "rad"],
         "sweep" => &[
@@ -230,6 +237,7 @@ impl Params {
             ("currents", self.currents.is_some()),
             ("current", self.current.is_some()),
             ("tau_error", self.tau_error.is_some()),
+            ("reading", self.reading.is_some()),
         ];
         set.into_iter().filter(|(_, on)| *on).map(|(n, _)| n).collect()
     }
@@ -238,7 +246,7 @@ impl Params {
 impl Entry {
     /// The entry's one command and its parameters; `at` names the entry in messages.
     pub fn command(&self, at: &str) -> Result<(&'static str, &Params)> {
-        let all: [(&'static str, &Option<Params>); 10] = [
+        let all: [(&'static str, &Option<Params>); 11] = [
             ("torques", &self.torques),
             ("wrench", &self.wrench),
             ("estimate-mass", &self.estimate_mass),
@@ -249,6 +257,7 @@ impl Entry {
             ("capacity", &self.capacity),
             ("ellipsoid", &self.ellipsoid),
             ("stiffness", &self.stiffness),
+            ("sensor", &self.sensor),
         ];
         let named: Vec<(&'static str, &Params)> = all
             .iter()
@@ -258,7 +267,7 @@ impl Entry {
             [one] => *one,
             [] => {
                 return Err(Error::input(format!(
-                    "{at}: names no command (one of torques, wrench, estimate-mass, jacobian, fk, ik, sweep, capacity, ellipsoid, stiffness)"
+                    "{at}: names no command (one of torques, wrench, estimate-mass, jacobian, fk, ik, sweep, capacity, ellipsoid, stiffness, sensor)"
                 )))
             }
             many => {
@@ -401,6 +410,7 @@ pub fn command_line(
     flag("tau-error", p.tau_error.as_deref().map(list));
     flag("force", p.force.as_ref().map(pairs));
     flag("direction", p.direction.as_ref().map(pairs));
+    flag("reading", p.reading.as_ref().map(pairs));
     flag("capacity", p.capacity.as_ref().map(pairs));
     flag("payload", p.payload.map(crate::report::number));
     flag("seed-q", p.seed_q.as_deref().map(list));

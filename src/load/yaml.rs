@@ -46,9 +46,80 @@ struct RobotFile {
     home: Option<Vec<f64>>,
     #[serde(default)]
     joints: Option<Vec<JointFile>>,
+    /// A wrist force/torque sensor.
+    #[serde(default)]
+    sensor: Option<SensorFile>,
     /// A wrapped URDF's joints' drives, by joint name.
     #[serde(default)]
     joint_properties: Option<std::collections::BTreeMap<String, JointProperties>>,
+}
+
+/// `sensor: {xyz, rpy, load: {mass, com}, bias}`: the sensor frame relative to the flange
+/// (rpy in degrees), the end-effector beyond it, and the reading with nothing on it.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SensorFile {
+    #[serde(default)]
+    xyz: [f64; 3],
+    #[serde(default)]
+    rpy: [f64; 3],
+    #[serde(default)]
+    load: Option<SensorLoadFile>,
+    #[serde(default)]
+    bias: Option<Vec<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SensorLoadFile {
+    mass: f64,
+    #[serde(default)]
+    com: [f64; 3],
+}
+
+/// Puts the sensor `file` on `robot`, `flange` being the flange in the last joint's moving
+/// frame; the end-effector's mass joins the last link's, since the arm carries it.
+fn attach_sensor(
+    robot: &mut Robot,
+    file: &SensorFile,
+    flange: Isometry3<f64>,
+) -> std::result::Result<(), String> {
+    let (mass, com) = file.load.as_ref().map_or((0.0, [0.0; 3]), |l| (l.mass, l.com));
+    let numbers = file
+        .xyz
+        .iter()
+        .chain(&file.rpy)
+        .chain(&com)
+        .chain(std::iter::once(&mass));
+    if !numbers.clone().all(|v| v.is_finite()) || mass < 0.0 {
+        return Err("sensor: xyz, rpy, load.mass and load.com must be finite, and the mass >= 0".into());
+    }
+    let n = robot.task_space.len();
+    let bias = file.bias.clone().unwrap_or_else(|| vec![0.0; n]);
+    if bias.len() != n || !bias.iter().all(|v| v.is_finite()) {
+        return Err(format!(
+            "sensor.bias: {n} finite numbers, one per task component ({}), {} given",
+            robot.task_space.wrench_names(),
+            bias.len()
+        ));
+    }
+    let placement = flange * placement(file.xyz, file.rpy.map(f64::to_radians));
+    let com = Vector3::from(com);
+    if let Some(last) = robot.joints.last_mut() {
+        let c = placement.transform_point(&nalgebra::Point3::from(com)).coords;
+        let total = last.mass + mass;
+        if total > 0.0 {
+            last.com = (last.com * last.mass + c * mass) / total;
+        }
+        last.mass = total;
+    }
+    robot.sensor = Some(crate::model::Sensor {
+        placement,
+        mass,
+        com,
+        bias,
+    });
+    Ok(())
 }
 
 /// What a URDF does not say about a joint: its drive.
@@ -275,6 +346,10 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
         robot.task_space = parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?;
     }
     robot.home = home(robot, file.home.as_deref()).map_err(model_err)?;
+    if let Some(sensor) = &file.sensor {
+        // The flange of a URDF chain is the last movable joint's child link frame.
+        attach_sensor(robot, sensor, Isometry3::identity()).map_err(model_err)?;
+    }
     for (name, p) in file.joint_properties.iter().flatten() {
         let Some(joint) = robot.joints.iter_mut().find(|j| &j.name == name) else {
             let names: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
@@ -512,6 +587,8 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
     }
     let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
     let base = file.base.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
+    // The flange: the last link's frame (DH frame n), before any tool offset.
+    let flange = pending;
     let tool = pending * file.tool.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
     let task_space = match &file.task_space {
         Some(names) => parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?,
@@ -533,10 +610,14 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         task_space,
         planar: false,
         chain_ends: None,
+        sensor: None,
         home: None,
     };
     robot.planar = robot.is_planar();
     robot.home = home(&robot, file.home.as_deref()).map_err(model_err)?;
+    if let Some(sensor) = &file.sensor {
+        attach_sensor(&mut robot, sensor, flange).map_err(model_err)?;
+    }
     Ok(robot)
 }
 

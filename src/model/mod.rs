@@ -97,6 +97,24 @@ pub struct Robot {
     /// The configuration inverse kinematics prefers when no seed is given (internal
     /// units); all zeros when `None`.
     pub home: Option<Vec<f64>>,
+    /// A wrist force/torque sensor between the flange and the end-effector.
+    pub sensor: Option<Sensor>,
+}
+
+/// A wrist force/torque sensor (section 6.4.2). A reading is the wrench the end-effector
+/// exerts on the sensor, in sensor axes, about the sensor origin: a still end-effector in
+/// free air reads its own weight, plus the bias.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sensor {
+    /// The sensor frame in the last joint's moving frame (the flange).
+    pub placement: Isometry3<f64>,
+    /// Mass of the end-effector beyond the sensor, kg (already counted in the last
+    /// joint's mass, since the arm carries it).
+    pub mass: f64,
+    /// Its centre of mass, sensor axes, m.
+    pub com: Vector3<f64>,
+    /// What the sensor reads with nothing on it: task components, sensor axes.
+    pub bias: Vec<f64>,
 }
 
 /// First and last link of a chain taken from a tree of links.

@@ -161,6 +161,17 @@ pub enum Answer {
     Ellipsoid(EllipsoidAnswer),
     /// For [`super::Query::Stiffness`].
     Stiffness(StiffnessAnswer),
+    /// For [`super::Query::Sensor`].
+    Sensor(SensorAnswer),
+}
+
+/// The contact wrench from a sensor reading.
+#[derive(Debug, Clone)]
+pub struct SensorAnswer {
+    /// Where.
+    pub at: Configuration,
+    /// What the tool exerts on its environment, at the tool point (task components).
+    pub wrench: Vec<f64>,
 }
 
 /// The tool's compliance, stiffness and deflection.
@@ -188,6 +199,7 @@ impl Answer {
             Answer::Capacity(a) => &a.at.q,
             Answer::Ellipsoid(a) => &a.at.q,
             Answer::Stiffness(a) => &a.at.q,
+            Answer::Sensor(a) => &a.at.q,
         }
     }
 }

@@ -278,6 +278,16 @@ impl<'r> Evaluator<'r> {
                 let ellipsoid = force_ellipsoid_scaled(robot, &mut self.ws, &at.q, *frame, *length)?;
                 Answer::Ellipsoid(EllipsoidAnswer { at, ellipsoid })
             }
+            Query::Sensor {
+                joints,
+                reading,
+                frame,
+            } => {
+                let at = self.resolve(joints)?;
+                let wrench =
+                    crate::algo::sensor::contact_wrench(robot, &mut self.ws, &at.q, reading, *frame)?;
+                Answer::Sensor(super::SensorAnswer { at, wrench })
+            }
             Query::Stiffness {
                 joints,
                 frame,

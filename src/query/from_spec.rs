@@ -207,6 +207,14 @@ impl<'a> Resolved<'a> {
                     bands,
                 }
             }
+            "sensor" => Query::Sensor {
+                joints: self.joints(robot)?,
+                reading: match &self.params.reading {
+                    Some(_) => self.wrench(robot, &self.params.reading, "reading")?,
+                    None => return Err(Error::input("give `reading`")),
+                },
+                frame: self.frame()?,
+            },
             "stiffness" => Query::Stiffness {
                 joints: self.joints(robot)?,
                 frame: self.frame()?,

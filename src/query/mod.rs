@@ -13,7 +13,7 @@ mod tracker;
 
 pub use answer::{
     Answer, CapacityAnswer, Configuration, EllipsoidAnswer, FkAnswer, IkAnswer, JacobianAnswer, MassAnswer,
-    StiffnessAnswer, TorquesAnswer, WrenchAnswer,
+    SensorAnswer, StiffnessAnswer, TorquesAnswer, WrenchAnswer,
 };
 pub use evaluator::Evaluator;
 pub use tracker::SeedTracker;
@@ -245,6 +245,15 @@ pub enum Query {
         /// 6-D ellipsoid compares like with like; `None` mixes N and N m unscaled.
         length: Option<f64>,
     },
+    /// The contact wrench the tool exerts, from a wrist force/torque sensor's reading.
+    Sensor {
+        /// The configuration.
+        joints: Joints,
+        /// The reading: task components, sensor axes, about the sensor origin.
+        reading: Vec<f64>,
+        /// The axes of the answer.
+        frame: Frame,
+    },
     /// The tool's compliance and stiffness from the joints' springs and, with a wrench,
     /// how far the tool yields under the environment's reaction.
     Stiffness {
@@ -303,6 +312,7 @@ impl Query {
             Query::Capacity { .. } => "capacity",
             Query::Ellipsoid { .. } => "ellipsoid",
             Query::Stiffness { .. } => "stiffness",
+            Query::Sensor { .. } => "sensor",
         }
     }
 }

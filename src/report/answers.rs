@@ -197,6 +197,21 @@ fn report_answer(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -
             },
             Answer::Capacity(a),
         ) => super::solutions::capacity(robot, direction, *frame, *payload, a, p),
+        (Query::Sensor { reading, frame, .. }, Answer::Sensor(a)) => {
+            let mut record = Record::new();
+            for (i, v) in a.at.shown.iter().enumerate() {
+                record.push(format!("q{}", i + 1), *v);
+            }
+            let t = wrench_rows(robot, &a.wrench, None, &mut record, p);
+            let text = format!(
+                "Contact wrench the tool of {} exerts at q = {} ({} frame, at the tool point), from the reading {} (sensor axes; bias and end-effector weight removed)\n\n{t}\n",
+                robot.name,
+                tuple(&a.at.shown, p),
+                frame,
+                tuple(reading, p)
+            );
+            record_report(record, text)
+        }
         (Query::Stiffness { frame, .. }, Answer::Stiffness(a)) => {
             super::stiffness::report(robot, *frame, a, style)
         }

@@ -457,6 +457,7 @@ fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoi
         task_space: TaskSpace::full(),
         planar: false,
         home: None,
+        sensor: None,
         chain_ends: Some(ChainEnds {
             root: bodies[root].name.clone(),
             tip: tip.name,

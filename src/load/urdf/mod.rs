@@ -200,6 +200,7 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
         task_space: TaskSpace::full(),
         planar: false,
         home: None,
+        sensor: None,
         chain_ends: Some(ChainEnds {
             root: root.to_string(),
             tip,

@@ -1,0 +1,167 @@
+//! `statics sensor` and `statics sensor-calibrate`: a wrist force/torque sensor (6.4.2).
+
+use super::{emit, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
+use clap::Args;
+use statics::input::values;
+use statics::model::Frame;
+use statics::report::{Machine, Record, Report};
+use statics::{Error, Evaluator, Query};
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct SensorArgs {
+    #[command(flatten)]
+    robot: RobotArg,
+    #[command(flatten)]
+    joints: JointArgs,
+    /// The sensor's reading (fx=..,..,mz=..): the wrench the end-effector exerts on the
+    /// sensor, in sensor axes, about the sensor origin; a still end-effector in free air
+    /// reads its own weight plus the bias
+    #[arg(long, value_name = "fx=..,..", allow_hyphen_values = true)]
+    reading: String,
+    /// Axes of the contact wrench (reported at the tool point)
+    #[arg(long, value_enum, default_value_t = FrameArg::World)]
+    frame: FrameArg,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+pub fn run(args: &SensorArgs) -> Result<String> {
+    args.joints.no_batch("sensor")?;
+    let robot = args.robot.load()?;
+    let query = Query::Sensor {
+        joints: args.joints.joints(&robot)?,
+        reading: values::wrench("--reading", &robot, Some(&args.reading))?,
+        frame: Frame::from(args.frame),
+    };
+    let answer = Evaluator::new(&robot).answer(&query)?;
+    let style = args.output.style(args.joints.ik.unit());
+    emit(
+        &statics::report::report(&robot, &query, &answer, &style)?,
+        args.output.format,
+    )
+}
+
+#[derive(Debug, Args)]
+pub struct CalibrateArgs {
+    #[command(flatten)]
+    robot: RobotArg,
+    /// Readings in free air: a CSV with columns q1..qn (degrees unless --rad, metres for
+    /// prismatic joints) and the reading's fx..mz (task components), one row per pose;
+    /// poses must turn the sensor to at least three orientations
+    #[arg(long, value_name = "FILE.csv")]
+    measurements: PathBuf,
+    /// Joint values in radians
+    #[arg(long)]
+    rad: bool,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+/// Joint values (internal units) and readings, one of each per pose.
+type Poses = (Vec<Vec<f64>>, Vec<Vec<f64>>);
+
+/// Joint values and readings by column name, every record of `path`.
+fn read(path: &std::path::Path, robot: &statics::Robot, rad: bool) -> Result<Poses> {
+    let shown = path.display().to_string();
+    let text = statics::load::read_text(path)?;
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let header = reader
+        .headers()
+        .map_err(|e| Error::input(format!("{shown}: {e}")))?
+        .clone();
+    let comps = robot.task_space.components();
+    let mut names: Vec<String> = (1..=robot.dof()).map(|i| format!("q{i}")).collect();
+    names.extend(comps.iter().map(|c| c.wrench_name().to_string()));
+    let cols: Vec<usize> = names
+        .iter()
+        .map(|n| {
+            header.iter().position(|h| h == n).ok_or_else(|| {
+                Error::input(format!(
+                    "{shown}: no column '{n}' (the header needs {})",
+                    names.join(", ")
+                ))
+            })
+        })
+        .collect::<std::result::Result<_, _>>()?;
+    let unit = super::args::unit(rad);
+    let (mut qs, mut readings) = (Vec::new(), Vec::new());
+    for (k, record) in reader.records().enumerate() {
+        let at = format!("{shown}:{}", k + 2);
+        let record = record.map_err(|e| Error::input(format!("{at}: {e}")))?;
+        let v: Vec<f64> = cols
+            .iter()
+            .zip(&names)
+            .map(|(c, n)| values::number(&at, n, record.get(*c).unwrap_or("")))
+            .collect::<std::result::Result<_, _>>()?;
+        qs.push(unit.to_internal(robot, &v[..robot.dof()]));
+        readings.push(v[robot.dof()..].to_vec());
+    }
+    Ok((qs, readings))
+}
+
+pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
+    let robot = args.robot.load()?;
+    let (qs, readings) = read(&args.measurements, &robot, args.rad)?;
+    let mut ws = statics::Workspace::new(&robot);
+    let c = statics::algo::sensor::calibrate(&robot, &mut ws, &qs, &readings)?;
+    let mut record = Record::new();
+    record.push("mass", c.mass);
+    record.push("mass_std_error", c.mass_std_error);
+    for (k, name) in ["com_x", "com_y", "com_z"].iter().enumerate() {
+        if let (Some(v), Some(e)) = (c.com[k], c.com_std_error[k]) {
+            record.push(*name, v);
+            record.push(format!("{name}_std_error"), e);
+        }
+    }
+    let comps = robot.task_space.components();
+    for (k, comp) in comps.iter().enumerate() {
+        record.push(format!("bias_{}", comp.wrench_name()), c.bias[k]);
+        record.push(
+            format!("bias_{}_std_error", comp.wrench_name()),
+            c.bias_std_error[k],
+        );
+    }
+    record.push("residual_force", c.residual_force);
+    record.push("residual_moment", c.residual_moment);
+    let p = args.output.precision();
+    let fmt = |v: f64, e: f64| {
+        format!(
+            "{} +/- {}",
+            statics::report::table::fixed(v, p),
+            statics::report::table::fixed(e, p)
+        )
+    };
+    let mut text = format!(
+        "Sensor calibration of {} from {} poses in free air (least squares; +/- one standard error)\n\nend-effector mass: {} kg\n",
+        robot.name,
+        qs.len(),
+        fmt(c.mass, c.mass_std_error)
+    );
+    for (k, name) in ["x", "y", "z"].iter().enumerate() {
+        if let (Some(v), Some(e)) = (c.com[k], c.com_std_error[k]) {
+            text += &format!("centre of mass {name} (sensor axes): {} m\n", fmt(v, e));
+        }
+    }
+    for (k, comp) in comps.iter().enumerate() {
+        text += &format!(
+            "bias {}: {} {}\n",
+            comp.wrench_name(),
+            fmt(c.bias[k], c.bias_std_error[k]),
+            comp.wrench_unit()
+        );
+    }
+    text += &format!(
+        "residuals (root mean square): {} N, {} N m\n",
+        statics::report::table::compact(c.residual_force),
+        statics::report::table::compact(c.residual_moment)
+    );
+    let report = Report {
+        machine: Machine::Record(record),
+        table: text,
+        warnings: Vec::new(),
+    };
+    emit(&report, args.output.format)
+}

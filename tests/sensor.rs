@@ -1,0 +1,241 @@
+//! A wrist force/torque sensor (6.4.2): readings synthesized from a known end-effector,
+//! bias and contact wrench, with the sensor's orientation taken from forward kinematics of
+//! the same arm with its tool at the sensor, are turned back into the contact wrench and
+//! into the calibration.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::needless_range_loop
+)]
+
+mod common;
+use common::{field, json, json_line, run};
+use nalgebra::{Rotation3, Vector3};
+use std::path::{Path, PathBuf};
+
+const MASS: f64 = 1.5;
+const COM: [f64; 3] = [0.01, 0.0, 0.04];
+const BIAS: [f64; 6] = [1.0, -2.0, 0.5, 0.02, -0.01, 0.03];
+
+/// The PUMA 560 with a sensor 5 cm out from its flange, turned 30 degrees about z; and the
+/// same arm with its tool frame at the sensor instead (for the sensor's pose).
+fn arms(dir: &Path) -> (PathBuf, PathBuf) {
+    let base = std::fs::read_to_string("robots/puma560.yaml").unwrap();
+    let with = dir.join("with-sensor.yaml");
+    std::fs::write(
+        &with,
+        format!(
+            "{base}sensor: {{xyz: [0, 0, 0.05], rpy: [0, 0, 30], load: {{mass: {MASS}, com: [{}, {}, {}]}}, bias: [{}]}}\n",
+            COM[0],
+            COM[1],
+            COM[2],
+            BIAS.map(|b| b.to_string()).join(", ")
+        ),
+    )
+    .unwrap();
+    let at = dir.join("tool-at-sensor.yaml");
+    std::fs::write(
+        &at,
+        format!("{base}tool: {{xyz: [0, 0, 0.05], rpy: [0, 0, 30]}}\n"),
+    )
+    .unwrap();
+    (with, at)
+}
+
+/// World pose (rotation, origin) of a robot's tool at `q`, by `fk`.
+fn pose(robot: &Path, q: &str) -> (Rotation3<f64>, Vector3<f64>) {
+    let v = json(&[
+        "fk",
+        "--robot",
+        robot.to_str().unwrap(),
+        "--q",
+        q,
+        "--format",
+        "json",
+    ]);
+    let r = Rotation3::from_euler_angles(
+        field(&v, "roll").to_radians(),
+        field(&v, "pitch").to_radians(),
+        field(&v, "yaw").to_radians(),
+    );
+    (r, Vector3::new(field(&v, "x"), field(&v, "y"), field(&v, "z")))
+}
+
+/// What the sensor reads at `q` when the tool exerts `contact` (world axes, at the tool
+/// point of the arm without the sensor offset).
+fn reading(with: &Path, at: &Path, q: &str, contact: [f64; 6]) -> Vec<f64> {
+    let (rs, ps) = pose(at, q);
+    let (_, pt) = pose(with, q);
+    let g = rs.inverse() * Vector3::new(0.0, 0.0, -9.81);
+    let w = g * MASS;
+    let c = Vector3::from(COM);
+    // The contact in sensor axes, moved to the sensor origin: M_s = M_t + p x F.
+    let f = rs.inverse() * Vector3::new(contact[0], contact[1], contact[2]);
+    let m_t = rs.inverse() * Vector3::new(contact[3], contact[4], contact[5]);
+    let p = rs.inverse() * (pt - ps);
+    let m_s = m_t + p.cross(&f);
+    // R = W - F (about the sensor origin), plus the bias.
+    let force = w - f;
+    let moment = c.cross(&w) - m_s;
+    (0..6)
+        .map(|k| if k < 3 { force[k] } else { moment[k - 3] } + BIAS[k])
+        .collect()
+}
+
+fn reading_arg(r: &[f64]) -> String {
+    ["fx", "fy", "fz", "mx", "my", "mz"]
+        .iter()
+        .zip(r)
+        .map(|(n, v)| format!("{n}={v}"))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+#[test]
+fn a_reading_becomes_the_contact_wrench() {
+    let dir = tempfile::tempdir().unwrap();
+    let (with, at) = arms(dir.path());
+    for (q, contact) in [
+        ("10,20,-90,20,30,40", [0.0; 6]),
+        ("10,20,-90,20,30,40", [3.0, -4.0, -20.0, 0.5, 0.2, -0.3]),
+        ("-40,60,-120,90,-45,10", [10.0, 0.0, 5.0, 0.0, -1.0, 0.0]),
+    ] {
+        let r = reading(&with, &at, q, contact);
+        let v = json_line(&format!(
+            "sensor --robot {} --q {q} --reading {} --format json",
+            with.display(),
+            reading_arg(&r)
+        ));
+        for (k, n) in ["fx", "fy", "fz", "mx", "my", "mz"].iter().enumerate() {
+            assert!(
+                (field(&v, n) - contact[k]).abs() < 1e-9,
+                "{q} {n}: {v} vs {contact:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_end_effector_counts_in_gravity() {
+    let dir = tempfile::tempdir().unwrap();
+    let (with, _) = arms(dir.path());
+    // The same load as a payload at a tool placed at its centre of mass (rpy 0 keeps the
+    // sensor's z along the flange's; the 30 degree turn moves com_x into x and y).
+    let base = std::fs::read_to_string("robots/puma560.yaml").unwrap();
+    let a = 30f64.to_radians();
+    let (cx, cy) = (
+        COM[0] * a.cos() - COM[1] * a.sin(),
+        COM[0] * a.sin() + COM[1] * a.cos(),
+    );
+    let payload_at = dir.path().join("payload.yaml");
+    std::fs::write(
+        &payload_at,
+        format!("{base}tool: {{xyz: [{cx}, {cy}, {}]}}\n", 0.05 + COM[2]),
+    )
+    .unwrap();
+    let q = "10,20,-90,20,30,40";
+    let s = json_line(&format!(
+        "torques --robot {} --q {q} --format json",
+        with.display()
+    ));
+    let p = json_line(&format!(
+        "torques --robot {} --q {q} --payload {MASS} --format json",
+        payload_at.display()
+    ));
+    for k in 1..=6 {
+        let n = format!("g{k}");
+        assert!((field(&s, &n) - field(&p, &n)).abs() < 1e-9, "{n}: {s} vs {p}");
+    }
+}
+
+#[test]
+fn calibration_recovers_bias_mass_and_centre_of_mass() {
+    let dir = tempfile::tempdir().unwrap();
+    let (with, at) = arms(dir.path());
+    let poses = [
+        "0,0,-90,0,0,0",
+        "10,20,-90,20,30,40",
+        "-40,60,-120,90,-45,10",
+        "30,-10,-60,-70,80,20",
+        "90,45,-150,10,-60,-90",
+        "0,30,-90,0,90,0",
+    ];
+    let mut csv = String::from("q1,q2,q3,q4,q5,q6,fx,fy,fz,mx,my,mz\n");
+    for q in poses {
+        let r = reading(&with, &at, q, [0.0; 6]);
+        csv += &format!(
+            "{q},{}\n",
+            r.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",")
+        );
+    }
+    let file = dir.path().join("free-air.csv");
+    std::fs::write(&file, csv).unwrap();
+    let v = json_line(&format!(
+        "sensor-calibrate --robot {} --measurements {} --format json",
+        with.display(),
+        file.display()
+    ));
+    assert!((field(&v, "mass") - MASS).abs() < 1e-9, "{v}");
+    for (k, n) in ["com_x", "com_y", "com_z"].iter().enumerate() {
+        assert!((field(&v, n) - COM[k]).abs() < 1e-9, "{n}: {v}");
+    }
+    for (k, n) in ["fx", "fy", "fz", "mx", "my", "mz"].iter().enumerate() {
+        assert!(
+            (field(&v, &format!("bias_{n}")) - BIAS[k]).abs() < 1e-9,
+            "{n}: {v}"
+        );
+    }
+    assert!(
+        field(&v, "residual_force") < 1e-9 && field(&v, "residual_moment") < 1e-9,
+        "{v}"
+    );
+    // Turning the tool about the vertical only (joint 1 of the PUMA is vertical) shows the
+    // sensor gravity from one direction: nothing can be told apart.
+    let mut csv = String::from("q1,q2,q3,q4,q5,q6,fx,fy,fz,mx,my,mz\n");
+    for q1 in [0, 30, 60, 90] {
+        let q = format!("{q1},20,-90,20,30,40");
+        let r = reading(&with, &at, &q, [0.0; 6]);
+        csv += &format!(
+            "{q},{}\n",
+            r.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",")
+        );
+    }
+    std::fs::write(&file, csv).unwrap();
+    let out = run(&[
+        "sensor-calibrate",
+        "--robot",
+        with.to_str().unwrap(),
+        "--measurements",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr
+            .contains("turning the tool about the vertical changes nothing"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn a_spec_entry_reads_the_sensor() {
+    let dir = tempfile::tempdir().unwrap();
+    let (with, at) = arms(dir.path());
+    let contact = [3.0, -4.0, -20.0, 0.5, 0.2, -0.3];
+    let r = reading(&with, &at, "10,20,-90,20,30,40", contact);
+    let pairs: Vec<String> = ["fx", "fy", "fz", "mx", "my", "mz"]
+        .iter()
+        .zip(&r)
+        .map(|(n, v)| format!("{n}: {v}"))
+        .collect();
+    let spec = dir.path().join("spec.yaml");
+    std::fs::write(
+        &spec,
+        format!("robot: with-sensor.yaml\nqueries:\n  - name: contact\n    sensor: {{q: [10, 20, -90, 20, 30, 40], reading: {{{}}}}}\n    expect: {{fz: -20, mx: 0.5, tol: 1e-9}}\n", pairs.join(", ")),
+    )
+    .unwrap();
+    let out = run(&["run", spec.to_str().unwrap()]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+}
