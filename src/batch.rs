@@ -125,6 +125,8 @@ struct Layout {
     joints: JointSource,
     /// Columns tau1..taun, if present.
     tau: Option<Vec<usize>>,
+    /// Columns i1..in (motor currents), where there are no tau columns.
+    currents: Option<Vec<usize>>,
     /// Wrench columns present: (column, index in the task space).
     force: Vec<(usize, usize)>,
     /// Columns passed through, in input order.
@@ -194,10 +196,10 @@ impl Batch<'_> {
         let tau = match &self.job {
             Job::Wrench { tau: default, .. } | Job::Mass { tau: default, .. } => {
                 let cols = columns(header, "tau", n);
-                if cols.is_none() && default.is_none() {
+                if cols.is_none() && default.is_none() && columns(header, "i", n).is_none() {
                     return Err(Error::MissingColumns {
                         source_name: source.to_string(),
-                        columns: format!("tau1..tau{n}"),
+                        columns: format!("tau1..tau{n} (or motor currents i1..i{n})"),
                         instead: "joint efforts",
                     });
                 }
@@ -206,6 +208,13 @@ impl Batch<'_> {
             _ => None,
         };
         if let Some(c) = &tau {
+            c.iter().for_each(|i| used[*i] = true);
+        }
+        let currents = match (&self.job, &tau) {
+            (Job::Wrench { .. } | Job::Mass { .. }, None) => columns(header, "i", n),
+            _ => None,
+        };
+        if let Some(c) = &currents {
             c.iter().for_each(|i| used[*i] = true);
         }
         let mut force = Vec::new();
@@ -221,6 +230,7 @@ impl Batch<'_> {
         Ok(Layout {
             joints,
             tau,
+            currents,
             force,
             passthrough,
         })
@@ -228,6 +238,36 @@ impl Batch<'_> {
 
     /// The names of the result columns, after the passed-through ones.
     pub fn result_names(&self) -> Vec<String> {
+        self.names(false)
+    }
+
+    /// The result columns; `errors`: rows carry worst-case errors (efforts from currents).
+    fn names(&self, errors: bool) -> Vec<String> {
+        let names = self.plain_names();
+        if !errors {
+            return names;
+        }
+        // Each error right after its value, as in a single query's record.
+        let erred: Vec<String> = match self.job {
+            Job::Mass { .. } => vec!["mass".into()],
+            _ => self
+                .robot
+                .task_space
+                .components()
+                .iter()
+                .map(|c| c.wrench_name().to_string())
+                .collect(),
+        };
+        names
+            .into_iter()
+            .flat_map(|n| {
+                let err = erred.contains(&n).then(|| format!("{n}_err"));
+                std::iter::once(n).chain(err)
+            })
+            .collect()
+    }
+
+    fn plain_names(&self) -> Vec<String> {
         let robot = self.robot;
         let n = robot.dof();
         let comps = robot.task_space.components();
@@ -309,6 +349,28 @@ impl Batch<'_> {
         }
     }
 
+    /// A row's efforts, from tau columns (or the default) or from motor currents, with the
+    /// drives' friction bands for the latter.
+    #[allow(clippy::type_complexity)]
+    fn efforts(
+        &self,
+        layout: &Layout,
+        record: &csv::StringRecord,
+        default: &Option<Vec<f64>>,
+    ) -> std::result::Result<(Vec<f64>, Option<Vec<f64>>), String> {
+        let Some(cols) = &layout.currents else {
+            return Ok((Batch::tau(layout, record, default)?, None));
+        };
+        let i: Vec<f64> = cols
+            .iter()
+            .enumerate()
+            .map(|(k, c)| cell(record, *c, &format!("i{}", k + 1)))
+            .collect::<std::result::Result<_, _>>()?;
+        let tau = crate::algo::drive::efforts(self.robot, &i).map_err(|e| e.to_string())?;
+        let bands = crate::algo::drive::effort_bands(self.robot, true, None).map_err(|e| e.to_string())?;
+        Ok((tau, Some(bands)))
+    }
+
     /// The query a row stands for.
     fn query(&self, layout: &Layout, record: &csv::StringRecord) -> std::result::Result<Query, String> {
         let joints = self.joints(layout, record)?;
@@ -331,23 +393,26 @@ impl Batch<'_> {
                 frame,
                 gravity,
                 inversion,
-            } => Query::Wrench {
-                joints,
-                tau: Batch::tau(layout, record, tau)?,
-                frame: *frame,
-                gravity: *gravity,
-                inversion: *inversion,
-                bands: None,
-            },
-            Job::Mass { tau, inversion } => Query::Mass {
-                measurements: vec![Measured {
+            } => {
+                let (tau, bands) = self.efforts(layout, record, tau)?;
+                Query::Wrench {
                     joints,
-                    tau: Batch::tau(layout, record, tau)?,
-                }],
-                fit: crate::algo::weighing::ComFit::AtTool,
-                inversion: *inversion,
-                bands: None,
-            },
+                    tau,
+                    frame: *frame,
+                    gravity: *gravity,
+                    inversion: *inversion,
+                    bands,
+                }
+            }
+            Job::Mass { tau, inversion } => {
+                let (tau, bands) = self.efforts(layout, record, tau)?;
+                Query::Mass {
+                    measurements: vec![Measured { joints, tau }],
+                    fit: crate::algo::weighing::ComFit::AtTool,
+                    inversion: *inversion,
+                    bands,
+                }
+            }
             Job::Jacobian { frame } => Query::Jacobian {
                 joints,
                 frame: *frame,
@@ -404,13 +469,11 @@ impl Batch<'_> {
                     Query::Wrench { tau, .. } => tau,
                     _ => &[],
                 };
-                let mut v: Vec<f64> =
-                    a.at.shown
-                        .iter()
-                        .chain(tau)
-                        .chain(a.solution.x.iter())
-                        .copied()
-                        .collect();
+                let mut v: Vec<f64> = a.at.shown.iter().chain(tau).copied().collect();
+                for (k, x) in a.solution.x.iter().enumerate() {
+                    v.push(*x);
+                    v.extend(a.err.as_ref().map(|e| e[k]));
+                }
                 let n = v.len();
                 v.push(a.solution.condition);
                 (v, n)
@@ -420,6 +483,7 @@ impl Batch<'_> {
                 let wrench = &w.measurements[0].wrench;
                 let mut v: Vec<f64> = a.at[0].shown.iter().chain(&a.tau[0]).copied().collect();
                 v.push(w.mass);
+                v.extend(a.mass_err);
                 v.extend(wrench.x.iter());
                 let n = v.len();
                 v.push(wrench.condition);
@@ -515,7 +579,7 @@ impl Batch<'_> {
         } = out;
         let (mut csv_in, header) = self.open(input, source)?;
         let layout = self.layout(&header, source)?;
-        let results = self.result_names();
+        let results = self.names(layout.currents.is_some());
         let names = output_names(&header, &layout, &results);
         let io_err = |e: std::io::Error| Error::write(out_name, e);
         let mut sink = RowWriter::new(out, RowFormat::new(format, names, 4)).map_err(io_err)?;

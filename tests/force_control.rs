@@ -208,3 +208,42 @@ fn a_spec_asks_for_currents_and_intervals() {
     );
     assert!(out.stdout.contains("--currents"), "{}", out.stdout);
 }
+
+#[test]
+fn batch_rows_take_motor_currents() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("log.csv");
+    std::fs::write(&input, "t,q1,q2,i1,i2\n1,60,-90,77,25.5\n2,30,-60,87.5,31.25\n").unwrap();
+    let out = common::run(&[
+        "estimate-mass",
+        "--robot",
+        ARM,
+        "--input",
+        input.to_str().unwrap(),
+    ]);
+    let lines: Vec<&str> = out.stdout.lines().collect();
+    assert_eq!(
+        lines[0], "t,q1,q2,tau1,tau2,mass,mass_err,fx,fy,cond,error",
+        "{}",
+        out.stdout
+    );
+    for (row, (q, i)) in lines[1..]
+        .iter()
+        .zip([("60,-90", "77,25.5"), ("30,-60", "87.5,31.25")])
+    {
+        let one = json_line(&format!(
+            "estimate-mass --robot {ARM} --q {q} --current {i} --format json"
+        ));
+        let cells: Vec<f64> = row
+            .split(',')
+            .skip(5)
+            .take(2)
+            .map(|c| c.parse().unwrap())
+            .collect();
+        assert!(
+            (cells[0] - field(&one, "mass")).abs() < 1e-12
+                && (cells[1] - field(&one, "mass_err")).abs() < 1e-12,
+            "{row} vs {one}"
+        );
+    }
+}
