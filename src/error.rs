@@ -94,7 +94,7 @@ pub enum Error {
     },
 
     /// A robot name that is neither built in nor a file.
-    #[error("no built-in robot or file named '{name}' (built-in robots: {builtins})")]
+    #[error("no built-in robot or file named '{name}'{} (built-in robots: {builtins})", crate::load::builtin::nearest(name).map_or(String::new(), |n| format!(": did you mean '{n}'?")))]
     UnknownRobot {
         /// The name asked for.
         name: String,

@@ -629,3 +629,19 @@ fn negative_zero_is_written_as_zero_everywhere() {
         }
     }
 }
+
+/// The exit codes read the same in `--help`, `sweep --help`, the manual page and the README.
+#[test]
+fn exit_codes_are_listed_alike_everywhere() {
+    let squash = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    let help = run_line("--help").stdout;
+    let from = help.find("Exit codes:").expect("--help lists the exit codes");
+    let sentence = squash(&help[from..]);
+    assert!(sentence.contains("130 interrupted"), "{sentence}");
+    let sweep = run_line("sweep --help").stdout;
+    assert!(squash(&sweep).contains(&sentence), "sweep --help");
+    let man = run_line("man").stdout.replace("\\-", "-").replace("\\*(Aq", "'");
+    assert!(squash(&man).contains(&sentence), "the manual page");
+    let readme = std::fs::read_to_string("README.md").unwrap();
+    assert!(squash(&readme).contains(&sentence), "README: {sentence}");
+}

@@ -567,3 +567,31 @@ fn an_interrupt_stops_a_slow_sweep_promptly() {
         "no temporary file left"
     );
 }
+
+/// Near misses get a suggestion; a wrong `--only` lists the entries.
+#[test]
+fn names_that_almost_match_are_suggested() {
+    let out = run_line("torques --robot Planar-3R --q 0,0,0");
+    assert_eq!(out.code, 1);
+    assert!(out.stderr.contains("did you mean 'planar-3r'?"), "{}", out.stderr);
+    let out = run_line("run examples/chapter6.yaml --only nope");
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr.contains("(its entries: pin push (example 6.1a), "),
+        "{}",
+        out.stderr
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let one = dir.path().join("one.yaml");
+    std::fs::write(
+        &one,
+        "name: one\nconvention: planar\njoints:\n  - {type: revolute, a: 1}\n",
+    )
+    .unwrap();
+    let out = run(&["check", "--robot", one.to_str().unwrap()]);
+    assert!(
+        out.stdout.contains("planar, 1 joint, task space"),
+        "{}",
+        out.stdout
+    );
+}

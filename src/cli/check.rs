@@ -159,7 +159,7 @@ pub fn run(args: &CheckArgs) -> Result<String> {
             }
             let g = robot.gravity;
             format!(
-                "{}: ok\n{}{}convention: {}, {} joints, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\n\n{t}\n",
+                "{}: ok\n{}{}convention: {}, {} joint{}, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\n\n{t}\n",
                 robot.name,
                 robot.description.as_ref().map_or(String::new(), |d| format!("{d}\n")),
                 robot.chain_ends.as_ref().map_or(String::new(), |c| format!(
@@ -168,6 +168,7 @@ pub fn run(args: &CheckArgs) -> Result<String> {
                 )),
                 robot.convention,
                 robot.dof(),
+                if robot.dof() == 1 { "" } else { "s" },
                 robot.task_space,
                 g.x,
                 g.y,

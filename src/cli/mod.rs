@@ -32,7 +32,18 @@ mod args;
 pub mod failure;
 mod output_args;
 
-const EXAMPLES: &str = "\
+/// The exit codes, word for word the same in `--help`, the manual page and the README (a
+/// test keeps them so).
+macro_rules! exit_codes {
+    () => {
+        "Exit codes: 0 success; 1 bad input or no answer, with one 'error: ...' line on stderr \
+(also for a warning under --strict); 2 command-line usage; 3 batch mode, when some rows \
+could not be computed (their error cells say why); 130 interrupted (Ctrl-C, SIGTERM, SIGHUP)."
+    };
+}
+
+const EXAMPLES: &str = concat!(
+    "\
 Examples:
   statics torques --robot planar-3r --q 61.9974,-105.0701,-46.9273 --force fy=-10
   statics torques --robot planar-3r --q 61.9974,-105.0701,-46.9273 --frame tool --force fx=10
@@ -45,9 +56,12 @@ Examples:
 Conventions: F is the wrench the tool exerts on its environment (forces in N, then moments in
 N m about the tool point), in world axes or, with --frame tool, in the tool frame's axes.
 Angles are in degrees (--rad for radians); prismatic joint values are in metres.
-Exit codes: 0 success, 1 bad input or no answer (one 'error: ...' line on stderr), 2 usage.";
+",
+    exit_codes!()
+);
 
-const SWEEP_EXAMPLES: &str = "\
+const SWEEP_EXAMPLES: &str = concat!(
+    "\
 Examples (figures 6.2 and 6.3 of the textbook: the tool slides along x0, pointing along +x):
   statics sweep --robot planar-3r --vary x=0.2:1.1:0.01 --pose y=0,phi=0 --force fy=10 --plot fig6-2.svg
   statics sweep --robot planar-3r --vary x=0.2:1.1:0.01 --pose y=0,phi=0 --force fx=10 --format csv -o fig6-3.csv
@@ -55,7 +69,10 @@ Examples (figures 6.2 and 6.3 of the textbook: the tool slides along x0, pointin
 
 Rows: the swept variable, q1..qn, tau1..taun, g1..gn (the units of `statics torques`).
 Points that cannot be solved are skipped and counted on stderr (--strict: exit 1 instead).
--o FILE and --plot FILE are replaced only when the whole sweep succeeds.";
+-o FILE and --plot FILE are replaced only when the whole sweep succeeds.
+",
+    exit_codes!()
+);
 
 #[derive(Debug, Parser)]
 #[command(

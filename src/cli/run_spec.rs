@@ -191,9 +191,11 @@ pub fn run(args: &RunArgs) -> Result<String> {
         .filter(|e| args.only.as_ref().is_none_or(|n| &e.name == n))
         .collect();
     if entries.is_empty() {
+        let names: Vec<&str> = spec.queries.iter().map(|e| e.name.as_str()).collect();
         return Err(Error::input(format!(
-            "--only: no entry named '{}' in {source}",
-            args.only.as_deref().unwrap_or("")
+            "--only: no entry named '{}' in {source} (its entries: {})",
+            args.only.as_deref().unwrap_or(""),
+            statics::error::name_list(&names)
         ))
         .into());
     }

@@ -57,3 +57,50 @@ mod tests {
         assert!(try_load("nope").is_none());
     }
 }
+
+/// The built-in name nearest to `name`, ignoring case, hyphens and underscores, within a
+/// couple of typing slips; for "did you mean" in messages.
+pub fn nearest(name: &str) -> Option<&'static str> {
+    let fold = |s: &str| -> Vec<char> {
+        s.chars()
+            .filter(|c| !matches!(c, '-' | '_' | ' '))
+            .flat_map(char::to_lowercase)
+            .collect()
+    };
+    let asked = fold(name);
+    NAMES
+        .iter()
+        .map(|n| (edit_distance(&asked, &fold(n)), *n))
+        .filter(|(d, n)| *d <= 2.max(n.len() / 4))
+        .min()
+        .map(|(_, n)| n)
+}
+
+/// Levenshtein distance.
+fn edit_distance(a: &[char], b: &[char]) -> usize {
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let here = (prev + usize::from(ca != cb)).min(row[j] + 1).min(row[j + 1] + 1);
+            prev = row[j + 1];
+            row[j + 1] = here;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod suggestion_tests {
+    use super::nearest;
+
+    #[test]
+    fn near_names_are_suggested() {
+        assert_eq!(nearest("Planar-3R"), Some("planar-3r"));
+        assert_eq!(nearest("planar3r"), Some("planar-3r"));
+        assert_eq!(nearest("PUMA-560"), Some("puma560"));
+        assert_eq!(nearest("ur6"), Some("ur5"));
+        assert_eq!(nearest("kuka-kr210"), None);
+    }
+}

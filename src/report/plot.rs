@@ -59,7 +59,7 @@ impl Plot {
 
     /// Records point `index` of the sweep (`ys` one value per series) if it is kept.
     pub fn add(&mut self, index: u64, last: bool, x: f64, ys: &[f64]) {
-        if index % self.stride != 0 && !last {
+        if !index.is_multiple_of(self.stride) && !last {
             return;
         }
         let broken = std::mem::take(&mut self.broken);
