@@ -645,3 +645,81 @@ fn exit_codes_are_listed_alike_everywhere() {
     let readme = std::fs::read_to_string("README.md").unwrap();
     assert!(squash(&readme).contains(&sentence), "README: {sentence}");
 }
+
+/// Completion scripts offer the built-in robot names for --robot (beside files).
+#[test]
+fn completions_know_the_built_in_robots() {
+    for shell in ["bash", "zsh", "fish"] {
+        let script = run_line(&format!("completions {shell}")).stdout;
+        for name in statics::builtin::NAMES {
+            assert!(script.contains(name), "{shell}: {name}");
+        }
+    }
+    // bash, run for real where it is installed: `statics torques --robot pla<TAB>`.
+    let dir = tempfile::tempdir().unwrap();
+    let script = dir.path().join("statics.bash");
+    std::fs::write(&script, run_line("completions bash").stdout).unwrap();
+    let probe = format!(
+        "source {}\nCOMP_WORDS=(statics torques --robot pla); COMP_CWORD=3\n_statics statics pla --robot\nprintf '%s\\n' \"${{COMPREPLY[@]}}\"\n",
+        script.display()
+    );
+    match std::process::Command::new("bash")
+        .arg("-c")
+        .arg(&probe)
+        .current_dir(dir.path())
+        .output()
+    {
+        Ok(out) => {
+            let offered = String::from_utf8_lossy(&out.stdout);
+            assert!(
+                offered.lines().any(|l| l == "planar-3r") && offered.lines().any(|l| l == "planar-pr"),
+                "{offered}"
+            );
+        }
+        Err(_) => eprintln!("bash is not installed: the completion script was only read"),
+    }
+}
+
+/// A manual page per command, each with its options and the exit status, readable by man.
+#[test]
+fn every_command_has_a_manual_page() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(&["man", "--dir", dir.path().to_str().unwrap()]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    for (page, option) in [
+        ("statics-torques.1", "currents"),
+        ("statics-sweep.1", "vary"),
+        ("statics-run.1", "only"),
+        ("statics-stiffness.1", "force"),
+    ] {
+        let text = std::fs::read_to_string(dir.path().join(page)).unwrap();
+        assert!(
+            text.contains(&format!("\\-\\-{option}")),
+            "{page} documents --{option}"
+        );
+        assert!(text.contains(".SH \"EXIT STATUS\""), "{page}");
+        if let Ok(shown) = std::process::Command::new("man")
+            .arg("-l")
+            .arg(dir.path().join(page))
+            .env("MANPAGER", "cat")
+            .output()
+        {
+            if shown.status.success() {
+                assert!(
+                    String::from_utf8_lossy(&shown.stdout).contains("EXIT STATUS"),
+                    "{page} as man shows it"
+                );
+            }
+        }
+    }
+    let one = run_line("man wrench").stdout;
+    assert!(one.contains(".TH statics-wrench 1"), "{one}");
+    let out = run_line("man nope");
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr
+            .contains("man: no command 'nope' (commands: torques, wrench,"),
+        "{}",
+        out.stderr
+    );
+}
