@@ -239,3 +239,69 @@ fn a_spec_entry_reads_the_sensor() {
     let out = run(&["run", spec.to_str().unwrap()]);
     assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
 }
+
+#[test]
+fn a_calibration_writes_the_robot_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let (with, at) = arms(dir.path());
+    let poses = [
+        "0,0,-90,0,0,0",
+        "10,20,-90,20,30,40",
+        "-40,60,-120,90,-45,10",
+        "30,-10,-60,-70,80,20",
+    ];
+    let mut csv = String::from("q1,q2,q3,q4,q5,q6,fx,fy,fz,mx,my,mz\n");
+    for q in poses {
+        let r = reading(&with, &at, q, [0.0; 6]);
+        csv += &format!(
+            "{q},{}\n",
+            r.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",")
+        );
+    }
+    let file = dir.path().join("free-air.csv");
+    std::fs::write(&file, csv).unwrap();
+    // A robot whose sensor starts with a wrong load and no bias.
+    let base = std::fs::read_to_string("robots/puma560.yaml").unwrap();
+    let guess = dir.path().join("guess.yaml");
+    std::fs::write(
+        &guess,
+        format!("{base}sensor: {{xyz: [0, 0, 0.05], rpy: [0, 0, 30], load: {{mass: 9}}}}\n"),
+    )
+    .unwrap();
+    let out_path = dir.path().join("calibrated.yaml");
+    let out = run(&[
+        "sensor-calibrate",
+        "--robot",
+        guess.to_str().unwrap(),
+        "--measurements",
+        file.to_str().unwrap(),
+        "-o",
+        out_path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    // The written robot reads a free-air pose as no contact at all.
+    let r = reading(&with, &at, "90,45,-150,10,-60,-90", [0.0; 6]);
+    let v = json_line(&format!(
+        "sensor --robot {} --q 90,45,-150,10,-60,-90 --reading {} --format json",
+        out_path.display(),
+        reading_arg(&r)
+    ));
+    for n in ["fx", "fy", "fz", "mx", "my", "mz"] {
+        assert!(field(&v, n).abs() < 1e-8, "{n}: {v}");
+    }
+    let refused = run(&[
+        "sensor-calibrate",
+        "--robot",
+        guess.to_str().unwrap(),
+        "--measurements",
+        file.to_str().unwrap(),
+        "-o",
+        guess.to_str().unwrap(),
+    ]);
+    assert_eq!(refused.code, 1);
+    assert!(
+        refused.stderr.contains("is the robot file itself"),
+        "{}",
+        refused.stderr
+    );
+}

@@ -54,8 +54,78 @@ pub struct CalibrateArgs {
     /// Joint values in radians
     #[arg(long)]
     rad: bool,
+    /// Also write the robot file back to FILE.yaml with `sensor.load` and `sensor.bias`
+    /// replaced by the calibration (the robot must be a YAML file; its comments are not kept)
+    #[arg(short = 'o', long = "output", value_name = "FILE.yaml")]
+    write: Option<PathBuf>,
     #[command(flatten)]
     output: OutputArgs,
+}
+
+/// The robot file's YAML with the sensor's load and bias replaced, written atomically.
+fn write_back(
+    args: &CalibrateArgs,
+    c: &statics::algo::sensor::Calibration,
+    out: &std::path::Path,
+) -> Result<()> {
+    let source = std::path::Path::new(&args.robot.robot);
+    if statics::builtin::source(&args.robot.robot).is_some() || !source.exists() {
+        return Err(Error::input(
+            "-o: the robot must be a YAML file to write back (a built-in robot has none)",
+        )
+        .into());
+    }
+    let text = statics::load::read_text(source)?;
+    if statics::load::Format::of(&text) != statics::load::Format::Yaml {
+        return Err(Error::input(
+            "-o: the robot must be a YAML file (a URDF or MJCF file has no sensor field; wrap it in YAML)",
+        )
+        .into());
+    }
+    if out.extension().and_then(|e| e.to_str()) != Some("yaml")
+        && out.extension().and_then(|e| e.to_str()) != Some("yml")
+    {
+        return Err(Error::input(format!(
+            "-o {}: writes a YAML robot file (.yaml or .yml)",
+            out.display()
+        ))
+        .into());
+    }
+    if std::fs::canonicalize(out).ok() == std::fs::canonicalize(source).ok() {
+        return Err(Error::input(format!(
+            "-o {}: is the robot file itself; write to another file",
+            out.display()
+        ))
+        .into());
+    }
+    let mut doc: serde_yaml::Value =
+        serde_yaml::from_str(&text).map_err(|e| Error::input(format!("{}: {e}", source.display())))?;
+    let com: Vec<f64> = c.com.iter().map(|v| v.unwrap_or(0.0)).collect();
+    let sensor = doc
+        .get_mut("sensor")
+        .and_then(serde_yaml::Value::as_mapping_mut)
+        .ok_or_else(|| Error::input(format!("{}: has no `sensor` mapping to update", source.display())))?;
+    let load = serde_yaml::to_value(serde_yaml::Mapping::from_iter([
+        ("mass".into(), c.mass.into()),
+        ("com".into(), serde_yaml::to_value(&com).unwrap_or_default()),
+    ]))
+    .unwrap_or_default();
+    sensor.insert("load".into(), load);
+    sensor.insert("bias".into(), serde_yaml::to_value(&c.bias).unwrap_or_default());
+    let yaml = serde_yaml::to_string(&doc).map_err(|e| Error::input(format!("cannot write YAML: {e}")))?;
+    // The written file must load as a robot before it replaces anything.
+    let dir = out.parent().map(std::path::Path::to_path_buf).unwrap_or_default();
+    statics::load::yaml::parse_file(&yaml, &out.display().to_string(), Some(&dir), &Default::default())?;
+    let file = statics::report::atomic::AtomicFile::create(out)?;
+    {
+        use std::io::Write;
+        let mut w = file.writer()?;
+        w.write_all(yaml.as_bytes())
+            .and_then(|()| w.flush())
+            .map_err(|e| Error::write(out.display().to_string(), e))?;
+    }
+    file.commit()?;
+    Ok(())
 }
 
 /// Joint values (internal units) and readings, one of each per pose.
@@ -107,6 +177,9 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
     let (qs, readings) = read(&args.measurements, &robot, args.rad)?;
     let mut ws = statics::Workspace::new(&robot);
     let c = statics::algo::sensor::calibrate(&robot, &mut ws, &qs, &readings)?;
+    if let Some(out) = &args.write {
+        write_back(args, &c, out)?;
+    }
     let mut record = Record::new();
     record.push("mass", c.mass);
     record.push("mass_std_error", c.mass_std_error);

@@ -1,5 +1,5 @@
 //! URDF robots: the links and joints that statics uses, read from the XML tree
-//! ([`read`]), indexed as a tree whose chain ends are chosen by [`tree`], then reduced to
+//! (`read`), indexed as a tree whose chain ends are chosen by `tree`, then reduced to
 //! the serial chain from the root link to the tip link. Fixed joints fold into placements;
 //! every link's mass is carried by the joint that moves it, including links on branches
 //! off the path (held at their zero position) and links beyond the tip.
@@ -149,7 +149,7 @@ fn used_by_statics(open: &[&[u8]], name: &[u8]) -> bool {
 }
 
 /// Parses a URDF into the chain from `choice.root` (or the tree's root) to `choice.tip` (or
-/// the link the tip rules of [`tree`] choose). Gravity is the default [0, 0, -9.81] and the
+/// the link the tip rules of `tree` choose). Gravity is the default [0, 0, -9.81] and the
 /// task space all six components (the in-plane three for an arm that moves in a plane); a
 /// YAML wrapper may set both.
 pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
