@@ -49,6 +49,12 @@ pub enum Job {
         /// The axes of its rows.
         frame: Frame,
     },
+    /// The contact wrench from force/torque sensor readings in columns `fx..mz` (which
+    /// pass through as `input_fx..`).
+    Sensor {
+        /// The axes of the answer.
+        frame: Frame,
+    },
 }
 
 /// What to do with a row that cannot be computed.
@@ -218,6 +224,21 @@ impl Batch<'_> {
             c.iter().for_each(|i| used[*i] = true);
         }
         let mut force = Vec::new();
+        if matches!(self.job, Job::Sensor { .. }) {
+            for (k, c) in robot.task_space.components().iter().enumerate() {
+                match header.iter().position(|h| h == c.wrench_name()) {
+                    // Left in the passthrough: the rows keep the reading beside the answer.
+                    Some(i) => force.push((i, k)),
+                    None => {
+                        return Err(Error::MissingColumns {
+                            source_name: source.to_string(),
+                            columns: robot.task_space.wrench_names(),
+                            instead: "a sensor reading",
+                        })
+                    }
+                }
+            }
+        }
         if matches!(self.job, Job::Torques { .. }) {
             for (k, c) in robot.task_space.components().iter().enumerate() {
                 if let Some(i) = header.iter().position(|h| h == c.wrench_name()) {
@@ -298,6 +319,7 @@ impl Batch<'_> {
                 .chain(wrench())
                 .chain(["cond".to_string()])
                 .collect(),
+            Job::Sensor { .. } => (1..=n).map(|i| format!("q{i}")).chain(wrench()).collect(),
             Job::Jacobian { .. } => comps
                 .iter()
                 .flat_map(|c| (1..=n).map(move |j| format!("{}_q{j}", c.name())))
@@ -413,6 +435,17 @@ impl Batch<'_> {
                     bands,
                 }
             }
+            Job::Sensor { frame } => {
+                let mut reading = vec![0.0; self.robot.task_space.len()];
+                for (i, k) in &layout.force {
+                    reading[*k] = cell(record, *i, self.robot.task_space.components()[*k].wrench_name())?;
+                }
+                Query::Sensor {
+                    joints,
+                    reading,
+                    frame: *frame,
+                }
+            }
             Job::Jacobian { frame } => Query::Jacobian {
                 joints,
                 frame: *frame,
@@ -498,6 +531,11 @@ impl Batch<'_> {
                 let n = v.len();
                 v.push(a.condition);
                 v.push(a.manipulability);
+                (v, n)
+            }
+            Answer::Sensor(a) => {
+                let v: Vec<f64> = a.at.shown.iter().chain(&a.wrench).copied().collect();
+                let n = v.len();
                 (v, n)
             }
             _ => return Err("not a batch query".into()),

@@ -265,7 +265,7 @@ fn a_header_without_joint_columns_is_refused() {
     let (code, _, err) = run_file(&["fk", "--robot", "vertical-2r"], &path);
     assert_eq!(code, 1);
     assert!(
-        err.contains("--input works with torques, wrench, estimate-mass and jacobian, not fk"),
+        err.contains("--input works with torques, wrench, estimate-mass, jacobian and sensor, not fk"),
         "{err}"
     );
 }

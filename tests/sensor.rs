@@ -305,3 +305,44 @@ fn a_calibration_writes_the_robot_back() {
         refused.stderr
     );
 }
+
+#[test]
+fn batch_rows_read_the_sensor() {
+    let dir = tempfile::tempdir().unwrap();
+    let (with, at) = arms(dir.path());
+    let contact = [3.0, -4.0, -20.0, 0.5, 0.2, -0.3];
+    let r = reading(&with, &at, "10,20,-90,20,30,40", contact);
+    let log = dir.path().join("log.csv");
+    let cells: Vec<String> = r.iter().map(|v| v.to_string()).collect();
+    std::fs::write(
+        &log,
+        format!(
+            "t,q1,q2,q3,q4,q5,q6,fx,fy,fz,mx,my,mz\n0.5,10,20,-90,20,30,40,{}\n",
+            cells.join(",")
+        ),
+    )
+    .unwrap();
+    let out = run(&[
+        "sensor",
+        "--robot",
+        with.to_str().unwrap(),
+        "--input",
+        log.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let lines: Vec<&str> = out.stdout.lines().collect();
+    assert!(
+        lines[0].starts_with("t,input_fx,input_fy,input_fz,input_mx,input_my,input_mz,q1,"),
+        "{}",
+        lines[0]
+    );
+    let values: Vec<f64> = lines[1]
+        .split(',')
+        .skip(13)
+        .take(6)
+        .map(|c| c.parse().unwrap())
+        .collect();
+    for k in 0..6 {
+        assert!((values[k] - contact[k]).abs() < 1e-9, "{}", lines[1]);
+    }
+}

@@ -174,7 +174,7 @@ impl JointArgs {
     pub fn no_batch(&self, command: &str) -> Result<()> {
         if self.input.is_some() {
             return Err(statics::Error::input(format!(
-                "--input works with torques, wrench, estimate-mass and jacobian, not {command}"
+                "--input works with torques, wrench, estimate-mass, jacobian and sensor, not {command}"
             ))
             .into());
         }

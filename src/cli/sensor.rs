@@ -16,9 +16,17 @@ pub struct SensorArgs {
     joints: JointArgs,
     /// The sensor's reading (fx=..,..,mz=..): the wrench the end-effector exerts on the
     /// sensor, in sensor axes, about the sensor origin; a still end-effector in free air
-    /// reads its own weight plus the bias
-    #[arg(long, value_name = "fx=..,..", allow_hyphen_values = true)]
-    reading: String,
+    /// reads its own weight plus the bias. With --input, the readings are columns fx..mz
+    #[arg(
+        long,
+        value_name = "fx=..,..",
+        allow_hyphen_values = true,
+        required_unless_present = "input"
+    )]
+    reading: Option<String>,
+    /// With --input: stop with exit 1 at the first row that cannot be computed
+    #[arg(long)]
+    strict: bool,
     /// Axes of the contact wrench (reported at the tool point)
     #[arg(long, value_enum, default_value_t = FrameArg::World)]
     frame: FrameArg,
@@ -27,12 +35,29 @@ pub struct SensorArgs {
 }
 
 pub fn run(args: &SensorArgs) -> Result<String> {
-    args.joints.no_batch("sensor")?;
     let robot = args.robot.load()?;
+    let frame = Frame::from(args.frame);
+    if let Some(input) = &args.joints.input {
+        if args.reading.is_some() {
+            return Err(Error::input(
+                "--reading and --input: with --input the readings are the columns fx..mz",
+            )
+            .into());
+        }
+        let job = statics::batch::Job::Sensor { frame };
+        return super::batch::run_with(
+            &robot,
+            job,
+            input,
+            &args.joints,
+            args.output.batch_format(),
+            args.strict,
+        );
+    }
     let query = Query::Sensor {
         joints: args.joints.joints(&robot)?,
-        reading: values::wrench("--reading", &robot, Some(&args.reading))?,
-        frame: Frame::from(args.frame),
+        reading: values::wrench("--reading", &robot, args.reading.as_deref())?,
+        frame,
     };
     let answer = Evaluator::new(&robot).answer(&query)?;
     let style = args.output.style(args.joints.ik.unit());
