@@ -346,3 +346,24 @@ fn the_chain_refuses_what_is_not_a_serial_arm() {
     let v = torques(&p, "--tip s --q 0");
     assert!((field(&v, "tau1") + 10.0 * 0.5).abs() < 1e-12, "{v}");
 }
+
+/// A model of 100,000 sibling elements loads in linear time (each element's line is found
+/// by one pass over the file, not by counting from the start every time: that took minutes).
+#[test]
+fn a_wide_model_is_read_in_linear_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let geoms = r#"<geom type="sphere" size="0.01"/>"#.repeat(100_000);
+    let p = model(
+        dir.path(),
+        "wide.xml",
+        &format!(r#"<worldbody><body name="a"><joint name="j"/>{geoms}</body></worldbody>"#),
+    );
+    let start = std::time::Instant::now();
+    let out = run(&["check", "--robot", p.to_str().unwrap()]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        start.elapsed() < std::time::Duration::from_secs(10),
+        "{:?}",
+        start.elapsed()
+    );
+}

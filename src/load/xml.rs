@@ -50,9 +50,25 @@ impl Skimmed<'_> {
 
     /// `file:line:column` in the file of an offset in [`Skimmed::text`].
     pub fn location(&self, source: &str, offset: usize) -> String {
+        location(source, self.original, self.original_offset(offset))
+    }
+
+    /// The offset in the file of an offset in [`Skimmed::text`].
+    fn original_offset(&self, offset: usize) -> usize {
         let k = self.cuts.partition_point(|c| c.0 <= offset);
-        let removed = k.checked_sub(1).map_or(0, |k| self.cuts[k].1);
-        location(source, self.original, offset + removed)
+        offset + k.checked_sub(1).map_or(0, |k| self.cuts[k].1)
+    }
+
+    /// Locations of many nodes in document order at the cost of one pass over the file
+    /// (where [`Skimmed::node_location`] counts lines from the start every time).
+    pub fn locator<'s>(&'s self, source: &'s str) -> Locator<'s> {
+        Locator {
+            skimmed: self,
+            source,
+            at: 0,
+            line: 1,
+            line_start: 0,
+        }
     }
 
     /// `file:line:column` of a node of the document parsed from [`Skimmed::text`].
@@ -90,6 +106,39 @@ impl Skimmed<'_> {
                 message: format!("not well-formed XML: {e}"),
             }
         })
+    }
+}
+
+/// `file:line:column` of nodes met in document order, counting each line break once.
+pub struct Locator<'s> {
+    skimmed: &'s Skimmed<'s>,
+    source: &'s str,
+    /// The file offset counted up to, its line, and where that line starts.
+    at: usize,
+    line: usize,
+    line_start: usize,
+}
+
+impl Locator<'_> {
+    /// Where `node` starts in the file; nodes must come in document order (an earlier one
+    /// is still located right, by counting again from the start).
+    pub fn node(&mut self, node: roxmltree::Node) -> String {
+        let original = self.skimmed.original;
+        let to = self
+            .skimmed
+            .original_offset(node.range().start)
+            .min(original.len());
+        if to < self.at {
+            (self.at, self.line, self.line_start) = (0, 1, 0);
+        }
+        for k in memchr::memchr_iter(b'\n', &original.as_bytes()[self.at..to]) {
+            self.line += 1;
+            self.line_start = self.at + k + 1;
+        }
+        self.at = to;
+        // Columns in bytes, as `location` counts them.
+        let col = to - self.line_start + 1;
+        format!("{}:{}:{col}", self.source, self.line)
     }
 }
 
@@ -200,16 +249,6 @@ fn cut(cuts: &mut Vec<(usize, usize)>, from: usize, to: usize) {
     }
 }
 
-/// Every element is kept.
-pub fn keep_all(_: &[&[u8]], _: &[u8]) -> bool {
-    true
-}
-
-/// Scans `text` once and refuses it if it nests, counts or attributes beyond the bounds.
-pub fn check_bounds(text: &str, source: &str) -> Result<()> {
-    skim(text, source, &keep_all).map(|_| ())
-}
-
 /// The offset just past the `>` that ends the tag starting at `from`, and the number of
 /// attributes (quoted values) in it; past the end of the text if it never ends.
 fn tag_end(b: &[u8], from: usize) -> (usize, usize) {
@@ -231,6 +270,14 @@ fn tag_end(b: &[u8], from: usize) -> (usize, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn keep_all(_: &[&[u8]], _: &[u8]) -> bool {
+        true
+    }
+
+    fn check_bounds(text: &str, source: &str) -> Result<()> {
+        skim(text, source, &keep_all).map(|_| ())
+    }
 
     #[test]
     fn depth_elements_and_attributes_are_bounded() {
@@ -266,6 +313,11 @@ mod tests {
         assert_eq!(out.node_location("f", b), "f:4:5");
         let a = doc.descendants().find(|n| n.has_tag_name("a")).unwrap();
         assert_eq!(out.node_location("f", a), "f:2:1");
+        // The locator, walking the nodes in order, finds the same places.
+        let mut locator = out.locator("f");
+        for node in doc.descendants().filter(roxmltree::Node::is_element) {
+            assert_eq!(locator.node(node), out.node_location("f", node));
+        }
         let compact = "<r><a x=' 1 '> t </a></r>";
         assert!(matches!(
             skim(compact, "f", &keep_all).unwrap().text,

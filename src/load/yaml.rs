@@ -85,13 +85,8 @@ fn attach_sensor(
     flange: Isometry3<f64>,
 ) -> std::result::Result<(), String> {
     let (mass, com) = file.load.as_ref().map_or((0.0, [0.0; 3]), |l| (l.mass, l.com));
-    let numbers = file
-        .xyz
-        .iter()
-        .chain(&file.rpy)
-        .chain(&com)
-        .chain(std::iter::once(&mass));
-    if !numbers.clone().all(|v| v.is_finite()) || mass < 0.0 {
+    let mut numbers = file.xyz.iter().chain(&file.rpy).chain(&com).chain([&mass]);
+    if !numbers.all(|v| v.is_finite()) || mass < 0.0 {
         return Err("sensor: xyz, rpy, load.mass and load.com must be finite, and the mass >= 0".into());
     }
     let n = robot.task_space.len();
@@ -138,23 +133,21 @@ struct JointProperties {
     stiffness: Option<f64>,
 }
 
-/// The drive from its written fields (defaults: direct drive, no torque constant, lossless,
-/// no friction), or why they cannot be one.
-fn drive_of(
-    (gear_ratio, torque_constant, efficiency, friction): (Option<f64>, Option<f64>, Option<f64>, Option<f64>),
-    stiffness: Option<f64>,
-    at: &str,
-) -> std::result::Result<crate::model::Drive, String> {
-    let d = crate::model::Drive {
-        gear_ratio: gear_ratio.unwrap_or(1.0),
-        torque_constant,
-        efficiency: efficiency.unwrap_or(1.0),
-        friction: friction.unwrap_or(0.0),
-        stiffness,
-    };
-    match d.problem() {
-        Some(p) => Err(format!("{at}: {p}")),
-        None => Ok(d),
+impl JointProperties {
+    /// The drive from the written fields (defaults: direct drive, no torque constant,
+    /// lossless, no friction, rigid), or why they cannot be one.
+    fn drive(&self, at: &str) -> std::result::Result<crate::model::Drive, String> {
+        let d = crate::model::Drive {
+            gear_ratio: self.gear_ratio.unwrap_or(1.0),
+            torque_constant: self.torque_constant,
+            efficiency: self.efficiency.unwrap_or(1.0),
+            friction: self.friction.unwrap_or(0.0),
+            stiffness: self.stiffness,
+        };
+        match d.problem() {
+            Some(p) => Err(format!("{at}: {p}")),
+            None => Ok(d),
+        }
     }
 }
 
@@ -218,16 +211,14 @@ struct JointFile {
 
 impl JointFile {
     fn drive(&self, at: &str) -> std::result::Result<crate::model::Drive, String> {
-        drive_of(
-            (
-                self.gear_ratio,
-                self.torque_constant,
-                self.efficiency,
-                self.friction,
-            ),
-            self.stiffness,
-            at,
-        )
+        JointProperties {
+            gear_ratio: self.gear_ratio,
+            torque_constant: self.torque_constant,
+            efficiency: self.efficiency,
+            friction: self.friction,
+            stiffness: self.stiffness,
+        }
+        .drive(at)
     }
 }
 
@@ -359,12 +350,7 @@ fn wrap_urdf(file: RobotFile, source_name: &str, dir: Option<&Path>, choice: &Ch
             )));
         };
         let at = format!("joint_properties.{name}");
-        joint.drive = drive_of(
-            (p.gear_ratio, p.torque_constant, p.efficiency, p.friction),
-            p.stiffness,
-            &at,
-        )
-        .map_err(model_err)?;
+        joint.drive = p.drive(&at).map_err(model_err)?;
     }
     for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
         if let Some(p) = p {

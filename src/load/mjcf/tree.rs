@@ -98,12 +98,14 @@ pub fn read(text: &str, source: &str, path: Option<&Path>) -> Result<El> {
 fn document(text: &str, source: &str, dir: &Path, reading: &mut Reading) -> Result<El> {
     let skimmed = xml::skim(text, source, &used_by_statics)?;
     let doc = skimmed.parse(source)?;
-    let mut out = convert(doc.root_element(), &skimmed, source);
+    let mut out = convert(doc.root_element(), &mut skimmed.locator(source));
     expand(&mut out, dir, reading)?;
     Ok(out)
 }
 
-fn convert(node: roxmltree::Node, skimmed: &xml::Skimmed, source: &str) -> El {
+fn convert(node: roxmltree::Node, locator: &mut xml::Locator) -> El {
+    // The element's place first: the locator moves forward through the file.
+    let at = locator.node(node);
     // Depth is bounded by the skim (256 levels), so recursion is safe here.
     El {
         tag: node.tag_name().name().to_string(),
@@ -114,9 +116,9 @@ fn convert(node: roxmltree::Node, skimmed: &xml::Skimmed, source: &str) -> El {
         children: node
             .children()
             .filter(roxmltree::Node::is_element)
-            .map(|c| convert(c, skimmed, source))
+            .map(|c| convert(c, locator))
             .collect(),
-        at: skimmed.node_location(source, node),
+        at,
     }
 }
 
