@@ -84,6 +84,17 @@ fn reading(with: &Path, at: &Path, q: &str, contact: [f64; 6]) -> Vec<f64> {
         .collect()
 }
 
+/// A calibration log: the free-air reading at each pose.
+fn free_air(with: &Path, at: &Path, poses: &[&str]) -> String {
+    let mut csv = String::from("q1,q2,q3,q4,q5,q6,fx,fy,fz,mx,my,mz\n");
+    for q in poses {
+        let r = reading(with, at, q, [0.0; 6]);
+        let cells: Vec<String> = r.iter().map(|v| v.to_string()).collect();
+        csv += &format!("{q},{}\n", cells.join(","));
+    }
+    csv
+}
+
 fn reading_arg(r: &[f64]) -> String {
     ["fx", "fy", "fz", "mx", "my", "mz"]
         .iter()
@@ -162,14 +173,7 @@ fn calibration_recovers_bias_mass_and_centre_of_mass() {
         "90,45,-150,10,-60,-90",
         "0,30,-90,0,90,0",
     ];
-    let mut csv = String::from("q1,q2,q3,q4,q5,q6,fx,fy,fz,mx,my,mz\n");
-    for q in poses {
-        let r = reading(&with, &at, q, [0.0; 6]);
-        csv += &format!(
-            "{q},{}\n",
-            r.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",")
-        );
-    }
+    let csv = free_air(&with, &at, &poses);
     let file = dir.path().join("free-air.csv");
     std::fs::write(&file, csv).unwrap();
     let v = json_line(&format!(
@@ -193,15 +197,11 @@ fn calibration_recovers_bias_mass_and_centre_of_mass() {
     );
     // Turning the tool about the vertical only (joint 1 of the PUMA is vertical) shows the
     // sensor gravity from one direction: nothing can be told apart.
-    let mut csv = String::from("q1,q2,q3,q4,q5,q6,fx,fy,fz,mx,my,mz\n");
-    for q1 in [0, 30, 60, 90] {
-        let q = format!("{q1},20,-90,20,30,40");
-        let r = reading(&with, &at, &q, [0.0; 6]);
-        csv += &format!(
-            "{q},{}\n",
-            r.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",")
-        );
-    }
+    let turned: Vec<String> = [0, 30, 60, 90]
+        .iter()
+        .map(|q1| format!("{q1},20,-90,20,30,40"))
+        .collect();
+    let csv = free_air(&with, &at, &turned.iter().map(String::as_str).collect::<Vec<_>>());
     std::fs::write(&file, csv).unwrap();
     let out = run(&[
         "sensor-calibrate",
@@ -250,14 +250,7 @@ fn a_calibration_writes_the_robot_back() {
         "-40,60,-120,90,-45,10",
         "30,-10,-60,-70,80,20",
     ];
-    let mut csv = String::from("q1,q2,q3,q4,q5,q6,fx,fy,fz,mx,my,mz\n");
-    for q in poses {
-        let r = reading(&with, &at, q, [0.0; 6]);
-        csv += &format!(
-            "{q},{}\n",
-            r.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",")
-        );
-    }
+    let csv = free_air(&with, &at, &poses);
     let file = dir.path().join("free-air.csv");
     std::fs::write(&file, csv).unwrap();
     // A robot whose sensor starts with a wrong load and no bias.
