@@ -813,14 +813,9 @@ fn cell(record: &csv::StringRecord, i: usize, name: &str) -> std::result::Result
     values::number("", name, text).map_err(|e| e.to_string().trim_start_matches(": ").to_string())
 }
 
-/// Weighing measurements from CSV text (named `shown` in messages): columns q1..qn (in
-/// `unit`) and tau1..taun by name, one row per pose; other columns are ignored.
-pub fn measurements_from_csv(
-    robot: &Robot,
-    text: &str,
-    shown: &str,
-    unit: AngleUnit,
-) -> Result<Vec<Measured>> {
+/// The named columns of every record of CSV text (named `shown` in messages), as numbers,
+/// with the file's line in every error; `needs` says what the header should hold.
+fn numeric_rows(text: &str, shown: &str, names: &[String], needs: &str) -> Result<Vec<Vec<f64>>> {
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_reader(Capped::new(text.as_bytes(), MAX_LINE_BYTES));
@@ -828,17 +823,13 @@ pub fn measurements_from_csv(
         .headers()
         .map_err(|e| Error::input(format!("{shown}: {e}")))?
         .clone();
-    let n = robot.dof();
-    let column = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
-            Error::input(format!(
-                "{shown}: no column '{name}' (the header needs q1..q{n} and tau1..tau{n})"
-            ))
+    let cols: Vec<usize> = names
+        .iter()
+        .map(|name| {
+            header.iter().position(|h| h == name).ok_or_else(|| {
+                Error::input(format!("{shown}: no column '{name}' (the header needs {needs})"))
+            })
         })
-    };
-    let qcols: Vec<usize> = (1..=n).map(|i| column(&format!("q{i}"))).collect::<Result<_>>()?;
-    let tcols: Vec<usize> = (1..=n)
-        .map(|i| column(&format!("tau{i}")))
         .collect::<Result<_>>()?;
     let mut out = Vec::new();
     let mut record = csv::StringRecord::new();
@@ -853,24 +844,13 @@ pub fn measurements_from_csv(
             }
         }
         let line = record_line(&mut reader, &record);
-        let cell = |c: usize, name: String| -> Result<f64> {
-            let text = record.get(c).unwrap_or("");
-            values::number(&format!("{shown}:{line}"), &name, text)
-        };
-        let user_q: Vec<f64> = qcols
+        let at = format!("{shown}:{line}");
+        let row = cols
             .iter()
-            .enumerate()
-            .map(|(i, c)| cell(*c, format!("q{}", i + 1)))
+            .zip(names)
+            .map(|(c, name)| values::number(&at, name, record.get(*c).unwrap_or("")))
             .collect::<Result<_>>()?;
-        let tau: Vec<f64> = tcols
-            .iter()
-            .enumerate()
-            .map(|(i, c)| cell(*c, format!("tau{}", i + 1)))
-            .collect::<Result<_>>()?;
-        out.push(Measured {
-            joints: Joints::given(robot, user_q, unit)?,
-            tau,
-        });
+        out.push(row);
     }
     if out.is_empty() {
         return Err(Error::input(format!(
@@ -878,4 +858,49 @@ pub fn measurements_from_csv(
         )));
     }
     Ok(out)
+}
+
+/// Weighing measurements from CSV text (named `shown` in messages): columns q1..qn (in
+/// `unit`) and tau1..taun by name, one row per pose; other columns are ignored.
+pub fn measurements_from_csv(
+    robot: &Robot,
+    text: &str,
+    shown: &str,
+    unit: AngleUnit,
+) -> Result<Vec<Measured>> {
+    let n = robot.dof();
+    let names: Vec<String> = (1..=n)
+        .map(|i| format!("q{i}"))
+        .chain((1..=n).map(|i| format!("tau{i}")))
+        .collect();
+    numeric_rows(text, shown, &names, &format!("q1..q{n} and tau1..tau{n}"))?
+        .into_iter()
+        .map(|row| {
+            Ok(Measured {
+                joints: Joints::given(robot, row[..n].to_vec(), unit)?,
+                tau: row[n..].to_vec(),
+            })
+        })
+        .collect()
+}
+
+/// Joint values (internal units) and sensor readings, one of each per pose.
+pub type Readings = (Vec<Vec<f64>>, Vec<Vec<f64>>);
+
+/// Force/torque sensor readings from CSV text: columns q1..qn (in `unit`) and the task
+/// components' wrench names (`fx..mz`), one row per pose. Returns the joint values
+/// (internal units) and the readings.
+pub fn readings_from_csv(robot: &Robot, text: &str, shown: &str, unit: AngleUnit) -> Result<Readings> {
+    let n = robot.dof();
+    let wrench = robot
+        .task_space
+        .components()
+        .iter()
+        .map(|c| c.wrench_name().to_string());
+    let names: Vec<String> = (1..=n).map(|i| format!("q{i}")).chain(wrench).collect();
+    let needs = format!("q1..q{n} and {}", robot.task_space.wrench_names());
+    let rows = numeric_rows(text, shown, &names, &needs)?;
+    let qs = rows.iter().map(|r| unit.to_internal(robot, &r[..n])).collect();
+    let readings = rows.iter().map(|r| r[n..].to_vec()).collect();
+    Ok((qs, readings))
 }

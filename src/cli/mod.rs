@@ -42,6 +42,9 @@ could not be computed (their error cells say why); 130 interrupted (Ctrl-C, SIGT
     };
 }
 
+// After the macro, which it uses.
+mod manual;
+
 const EXAMPLES: &str = concat!(
     "\
 Examples:
@@ -191,114 +194,9 @@ pub fn run(cli: Cli) -> Result<String> {
                 "statics",
                 &mut out,
             );
-            Ok(robot_names_in(shell, &String::from_utf8_lossy(&out)))
+            Ok(manual::robot_names_in(shell, &String::from_utf8_lossy(&out)))
         }
-        Command::Man { command, dir } => man(command.as_deref(), dir.as_deref()),
-    }
-}
-
-/// One manual page in roff: the whole tool's, or a command's (`statics-torques(1)`), with
-/// the exit codes as a section of their own.
-fn man_page(cmd: clap::Command) -> Result<String> {
-    let mut out = Vec::new();
-    clap_mangen::Man::new(cmd)
-        .render(&mut out)
-        .map_err(|e| statics::Error::input(format!("cannot render the manual page: {e}")))?;
-    let mut page = String::from_utf8_lossy(&out).into_owned();
-    page.push_str(".SH \"EXIT STATUS\"\n");
-    page.push_str(&exit_codes!().replace('-', "\\-"));
-    page.push('\n');
-    Ok(page)
-}
-
-/// The pages of `statics man`: printed, one command's, or all written into a folder.
-fn man(command: Option<&str>, dir: Option<&std::path::Path>) -> Result<String> {
-    let top = <Cli as clap::CommandFactory>::command();
-    let sub = |name: &str| -> Result<clap::Command> {
-        let found = top.get_subcommands().find(|c| c.get_name() == name).cloned();
-        let names: Vec<&str> = top.get_subcommands().map(|c| c.get_name()).collect();
-        let c = found.ok_or_else(|| {
-            statics::Error::input(format!(
-                "man: no command '{name}' (commands: {})",
-                names.join(", ")
-            ))
-        })?;
-        Ok(c.name(format!("statics-{name}")))
-    };
-    match (command, dir) {
-        (Some(name), _) => man_page(sub(name)?),
-        (None, None) => man_page(top),
-        (None, Some(dir)) => {
-            let mut written = vec![];
-            let mut pages = vec![("statics.1".to_string(), man_page(top.clone())?)];
-            for c in top.get_subcommands().filter(|c| c.get_name() != "help") {
-                pages.push((
-                    format!("statics-{}.1", c.get_name()),
-                    man_page(sub(c.get_name())?)?,
-                ));
-            }
-            for (file, page) in pages {
-                let path = dir.join(&file);
-                std::fs::write(&path, page)
-                    .map_err(|e| statics::Error::write(path.display().to_string(), e))?;
-                written.push(file);
-            }
-            Ok(format!(
-                "wrote {} pages into {}: {}\n",
-                written.len(),
-                dir.display(),
-                written.join(", ")
-            ))
-        }
-    }
-}
-
-/// The generated completion script with the built-in robot names offered (beside files)
-/// wherever `--robot` takes a value: clap knows the option takes a file, not that it also
-/// takes these names.
-fn robot_names_in(shell: clap_complete::Shell, script: &str) -> String {
-    let names = statics::builtin::NAMES.join(" ");
-    match shell {
-        clap_complete::Shell::Bash => {
-            let mut out = String::with_capacity(script.len());
-            let mut robot_case = false;
-            for line in script.lines() {
-                let t = line.trim();
-                if t == "--robot)" || t == "-r)" {
-                    robot_case = true;
-                } else if robot_case && t == "COMPREPLY=($(compgen -f \"${cur}\"))" {
-                    out.push_str(&line.replace(
-                        "COMPREPLY=($(compgen -f \"${cur}\"))",
-                        &format!("COMPREPLY=($(compgen -W \"{names}\" -- \"${{cur}}\") $(compgen -f \"${{cur}}\"))"),
-                    ));
-                    out.push('\n');
-                    robot_case = false;
-                    continue;
-                } else {
-                    robot_case = false;
-                }
-                out.push_str(line);
-                out.push('\n');
-            }
-            out
-        }
-        clap_complete::Shell::Fish => script
-            .lines()
-            .map(|l| {
-                if l.contains(" -l robot ") && l.ends_with(" -r") {
-                    format!("{l} -F -a \"{names}\"\n")
-                } else {
-                    format!("{l}\n")
-                }
-            })
-            .collect(),
-        clap_complete::Shell::Zsh => script.replace(
-            ":NAME|FILE:_default'",
-            &format!(
-                ":NAME|FILE:{{_alternative \"robots:built-in robot:({names})\" \"files:file:_files\"}}'"
-            ),
-        ),
-        _ => script.to_string(),
+        Command::Man { command, dir } => manual::man(command.as_deref(), dir.as_deref()),
     }
 }
 

@@ -153,53 +153,12 @@ fn write_back(
     Ok(())
 }
 
-/// Joint values (internal units) and readings, one of each per pose.
-type Poses = (Vec<Vec<f64>>, Vec<Vec<f64>>);
-
-/// Joint values and readings by column name, every record of `path`.
-fn read(path: &std::path::Path, robot: &statics::Robot, rad: bool) -> Result<Poses> {
-    let shown = path.display().to_string();
-    let text = statics::load::read_text(path)?;
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let header = reader
-        .headers()
-        .map_err(|e| Error::input(format!("{shown}: {e}")))?
-        .clone();
-    let comps = robot.task_space.components();
-    let mut names: Vec<String> = (1..=robot.dof()).map(|i| format!("q{i}")).collect();
-    names.extend(comps.iter().map(|c| c.wrench_name().to_string()));
-    let cols: Vec<usize> = names
-        .iter()
-        .map(|n| {
-            header.iter().position(|h| h == n).ok_or_else(|| {
-                Error::input(format!(
-                    "{shown}: no column '{n}' (the header needs {})",
-                    names.join(", ")
-                ))
-            })
-        })
-        .collect::<std::result::Result<_, _>>()?;
-    let unit = super::args::unit(rad);
-    let (mut qs, mut readings) = (Vec::new(), Vec::new());
-    for (k, record) in reader.records().enumerate() {
-        let at = format!("{shown}:{}", k + 2);
-        let record = record.map_err(|e| Error::input(format!("{at}: {e}")))?;
-        let v: Vec<f64> = cols
-            .iter()
-            .zip(&names)
-            .map(|(c, n)| values::number(&at, n, record.get(*c).unwrap_or("")))
-            .collect::<std::result::Result<_, _>>()?;
-        qs.push(unit.to_internal(robot, &v[..robot.dof()]));
-        readings.push(v[robot.dof()..].to_vec());
-    }
-    Ok((qs, readings))
-}
-
 pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
     let robot = args.robot.load()?;
-    let (qs, readings) = read(&args.measurements, &robot, args.rad)?;
+    let text = statics::load::read_text(&args.measurements)?;
+    let shown = args.measurements.display().to_string();
+    let (qs, readings) =
+        statics::batch::readings_from_csv(&robot, &text, &shown, super::args::unit(args.rad))?;
     let mut ws = statics::Workspace::new(&robot);
     let c = statics::algo::sensor::calibrate(&robot, &mut ws, &qs, &readings)?;
     if let Some(out) = &args.write {
