@@ -149,6 +149,28 @@ fn columns(header: &csv::StringRecord, prefix: &str, n: usize) -> Option<Vec<usi
         .then(|| found.into_iter().flatten().collect())
 }
 
+/// Refuses a one-column header that holds another separator: the file is not comma-separated.
+fn check_separator(header: &csv::StringRecord, source: &str) -> Result<()> {
+    if header.len() != 1 {
+        return Ok(());
+    }
+    let only = &header[0];
+    match [';', '\t', '|'].into_iter().find(|d| only.contains(*d)) {
+        Some(d) => {
+            let shown = if d == '\t' {
+                "a tab".to_string()
+            } else {
+                format!("'{d}'")
+            };
+            Err(Error::input(format!(
+                "{source}: the header is one column named `{only}`: the values seem to be separated by {shown}, not ','; \
+                 give the separator (the command line's --delimiter) or convert the file"
+            )))
+        }
+        None => Ok(()),
+    }
+}
+
 impl Batch<'_> {
     fn layout(&self, header: &csv::StringRecord, source: &str) -> Result<Layout> {
         let robot = self.robot;
@@ -161,20 +183,7 @@ impl Batch<'_> {
             .iter()
             .filter_map(|p| header.iter().position(|h| h == p).map(|i| (i, p.clone())))
             .collect();
-        if header.len() == 1 {
-            let only = &header[0];
-            if let Some(d) = [';', '\t', '|'].into_iter().find(|d| only.contains(*d)) {
-                let shown = if d == '\t' {
-                    "a tab".to_string()
-                } else {
-                    format!("'{d}'")
-                };
-                return Err(Error::input(format!(
-                    "{source}: the header is one column named `{only}`: the values seem to be separated by {shown}, not ','; \
-                     give the separator (the command line's --delimiter) or convert the file"
-                )));
-            }
-        }
+        check_separator(header, source)?;
         let joints = if let Some(cols) = columns(header, "q", n) {
             JointSource::Columns(cols)
         } else if !pose_cols.is_empty() {
@@ -223,30 +232,7 @@ impl Batch<'_> {
         if let Some(c) = &currents {
             c.iter().for_each(|i| used[*i] = true);
         }
-        let mut force = Vec::new();
-        if matches!(self.job, Job::Sensor { .. }) {
-            for (k, c) in robot.task_space.components().iter().enumerate() {
-                match header.iter().position(|h| h == c.wrench_name()) {
-                    // Left in the passthrough: the rows keep the reading beside the answer.
-                    Some(i) => force.push((i, k)),
-                    None => {
-                        return Err(Error::MissingColumns {
-                            source_name: source.to_string(),
-                            columns: robot.task_space.wrench_names(),
-                            instead: "a sensor reading",
-                        })
-                    }
-                }
-            }
-        }
-        if matches!(self.job, Job::Torques { .. }) {
-            for (k, c) in robot.task_space.components().iter().enumerate() {
-                if let Some(i) = header.iter().position(|h| h == c.wrench_name()) {
-                    used[i] = true;
-                    force.push((i, k));
-                }
-            }
-        }
+        let force = self.force_columns(header, source, &mut used)?;
         let passthrough = (0..header.len()).filter(|i| !used[*i]).collect();
         Ok(Layout {
             joints,
@@ -255,6 +241,38 @@ impl Batch<'_> {
             force,
             passthrough,
         })
+    }
+
+    /// Where a row's wrench is: the sensor's reading (required, and left in the
+    /// passthrough so that the rows keep it beside the answer) or a torque row's own
+    /// wrench (optional, in place of the command line's).
+    fn force_columns(
+        &self,
+        header: &csv::StringRecord,
+        source: &str,
+        used: &mut [bool],
+    ) -> Result<Vec<(usize, usize)>> {
+        let robot = self.robot;
+        let mut force = Vec::new();
+        for (k, c) in robot.task_space.components().iter().enumerate() {
+            let at = header.iter().position(|h| h == c.wrench_name());
+            match (&self.job, at) {
+                (Job::Sensor { .. }, Some(i)) => force.push((i, k)),
+                (Job::Sensor { .. }, None) => {
+                    return Err(Error::MissingColumns {
+                        source_name: source.to_string(),
+                        columns: robot.task_space.wrench_names(),
+                        instead: "a sensor reading",
+                    })
+                }
+                (Job::Torques { .. }, Some(i)) => {
+                    used[i] = true;
+                    force.push((i, k));
+                }
+                _ => {}
+            }
+        }
+        Ok(force)
     }
 
     /// The names of the result columns, after the passed-through ones.

@@ -103,6 +103,45 @@ pub struct Calibration {
     pub residual_moment: f64,
 }
 
+/// One of the two least-squares fits (forces or moments) over the unknowns its rows see:
+/// (column, value, variance) of each unknown solved, and the residuals.
+#[allow(clippy::type_complexity)]
+fn fit_part(
+    picked: &[&(Vec<f64>, f64, bool)],
+    cols: usize,
+    force: bool,
+) -> Result<(Vec<(usize, f64, f64)>, Vec<f64>)> {
+    // Unknowns that none of these rows sees (a centre-of-mass component the readings
+    // cannot show, the other part's) are left out.
+    let seen: Vec<usize> = (0..cols)
+        .filter(|&c| picked.iter().any(|(a, _, _)| a[c].abs() > 1e-12))
+        .collect();
+    let a = DMatrix::from_fn(picked.len(), seen.len(), |r, c| picked[r].0[seen[c]]);
+    let b = DVector::from_iterator(picked.len(), picked.iter().map(|r| r.1));
+    let svd = a.clone().svd(true, true);
+    if svd.singular_values.min() <= 1e-9 * svd.singular_values.max() || picked.len() <= seen.len() {
+        return Err(Error::input(format!(
+            "these poses leave part of the {} unidentifiable: give readings at three or more orientations of the sensor, with gravity along directions not all in one plane",
+            if force { "mass or of the force bias" } else { "centre of mass or of the moment bias" }
+        )));
+    }
+    let x = svd
+        .solve(&b, 1e-12)
+        .map_err(|e| Error::input(format!("calibration: {e}")))?;
+    let residual = &b - &a * &x;
+    let sigma2 = residual.norm_squared() / (picked.len() - seen.len()) as f64;
+    let cov = (a.transpose() * &a)
+        .try_inverse()
+        .ok_or_else(|| Error::input("calibration: the fit's normal matrix is singular"))?
+        * sigma2;
+    let solved = seen
+        .iter()
+        .enumerate()
+        .map(|(c, &col)| (col, x[c], cov[(c, c)]))
+        .collect();
+    Ok((solved, residual.iter().copied().collect()))
+}
+
 /// Fits bias, mass and centre of mass to readings taken in free air at the poses `qs`.
 /// Per pose the reading is linear in the unknowns: forces m g_s + b_f, moments
 /// (m c) x g_s + b_m, with g_s gravity in sensor axes; solved by least squares over the
@@ -167,34 +206,12 @@ pub fn calibrate(
         if picked.is_empty() {
             continue;
         }
-        // Unknowns that none of these rows sees (a centre-of-mass component the readings
-        // cannot show, the other part's) are left out.
-        let seen: Vec<usize> = (0..cols)
-            .filter(|&c| picked.iter().any(|(a, _, _)| a[c].abs() > 1e-12))
-            .collect();
-        let a = DMatrix::from_fn(picked.len(), seen.len(), |r, c| picked[r].0[seen[c]]);
-        let b = DVector::from_iterator(picked.len(), picked.iter().map(|r| r.1));
-        let svd = a.clone().svd(true, true);
-        if svd.singular_values.min() <= 1e-9 * svd.singular_values.max() || picked.len() <= seen.len() {
-            return Err(Error::input(format!(
-                "these poses leave part of the {} unidentifiable: give readings at three or more orientations of the sensor, with gravity along directions not all in one plane",
-                if force { "mass or of the force bias" } else { "centre of mass or of the moment bias" }
-            )));
+        let (solved, residual) = fit_part(&picked, cols, force)?;
+        for (col, x, v) in solved {
+            full[col] = x;
+            var[col] = v;
         }
-        let x = svd
-            .solve(&b, 1e-12)
-            .map_err(|e| Error::input(format!("calibration: {e}")))?;
-        let residual = &b - &a * &x;
-        let sigma2 = residual.norm_squared() / (picked.len() - seen.len()) as f64;
-        let cov = (a.transpose() * &a)
-            .try_inverse()
-            .ok_or_else(|| Error::input("calibration: the fit's normal matrix is singular"))?
-            * sigma2;
-        for (c, &col) in seen.iter().enumerate() {
-            full[col] = x[c];
-            var[col] = cov[(c, c)];
-        }
-        residuals[part] = residual.iter().copied().collect();
+        residuals[part] = residual;
     }
     let mass = full[0];
     let mut com = [None; 3];

@@ -24,7 +24,7 @@ pub fn run_with(
     job: Job,
     input: &str,
     joints: &JointArgs,
-    format: Format,
+    output: &super::OutputArgs,
     strict: bool,
 ) -> Result<String> {
     let batch = Batch {
@@ -37,7 +37,7 @@ pub fn run_with(
         delimiter: joints.delimiter,
         explain: super::failure::explain,
     };
-    run(&batch, input, format)
+    run(&batch, input, output.batch_format())
 }
 
 /// Runs `batch` over `input` (a path, or `-` for stdin). Ok when every row succeeded; exit 3

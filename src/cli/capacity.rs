@@ -1,11 +1,11 @@
 //! `statics capacity`: the largest force (or moment) the tool can exert along a direction,
 //! the joint that limits it, and the heaviest payload the arm can hold there.
 
-use super::{emit, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
+use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::input::values;
 use statics::model::Frame;
-use statics::{Error, Evaluator, Query};
+use statics::{Error, Query};
 
 #[derive(Debug, Args)]
 pub struct CapacityArgs {
@@ -43,10 +43,11 @@ pub fn run(args: &CapacityArgs) -> Result<String> {
         frame: Frame::from(args.frame),
         payload,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
-    let style = args.output.style(args.joints.ik.unit());
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
+    super::answer_one(
+        &robot,
+        &query,
+        &args.output.style(args.joints.ik.unit()),
         args.output.format,
+        false,
     )
 }

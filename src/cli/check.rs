@@ -2,7 +2,7 @@
 
 use super::{OutputArgs, Result, RobotArg};
 use clap::Args;
-use statics::model::{JointKind, Robot};
+use statics::model::{Joint, Robot};
 use statics::report::{json_number, number, table, Cell, Format, Machine, Report, Rows};
 
 #[derive(Debug, Args)]
@@ -13,18 +13,18 @@ pub struct CheckArgs {
     output: OutputArgs,
 }
 
-fn limits_text(kind: JointKind, limits: Option<(f64, f64)>, p: usize) -> String {
-    match (kind, limits) {
-        (_, None) => "-".into(),
-        (JointKind::Revolute, Some((lo, hi))) => format!(
-            "[{}, {}] deg",
-            table::fixed(lo.to_degrees(), p),
-            table::fixed(hi.to_degrees(), p)
-        ),
-        (JointKind::Prismatic, Some((lo, hi))) => {
-            format!("[{}, {}] m", table::fixed(lo, p), table::fixed(hi, p))
-        }
-    }
+/// Limits in degrees (revolute) or metres.
+fn shown_limits(j: &Joint) -> Option<(f64, f64)> {
+    let unit = statics::AngleUnit::Degrees;
+    j.limits
+        .map(|(lo, hi)| (unit.joint_to_user(j.kind, lo), unit.joint_to_user(j.kind, hi)))
+}
+
+fn limits_text(j: &Joint, p: usize) -> String {
+    let unit = statics::AngleUnit::Degrees.joint_symbol(j.kind);
+    shown_limits(j).map_or("-".into(), |(lo, hi)| {
+        format!("[{}, {}] {unit}", table::fixed(lo, p), table::fixed(hi, p))
+    })
 }
 
 /// An axis as `x`, `-z` or `[0.6, 0.8, 0]`, in the joint's own frame.
@@ -48,10 +48,7 @@ fn json(robot: &Robot) -> serde_json::Value {
                 "type": j.kind.name(),
                 "axis": j.axis.as_slice(),
                 "mass": json_number(j.mass),
-                "limits": j.limits.map(|(lo, hi)| match j.kind {
-                    JointKind::Revolute => [lo.to_degrees(), hi.to_degrees()],
-                    JointKind::Prismatic => [lo, hi],
-                }),
+                "limits": shown_limits(j).map(|(lo, hi)| [lo, hi]),
                 "tau_max": j.tau_max,
                 "gear_ratio": j.drive.gear_ratio,
                 "torque_constant": j.drive.torque_constant,
@@ -82,20 +79,14 @@ fn csv(robot: &Robot) -> Result<String> {
         .iter()
         .enumerate()
         .map(|(i, j)| {
-            let (lo, hi) = match (j.kind, j.limits) {
-                (_, None) => (Cell::Empty, Cell::Empty),
-                (JointKind::Revolute, Some((lo, hi))) => {
-                    (Cell::Number(lo.to_degrees()), Cell::Number(hi.to_degrees()))
-                }
-                (JointKind::Prismatic, Some((lo, hi))) => (Cell::Number(lo), Cell::Number(hi)),
-            };
+            let (lo, hi) = shown_limits(j).unzip();
             vec![
                 Cell::Text((i + 1).to_string()),
                 Cell::Text(j.name.clone()),
                 Cell::Text(j.kind.name().into()),
                 Cell::Number(j.mass),
-                lo,
-                hi,
+                lo.into(),
+                hi.into(),
                 j.tau_max.into(),
             ]
         })
@@ -147,7 +138,7 @@ pub fn run(args: &CheckArgs) -> Result<String> {
                     j.kind.name().to_string(),
                     axis_text(&j.axis),
                     table::fixed(j.mass, p),
-                    limits_text(j.kind, j.limits, p),
+                    limits_text(j, p),
                     j.tau_max.map_or("-".into(), |v| {
                         format!("{} {}", table::fixed(v, p), j.kind.effort_unit())
                     }),

@@ -1,9 +1,9 @@
 //! `statics ellipsoid`: principal axes of the force ellipsoid, manipulability, conditioning.
 
-use super::{emit, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
+use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::model::Frame;
-use statics::{Evaluator, Query};
+use statics::Query;
 
 #[derive(Debug, Args)]
 pub struct EllipsoidArgs {
@@ -31,10 +31,11 @@ pub fn run(args: &EllipsoidArgs) -> Result<String> {
         frame: Frame::from(args.frame),
         length: args.length,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
-    let style = args.output.style(args.joints.ik.unit());
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
+    super::answer_one(
+        &robot,
+        &query,
+        &args.output.style(args.joints.ik.unit()),
         args.output.format,
+        false,
     )
 }

@@ -105,15 +105,15 @@ fn measurements(args: &MassArgs, robot: &Robot) -> Result<Vec<Measured>> {
         )?);
     }
     let poses = args.q.len() + args.pose.len();
+    let one_each = |given: usize, flag: &str| match given == poses {
+        true => Ok(()),
+        false => Err(Error::input(format!(
+            "{poses} pose{} but {given} {flag}: give one {flag} per --q or --pose, in the same order",
+            if poses == 1 { "" } else { "s" },
+        ))),
+    };
     if !args.drive.current.is_empty() {
-        if args.drive.current.len() != poses {
-            return Err(Error::input(format!(
-                "{poses} pose{} but {} --current: give one --current per --q or --pose, in the same order",
-                if poses == 1 { "" } else { "s" },
-                args.drive.current.len()
-            ))
-            .into());
-        }
+        one_each(args.drive.current.len(), "--current")?;
         return (0..poses)
             .map(|k| {
                 Ok(Measured {
@@ -129,14 +129,7 @@ fn measurements(args: &MassArgs, robot: &Robot) -> Result<Vec<Measured>> {
         )
         .into());
     }
-    if args.tau.len() != poses {
-        return Err(Error::input(format!(
-            "{poses} pose{} but {} --tau: give one --tau per --q or --pose, in the same order",
-            if poses == 1 { "" } else { "s" },
-            args.tau.len()
-        ))
-        .into());
-    }
+    one_each(args.tau.len(), "--tau")?;
     args.tau
         .iter()
         .enumerate()

@@ -1,8 +1,8 @@
 //! `statics fk`: tool position and orientation.
 
-use super::{emit, JointArgs, OutputArgs, Result, RobotArg};
+use super::{JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
-use statics::{Evaluator, Query};
+use statics::Query;
 
 #[derive(Debug, Args)]
 pub struct FkArgs {
@@ -20,10 +20,11 @@ pub fn run(args: &FkArgs) -> Result<String> {
     let query = Query::Fk {
         joints: args.joints.joints(&robot)?,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
-    let style = args.output.style(args.joints.ik.unit());
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
+    super::answer_one(
+        &robot,
+        &query,
+        &args.output.style(args.joints.ik.unit()),
         args.output.format,
+        false,
     )
 }

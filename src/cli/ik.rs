@@ -1,8 +1,8 @@
 //! `statics ik`: every joint solution found for a tool pose, with its residual.
 
-use super::{emit, IkArgs, OutputArgs, Result, RobotArg};
+use super::{IkArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
-use statics::{Error, Evaluator, Joints, Query};
+use statics::{Error, Joints, Query};
 
 #[derive(Debug, Args)]
 pub struct IkCmdArgs {
@@ -33,11 +33,7 @@ pub fn run(args: &IkCmdArgs) -> Result<String> {
     };
     goal.ik.max_solutions = usize::from(args.max_solutions);
     let query = Query::Ik { goal };
-    let answer = Evaluator::new(&robot).answer(&query)?;
     let mut style = args.output.style(args.ik.unit());
     style.pose_text = Some(text.to_string());
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
-        args.output.format,
-    )
+    super::answer_one(&robot, &query, &style, args.output.format, false)
 }

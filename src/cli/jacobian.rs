@@ -1,9 +1,9 @@
 //! `statics jacobian`: the task-space Jacobian, its transpose, conditioning and manipulability.
 
-use super::{emit, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
+use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::model::Frame;
-use statics::{Evaluator, Query};
+use statics::Query;
 
 #[derive(Debug, Args)]
 pub struct JacobianArgs {
@@ -26,23 +26,17 @@ pub fn run(args: &JacobianArgs) -> Result<String> {
     let frame = Frame::from(args.frame);
     if let Some(input) = &args.joints.input {
         let job = statics::batch::Job::Jacobian { frame };
-        return super::batch::run_with(
-            &robot,
-            job,
-            input,
-            &args.joints,
-            args.output.batch_format(),
-            args.strict,
-        );
+        return super::batch::run_with(&robot, job, input, &args.joints, &args.output, args.strict);
     }
     let query = Query::Jacobian {
         joints: args.joints.joints(&robot)?,
         frame,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
-    let style = args.output.style(args.joints.ik.unit());
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
+    super::answer_one(
+        &robot,
+        &query,
+        &args.output.style(args.joints.ik.unit()),
         args.output.format,
+        false,
     )
 }

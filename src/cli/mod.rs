@@ -152,6 +152,22 @@ enum Command {
     },
 }
 
+/// Answers one query on `robot` and renders its report (see [`emit_strict`]).
+pub fn answer_one(
+    robot: &statics::Robot,
+    query: &statics::Query,
+    style: &statics::report::Style,
+    format: impl Into<Format>,
+    strict: bool,
+) -> Result<String> {
+    let answer = statics::Evaluator::new(robot).answer(query)?;
+    emit_strict(
+        &statics::report::report(robot, query, &answer, style)?,
+        format,
+        strict,
+    )
+}
+
 /// With `--strict`, a report's first warning is an error (exit 1); else as [`emit`].
 pub fn emit_strict(report: &Report, format: impl Into<Format>, strict: bool) -> Result<String> {
     if let (true, Some(first)) = (strict, report.warnings.first()) {

@@ -1,11 +1,11 @@
 //! `statics sensor` and `statics sensor-calibrate`: a wrist force/torque sensor (6.4.2).
 
-use super::{emit, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
+use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::input::values;
 use statics::model::Frame;
 use statics::report::{Machine, Record, Report};
-use statics::{Error, Evaluator, Query};
+use statics::{Error, Query};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -45,25 +45,19 @@ pub fn run(args: &SensorArgs) -> Result<String> {
             .into());
         }
         let job = statics::batch::Job::Sensor { frame };
-        return super::batch::run_with(
-            &robot,
-            job,
-            input,
-            &args.joints,
-            args.output.batch_format(),
-            args.strict,
-        );
+        return super::batch::run_with(&robot, job, input, &args.joints, &args.output, args.strict);
     }
     let query = Query::Sensor {
         joints: args.joints.joints(&robot)?,
         reading: values::wrench("--reading", &robot, args.reading.as_deref())?,
         frame,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
-    let style = args.output.style(args.joints.ik.unit());
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
+    super::answer_one(
+        &robot,
+        &query,
+        &args.output.style(args.joints.ik.unit()),
         args.output.format,
+        false,
     )
 }
 
@@ -220,5 +214,5 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
         table: text,
         warnings: Vec::new(),
     };
-    emit(&report, args.output.format)
+    super::emit(&report, args.output.format)
 }

@@ -38,143 +38,137 @@ pub fn render(outcomes: &[Outcome], format: Format) -> String {
 }
 
 fn json(outcomes: &[Outcome]) -> String {
-    {
-        let list: Vec<serde_json::Value> = outcomes
-            .iter()
-            .map(|o| {
-                let check = (!o.checks.is_empty()).then(|| {
-                    serde_json::json!({
-                        "pass": o.passed(),
-                        "tol": json_number(o.tol),
-                        "fields": o.checks.iter().map(|c| serde_json::json!({
-                            "field": c.field,
-                            "expected": json_number(c.expected),
-                            "got": json_number(c.got),
-                            "difference": json_number(c.got - c.expected),
-                        })).collect::<Vec<_>>(),
-                    })
-                });
+    let list: Vec<serde_json::Value> = outcomes
+        .iter()
+        .map(|o| {
+            let check = (!o.checks.is_empty()).then(|| {
                 serde_json::json!({
-                    "name": o.name,
-                    "command": o.command,
-                    "result": o.result.as_ref().ok(),
-                    "check": check,
-                    "error": o.result.as_ref().err(),
+                    "pass": o.passed(),
+                    "tol": json_number(o.tol),
+                    "fields": o.checks.iter().map(|c| serde_json::json!({
+                        "field": c.field,
+                        "expected": json_number(c.expected),
+                        "got": json_number(c.got),
+                        "difference": json_number(c.got - c.expected),
+                    })).collect::<Vec<_>>(),
                 })
+            });
+            serde_json::json!({
+                "name": o.name,
+                "command": o.command,
+                "result": o.result.as_ref().ok(),
+                "check": check,
+                "error": o.result.as_ref().err(),
             })
-            .collect();
-        format!("{}\n", serde_json::Value::Array(list))
-    }
+        })
+        .collect();
+    format!("{}\n", serde_json::Value::Array(list))
 }
 
 fn csv(outcomes: &[Outcome]) -> String {
-    {
-        let names = [
-            "name",
-            "command",
-            "field",
-            "value",
-            "expected",
-            "difference",
-            "pass",
-        ];
-        let mut rows = Vec::new();
-        for o in outcomes {
-            let text = |s: &str| Cell::Text(s.to_string());
-            match &o.result {
-                Err(e) => rows.push(vec![
-                    text(&o.name),
-                    text(o.command),
-                    text("error"),
-                    text(e),
-                    Cell::Empty,
-                    Cell::Empty,
-                    text("false"),
-                ]),
-                Ok(v) => {
-                    for (k, val) in v.as_object().into_iter().flatten() {
-                        let value = val.as_f64().map(Cell::Number).unwrap_or_else(|| {
-                            text(&val.as_str().map(String::from).unwrap_or_else(|| val.to_string()))
-                        });
-                        let check = o.checks.iter().find(|c| &c.field == k);
-                        let (exp, diff, pass) = match check {
-                            Some(c) => (
-                                Cell::Number(c.expected),
-                                Cell::Number(c.got - c.expected),
-                                text(&((c.got - c.expected).abs() <= o.tol).to_string()),
-                            ),
-                            None => (Cell::Empty, Cell::Empty, Cell::Empty),
-                        };
-                        rows.push(vec![
-                            text(&o.name),
-                            text(o.command),
-                            text(k),
-                            value,
-                            exp,
-                            diff,
-                            pass,
-                        ]);
-                    }
+    let names = [
+        "name",
+        "command",
+        "field",
+        "value",
+        "expected",
+        "difference",
+        "pass",
+    ];
+    let mut rows = Vec::new();
+    for o in outcomes {
+        let text = |s: &str| Cell::Text(s.to_string());
+        match &o.result {
+            Err(e) => rows.push(vec![
+                text(&o.name),
+                text(o.command),
+                text("error"),
+                text(e),
+                Cell::Empty,
+                Cell::Empty,
+                text("false"),
+            ]),
+            Ok(v) => {
+                for (k, val) in v.as_object().into_iter().flatten() {
+                    let value = val.as_f64().map(Cell::Number).unwrap_or_else(|| {
+                        text(&val.as_str().map(String::from).unwrap_or_else(|| val.to_string()))
+                    });
+                    let check = o.checks.iter().find(|c| &c.field == k);
+                    let (exp, diff, pass) = match check {
+                        Some(c) => (
+                            Cell::Number(c.expected),
+                            Cell::Number(c.got - c.expected),
+                            text(&((c.got - c.expected).abs() <= o.tol).to_string()),
+                        ),
+                        None => (Cell::Empty, Cell::Empty, Cell::Empty),
+                    };
+                    rows.push(vec![
+                        text(&o.name),
+                        text(o.command),
+                        text(k),
+                        value,
+                        exp,
+                        diff,
+                        pass,
+                    ]);
                 }
             }
         }
-        let report = statics::report::Report {
-            machine: statics::report::Machine::Rows(Rows {
-                names: names.iter().map(|n| n.to_string()).collect(),
-                rows,
-            }),
-            table: String::new(),
-            warnings: Vec::new(),
-        };
-        report.render(Format::Csv).unwrap_or_default()
     }
+    let report = statics::report::Report {
+        machine: statics::report::Machine::Rows(Rows {
+            names: names.iter().map(|n| n.to_string()).collect(),
+            rows,
+        }),
+        table: String::new(),
+        warnings: Vec::new(),
+    };
+    report.render(Format::Csv).unwrap_or_default()
 }
 
 fn table(outcomes: &[Outcome]) -> String {
-    {
-        let mut out = String::new();
-        for o in outcomes {
-            let line = o.line.map_or(String::new(), |l| format!(" (line {l})"));
-            out.push_str(&format!("== {}: {}{line}\n", o.name, o.command));
-            match &o.result {
-                Err(e) => out.push_str(&format!("error: {e}\n\n")),
-                Ok(v) => {
-                    if let Some(t) = &o.table {
-                        out.push_str(t);
-                    } else if o.command == "sweep" {
-                        let files: Vec<&str> = ["output", "plot"]
-                            .iter()
-                            .filter_map(|k| v.get(*k).and_then(|x| x.as_str()))
-                            .collect();
-                        out.push_str(&format!("wrote {}\n", files.join(" and ")));
-                    }
-                    if !o.checks.is_empty() {
-                        let mut t = table::new(&["check", "expected", "got", "difference", "result"], 1);
-                        for c in &o.checks {
-                            let d = c.got - c.expected;
-                            t.add_row(vec![
-                                c.field.clone(),
-                                number(c.expected),
-                                number(c.got),
-                                compact(d),
-                                if d.abs() <= o.tol {
-                                    "pass".into()
-                                } else {
-                                    "FAIL".into()
-                                },
-                            ]);
-                        }
-                        out.push_str(&format!("\nchecks (tolerance {}):\n\n{t}\n", number(o.tol)));
-                    }
-                    out.push('\n');
+    let mut out = String::new();
+    for o in outcomes {
+        let line = o.line.map_or(String::new(), |l| format!(" (line {l})"));
+        out.push_str(&format!("== {}: {}{line}\n", o.name, o.command));
+        match &o.result {
+            Err(e) => out.push_str(&format!("error: {e}\n\n")),
+            Ok(v) => {
+                if let Some(t) = &o.table {
+                    out.push_str(t);
+                } else if o.command == "sweep" {
+                    let files: Vec<&str> = ["output", "plot"]
+                        .iter()
+                        .filter_map(|k| v.get(*k).and_then(|x| x.as_str()))
+                        .collect();
+                    out.push_str(&format!("wrote {}\n", files.join(" and ")));
                 }
+                if !o.checks.is_empty() {
+                    let mut t = table::new(&["check", "expected", "got", "difference", "result"], 1);
+                    for c in &o.checks {
+                        let d = c.got - c.expected;
+                        t.add_row(vec![
+                            c.field.clone(),
+                            number(c.expected),
+                            number(c.got),
+                            compact(d),
+                            if d.abs() <= o.tol {
+                                "pass".into()
+                            } else {
+                                "FAIL".into()
+                            },
+                        ]);
+                    }
+                    out.push_str(&format!("\nchecks (tolerance {}):\n\n{t}\n", number(o.tol)));
+                }
+                out.push('\n');
             }
         }
-        let passed = outcomes.iter().filter(|o| o.passed()).count();
-        out.push_str(&format!(
-            "{passed} of {} entries ran and passed their checks\n",
-            outcomes.len()
-        ));
-        out
     }
+    let passed = outcomes.iter().filter(|o| o.passed()).count();
+    out.push_str(&format!(
+        "{passed} of {} entries ran and passed their checks\n",
+        outcomes.len()
+    ));
+    out
 }

@@ -1,11 +1,11 @@
 //! `statics stiffness`: the tool's compliance and stiffness from joint springs, and how far
 //! it yields under a wrench (section 6.4.3).
 
-use super::{emit, FrameArg, JointArgs, OutputArgs, Result, RobotArg};
+use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::input::values;
 use statics::model::Frame;
-use statics::{Evaluator, Query};
+use statics::Query;
 
 #[derive(Debug, Args)]
 pub struct StiffnessArgs {
@@ -37,10 +37,11 @@ pub fn run(args: &StiffnessArgs) -> Result<String> {
         frame: Frame::from(args.frame),
         wrench,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
-    let style = args.output.style(args.joints.ik.unit());
-    emit(
-        &statics::report::report(&robot, &query, &answer, &style)?,
+    super::answer_one(
+        &robot,
+        &query,
+        &args.output.style(args.joints.ik.unit()),
         args.output.format,
+        false,
     )
 }

@@ -1,9 +1,9 @@
 //! `statics torques`: tau = J^T F + G(q).
 
-use super::{emit_strict, JointArgs, LoadingArgs, OutputArgs, Result, RobotArg};
+use super::{JointArgs, LoadingArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::model::Frame;
-use statics::{Evaluator, Query};
+use statics::Query;
 
 #[derive(Debug, Args)]
 pub struct TorquesArgs {
@@ -39,14 +39,7 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
             .into());
         }
         let job = statics::batch::Job::Torques { force, frame, load };
-        return super::batch::run_with(
-            &robot,
-            job,
-            input,
-            &args.joints,
-            args.output.batch_format(),
-            args.strict,
-        );
+        return super::batch::run_with(&robot, job, input, &args.joints, &args.output, args.strict);
     }
     let query = Query::Torques {
         joints: args.joints.joints(&robot)?,
@@ -55,7 +48,11 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
         load,
         currents: args.currents,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
-    let report = statics::report::report(&robot, &query, &answer, &args.output.style(args.joints.ik.unit()))?;
-    emit_strict(&report, args.output.format, args.strict)
+    super::answer_one(
+        &robot,
+        &query,
+        &args.output.style(args.joints.ik.unit()),
+        args.output.format,
+        args.strict,
+    )
 }

@@ -132,14 +132,7 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
             gravity: gravity(args.no_gravity),
             inversion,
         };
-        return super::batch::run_with(
-            &robot,
-            job,
-            input,
-            &args.joints,
-            args.output.batch_format(),
-            args.strict,
-        );
+        return super::batch::run_with(&robot, job, input, &args.joints, &args.output, args.strict);
     }
     let tau = match args.measured.drive.efforts(&robot, 0)? {
         Some(tau) => tau,

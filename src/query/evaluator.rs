@@ -10,7 +10,7 @@ use crate::algo::ik::{self, IkWorkspace};
 use crate::algo::jacobian::tool_jacobian;
 use crate::algo::linalg::Inversion;
 use crate::algo::linalg::{condition_number, manipulability};
-use crate::algo::torques::{check_q, check_wrench, torques_unchecked, wrench_from_torques, Load};
+use crate::algo::torques::{check_q, check_wrench, torques_unchecked, wrench_from_torques, Gravity, Load};
 use crate::algo::weighing::ComFit;
 use crate::algo::weighing::{weigh, Measurement};
 use crate::error::{Error, Result};
@@ -168,27 +168,7 @@ impl<'r> Evaluator<'r> {
                 frame,
                 load,
                 currents,
-            } => {
-                let at = self.resolve(joints)?;
-                let tau = self.torques(&at.q, wrench, *frame, *load)?.as_slice().to_vec();
-                let currents = match currents {
-                    true => Some(crate::algo::drive::currents(robot, &tau)?),
-                    false => None,
-                };
-                let utilisation = robot
-                    .joints
-                    .iter()
-                    .zip(&tau)
-                    .map(|(j, t)| j.tau_max.map(|m| t.abs() / m))
-                    .collect();
-                Answer::Torques(TorquesAnswer {
-                    at,
-                    tau,
-                    gravity: self.ws.gravity.as_slice().to_vec(),
-                    utilisation,
-                    currents,
-                })
-            }
+            } => Answer::Torques(self.torques_answer(joints, wrench, *frame, *load, *currents)?),
             Query::Wrench {
                 joints,
                 tau,
@@ -196,40 +176,14 @@ impl<'r> Evaluator<'r> {
                 gravity,
                 inversion,
                 bands,
-            } => {
-                let at = self.resolve(joints)?;
-                let load = Load {
-                    gravity: *gravity,
-                    payload: 0.0,
-                };
-                let solution =
-                    wrench_from_torques(robot, &mut self.ws, &at.q, tau, *frame, load, *inversion)?;
-                let err = match bands {
-                    Some(bands) => {
-                        crate::algo::torques::check_tau(robot, bands)?;
-                        // F is linear in tau: column i of its sensitivity is what a unit
-                        // change of effort i does (gravity cancels in the difference).
-                        let mut columns = Vec::with_capacity(robot.dof());
-                        for i in 0..robot.dof() {
-                            let mut t = tau.clone();
-                            t[i] += 1.0;
-                            let moved = wrench_from_torques(
-                                robot,
-                                &mut self.ws,
-                                &at.q,
-                                &t,
-                                *frame,
-                                load,
-                                *inversion,
-                            )?;
-                            columns.push((&moved.x - &solution.x).as_slice().to_vec());
-                        }
-                        Some(crate::algo::drive::worst_case(&columns, bands))
-                    }
-                    None => None,
-                };
-                Answer::Wrench(WrenchAnswer { at, solution, err })
-            }
+            } => Answer::Wrench(self.wrench_answer(
+                joints,
+                tau,
+                *frame,
+                *gravity,
+                *inversion,
+                bands.as_deref(),
+            )?),
             Query::Mass {
                 measurements,
                 fit,
@@ -254,19 +208,13 @@ impl<'r> Evaluator<'r> {
             } => {
                 check_wrench(robot, direction)?;
                 let at = self.resolve(joints)?;
-                let cap = capacity(
-                    robot,
-                    &mut self.ws,
-                    &at.q,
-                    &robot.task_space.to_six(direction),
-                    *frame,
-                    *payload,
-                )?;
-                let held = payload_capacity(robot, &mut self.ws, &at.q)?;
+                let six = robot.task_space.to_six(direction);
+                let capacity = capacity(robot, &mut self.ws, &at.q, &six, *frame, *payload)?;
+                let payload = payload_capacity(robot, &mut self.ws, &at.q)?;
                 Answer::Capacity(CapacityAnswer {
                     at,
-                    capacity: cap,
-                    payload: held,
+                    capacity,
+                    payload,
                 })
             }
             Query::Ellipsoid {
@@ -292,26 +240,112 @@ impl<'r> Evaluator<'r> {
                 joints,
                 frame,
                 wrench,
-            } => {
-                let at = self.resolve(joints)?;
-                let compliance = crate::algo::stiffness::compliance(robot, &mut self.ws, &at.q, *frame)?;
-                let deflection = match wrench {
-                    Some(w) => Some(crate::algo::stiffness::deflection(
-                        robot,
-                        &mut self.ws,
-                        &at.q,
-                        w,
-                        *frame,
-                    )?),
-                    None => None,
-                };
-                Answer::Stiffness(super::StiffnessAnswer {
-                    at,
-                    compliance,
-                    deflection,
-                })
-            }
+            } => Answer::Stiffness(self.stiffness_answer(joints, *frame, wrench.as_deref())?),
         })
+    }
+
+    fn torques_answer(
+        &mut self,
+        joints: &Joints,
+        wrench: &[f64],
+        frame: Frame,
+        load: Load,
+        currents: bool,
+    ) -> Result<TorquesAnswer> {
+        let robot = self.robot;
+        let at = self.resolve(joints)?;
+        let tau = self.torques(&at.q, wrench, frame, load)?.as_slice().to_vec();
+        let currents = match currents {
+            true => Some(crate::algo::drive::currents(robot, &tau)?),
+            false => None,
+        };
+        let utilisation = robot
+            .joints
+            .iter()
+            .zip(&tau)
+            .map(|(j, t)| j.tau_max.map(|m| t.abs() / m))
+            .collect();
+        Ok(TorquesAnswer {
+            at,
+            tau,
+            gravity: self.ws.gravity.as_slice().to_vec(),
+            utilisation,
+            currents,
+        })
+    }
+
+    fn wrench_answer(
+        &mut self,
+        joints: &Joints,
+        tau: &[f64],
+        frame: Frame,
+        gravity: Gravity,
+        inversion: Inversion,
+        bands: Option<&[f64]>,
+    ) -> Result<WrenchAnswer> {
+        let at = self.resolve(joints)?;
+        let load = Load {
+            gravity,
+            payload: 0.0,
+        };
+        let solution = wrench_from_torques(self.robot, &mut self.ws, &at.q, tau, frame, load, inversion)?;
+        let err = match bands {
+            Some(bands) => Some(self.wrench_error(&at.q, tau, &solution.x, frame, load, inversion, bands)?),
+            None => None,
+        };
+        Ok(WrenchAnswer { at, solution, err })
+    }
+
+    fn stiffness_answer(
+        &mut self,
+        joints: &Joints,
+        frame: Frame,
+        wrench: Option<&[f64]>,
+    ) -> Result<StiffnessAnswer> {
+        let at = self.resolve(joints)?;
+        let compliance = crate::algo::stiffness::compliance(self.robot, &mut self.ws, &at.q, frame)?;
+        let deflection = match wrench {
+            Some(w) => Some(crate::algo::stiffness::deflection(
+                self.robot,
+                &mut self.ws,
+                &at.q,
+                w,
+                frame,
+            )?),
+            None => None,
+        };
+        Ok(StiffnessAnswer {
+            at,
+            compliance,
+            deflection,
+        })
+    }
+
+    /// The worst-case change of the wrench `x` solved from `tau` when each effort may be off
+    /// by its band.
+    #[allow(clippy::too_many_arguments)]
+    fn wrench_error(
+        &mut self,
+        q: &[f64],
+        tau: &[f64],
+        x: &DVector<f64>,
+        frame: Frame,
+        load: Load,
+        inversion: Inversion,
+        bands: &[f64],
+    ) -> Result<Vec<f64>> {
+        let robot = self.robot;
+        crate::algo::torques::check_tau(robot, bands)?;
+        // F is linear in tau: column i of its sensitivity is what a unit change of effort i
+        // does (gravity cancels in the difference).
+        let mut columns = Vec::with_capacity(robot.dof());
+        for i in 0..robot.dof() {
+            let mut t = tau.to_vec();
+            t[i] += 1.0;
+            let moved = wrench_from_torques(robot, &mut self.ws, q, &t, frame, load, inversion)?;
+            columns.push((&moved.x - x).as_slice().to_vec());
+        }
+        Ok(crate::algo::drive::worst_case(&columns, bands))
     }
 
     fn mass(

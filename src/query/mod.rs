@@ -10,6 +10,7 @@ mod answer;
 mod evaluator;
 pub mod from_spec;
 mod tracker;
+pub mod warnings;
 
 pub use answer::{
     Answer, CapacityAnswer, Configuration, EllipsoidAnswer, FkAnswer, IkAnswer, JacobianAnswer, MassAnswer,

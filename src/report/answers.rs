@@ -6,11 +6,9 @@ use super::{json_number, Cell, Machine, Record, Report, Rows};
 use crate::algo::torques::{Gravity, Load};
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot};
+use crate::query::warnings::{conditioning_warning, outside_limits};
 use crate::query::{AngleUnit, Answer, Query, TorquesAnswer};
 use serde_json::{json, Value};
-
-/// Forces pointing further than this from straight up suggest contact or a model error.
-const SUSPICIOUS_ANGLE_DEG: f64 = 10.0;
 
 /// How a report shows its numbers, and when it warns.
 #[derive(Debug, Clone)]
@@ -26,8 +24,7 @@ pub struct Style {
     pub max_cond: f64,
 }
 
-/// The default `max_cond`: the built-in arms' ordinary poses are far below it.
-pub const MAX_COND: f64 = 1000.0;
+pub use crate::query::warnings::MAX_COND;
 
 impl Default for Style {
     fn default() -> Style {
@@ -38,24 +35,6 @@ impl Default for Style {
             max_cond: MAX_COND,
         }
     }
-}
-
-/// The warning for a wrench solved where J is ill-conditioned, if `cond` is above `max`.
-pub fn conditioning_warning(cond: f64, max: f64, what: &str) -> Option<String> {
-    (cond > max).then(|| {
-        let shown = if cond.is_finite() { format!("{cond:.3e}") } else { "infinite".into() };
-        let bound = if cond.is_finite() {
-            let pct = if cond >= 1e4 { format!("{cond:.3e}") } else { format!("{cond:.0}") };
-            format!("a 1 % error in the torques can change F by up to {pct} %")
-        } else {
-            "the torques do not determine F here".into()
-        };
-        format!(
-            "the Jacobian is near-singular {what} (condition number {shown}, above {}): small torque errors give \
-             large wrench errors; {bound}",
-            crate::sweep::tidy(max)
-        )
-    })
 }
 
 /// `(a, b, c)` with the table precision, for headings.
@@ -97,39 +76,10 @@ fn record_report(record: Record, table: String) -> Report {
 /// ```
 pub fn report(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> Result<Report> {
     let mut r = report_answer(robot, query, answer, style)?;
-    let mut warnings = match answer {
-        Answer::Mass(m) => {
-            m.at.iter()
-                .flat_map(|c| limit_warnings(robot, &c.q, style.unit))
-                .collect()
-        }
-        Answer::Ik(_) => Vec::new(),
-        other => limit_warnings(robot, other.q(), style.unit),
-    };
+    let mut warnings = outside_limits(robot, answer, style.unit);
     warnings.append(&mut r.warnings);
     r.warnings = warnings;
     Ok(r)
-}
-
-/// One sentence per joint outside its limits, in the caller's unit.
-pub fn limit_warnings(robot: &Robot, q: &[f64], unit: AngleUnit) -> Vec<String> {
-    robot
-        .outside_limits(q)
-        .into_iter()
-        .map(|(i, v, (lo, hi))| {
-            let j = &robot.joints[i];
-            let shown = |x: f64| crate::sweep::tidy(unit.joint_to_user(j.kind, x));
-            let sym = unit.joint_symbol(j.kind);
-            format!(
-                "joint {} ({}) is at {} {sym}, outside its limits [{}, {}] {sym}",
-                i + 1,
-                j.name,
-                shown(v),
-                shown(lo),
-                shown(hi)
-            )
-        })
-        .collect()
 }
 
 fn report_answer(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -> Result<Report> {
@@ -326,32 +276,6 @@ pub fn wrench_rows(
         ]);
     }
     t
-}
-
-/// Warnings about a weighing's plausibility: a negative mass, forces far from vertical.
-pub fn weighing_warnings(w: &crate::algo::weighing::Weighing) -> Vec<String> {
-    let mut out = Vec::new();
-    if w.mass < 0.0 {
-        out.push(format!(
-            "the estimated mass is negative ({:.4} kg): the tool is pushed up by something other \
-             than a held object, or the robot model does not match the arm",
-            w.mass
-        ));
-    }
-    for (k, m) in w.measurements.iter().enumerate() {
-        if let Some(a) = m
-            .angle_off_gravity
-            .map(f64::to_degrees)
-            .filter(|a| *a > SUSPICIOUS_ANGLE_DEG)
-        {
-            out.push(format!(
-                "measurement {}: the force points {a:.1} deg off the upward direction: contact with \
-                 something, or a robot model that does not match the arm",
-                k + 1
-            ));
-        }
-    }
-    out
 }
 
 fn jacobian(robot: &Robot, frame: Frame, a: &crate::query::JacobianAnswer, p: usize) -> Report {

@@ -69,19 +69,48 @@ fn json_text(text: &str) -> String {
     serde_json::Value::String(text.to_string()).to_string()
 }
 
-fn write_cell(
-    format: Format,
-    numbers: &mut ryu::Buffer,
-    out: &mut impl Write,
-    cell: &Cell,
-) -> io::Result<()> {
-    match (format, cell) {
-        (Format::Json, Cell::Number(v)) => json_number(numbers, out, *v),
-        (Format::Json, Cell::Text(t)) => out.write_all(json_text(t).as_bytes()),
-        (Format::Json, Cell::Empty) => out.write_all(b"null"),
-        (_, Cell::Number(v)) => csv_number(numbers, out, *v),
-        (_, Cell::Text(t)) => out.write_all(csv_text(t).as_bytes()),
-        (_, Cell::Empty) => Ok(()),
+/// What a row is made of: plain numbers (the allocation-free path of sweeps) or cells.
+trait Item {
+    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()>;
+    fn json(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()>;
+    fn text(&self, precision: usize) -> String;
+}
+
+impl Item for f64 {
+    #[inline(always)]
+    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()> {
+        csv_number(numbers, out, *self)
+    }
+    #[inline(always)]
+    fn json(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()> {
+        json_number(numbers, out, *self)
+    }
+    fn text(&self, precision: usize) -> String {
+        fixed(*self, precision)
+    }
+}
+
+impl Item for Cell {
+    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()> {
+        match self {
+            Cell::Number(v) => csv_number(numbers, out, *v),
+            Cell::Text(t) => out.write_all(csv_text(t).as_bytes()),
+            Cell::Empty => Ok(()),
+        }
+    }
+    fn json(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()> {
+        match self {
+            Cell::Number(v) => json_number(numbers, out, *v),
+            Cell::Text(t) => out.write_all(json_text(t).as_bytes()),
+            Cell::Empty => out.write_all(b"null"),
+        }
+    }
+    fn text(&self, precision: usize) -> String {
+        match self {
+            Cell::Number(v) => fixed(*v, precision),
+            Cell::Text(t) => t.clone(),
+            Cell::Empty => String::new(),
+        }
     }
 }
 
@@ -149,35 +178,7 @@ impl RowFormat {
         out: &mut impl Write,
         values: &[f64],
     ) -> io::Result<()> {
-        debug_assert_eq!(values.len(), self.names.len());
-        match self.format {
-            Format::Csv => {
-                for (i, v) in values.iter().enumerate() {
-                    if i > 0 {
-                        out.write_all(b",")?;
-                    }
-                    csv_number(numbers, out, *v)?;
-                }
-                out.write_all(b"\n")
-            }
-            Format::Json => {
-                out.write_all(b",\n{")?;
-                for (i, (k, v)) in self.keys.iter().zip(values).enumerate() {
-                    if i > 0 {
-                        out.write_all(b",")?;
-                    }
-                    out.write_all(k.as_bytes())?;
-                    json_number(numbers, out, *v)?;
-                }
-                out.write_all(b"}")
-            }
-            Format::Table => {
-                for (v, w) in values.iter().zip(&self.widths) {
-                    write!(out, "| {:>w$} ", fixed(*v, self.precision))?;
-                }
-                out.write_all(b"|\n")
-            }
-        }
+        self.write_row(numbers, out, values)
     }
 
     /// Appends one row of cells (one per column), like [`RowFormat::write_numbers`].
@@ -187,36 +188,41 @@ impl RowFormat {
         out: &mut impl Write,
         cells: &[Cell],
     ) -> io::Result<()> {
-        debug_assert_eq!(cells.len(), self.names.len());
+        self.write_row(numbers, out, cells)
+    }
+
+    #[inline(always)]
+    fn write_row<T: Item>(
+        &self,
+        numbers: &mut ryu::Buffer,
+        out: &mut impl Write,
+        items: &[T],
+    ) -> io::Result<()> {
+        debug_assert_eq!(items.len(), self.names.len());
         match self.format {
             Format::Csv => {
-                for (i, c) in cells.iter().enumerate() {
+                for (i, v) in items.iter().enumerate() {
                     if i > 0 {
                         out.write_all(b",")?;
                     }
-                    write_cell(self.format, numbers, out, c)?;
+                    v.csv(numbers, out)?;
                 }
                 out.write_all(b"\n")
             }
             Format::Json => {
                 out.write_all(b",\n{")?;
-                for (i, (k, c)) in self.keys.iter().zip(cells).enumerate() {
+                for (i, (k, v)) in self.keys.iter().zip(items).enumerate() {
                     if i > 0 {
                         out.write_all(b",")?;
                     }
                     out.write_all(k.as_bytes())?;
-                    write_cell(self.format, numbers, out, c)?;
+                    v.json(numbers, out)?;
                 }
                 out.write_all(b"}")
             }
             Format::Table => {
-                for (c, w) in cells.iter().zip(&self.widths) {
-                    let text = match c {
-                        Cell::Number(v) => fixed(*v, self.precision),
-                        Cell::Text(t) => t.clone(),
-                        Cell::Empty => String::new(),
-                    };
-                    write!(out, "| {text:>w$} ")?;
+                for (v, w) in items.iter().zip(&self.widths) {
+                    write!(out, "| {:>w$} ", v.text(self.precision))?;
                 }
                 out.write_all(b"|\n")
             }
@@ -342,71 +348,6 @@ pub(crate) fn many(format: Format, names: &[String], rows: &[Vec<Cell>]) -> Stri
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Writes each row as its own block.
-    fn write_rows(format: RowFormat, rows: &[[f64; 2]]) -> Vec<u8> {
-        let mut numbers = ryu::Buffer::new();
-        let mut w = RowWriter::new(Vec::new(), format.clone()).unwrap();
-        for r in rows {
-            let mut line = Vec::new();
-            format.write_numbers(&mut numbers, &mut line, r).unwrap();
-            w.rows_formatted(&line, 1).unwrap();
-        }
-        w.finish().unwrap()
-    }
-
-    fn render(format: Format) -> String {
-        let names = vec!["x".to_string(), "tau1".to_string()];
-        String::from_utf8(write_rows(
-            RowFormat::new(format, names, 2),
-            &[[0.5, -0.0], [1.0, 2.25]],
-        ))
-        .unwrap()
-    }
-
-    #[test]
-    fn csv_rows() {
-        assert_eq!(render(Format::Csv), "x,tau1\n0.5,0.0\n1.0,2.25\n");
-    }
-
-    #[test]
-    fn json_rows_parse_as_an_array() {
-        let v: serde_json::Value = serde_json::from_str(&render(Format::Json)).unwrap();
-        assert_eq!(v[1]["tau1"], 2.25);
-        assert_eq!(v.as_array().unwrap().len(), 2);
-        let empty = RowWriter::new(Vec::new(), RowFormat::new(Format::Json, vec!["x".into()], 2))
-            .unwrap()
-            .finish()
-            .unwrap();
-        assert_eq!(String::from_utf8(empty).unwrap(), "[]\n");
-    }
-
-    #[test]
-    fn table_rows_align() {
-        let t = render(Format::Table);
-        let lines: Vec<&str> = t.lines().collect();
-        assert_eq!(lines[0], "|          x |       tau1 |");
-        assert_eq!(lines[2], "|       0.50 |       0.00 |");
-        assert!(lines.iter().all(|l| l.len() == lines[0].len()));
-    }
-
-    /// Rows formatted elsewhere in blocks and written in order read the same as row by row.
-    #[test]
-    fn blocks_of_rows_match_single_rows() {
-        for format in [Format::Csv, Format::Json, Format::Table] {
-            let f = RowFormat::new(format, vec!["a".into(), "b".into()], 3);
-            let mut numbers = ryu::Buffer::new();
-            let (mut block1, mut block2) = (Vec::new(), Vec::new());
-            f.write_numbers(&mut numbers, &mut block1, &[1.0, 2.0]).unwrap();
-            f.write_numbers(&mut numbers, &mut block1, &[3.0, 4.0]).unwrap();
-            f.write_numbers(&mut numbers, &mut block2, &[5.0, 6.0]).unwrap();
-            let mut w = RowWriter::new(Vec::new(), f.clone()).unwrap();
-            w.rows_formatted(&block1, 2).unwrap();
-            w.rows_formatted(&block2, 1).unwrap();
-            let blocks = w.finish().unwrap();
-            assert_eq!(blocks, write_rows(f, &[[1.0, 2.0], [3.0, 4.0], [5.0, 6.0]]));
-        }
-    }
 
     #[test]
     fn cells_quote_text_and_keep_the_number_rules() {

@@ -4,6 +4,7 @@
 use super::answers::{tuple, Style};
 use super::table::{self, fixed};
 use super::{json_number, Cell, Machine, Report, Rows};
+use crate::algo::stiffness::Deflection;
 use crate::model::{Frame, JointKind, Robot};
 use crate::query::StiffnessAnswer;
 use nalgebra::DMatrix;
@@ -55,11 +56,6 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
     // Flat fields, for CSV too: the principal stiffnesses, then the deflection.
     let mut names: Vec<String> = (1..=c.principal.len()).map(|k| format!("k{k}")).collect();
     let mut cells: Vec<Cell> = c.principal.iter().map(|(k, _)| Cell::Number(*k)).collect();
-    let angle = |kind: JointKind, v: f64| style.unit.joint_to_user(kind, v);
-    let comp_value = |name: &str, v: f64| match name {
-        "rx" | "ry" | "rz" => angle(JointKind::Revolute, v),
-        _ => v,
-    };
     let mut text = format!(
         "Tool compliance of {} at q = {} ({frame} frame; SI units with radians: m/N, m/(N m), rad/(N m))\n\n{}\n",
         robot.name,
@@ -84,47 +80,7 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
     }
     text += &format!("\n{pt}\n(the matrix mixes N/m and N m/rad: a direction mixes forces and moments)\n");
     if let Some(d) = &a.deflection {
-        let mut dt = table::new(&["joint", "dq", "dq with K_g = 0", "unit"], 1);
-        for (i, j) in robot.joints.iter().enumerate() {
-            let unit = style.unit.joint_symbol(j.kind);
-            names.push(format!("dq{}", i + 1));
-            cells.push(Cell::Number(angle(j.kind, d.dq[i])));
-            dt.add_row(vec![
-                j.name.clone(),
-                fixed(angle(j.kind, d.dq[i]), p + 2),
-                fixed(angle(j.kind, d.dq_classical[i]), p + 2),
-                unit.to_string(),
-            ]);
-        }
-        let mut xt = table::new(&["component", "motion", "with K_g = 0", "unit"], 1);
-        let unit = style.unit.angle_symbol();
-        for (k, name) in comps.iter().enumerate() {
-            names.push(motion_name(name));
-            cells.push(Cell::Number(comp_value(name, d.dx[k])));
-            let u = if name.starts_with('r') { unit } else { "m" };
-            xt.add_row(vec![
-                motion_name(name),
-                fixed(comp_value(name, d.dx[k]), p + 2),
-                fixed(comp_value(name, d.dx_classical[k]), p + 2),
-                u.to_string(),
-            ]);
-        }
-        for (i, j) in robot.joints.iter().enumerate() {
-            names.push(format!("dq{}_classical", i + 1));
-            cells.push(Cell::Number(angle(j.kind, d.dq_classical[i])));
-        }
-        for (k, name) in comps.iter().enumerate() {
-            names.push(format!("{}_classical", motion_name(name)));
-            cells.push(Cell::Number(comp_value(name, d.dx_classical[k])));
-        }
-        doc.insert("loaded_compliance".into(), matrix_json(&d.loaded_compliance));
-        doc.insert(
-            "loaded_stiffness".into(),
-            d.loaded_stiffness.as_ref().map_or(Value::Null, matrix_json),
-        );
-        text += &format!(
-            "\nDeflection under the environment's reaction -F (fixed in world axes; gravity is held by the controller, so this is the wrench's alone):\n\n{dt}\n\n{xt}\n"
-        );
+        text += &deflection(robot, &comps, d, style, &mut names, &mut cells, &mut doc);
     }
     for (name, cell) in names.iter().zip(&cells) {
         if let Cell::Number(v) = cell {
@@ -142,4 +98,63 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
         table: text,
         warnings: Vec::new(),
     }
+}
+
+/// The deflection's fields (appended to `names`, `cells` and `doc`) and its tables.
+fn deflection(
+    robot: &Robot,
+    comps: &[&str],
+    d: &Deflection,
+    style: &Style,
+    names: &mut Vec<String>,
+    cells: &mut Vec<Cell>,
+    doc: &mut Map<String, Value>,
+) -> String {
+    let p = style.precision;
+    let angle = |kind: JointKind, v: f64| style.unit.joint_to_user(kind, v);
+    let comp_value = |name: &str, v: f64| match name {
+        "rx" | "ry" | "rz" => angle(JointKind::Revolute, v),
+        _ => v,
+    };
+    let mut dt = table::new(&["joint", "dq", "dq with K_g = 0", "unit"], 1);
+    for (i, j) in robot.joints.iter().enumerate() {
+        let unit = style.unit.joint_symbol(j.kind);
+        names.push(format!("dq{}", i + 1));
+        cells.push(Cell::Number(angle(j.kind, d.dq[i])));
+        dt.add_row(vec![
+            j.name.clone(),
+            fixed(angle(j.kind, d.dq[i]), p + 2),
+            fixed(angle(j.kind, d.dq_classical[i]), p + 2),
+            unit.to_string(),
+        ]);
+    }
+    let mut xt = table::new(&["component", "motion", "with K_g = 0", "unit"], 1);
+    let unit = style.unit.angle_symbol();
+    for (k, name) in comps.iter().enumerate() {
+        names.push(motion_name(name));
+        cells.push(Cell::Number(comp_value(name, d.dx[k])));
+        let u = if name.starts_with('r') { unit } else { "m" };
+        xt.add_row(vec![
+            motion_name(name),
+            fixed(comp_value(name, d.dx[k]), p + 2),
+            fixed(comp_value(name, d.dx_classical[k]), p + 2),
+            u.to_string(),
+        ]);
+    }
+    for (i, j) in robot.joints.iter().enumerate() {
+        names.push(format!("dq{}_classical", i + 1));
+        cells.push(Cell::Number(angle(j.kind, d.dq_classical[i])));
+    }
+    for (k, name) in comps.iter().enumerate() {
+        names.push(format!("{}_classical", motion_name(name)));
+        cells.push(Cell::Number(comp_value(name, d.dx_classical[k])));
+    }
+    doc.insert("loaded_compliance".into(), matrix_json(&d.loaded_compliance));
+    doc.insert(
+        "loaded_stiffness".into(),
+        d.loaded_stiffness.as_ref().map_or(Value::Null, matrix_json),
+    );
+    format!(
+        "\nDeflection under the environment's reaction -F (fixed in world axes; gravity is held by the controller, so this is the wrench's alone):\n\n{dt}\n\n{xt}\n"
+    )
 }

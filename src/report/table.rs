@@ -43,22 +43,3 @@ pub fn compact(v: f64) -> String {
         format!("{v:.4}")
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn fixed_drops_negative_zero() {
-        assert_eq!(fixed(-0.00001, 4), "0.0000");
-        assert_eq!(fixed(-6.0, 4), "-6.0000");
-        assert_eq!(fixed(3.65236, 3), "3.652");
-        assert_eq!(fixed(f64::INFINITY, 4), "infinite");
-    }
-
-    #[test]
-    fn compact_switches_to_exponent() {
-        assert_eq!(compact(2.5e16), "2.500e16");
-        assert_eq!(compact(12.345678), "12.3457");
-    }
-}

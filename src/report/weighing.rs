@@ -1,12 +1,13 @@
 //! The report of a weighing: one measurement as a flat record (the textbook's estimate), or
 //! several as a least-squares fit with its standard errors.
 
-use super::answers::{conditioning_warning, tuple, weighing_warnings, wrench_rows, Style};
+use super::answers::{tuple, wrench_rows, Style};
 use super::table::{self, compact, fixed};
 use super::{json_number, Cell, Machine, Record, Report, Rows};
 use crate::algo::weighing::PerMeasurement;
 use crate::error::{Error, Result};
 use crate::model::Robot;
+use crate::query::warnings::{conditioning_warning, weighing_warnings};
 use crate::query::MassAnswer;
 use serde_json::{Map, Value};
 

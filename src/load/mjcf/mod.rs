@@ -351,6 +351,54 @@ fn unreferenced(j: &MjJoint) -> Isometry3<f64> {
     }
 }
 
+/// The bodies from below `root` down to `tip`, in order from the root.
+fn chain_path(bodies: &[Body], root: usize, tip: usize, tip_name: &str, source: &str) -> Result<Vec<usize>> {
+    let mut path = Vec::new();
+    let mut at = tip;
+    while at != root {
+        path.push(at);
+        at = bodies[at].parent.ok_or_else(|| Error::Model {
+            source_name: source.into(),
+            message: format!(
+                "the tip '{tip_name}' does not hang from the root body '{}'",
+                bodies[root].name
+            ),
+        })?;
+    }
+    path.reverse();
+    Ok(path)
+}
+
+/// The model joint of a hinge or slide, placed in its parent joint's frame; its mass is
+/// filled in once the bodies it carries are known.
+fn model_joint(j: &MjJoint, placement: Isometry3<f64>) -> Result<Joint> {
+    let kind = match j.kind {
+        Kind::Hinge => JointKind::Revolute,
+        Kind::Slide => JointKind::Prismatic,
+        k => {
+            return Err(Error::Parse {
+                location: j.at.clone(),
+                message: format!(
+                    "joint '{}' on the chain is a {} joint: only hinge and slide joints form a serial arm",
+                    j.name,
+                    if k == Kind::Ball { "ball" } else { "free" }
+                ),
+            })
+        }
+    };
+    Ok(Joint {
+        name: j.name.clone(),
+        kind,
+        placement,
+        axis: nalgebra::Unit::new_unchecked(j.axis),
+        mass: 0.0,
+        com: Vector3::zeros(),
+        limits: j.range,
+        tau_max: None,
+        drive: Default::default(),
+    })
+}
+
 fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoice) -> Result<Loaded> {
     let Reader { bodies, source, .. } = reader;
     let root = match &choice.root {
@@ -365,19 +413,7 @@ fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoi
         None => 0,
     };
     let tip = choose_tip(&bodies, root, choice, source)?;
-    let mut path = Vec::new();
-    let mut at = tip.body;
-    while at != root {
-        path.push(at);
-        at = bodies[at].parent.ok_or_else(|| Error::Model {
-            source_name: source.into(),
-            message: format!(
-                "the tip '{}' does not hang from the root body '{}'",
-                tip.name, bodies[root].name
-            ),
-        })?;
-    }
-    path.reverse();
+    let path = chain_path(&bodies, root, tip.body, &tip.name, source)?;
     // The root's pose in the world at qpos0: the chain is placed there.
     let mut base = Isometry3::identity();
     let mut b = root;
@@ -392,32 +428,8 @@ fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoi
     for &b in &path {
         pending *= bodies[b].frame;
         for j in &bodies[b].joints {
-            let kind = match j.kind {
-                Kind::Hinge => JointKind::Revolute,
-                Kind::Slide => JointKind::Prismatic,
-                k => {
-                    return Err(Error::Parse {
-                        location: j.at.clone(),
-                        message: format!(
-                            "joint '{}' on the chain is a {} joint: only hinge and slide joints form a serial arm",
-                            j.name,
-                            if k == Kind::Ball { "ball" } else { "free" }
-                        ),
-                    })
-                }
-            };
             let through = Isometry3::translation(j.pos.x, j.pos.y, j.pos.z);
-            joints.push(Joint {
-                name: j.name.clone(),
-                kind,
-                placement: pending * through * unreferenced(j),
-                axis: nalgebra::Unit::new_unchecked(j.axis),
-                mass: 0.0,
-                com: Vector3::zeros(),
-                limits: j.range,
-                tau_max: None,
-                drive: Default::default(),
-            });
+            joints.push(model_joint(j, pending * through * unreferenced(j))?);
             pending = through.inverse();
         }
         carried.push((b, joints.len().checked_sub(1), pending));
