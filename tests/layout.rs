@@ -75,10 +75,15 @@ fn function_lengths(text: &str) -> Vec<(String, usize, usize)> {
         let Some(rest) = after_const.strip_prefix("fn ") else {
             continue;
         };
-        let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+        let name: String = rest
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
         let closing = format!("{indent}}}");
         // A declaration without a body (in a trait) ends with `;` before any `{`.
-        let body_start = lines[i..].iter().position(|l| l.contains('{') || l.trim_end().ends_with(';'));
+        let body_start = lines[i..]
+            .iter()
+            .position(|l| l.contains('{') || l.trim_end().ends_with(';'));
         if body_start.is_some_and(|k| !lines[i + k].contains('{')) {
             continue;
         }

@@ -4,6 +4,7 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+use assert_cmd::Command;
 use std::path::Path;
 
 mod common;
@@ -376,19 +377,55 @@ fn long_sweeps_are_ordered_deterministic_and_format_independent() {
     }
 }
 
-/// A numerical-IK sweep longer than one chunk (8,192 points) stays on one branch across the
-/// chunk boundaries: one evaluator carries the seed from point to point throughout.
+/// Joint-value differences with revolute angles compared modulo 360 degrees (rows wrap
+/// angles into (-180, 180]).
+fn joint_step(a: f64, b: f64) -> f64 {
+    let d = (b - a).rem_euclid(360.0);
+    d.min(360.0 - d)
+}
+
+/// A numerical-IK sweep of many chunks (2,048 points each, run in parallel) stays on the
+/// branch its seed chose: here the wrist-flipped one (q5 > 0), where a chunk that started
+/// from a generic seed would land on the other wrist (q5 < 0, checked below with a one-off
+/// query). The rows are byte-identical with one thread and with every core.
 #[test]
 fn long_numerical_sweeps_stay_on_one_branch() {
-    let out = run_line(
-        "sweep --robot puma560 --vary z=0.1:0.4 --points 20000 --pose x=0.45,y=0.15,roll=0,pitch=90,yaw=0 --format csv",
-    );
+    let cmd =
+        "sweep --robot puma560 --vary x=0.3:0.6 --points 12000 --pose y=0.2,z=0.3,roll=0,pitch=90,yaw=0 \
+               --seed-q 58.28,-16.64,30.79,120.93,97.38,167.9 --format csv";
+    let out = run_line(cmd);
     assert_eq!(out.code, 0, "{}", out.stderr);
-    let (_, rows) = csv(&out.stdout);
-    assert_eq!(rows.len(), 20000);
+    let one_thread = Command::cargo_bin("statics")
+        .unwrap()
+        .args(common::line(cmd))
+        .env("RAYON_NUM_THREADS", "1")
+        .output()
+        .unwrap();
+    assert!(one_thread.status.success());
+    assert!(
+        String::from_utf8(one_thread.stdout).unwrap() == out.stdout,
+        "rows differ between one thread and several"
+    );
+    let (h, rows) = csv(&out.stdout);
+    assert_eq!(rows.len(), 12000);
+    let q5 = col(&h, "q5");
     for (k, w) in rows.windows(2).enumerate() {
         for (j, (a, b)) in w[0].iter().zip(&w[1]).enumerate().take(7).skip(1) {
-            assert!((b - a).abs() < 0.1, "row {k}: joint {j} jumps from {a} to {b}");
+            assert!(joint_step(*a, *b) < 0.1, "row {k}: q{j} jumps from {a} to {b}");
         }
     }
+    assert!(
+        rows.iter().all(|r| r[q5] > 0.0),
+        "a row left the wrist-flipped branch"
+    );
+    // What a restart from a generic seed finds at the first point of the second chunk.
+    let x = rows[2048][0];
+    let generic = run_line(&format!(
+        "torques --robot puma560 --pose x={x},y=0.2,z=0.3,roll=0,pitch=90,yaw=0 --format csv"
+    ));
+    let (gh, g) = csv(&generic.stdout);
+    assert!(
+        g[0][col(&gh, "q5")] < 0.0,
+        "the generic solution is on the other wrist"
+    );
 }

@@ -6,7 +6,7 @@ use super::{Joints, Measured, PoseGoal, Query};
 use crate::algo::capacity::{capacity, payload_capacity, Capacity};
 use crate::algo::ellipsoid::force_ellipsoid_scaled;
 use crate::algo::fk::fk_unchecked;
-use crate::algo::ik::{self, IkWorkspace};
+use crate::algo::ik::{self, IkOptions, IkWorkspace};
 use crate::algo::jacobian::tool_jacobian;
 use crate::algo::linalg::Inversion;
 use crate::algo::linalg::{condition_number, manipulability};
@@ -82,6 +82,14 @@ impl<'r> Evaluator<'r> {
         match &mut self.tracker {
             Some(t) => t.solve(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q),
             None => ik::solve(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q),
+        }
+    }
+
+    /// When tracking, the next pose is solved from `seed` (else afresh with the goal's own
+    /// options), as if the path so far had ended there.
+    pub fn continue_from(&mut self, opts: &IkOptions, seed: Option<&[f64]>) {
+        if let Some(t) = &mut self.tracker {
+            t.continue_from(opts, seed);
         }
     }
 

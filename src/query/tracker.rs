@@ -33,6 +33,16 @@ impl SeedTracker {
         self.opts = None;
     }
 
+    /// Carries `seed` as if the last solve under `opts` had ended there (`None`: forgets,
+    /// as [`SeedTracker::reset`]). A path cut into pieces continues piece by piece.
+    pub fn continue_from(&mut self, opts: &IkOptions, seed: Option<&[f64]>) {
+        self.opts = seed.map(|s| IkOptions {
+            seed: Some(s.to_vec()),
+            strategy: ik::Strategy::Continue,
+            ..opts.clone()
+        });
+    }
+
     /// The seed the next solve will start from, if any.
     pub fn seed(&self) -> Option<&[f64]> {
         self.opts.as_ref().and_then(|o| o.seed.as_deref())

@@ -34,6 +34,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod pilot;
 mod point;
 mod tally;
 
@@ -173,6 +174,10 @@ pub struct Summary {
 /// Points per chunk: large enough to keep threads busy, small enough to bound memory.
 const CHUNK: u64 = 8192;
 
+/// Points per chunk of a numerical-IK sweep, whose points cost far more: smaller chunks
+/// share the work evenly between threads (each chunk starts from a pilot's seed).
+const IK_CHUNK: u64 = 2048;
+
 impl Sweep<'_> {
     /// The row's column names: the swept variable, `q1..qn`, `tau1..taun`, `g1..gn`,
     /// `utilK` for the joints with a limit, and `capacity`, `limiting_joint` when asked for.
@@ -254,8 +259,9 @@ impl Sweep<'_> {
         )
     }
 
-    /// True when each point's inverse kinematics starts from the point before, so that the
-    /// points are walked in order by one thread.
+    /// True when each point's inverse kinematics starts from the point before (numerical
+    /// IK): each chunk then starts from a seed that a pilot walk along the path found (see
+    /// the `pilot` module), so that the chunks run in parallel on one branch.
     pub fn sequential(&self) -> bool {
         matches!(self.swept, Swept::Pose { .. })
             && !crate::algo::ik::IkWorkspace::new(self.robot).closed_form()
@@ -310,13 +316,17 @@ impl Sweep<'_> {
         let plan = point::Plan::new(self, plot_stride);
         let count = self.range.count;
         let sequential = self.sequential();
-        let threads = if sequential || count < 4 * CHUNK {
+        let len = if sequential { IK_CHUNK } else { CHUNK };
+        let threads = if count < 4 * len {
             1
         } else {
             rayon::current_num_threads().max(1)
         };
-        // A sequential sweep keeps one evaluator, so that its IK seed carries across chunks.
-        let slots = if sequential { 1 } else { threads * 2 };
+        let seeds = match sequential {
+            true => pilot::chunk_seeds(self, len, stop),
+            false => Vec::new(),
+        };
+        let slots = threads * 2;
         let mut chunks: Vec<point::Chunk> = (0..slots)
             .map(|_| point::Chunk::new(PointEvaluator::new(&plan), n))
             .collect();
@@ -325,7 +335,11 @@ impl Sweep<'_> {
         while next < count {
             for c in chunks.iter_mut() {
                 c.start = next.min(count);
-                c.end = (next + CHUNK).min(count);
+                c.end = (next + len).min(count);
+                if sequential && c.start < c.end {
+                    let seed = seeds.get((c.start / len) as usize).cloned().flatten();
+                    c.continue_from(seed.as_deref());
+                }
                 next = c.end;
             }
             if threads > 1 {

@@ -159,6 +159,14 @@ impl<'r> Chunk<'r> {
         }
     }
 
+    /// Starts the next points' inverse kinematics from `seed` (else afresh, as the first
+    /// point of the sweep does).
+    pub(super) fn continue_from(&mut self, seed: Option<&[f64]>) {
+        if let Some(goal) = &self.eval.goal {
+            self.eval.eval.continue_from(&goal.ik, seed);
+        }
+    }
+
     /// Evaluates and formats points `start..end`, stopping at a failure that ends the run
     /// or when `stop` is raised.
     pub(super) fn run(&mut self, plan: &Plan, format: &RowFormat, stop: &AtomicBool) {
