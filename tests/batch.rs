@@ -292,3 +292,68 @@ fn completions_and_man_page() {
         &text[..80]
     );
 }
+
+/// Rows answered in parallel blocks come out in input order, byte for byte the same with one
+/// thread and with every core, bad rows included; under --strict the output ends just before
+/// the first bad row, however deep in the file it is.
+#[test]
+fn parallel_blocks_keep_the_input_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("long.csv");
+    let (mut text, _) = log(20_000);
+    // A bad row deep in the file (past several 1,024-row blocks), and one more later.
+    text = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| match i {
+            12_345 | 17_000 => format!("{i},sixty,-90,1,1\n"),
+            _ => format!("{l}\n"),
+        })
+        .collect();
+    std::fs::write(&path, &text).unwrap();
+    let run = |threads: &str, strict: bool| {
+        let mut cmd = Command::new(cargo_bin("statics"));
+        cmd.args(["wrench", "--robot", "vertical-2r", "--format", "csv", "--input"])
+            .arg(&path)
+            .env("RAYON_NUM_THREADS", threads);
+        if strict {
+            cmd.arg("--strict");
+        }
+        cmd.output().unwrap()
+    };
+    let (one, many) = (run("1", false), run("2", false));
+    assert_eq!(
+        one.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&one.stderr)
+    );
+    assert!(
+        one.stdout == many.stdout,
+        "rows differ between one thread and two"
+    );
+    assert_eq!(one.stderr, many.stderr);
+    let out = String::from_utf8(many.stdout).unwrap();
+    let ids: Vec<&str> = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(ids.len(), 20_000);
+    let input_ids: Vec<&str> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(ids, input_ids, "rows out of order");
+    let strict = run("2", true);
+    assert_eq!(strict.status.code(), Some(1));
+    let kept = String::from_utf8(strict.stdout).unwrap();
+    assert_eq!(
+        kept.lines().count(),
+        1 + 12_344,
+        "the header and the rows before the bad one"
+    );
+    let stderr = String::from_utf8(strict.stderr).unwrap();
+    assert!(stderr.contains(":12346: "), "{stderr}");
+}

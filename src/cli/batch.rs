@@ -6,7 +6,7 @@ use statics::batch::{Batch, Job, OnRowError, Output};
 use statics::model::Robot;
 use statics::report::Format;
 use statics::Error;
-use std::io::BufRead;
+use std::io::Read;
 
 /// Stop at the first bad row with `--strict`.
 pub fn on_error(strict: bool) -> OnRowError {
@@ -54,11 +54,11 @@ pub fn run(batch: &Batch, input: &str, format: Format) -> Result<String> {
     } else {
         input.to_string()
     };
-    let reader: Box<dyn BufRead> = if from_stdin {
-        Box::new(std::io::stdin().lock())
+    // Read on a thread of the library's (the CSV reader buffers).
+    let reader: Box<dyn Read + Send> = if from_stdin {
+        Box::new(std::io::stdin())
     } else {
-        let file = std::fs::File::open(input).map_err(|e| Error::read(input, e))?;
-        Box::new(std::io::BufReader::with_capacity(1 << 16, file))
+        Box::new(std::fs::File::open(input).map_err(|e| Error::read(input, e))?)
     };
     let out = Output {
         writer: std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock()),

@@ -12,7 +12,12 @@ use crate::input::values;
 use crate::model::{Frame, Robot};
 use crate::query::{AngleUnit, Answer, Evaluator, Joints, Measured, Query};
 use crate::report::{Cell, Format, RowFormat, RowWriter};
-use std::io::{BufRead, Read, Write};
+mod capped;
+mod stream;
+
+pub use capped::MAX_LINE_BYTES;
+use capped::{record_line, Capped};
+use std::io::{Read, Write};
 
 /// What each row computes, with the defaults for values the rows do not give.
 #[derive(Debug, Clone)]
@@ -353,7 +358,7 @@ impl Batch<'_> {
                 let user: Vec<f64> = cols
                     .iter()
                     .enumerate()
-                    .map(|(k, i)| cell(record, *i, &format!("q{}", k + 1)))
+                    .map(|(k, i)| numbered(record, *i, "q", k + 1))
                     .collect::<std::result::Result<_, _>>()?;
                 Joints::given(robot, user, self.unit).map_err(|e| (self.explain)(&e))
             }
@@ -382,7 +387,7 @@ impl Batch<'_> {
             (Some(cols), _) => cols
                 .iter()
                 .enumerate()
-                .map(|(k, i)| cell(record, *i, &format!("tau{}", k + 1)))
+                .map(|(k, i)| numbered(record, *i, "tau", k + 1))
                 .collect(),
             (None, Some(t)) => Ok(t.clone()),
             (None, None) => Err("no joint efforts".into()),
@@ -404,7 +409,7 @@ impl Batch<'_> {
         let i: Vec<f64> = cols
             .iter()
             .enumerate()
-            .map(|(k, c)| cell(record, *c, &format!("i{}", k + 1)))
+            .map(|(k, c)| numbered(record, *c, "i", k + 1))
             .collect::<std::result::Result<_, _>>()?;
         let tau = crate::algo::drive::efforts(self.robot, &i).map_err(|e| e.to_string())?;
         let bands = crate::algo::drive::effort_bands(self.robot, true, None).map_err(|e| e.to_string())?;
@@ -573,6 +578,7 @@ impl Batch<'_> {
             .trim(csv::Trim::All)
             .delimiter(self.delimiter)
             .flexible(true)
+            .buffer_capacity(1 << 16)
             .from_reader(Capped::new(input, MAX_LINE_BYTES));
         let header = csv_in
             .headers()
@@ -618,9 +624,17 @@ impl Batch<'_> {
     }
 
     /// Runs the job for every record of `input` (named `source` in messages), writing one
-    /// row per record to `out`. `diagnostic` hears about every bad row, as
+    /// row per record to `out`, in order. `diagnostic` hears about every bad row, as
     /// `source:line: why`.
-    pub fn run<R: BufRead, W: Write>(
+    ///
+    /// The input is read on a thread of its own (hence `Send + 'static`: a file, stdin, a
+    /// `Cursor` over owned bytes); rows are answered in blocks on every core (of at most
+    /// 1,024 rows, or what arrived within 2 ms: a pipe fed row by row is answered row by
+    /// row) and written in order, with a bounded number of blocks in flight. Pose rows that
+    /// need numerical inverse kinematics are answered in order on one thread, each solve
+    /// starting from the row before. If the run ends early (an error, [`OnRowError::Stop`]),
+    /// the reading thread ends at its next record.
+    pub fn run<R: Read + Send + 'static, W: Write>(
         &self,
         input: R,
         source: &str,
@@ -633,7 +647,7 @@ impl Batch<'_> {
             format,
             flush_each_row,
         } = out;
-        let (mut csv_in, header) = self.open(input, source)?;
+        let (csv_in, header) = self.open(input, source)?;
         let layout = self.layout(&header, source)?;
         let results = self.names(layout.currents.is_some());
         let names = output_names(&header, &layout, &results);
@@ -642,74 +656,36 @@ impl Batch<'_> {
         if flush_each_row {
             sink.flush().map_err(io_err)?;
         }
-        let mut eval = Evaluator::tracking(self.robot);
-        let mut summary = Summary::default();
-        let mut record = csv::StringRecord::new();
-        loop {
-            let next = csv_in.position().byte();
-            let row = match csv_in.read_record(&mut record) {
-                Ok(false) => break,
-                Ok(true) => {
-                    let line = record_line(&mut csv_in, &record);
-                    match self.row(&mut eval, &layout, &record, header.len(), results.len()) {
-                        Ok((cells, Some(why))) => {
-                            let message = format!("{source}:{line}: {why}");
-                            if self.on_error == OnRowError::Stop {
-                                sink.flush().map_err(io_err)?;
-                                summary.total += 1;
-                                summary.stopped = Some(message);
-                                return Ok(summary);
-                            }
-                            summary.over_limit += 1;
-                            summary.first_over_limit.get_or_insert(message);
-                            Ok(cells)
-                        }
-                        Ok((cells, None)) => Ok(cells),
-                        Err((why, mut cells)) => {
-                            cells.push(Cell::Text(format!("line {line}: {why}")));
-                            Err((line, why, Some(cells)))
-                        }
-                    }
-                }
-                // Unreadable (not UTF-8, or over the length cap): the row still appears, with
-                // only its error; a cap or a read failure ends the input.
-                Err(e) => {
-                    // The record after `next`: past the terminator of the one before.
-                    let line = csv_in.get_mut().line_at(next + 1);
-                    let (why, fatal) = unreadable(&e);
-                    if fatal {
-                        summary.total += 1;
-                        summary.failed += 1;
-                        return Err(Error::input(format!("{source}:{line}: {why}")));
-                    }
-                    let mut cells: Vec<Cell> = vec![Cell::Empty; layout.passthrough.len() + results.len()];
-                    cells.push(Cell::Text(format!("line {line}: {why}")));
-                    Err((line, why, Some(cells)))
-                }
-            };
-            summary.total += 1;
-            match row {
-                Ok(cells) => sink.write_cells(&cells).map_err(io_err)?,
-                Err((line, why, cells)) => {
-                    summary.failed += 1;
-                    let message = format!("{source}:{line}: {why}");
-                    if self.on_error == OnRowError::Stop {
-                        sink.flush().map_err(io_err)?;
-                        summary.stopped = Some(message);
-                        return Ok(summary);
-                    }
-                    diagnostic(&message);
-                    if let Some(cells) = cells {
-                        sink.write_cells(&cells).map_err(io_err)?;
-                    }
-                }
-            }
-            if flush_each_row {
-                sink.flush().map_err(io_err)?;
-            }
+        let shape = stream::Shape {
+            layout: &layout,
+            fields: header.len(),
+            results: results.len(),
+            empty_row: layout.passthrough.len() + results.len(),
+        };
+        let summary = stream::run(
+            self,
+            &shape,
+            csv_in,
+            source,
+            &mut sink,
+            flush_each_row,
+            diagnostic,
+        )
+        .map_err(|e| match e {
+            stream::Failure::Write(e) => io_err(e),
+            stream::Failure::Input(e) => e,
+        })?;
+        if summary.stopped.is_none() {
+            sink.finish().map_err(io_err)?;
         }
-        sink.finish().map_err(io_err)?;
         Ok(summary)
+    }
+
+    /// True when pose rows are solved numerically, each from the row before: such rows are
+    /// answered in order on one thread.
+    fn sequential(&self, layout: &Layout) -> bool {
+        matches!(layout.joints, JointSource::Pose(_))
+            && !crate::algo::ik::IkWorkspace::new(self.robot).closed_form()
     }
 }
 
@@ -743,86 +719,17 @@ fn unreadable(e: &csv::Error) -> (String, bool) {
     }
 }
 
-/// Longest input record accepted (a line, or several where a quoted field holds line
-/// breaks): far beyond any row of numbers, small enough that a file without line breaks or
-/// with a runaway quote is refused long before it fills memory.
-pub const MAX_LINE_BYTES: usize = 1 << 20;
-
-/// The reader under the CSV parser: it fails once the record being read grows past `max`
-/// bytes, and knows the file's line at any byte offset it has passed (the CSV parser's own
-/// line count skips blank lines).
-struct Capped<R> {
-    inner: R,
-    max: u64,
-    /// Bytes read so far.
-    offset: u64,
-    /// Where the record being read starts.
-    record_start: u64,
-    /// Offsets of the line breaks read but not yet passed by [`Capped::line_at`].
-    breaks: std::collections::VecDeque<u64>,
-    /// Line breaks before the last offset asked about.
-    lines_passed: u64,
-}
-
-impl<R: Read> Capped<R> {
-    fn new(inner: R, max: usize) -> Capped<R> {
-        Capped {
-            inner,
-            max: max as u64,
-            offset: 0,
-            record_start: 0,
-            breaks: std::collections::VecDeque::new(),
-            lines_passed: 0,
-        }
+/// [`cell`] of column `{prefix}{k}`, naming it only when the cell is bad (rows are many).
+fn numbered(
+    record: &csv::StringRecord,
+    i: usize,
+    prefix: &str,
+    k: usize,
+) -> std::result::Result<f64, String> {
+    match record.get(i).map(|t| t.trim().parse::<f64>()) {
+        Some(Ok(v)) if v.is_finite() => Ok(v),
+        _ => cell(record, i, &format!("{prefix}{k}")),
     }
-
-    /// The 1-based line of byte `at`; offsets must be asked in increasing order.
-    fn line_at(&mut self, at: u64) -> u64 {
-        while self.breaks.front().is_some_and(|b| *b < at) {
-            self.breaks.pop_front();
-            self.lines_passed += 1;
-        }
-        self.lines_passed + 1
-    }
-}
-
-impl<R: Read> Read for Capped<R> {
-    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
-        // The parser reads ahead by one buffer at most, so a record over the cap shows as
-        // bytes read far past its start.
-        if self.offset.saturating_sub(self.record_start) > self.max {
-            return Err(std::io::Error::new(
-                std::io::ErrorKind::InvalidData,
-                format!(
-                    "the record here is longer than {} MiB (a line without an end, or an unterminated quote): not a table of numbers",
-                    self.max >> 20
-                ),
-            ));
-        }
-        let n = self.inner.read(buf)?;
-        for k in memchr::memchr_iter(b'\n', &buf[..n]) {
-            self.breaks.push_back(self.offset + k as u64);
-        }
-        self.offset += n as u64;
-        Ok(n)
-    }
-}
-
-/// The file's line where the record just read starts. The parser stands just past the
-/// record's `\n` (or on the `\n` after its `\r`), and a quoted field may hold line breaks.
-fn record_line<R: Read>(csv_in: &mut csv::Reader<Capped<R>>, record: &csv::StringRecord) -> u64 {
-    let end = csv_in.position().byte();
-    // The next record starts here, for the length cap.
-    csv_in.get_mut().record_start = end;
-    let inside: usize = record
-        .iter()
-        .map(|f| memchr::memchr_iter(b'\n', f.as_bytes()).count())
-        .sum();
-    csv_in
-        .get_mut()
-        .line_at(end.saturating_sub(1))
-        .saturating_sub(inside as u64)
-        .max(1)
 }
 
 /// One number from a row; the message names the column.
