@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Whole-process benchmarks of statics, against a floor program (the same rows written with
-# the same formatter and nothing else) and, when numpy is there, a vectorised numpy peer.
-# Uses hyperfine when installed (apt-get install hyperfine), else /usr/bin/time.
+# Whole-process benchmarks of statics: every ratio of the README's performance table, from one run:
+# the numerical-IK sweep on every core against one thread, batch mode and the figure 6.2
+# sweep against the two-core floors of scripts/floor.rs, peak memory for short and long
+# runs, a large URDF against a built-in robot and, when numpy is there, a numpy peer.
+# Needs hyperfine (apt-get install hyperfine) and python3. Kernels: cargo bench --bench kernels.
 # usage: scripts/bench.sh            (from the project root; builds the release binaries)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,28 +13,77 @@ S=target/release/statics
 FLOOR=target/release/examples/floor
 OUT=${TMPDIR:-/tmp}/statics-bench
 mkdir -p "$OUT"
+command -v hyperfine >/dev/null 2>&1 || { echo "bench.sh needs hyperfine (apt-get install hyperfine)"; exit 1; }
 
 SWEEP3R="$S sweep --robot planar-3r --vary x=0.2:1.1 --points 1000000 --pose y=0,phi=0 --force fy=10 --format csv"
-SWEEP560="$S sweep --robot puma560 --vary q2=-45:225 --points 100000 --q 10,0,-90,20,30,40 --force fx=5,fz=-20 --format csv"
+IKSWEEP="$S sweep --robot puma560 --vary x=0.3:0.6 --points 100000 --pose y=0.2,z=0.3,roll=0,pitch=90,yaw=0 --force fz=-20 --format csv"
+BATCH="$S torques --robot puma560 --force fz=-20 --format csv --input $OUT/q1e6.csv"
 QUERY="$S torques --robot puma560 --q 10,20,-90,20,30,40 --force fz=-20 --format json"
+
+# 1e6 rows of puma560 joint values (degrees), the same every run.
+python3 - "$OUT" <<'PY'
+import random, sys
+random.seed(1)
+for n, name in [(100_000, "q1e5.csv"), (1_000_000, "q1e6.csv")]:
+    with open(f"{sys.argv[1]}/{name}", "w") as f:
+        f.write("q1,q2,q3,q4,q5,q6\n")
+        for _ in range(n):
+            f.write(",".join(f"{random.uniform(-90, 90):.4f}" for _ in range(6)) + "\n")
+PY
 
 peak_rss() { /usr/bin/time -f "%M" "$@" 2>&1 >/dev/null | tail -n 1; }
 
-if command -v hyperfine >/dev/null 2>&1; then
-  hyperfine --warmup 2 --runs 10 -N \
-    "$FLOOR 1000000" \
-    "$SWEEP3R" \
-    "$SWEEP560" \
-    "$QUERY" \
-    --export-markdown "$OUT/hyperfine.md"
-  hyperfine --warmup 1 --runs 5 \
-    "$FLOOR 1000000 > $OUT/floor.csv" \
-    "$SWEEP3R -o $OUT/sweep.csv"
-else
-  for cmd in "$FLOOR 1000000" "$SWEEP3R" "$SWEEP560" "$QUERY"; do
-    /usr/bin/time -f "%e s  %M kB  $cmd" $cmd > /dev/null
-  done
-fi
+# Mean wall, user and system seconds of each command, into $OUT/NAME.json.
+measure() {
+  local name=$1; shift
+  hyperfine --warmup 2 --runs 10 -N --export-json "$OUT/$name.json" "$@" >/dev/null
+}
+measure_shell() {
+  local name=$1; shift
+  hyperfine --warmup 2 --runs 10 --export-json "$OUT/$name.json" "$@" >/dev/null
+}
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%F)"
+measure ik "env RAYON_NUM_THREADS=1 $IKSWEEP" "$IKSWEEP"
+measure batch "$FLOOR batch $OUT/q1e6.csv 6" "$BATCH"
+measure sweep_null "$FLOOR sweep 1000000" "$SWEEP3R"
+measure_shell sweep_file "$FLOOR sweep 1000000 > $OUT/floor.csv" "$SWEEP3R -o $OUT/sweep.csv"
+measure query "$QUERY"
+
+python3 - "$OUT" <<'PY'
+import json, sys
+out = sys.argv[1]
+def runs(name):
+    return json.load(open(f"{out}/{name}.json"))["results"]
+def line(label, a, b, target, higher_is_better=False):
+    ratio = a / b
+    ok = ratio >= target if higher_is_better else ratio <= target
+    sign = ">=" if higher_is_better else "<="
+    print(f"  {label:58s} {ratio:5.2f}x (target {sign} {target}x: {'ok' if ok else 'MISSED'})")
+ik = runs("ik")
+print("ratios (hyperfine means, 10 runs):")
+print(f"  numerical-IK sweep, 1e5 puma560 points: 1 thread {ik[0]['mean']*1e3:.0f} ms, every core {ik[1]['mean']*1e3:.0f} ms")
+line("  speed-up on every core over one thread", ik[0]["mean"], ik[1]["mean"], 1.7, True)
+b = runs("batch")
+print(f"  batch, 1e6 puma560 torque rows: floor {b[0]['mean']*1e3:.0f} ms, statics {b[1]['mean']*1e3:.0f} ms")
+line("  statics / floor, wall", b[1]["mean"], b[0]["mean"], 1.5)
+for name, where in [("sweep_null", "/dev/null"), ("sweep_file", "a file")]:
+    r = runs(name)
+    cpu = lambda x: x["user"] + x["system"]
+    print(f"  figure 6.2 sweep, 1e6 points to {where}: floor {r[0]['mean']*1e3:.0f} ms, statics {r[1]['mean']*1e3:.0f} ms")
+    line("  statics / floor, wall", r[1]["mean"], r[0]["mean"], 1.15)
+    line("  statics / floor, CPU (user + sys)", cpu(r[1]), cpu(r[0]), 1.15)
+q = runs("query")[0]
+print(f"  one query (puma560 torques, JSON): {q['mean']*1e3:.2f} ms")
+PY
+
+echo "peak RSS (kB):"
+for n in 100000 10000000; do
+  printf '  planar-3r sweep, %s points: %s\n' "$n" "$(peak_rss $S sweep --robot planar-3r --vary x=0.2:1.1 --points $n --pose y=0,phi=0 --force fy=10 --format csv)"
+done
+for f in q1e5 q1e6; do
+  printf '  puma560 batch, %s rows: %s\n' "$f" "$(peak_rss $S torques --robot puma560 --force fz=-20 --format csv --input $OUT/$f.csv)"
+done
 
 # Loading a large URDF against a built-in robot: robots/ur5.urdf padded to about 200 kB with
 # the visual, collision and gazebo blocks that vendor descriptions carry.
@@ -58,16 +109,9 @@ text = text.replace('<link name="shoulder_link">', '<link name="shoulder_link">\
 text = text.replace("</robot>", "".join(blocks) + "</robot>")
 open(sys.argv[1], "w").write(text)
 PY
-if command -v hyperfine >/dev/null 2>&1; then
-  hyperfine --warmup 10 --runs 100 -N \
-    "$S torques --robot puma560 --q 0,0,0,0,0,0" \
-    "$S torques --robot $BIG_URDF --q 0,0,0,0,0,0"
-fi
-
-echo "peak RSS of the planar-3r sweep (kB), 1e5 / 1e6 / 1e7 points:"
-for n in 100000 1000000 10000000; do
-  printf '  %s points: %s kB\n' "$n" "$(peak_rss $S sweep --robot planar-3r --vary x=0.2:1.1 --points $n --pose y=0,phi=0 --force fy=10 --format csv)"
-done
+hyperfine --warmup 10 --runs 100 -N \
+  "$S torques --robot puma560 --q 0,0,0,0,0,0" \
+  "$S torques --robot $BIG_URDF --q 0,0,0,0,0,0" | grep -E "Time|faster|Benchmark"
 
 if python3 -c "import numpy" 2>/dev/null; then
   t_np=$( { /usr/bin/time -f "%e" python3 scripts/numpy_sweep.py 1000000 "$OUT/numpy.csv" >/dev/null; } 2>&1 | tail -n 1)

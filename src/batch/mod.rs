@@ -1,7 +1,8 @@
-//! Batch mode: one query per CSV row, streamed row by row, for torques, wrench, mass and the
-//! Jacobian. Columns the query does not use pass through; a row that cannot be computed gets
-//! an `error` cell. Each row is a [`Query`] answered by one tracking [`Evaluator`], so a log
-//! of poses stays on one IK branch.
+//! Batch mode: one query per CSV row, for torques, wrench, mass, the Jacobian and sensor
+//! readings. Columns the query does not use pass through; a row that cannot be computed gets
+//! an `error` cell. Rows are answered in blocks on every core and written in input order
+//! (see `stream`); pose rows solved numerically are answered in order by one tracking
+//! [`Evaluator`], so that a log of poses stays on one IK branch.
 
 use crate::algo::ik::IkOptions;
 use crate::algo::linalg::Inversion;

@@ -51,7 +51,9 @@ use crate::query::AngleUnit;
 use crate::report::plot::Plot;
 use crate::report::table::fixed;
 use crate::report::RowFormat;
+use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
 
 /// What varies along the sweep.
 #[derive(Debug, Clone)]
@@ -173,6 +175,9 @@ pub struct Summary {
 
 /// Points per chunk: large enough to keep threads busy, small enough to bound memory.
 const CHUNK: u64 = 8192;
+
+/// Chunks being computed or waiting to be delivered, per worker thread.
+const IN_FLIGHT_PER_THREAD: usize = 3;
 
 /// Points per chunk of a numerical-IK sweep, whose points cost far more: smaller chunks
 /// share the work evenly between threads (each chunk starts from a pilot's seed).
@@ -317,68 +322,75 @@ impl Sweep<'_> {
         let count = self.range.count;
         let sequential = self.sequential();
         let len = if sequential { IK_CHUNK } else { CHUNK };
-        let threads = if count < 4 * len {
-            1
-        } else {
-            rayon::current_num_threads().max(1)
-        };
         let seeds = match sequential {
             true => pilot::chunk_seeds(self, len, stop),
             false => Vec::new(),
         };
-        let slots = threads * 2;
-        let mut chunks: Vec<point::Chunk> = (0..slots)
+        let chunks = count.div_ceil(len);
+        // Chunks being computed or waiting to be delivered: each its own evaluator and
+        // buffer, reused, so memory does not grow with the sweep.
+        let in_flight = IN_FLIGHT_PER_THREAD * rayon::current_num_threads().max(1);
+        let mut free: Vec<point::Chunk> = (0..in_flight.min(chunks as usize))
             .map(|_| point::Chunk::new(PointEvaluator::new(&plan), n))
             .collect();
         let mut total = Tally::new(n);
-        let mut next = 0u64;
-        while next < count {
-            for c in chunks.iter_mut() {
-                c.start = next.min(count);
-                c.end = (next + len).min(count);
-                if sequential && c.start < c.end {
-                    let seed = seeds.get((c.start / len) as usize).cloned().flatten();
-                    c.continue_from(seed.as_deref());
-                }
-                next = c.end;
-            }
-            if threads > 1 {
-                use rayon::prelude::*;
-                chunks.par_iter_mut().for_each(|c| c.run(&plan, format, stop));
-            } else {
-                for c in chunks.iter_mut() {
-                    c.run(&plan, format, stop);
-                    if c.tally.stop.is_some() || stop.load(Ordering::Relaxed) {
+        let plan = &plan;
+        let summary = rayon::in_place_scope(|scope| -> Result<Summary> {
+            let (to_caller, done) = mpsc::channel::<(u64, point::Chunk)>();
+            let mut waiting = BTreeMap::new();
+            let (mut started, mut delivered) = (0u64, 0u64);
+            let mut end = End::Complete;
+            while delivered < started || (started < chunks && matches!(end, End::Complete)) {
+                while started < chunks && matches!(end, End::Complete) {
+                    let Some(mut c) = free.pop() else {
                         break;
+                    };
+                    c.start = started * len;
+                    c.end = ((started + 1) * len).min(count);
+                    if sequential {
+                        let seed = seeds.get(started as usize).cloned().flatten();
+                        c.continue_from(seed.as_deref());
                     }
-                }
-            }
-            for c in chunks.iter_mut() {
-                c.block.done = c.end.min(next);
-                deliver(&mut c.block)?;
-                c.block.bytes.clear();
-                c.block.samples.clear();
-                c.block.rows = 0;
-                if let Some(why) = c.tally.stop.take() {
-                    total.merge(&mut c.tally);
-                    return Ok(Summary {
-                        tally: total,
-                        end: End::Failed(why),
+                    let (to_caller, k) = (to_caller.clone(), started);
+                    scope.spawn(move |_| {
+                        c.run(plan, format, stop);
+                        let _ = to_caller.send((k, c));
                     });
+                    started += 1;
                 }
-                total.merge(&mut c.tally);
+                let Ok((k, c)) = done.recv() else {
+                    break;
+                };
+                waiting.insert(k, c);
+                while let Some(mut c) = waiting.remove(&delivered) {
+                    delivered += 1;
+                    if matches!(end, End::Complete) {
+                        c.block.done = c.end;
+                        deliver(&mut c.block)?;
+                        if let Some(why) = c.tally.stop.take() {
+                            end = End::Failed(why);
+                        }
+                        total.merge(&mut c.tally);
+                        if stop.load(Ordering::Relaxed) && matches!(end, End::Complete) {
+                            end = End::Interrupted;
+                        }
+                    }
+                    c.block.bytes.clear();
+                    c.block.samples.clear();
+                    c.block.rows = 0;
+                    c.tally = Tally::new(n);
+                    free.push(c);
+                }
             }
-            if stop.load(Ordering::Relaxed) {
-                return Ok(Summary {
-                    tally: total,
-                    end: End::Interrupted,
-                });
+            if stop.load(Ordering::Relaxed) && matches!(end, End::Complete) && delivered < chunks {
+                end = End::Interrupted;
             }
-        }
-        Ok(Summary {
-            tally: total,
-            end: End::Complete,
-        })
+            Ok(Summary {
+                tally: std::mem::replace(&mut total, Tally::new(n)),
+                end,
+            })
+        })?;
+        Ok(summary)
     }
 }
 
