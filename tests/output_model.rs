@@ -159,3 +159,50 @@ fn blocks_of_rows_match_single_rows() {
         assert_eq!(blocks, write_rows(f, &[[1.0, 2.0], [3.0, 4.0], [5.0, 6.0]]));
     }
 }
+
+/// The `stroke-dasharray` of every polyline drawn in `colour` (`""` for solid).
+fn dashes_of(svg: &str, colour: &str) -> Vec<String> {
+    svg.lines()
+        .filter(|l| l.starts_with("<polyline") && l.contains(&format!("stroke=\"{colour}\"")))
+        .map(|l| {
+            l.split("stroke-dasharray=\"")
+                .nth(1)
+                .and_then(|rest| rest.split('"').next())
+                .unwrap_or("")
+                .to_string()
+        })
+        .collect()
+}
+
+/// Two curves that coincide (tau1 and tau3 of figure 6.3 both lie on zero) are drawn with
+/// different dash patterns, so that both show; the drawing is finer than the display's
+/// pixels (viewBox four times the width), so that lines are not stepped.
+#[test]
+fn coincident_curves_get_different_dash_patterns() {
+    use statics::report::plot::Plot;
+    let names = vec!["tau1".to_string(), "tau2".to_string(), "tau3".to_string()];
+    let mut plot = Plot::new("t".into(), "x (m)".into(), "tau (N m)".into(), names, 50);
+    for i in 0..50u64 {
+        let x = i as f64 / 49.0;
+        plot.add(i, i == 49, x, &[0.0, 5.0 * (1.0 - x * x), 0.0]);
+    }
+    let svg = plot.render().unwrap();
+    assert!(svg.starts_with("<svg width=\"1280\" height=\"800\" viewBox=\"0 0 5120 3200\""));
+    // The first and third colours of the palette: the two coincident series.
+    let (first, third) = (dashes_of(&svg, "#1F77B4"), dashes_of(&svg, "#2CA02C"));
+    assert!(!first.is_empty() && !third.is_empty(), "both series are drawn");
+    assert!(
+        first.iter().all(|d| d.is_empty()),
+        "the first series is solid: {first:?}"
+    );
+    assert!(
+        third.iter().all(|d| !d.is_empty()),
+        "the third is dashed: {third:?}"
+    );
+    let patterns: Vec<String> = (0..8).map(statics::report::plot::dash_pattern).collect();
+    for (i, a) in patterns.iter().enumerate() {
+        for b in &patterns[i + 1..] {
+            assert_ne!(a, b, "two series share a dash pattern");
+        }
+    }
+}

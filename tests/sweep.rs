@@ -271,10 +271,11 @@ fn svg_plot_has_one_line_per_joint() {
     assert_eq!(out.code, 0, "{}", out.stderr);
     let text = std::fs::read_to_string(&svg_path).unwrap();
     let doc = roxmltree::Document::parse(&text).unwrap();
-    // Data lines: thick polylines with more than two points (legend swatches have two).
+    // Data lines: thick polylines (2 px on screen, drawn at four times the resolution) with
+    // more than two points (legend swatches have two).
     let lines = doc
         .descendants()
-        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke-width") == Some("2"))
+        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke-width") == Some("8"))
         .filter(|n| {
             n.attribute("points")
                 .is_some_and(|p| p.split_whitespace().count() > 2)
@@ -292,7 +293,7 @@ fn svg_plot_has_one_line_per_joint() {
         "tau6 (j6)",
         "q2 (deg)",
         "joint torque (N m)",
-        "puma560: joint efforts, fz = 20.00 N (world frame)",
+        "puma560: joint efforts, fz = 20.00 N (world frame), gravity on, no payload",
     ] {
         assert!(texts.iter().any(|t| t == want), "no text {want:?} in {texts:?}");
     }

@@ -21,6 +21,27 @@ const COLORS: [RGBColor; 10] = [
     RGBColor(23, 190, 207),
 ];
 
+/// The figure's size on screen, in pixels, and the width kept for the legend on its right.
+const WIDTH: u32 = 1280;
+const HEIGHT: u32 = 800;
+const LEGEND_WIDTH: u32 = 220;
+
+/// Drawing units per screen pixel.
+const SCALE: u32 = 4;
+
+/// Dash and gap lengths in screen pixels, one pattern per series (the first solid): each
+/// differs from every other, so two curves on top of each other show both colours.
+const DASHES: [&[u32]; 8] = [
+    &[],
+    &[14, 6],
+    &[4, 4],
+    &[20, 5, 4, 5],
+    &[9, 3],
+    &[2, 5],
+    &[14, 4, 2, 4, 2, 4],
+    &[28, 8],
+];
+
 /// A polyline of (x, y) points.
 type Segment = Vec<(f64, f64)>;
 
@@ -78,37 +99,11 @@ impl Plot {
         self.broken = true;
     }
 
-    /// The corner of the plot area with the fewest points, where the legend hides least.
-    fn legend_corner(&self, x0: f64, x1: f64, y0: f64, y1: f64) -> SeriesLabelPosition {
-        let corners = [
-            (SeriesLabelPosition::UpperLeft, false, true),
-            (SeriesLabelPosition::UpperRight, true, true),
-            (SeriesLabelPosition::LowerLeft, false, false),
-            (SeriesLabelPosition::LowerRight, true, false),
-        ];
-        let crowd = |right: bool, upper: bool| {
-            let points = self.series.iter().flat_map(|(_, s)| s.iter().flatten());
-            points
-                .filter(|(x, y)| {
-                    let fx = (x - x0) / (x1 - x0);
-                    let fy = (y - y0) / (y1 - y0);
-                    (if right { fx > 0.65 } else { fx < 0.35 }) && (if upper { fy > 0.65 } else { fy < 0.35 })
-                })
-                .count()
-        };
-        corners
-            .into_iter()
-            .min_by_key(|(_, right, upper)| crowd(*right, *upper))
-            .map_or(SeriesLabelPosition::UpperLeft, |(pos, _, _)| pos)
-    }
-
-    /// Renders the plot as SVG text.
-    pub fn render(&self) -> Result<String> {
-        let fail = |e: &dyn std::fmt::Display| Error::input(format!("cannot draw the plot: {e}"));
-        let points = || self.series.iter().flat_map(|(_, s)| s.iter().flatten());
+    /// The ranges of x and y, padded so that no line runs along the frame.
+    fn ranges(&self) -> Result<(f64, f64, f64, f64)> {
         let (mut x0, mut x1, mut y0, mut y1) =
             (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-        for &(x, y) in points() {
+        for &(x, y) in self.series.iter().flat_map(|(_, s)| s.iter().flatten()) {
             x0 = x0.min(x);
             x1 = x1.max(x);
             y0 = y0.min(y);
@@ -130,49 +125,102 @@ impl Plot {
         };
         let (x0, x1) = if x1 > x0 { (x0, x1) } else { pad(x0, x1) };
         let (y0, y1) = pad(y0, y1);
+        Ok((x0, x1, y0, y1))
+    }
+
+    /// Renders the plot as SVG text: drawn at [`SCALE`] times its display size, so that
+    /// the whole-pixel coordinates of the drawing are a quarter pixel on screen and lines
+    /// are smooth; each series has its own colour and dash pattern ([`DASHES`]), so curves
+    /// that coincide both show; the legend sits beside the plot, over no data.
+    pub fn render(&self) -> Result<String> {
+        let fail = |e: &dyn std::fmt::Display| Error::input(format!("cannot draw the plot: {e}"));
+        let (x0, x1, y0, y1) = self.ranges()?;
+        let px = px_of;
+        let font = |size: u32| ("sans-serif", px(size));
         let mut svg = String::new();
         {
-            let root = SVGBackend::with_string(&mut svg, (1280, 800)).into_drawing_area();
+            let root = SVGBackend::with_string(&mut svg, (px(WIDTH), px(HEIGHT))).into_drawing_area();
             root.fill(&WHITE).map_err(|e| fail(&e))?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(&self.title, ("sans-serif", 22))
-                .margin(16)
-                .x_label_area_size(48)
-                .y_label_area_size(72)
+            let root = root.margin(px(12), 0, 0, 0);
+            let root = root.titled(&self.title, font(20)).map_err(|e| fail(&e))?;
+            let (left, right) = root.split_horizontally(px(WIDTH - LEGEND_WIDTH));
+            let mut chart = ChartBuilder::on(&left)
+                .margin(px(16))
+                .x_label_area_size(px(48))
+                .y_label_area_size(px(72))
                 .build_cartesian_2d(x0..x1, y0..y1)
                 .map_err(|e| fail(&e))?;
             chart
                 .configure_mesh()
                 .x_desc(self.x_label.as_str())
                 .y_desc(self.y_label.as_str())
-                .label_style(("sans-serif", 15))
+                .label_style(font(15))
+                .axis_style(BLACK.stroke_width(px(1)))
+                .bold_line_style(BLACK.mix(0.15).stroke_width(px(1)))
+                .light_line_style(BLACK.mix(0.05).stroke_width(px(1)))
                 .draw()
                 .map_err(|e| fail(&e))?;
-            for (i, (name, segments)) in self.series.iter().enumerate() {
+            for (i, (_, segments)) in self.series.iter().enumerate() {
                 let color = COLORS[i % COLORS.len()];
-                for (k, seg) in segments.iter().enumerate() {
-                    let drawn = chart
-                        .draw_series(LineSeries::new(seg.iter().copied(), color.stroke_width(2)))
+                for seg in segments {
+                    chart
+                        .draw_series(LineSeries::new(seg.iter().copied(), color.stroke_width(px(2))))
                         .map_err(|e| fail(&e))?;
-                    if k == 0 {
-                        drawn.label(name.as_str()).legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2))
-                        });
-                    }
                 }
             }
-            chart
-                .configure_series_labels()
-                .position(self.legend_corner(x0, x1, y0, y1))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 15))
-                .draw()
-                .map_err(|e| fail(&e))?;
+            for (i, (name, _)) in self.series.iter().enumerate() {
+                let color = COLORS[i % COLORS.len()];
+                let y = px(60 + 28 * i as u32) as i32;
+                let x = px(12) as i32;
+                right
+                    .draw(&PathElement::new(
+                        vec![(x, y), (x + px(40) as i32, y)],
+                        color.stroke_width(px(2)),
+                    ))
+                    .map_err(|e| fail(&e))?;
+                right
+                    .draw(&Text::new(
+                        name.as_str(),
+                        (x + px(50) as i32, y - px(8) as i32),
+                        font(15),
+                    ))
+                    .map_err(|e| fail(&e))?;
+            }
             root.present().map_err(|e| fail(&e))?;
         }
-        Ok(svg)
+        Ok(self.finish_svg(svg))
     }
+
+    /// Shows the drawing at its display size and gives each series its dash pattern (the
+    /// backend draws solid lines only): a series' lines and legend sample are the polylines
+    /// of its colour.
+    fn finish_svg(&self, svg: String) -> String {
+        let drawn = format!("width=\"{}\" height=\"{}\"", px_of(WIDTH), px_of(HEIGHT));
+        let mut svg = svg.replacen(&drawn, &format!("width=\"{WIDTH}\" height=\"{HEIGHT}\""), 1);
+        for (i, RGBColor(r, g, b)) in COLORS.iter().enumerate().take(self.series.len()) {
+            let pattern = dash_pattern(i);
+            if pattern.is_empty() {
+                continue;
+            }
+            let stroke = format!("stroke=\"#{r:02X}{g:02X}{b:02X}\"");
+            svg = svg.replace(&stroke, &format!("{stroke} stroke-dasharray=\"{pattern}\""));
+        }
+        svg
+    }
+}
+
+fn px_of(v: u32) -> u32 {
+    v * SCALE
+}
+
+/// The dash pattern of series `i` in drawing units (`""`: solid), as SVG's
+/// `stroke-dasharray` writes it.
+pub fn dash_pattern(i: usize) -> String {
+    DASHES[i % DASHES.len()]
+        .iter()
+        .map(|d| (d * SCALE).to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 #[cfg(test)]

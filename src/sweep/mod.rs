@@ -250,8 +250,16 @@ impl Sweep<'_> {
             r if r == robot.dof() => "joint torque (N m)",
             _ => "joint torque (N m) or force (N)",
         };
+        let gravity = match (self.load.gravity, self.load.payload > 0.0) {
+            (crate::Gravity::Off, _) => "gravity off".to_string(),
+            (crate::Gravity::On, false) => "gravity on, no payload".to_string(),
+            (crate::Gravity::On, true) => format!("gravity on, payload {} kg", fixed(self.load.payload, 2)),
+        };
         Plot::new(
-            format!("{}: joint efforts, {force} ({} frame)", robot.name, self.frame),
+            format!(
+                "{}: joint efforts, {force} ({} frame), {gravity}",
+                robot.name, self.frame
+            ),
             format!("{} ({})", self.range.name, self.unit_of_swept()),
             effort.to_string(),
             robot
