@@ -714,6 +714,18 @@ fn every_command_has_a_manual_page() {
     }
     let one = run_line("man wrench").stdout;
     assert!(one.contains(".TH statics-wrench 1"), "{one}");
+    // Examples are set as written (no fill, no justified gaps), and the exit codes stand
+    // once, in their own section.
+    let lines: Vec<&str> = one.lines().collect();
+    let example = lines
+        .iter()
+        .position(|l| l.starts_with("  statics "))
+        .expect("an example line");
+    assert_eq!(
+        lines[..example].iter().rev().find(|l| l.starts_with('.')),
+        Some(&".nf")
+    );
+    assert_eq!(one.matches("Exit codes:").count(), 1, "{one}");
     let out = run_line("man nope");
     assert_eq!(out.code, 1);
     assert!(

@@ -10,11 +10,42 @@ fn man_page(cmd: clap::Command) -> Result<String> {
     clap_mangen::Man::new(cmd)
         .render(&mut out)
         .map_err(|e| statics::Error::input(format!("cannot render the manual page: {e}")))?;
-    let mut page = String::from_utf8_lossy(&out).into_owned();
+    let mut page = examples_unfilled(&String::from_utf8_lossy(&out));
     page.push_str(".SH \"EXIT STATUS\"\n");
     page.push_str(&exit_codes!().replace('-', "\\-"));
     page.push('\n');
     Ok(page)
+}
+
+/// The text after the options (examples, conventions) as its own section, with the example
+/// lines (indented in `--help`) set as written rather than filled and justified into ragged
+/// gaps; the exit codes, which `--help` ends with, have their own section.
+fn examples_unfilled(page: &str) -> String {
+    let mut out = String::with_capacity(page.len());
+    let (mut extra, mut unfilled) = (false, false);
+    for line in page.lines() {
+        if line.starts_with(".SH") {
+            extra = line == ".SH EXTRA";
+            if extra {
+                out.push_str(".SH \"EXAMPLES AND CONVENTIONS\"\n");
+                continue;
+            }
+        }
+        let example = extra && line.starts_with("  ");
+        if example != unfilled {
+            out.push_str(if example { ".nf\n" } else { ".fi\n" });
+            unfilled = example;
+        }
+        if extra && line.starts_with("Exit codes:") {
+            continue;
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    if unfilled {
+        out.push_str(".fi\n");
+    }
+    out
 }
 
 /// The pages of `statics man`: printed, one command's, or all written into a folder.
