@@ -44,6 +44,11 @@ impl PoseComp {
     fn slot(self) -> usize {
         self as usize
     }
+
+    /// The axis (0, 1, 2) of x, y and z; `None` for the angles.
+    pub fn position_axis(self) -> Option<usize> {
+        matches!(self, PoseComp::X | PoseComp::Y | PoseComp::Z).then(|| self.slot())
+    }
 }
 
 /// The pose components that pin down `robot`'s task space: x y z for its linear

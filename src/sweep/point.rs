@@ -73,9 +73,11 @@ impl<'r> PointEvaluator<'r> {
             (Swept::Joint { index, .. }, _) => {
                 self.q[*index] = sweep.unit.joint_to_internal(robot.joints[*index].kind, v);
             }
-            (Swept::Pose { comp, template, .. }, Some(goal)) => {
-                goal.target = template.target(Some((*comp, v)));
-            }
+            (Swept::Pose { comp, template, .. }, Some(goal)) => match comp.position_axis() {
+                // A position component moves the target alone: its rotation stays as built.
+                Some(k) => goal.target.translation.vector[k] = v,
+                None => goal.target = template.target(Some((*comp, v))),
+            },
             (Swept::Pose { .. }, None) => return Err("no pose to solve".into()),
         }
         // Lengths were checked once for the whole sweep (Sweep::check).

@@ -37,11 +37,6 @@ impl Motion2 {
             t: self.t + Motion2::rotate(self.angle, other.t),
         }
     }
-
-    /// Coordinates of world point `p` in this frame.
-    fn to_local(self, p: Vector2<f64>) -> Vector2<f64> {
-        Motion2::rotate(-self.angle, p - self.t)
-    }
 }
 
 /// The rotation angle about z of a rotation about z alone (within rounding).
@@ -59,9 +54,26 @@ fn z_angle(r: &UnitQuaternion<f64>) -> Option<f64> {
 pub struct PlanarArm {
     /// Base followed by joint 1's placement.
     root: Motion2,
+    /// `sin` and `cos` of `-root.angle`, for taking targets into joint 1's frame.
+    unroot: (f64, f64),
     /// Placements of joints 2 (and 3).
     links: Vec<Motion2>,
     tool: Motion2,
+    /// The triangle of the law of cosines: joint 2's offset from joint 1 and the point
+    /// joints 1 and 2 place (the tool for 2R, joint 3 for 3R), their lengths and angles.
+    reach: Reach,
+}
+
+/// Lengths and directions of the two sides of the arm's triangle: fixed by the links, so
+/// worked out once rather than at every solve.
+#[derive(Debug, Clone, Copy)]
+struct Reach {
+    u: Vector2<f64>,
+    tip: Vector2<f64>,
+    lu: f64,
+    lt: f64,
+    gu: f64,
+    gt: f64,
 }
 
 impl PlanarArm {
@@ -95,16 +107,40 @@ impl PlanarArm {
         if reach_vectors.iter().any(|v| v.norm() < 1e-12) {
             return None;
         }
-        Some(PlanarArm { root, links, tool })
+        let (u, tip) = (reach_vectors[0], reach_vectors[1]);
+        let reach = Reach {
+            u,
+            tip,
+            lu: u.norm(),
+            lt: tip.norm(),
+            gu: u.y.atan2(u.x),
+            gt: tip.y.atan2(tip.x),
+        };
+        Some(PlanarArm {
+            unroot: (-root.angle).sin_cos(),
+            root,
+            links,
+            tool,
+            reach,
+        })
     }
 
-    /// Joints 1 and 2 placing point `tip` (fixed in joint 2's moving frame) at `target`
-    /// (world). `u` is joint 2's offset from joint 1 in joint 1's moving frame.
-    fn two_link(&self, target: Vector2<f64>, tip: Vector2<f64>, elbow: Elbow) -> Result<(f64, f64)> {
-        let p = self.root.to_local(target);
-        let link2 = &self.links[0];
-        let (u, beta) = (link2.t, link2.angle);
-        let (lu, lt, d) = (u.norm(), tip.norm(), p.norm());
+    /// Joints 1 and 2 placing the triangle's tip (the tool for 2R, joint 3's axis for 3R)
+    /// at `target` (world).
+    fn two_link(&self, target: Vector2<f64>, elbow: Elbow) -> Result<(f64, f64)> {
+        let (s, c) = self.unroot;
+        let d0 = target - self.root.t;
+        let p = Vector2::new(c * d0.x - s * d0.y, s * d0.x + c * d0.y);
+        let Reach {
+            u,
+            tip,
+            lu,
+            lt,
+            gu,
+            gt,
+        } = self.reach;
+        let beta = self.links[0].angle;
+        let d = p.norm();
         let mut c = (d * d - lu * lu - lt * lt) / (2.0 * lu * lt);
         if c.abs() > 1.0 {
             // Exactly at full stretch or full fold, rounding may step just outside [-1, 1].
@@ -130,7 +166,6 @@ impl PlanarArm {
             Elbow::Up => -c.acos(),
             Elbow::Down => c.acos(),
         };
-        let (gu, gt) = (u.y.atan2(u.x), tip.y.atan2(tip.x));
         // psi is the angle from link 1's direction u to link 2's direction R(beta + q2) tip.
         let q2 = wrap_angle(psi + gu - gt - beta);
         let w = u + Motion2::rotate(beta + q2, tip);
@@ -142,7 +177,7 @@ impl PlanarArm {
     pub fn solve(&self, target: &Isometry3<f64>, elbow: Elbow, q: &mut [f64]) -> Result<()> {
         let p = Vector2::new(target.translation.x, target.translation.y);
         if self.links.len() == 1 {
-            let (q1, q2) = self.two_link(p, self.tool.t, elbow)?;
+            let (q1, q2) = self.two_link(p, elbow)?;
             q[0] = q1;
             q[1] = q2;
             return Ok(());
@@ -151,7 +186,7 @@ impl PlanarArm {
         // World angle of joint 3's moving frame, and the position of joint 3's axis.
         let theta3 = phi - self.tool.angle;
         let wrist = p - Motion2::rotate(theta3, self.tool.t);
-        let (q1, q2) = self.two_link(wrist, self.links[1].t, elbow)?;
+        let (q1, q2) = self.two_link(wrist, elbow)?;
         let before3 = self.root.angle + q1 + self.links[0].angle + q2 + self.links[1].angle;
         q[0] = q1;
         q[1] = q2;
