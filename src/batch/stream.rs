@@ -49,12 +49,14 @@ enum Source {
     Unreadable { line: u64, why: String, fatal: bool },
 }
 
-/// Records read in a row. `records` keeps its buffers from block to block; the first
-/// `sources.len()` of them are this block's.
+/// Records read in a row and, once answered, their rows. Every buffer is kept from block
+/// to block (the block goes back to the reader once written); the first `sources.len()`
+/// records are this block's.
 #[derive(Default)]
 struct Records {
     records: Vec<csv::StringRecord>,
     sources: Vec<Source>,
+    answered: Block,
 }
 
 /// How an answered row ends.
@@ -76,6 +78,7 @@ struct Answered {
 }
 
 /// A block of rows, formatted.
+#[derive(Default)]
 struct Block {
     bytes: Vec<u8>,
     rows: Vec<Answered>,
@@ -87,8 +90,8 @@ enum Event {
     Read(Records),
     /// The input is done (its end, or a fatal error already in the last block).
     End,
-    /// Block number `.0`, answered; its record buffers, for the reader.
-    Answered(u64, Block, Records),
+    /// Block number `.0`, answered.
+    Answered(u64, Records),
 }
 
 /// Reads records into blocks, taking an empty block from `free` for each, until the input
@@ -144,10 +147,11 @@ fn read_records<R: Read>(
 
 impl Batch<'_> {
     /// Answers and formats one block of records.
-    fn answer_block(&self, eval: &mut Evaluator, shape: &Shape, format: &RowFormat, read: &Records) -> Block {
+    fn answer_block(&self, eval: &mut Evaluator, shape: &Shape, format: &RowFormat, read: &mut Records) {
         let mut numbers = ryu::Buffer::new();
-        let mut bytes = Vec::with_capacity(read.sources.len() * 256);
-        let mut rows = Vec::with_capacity(read.sources.len());
+        let Block { bytes, rows } = &mut read.answered;
+        bytes.clear();
+        rows.clear();
         for (source, record) in read.sources.iter().zip(&read.records) {
             let (line, cells, outcome) = match source {
                 &Source::Row { line } => {
@@ -178,7 +182,7 @@ impl Batch<'_> {
             };
             if let Some(cells) = cells {
                 // Writing into a Vec cannot fail.
-                let _ = format.write_cells(&mut numbers, &mut bytes, &cells);
+                let _ = format.write_cells(&mut numbers, bytes, &cells);
             }
             rows.push(Answered {
                 end: bytes.len(),
@@ -186,14 +190,13 @@ impl Batch<'_> {
                 outcome,
             });
         }
-        Block { bytes, rows }
     }
 
     /// Writes an answered block in order, keeping the summary; `Ok(false)` when the run
     /// stops here ([`OnRowError::Stop`]).
     fn write_block<W: Write>(
         &self,
-        block: Block,
+        block: &Block,
         source: &str,
         sink: &mut RowWriter<W>,
         summary: &mut Summary,
@@ -278,7 +281,7 @@ pub(super) fn run<R: Read + Send + 'static, W: Write>(
     // Each pose row's numerical solve starts from the row before: one evaluator, in order.
     let mut tracking = Evaluator::tracking(batch.robot);
     rayon::in_place_scope(|scope| {
-        let mut waiting: BTreeMap<u64, (Block, Records)> = BTreeMap::new();
+        let mut waiting: BTreeMap<u64, Records> = BTreeMap::new();
         let (mut sent, mut written, mut end) = (0u64, 0u64, false);
         while !end || written < sent {
             let Ok(event) = events.recv() else {
@@ -286,27 +289,26 @@ pub(super) fn run<R: Read + Send + 'static, W: Write>(
             };
             match event {
                 Event::End => end = true,
-                Event::Read(read) if sequential => {
-                    let block = batch.answer_block(&mut tracking, shape, &format, &read);
-                    waiting.insert(sent, (block, read));
+                Event::Read(mut read) if sequential => {
+                    batch.answer_block(&mut tracking, shape, &format, &mut read);
+                    waiting.insert(sent, read);
                     sent += 1;
                 }
-                Event::Read(read) => {
+                Event::Read(mut read) => {
                     let (to_caller, format, seq) = (to_caller.clone(), &format, sent);
                     scope.spawn(move |_| {
-                        let block =
-                            batch.answer_block(&mut Evaluator::new(batch.robot), shape, format, &read);
-                        let _ = to_caller.send(Event::Answered(seq, block, read));
+                        batch.answer_block(&mut Evaluator::new(batch.robot), shape, format, &mut read);
+                        let _ = to_caller.send(Event::Answered(seq, read));
                     });
                     sent += 1;
                 }
-                Event::Answered(seq, block, read) => {
-                    waiting.insert(seq, (block, read));
+                Event::Answered(seq, read) => {
+                    waiting.insert(seq, read);
                 }
             }
-            while let Some((block, read)) = waiting.remove(&written) {
+            while let Some(read) = waiting.remove(&written) {
                 written += 1;
-                if !batch.write_block(block, source, sink, &mut summary, diagnostic)? {
+                if !batch.write_block(&read.answered, source, sink, &mut summary, diagnostic)? {
                     return Ok(summary);
                 }
                 if flush_each_block {
