@@ -357,3 +357,57 @@ fn parallel_blocks_keep_the_input_order() {
     let stderr = String::from_utf8(strict.stderr).unwrap();
     assert!(stderr.contains(":12346: "), "{stderr}");
 }
+
+/// Torque rows from joint values take a path of their own (no query per row); each row
+/// must read exactly as the single query `statics torques --q ...` reads, utilisation of
+/// tau_max and wrench columns included, and bad rows must fail with the same words.
+#[test]
+fn torque_rows_match_single_queries() {
+    let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/vertical-2r-limits.yaml");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("q.csv");
+    // Row b pushes joint 2 past its tau_max of 600 N m.
+    let rows = [("a", "10,-20", "5"), ("b", "0,0", "600"), ("c", "45,-45", "0")];
+    let mut text = String::from("id,q1,q2,fy\n");
+    for (id, q, fy) in rows {
+        text.push_str(&format!("{id},{q},{fy}\n"));
+    }
+    text.push_str("d,1,x,0\n");
+    std::fs::write(&path, &text).unwrap();
+    let run = |args: &[&str]| {
+        let out = Command::new(cargo_bin("statics")).args(args).output().unwrap();
+        (
+            out.status.code(),
+            String::from_utf8(out.stdout).unwrap(),
+            String::from_utf8(out.stderr).unwrap(),
+        )
+    };
+    let input = path.to_str().unwrap();
+    let (code, batch, stderr) = run(&[
+        "torques", "--robot", robot, "--force", "fx=3", "--format", "csv", "--input", input,
+    ]);
+    assert_eq!(code, Some(3), "{stderr}");
+    let lines: Vec<&str> = batch.lines().collect();
+    assert_eq!(lines[0], "id,q1,q2,tau1,tau2,g1,g2,util1,util2,error");
+    for (k, (_, q, fy)) in rows.iter().enumerate() {
+        let force = format!("fx=3,fy={fy}");
+        let (_, single, warning) = run(&[
+            "torques", "--robot", robot, "--q", q, "--force", &force, "--format", "csv",
+        ]);
+        let single_row = single.lines().nth(1).unwrap();
+        let batch_row = lines[k + 1].split_once(',').unwrap().1;
+        assert_eq!(batch_row, format!("{single_row},"), "row {}", k + 1);
+        if k == 1 {
+            // The same sentence for the first joint past its limit.
+            let first = warning.lines().next().unwrap();
+            let sentence = first.trim_start_matches("warning: ");
+            assert!(stderr.contains(&format!(":3: {sentence}")), "{stderr}\n{warning}");
+        }
+    }
+    assert!(
+        lines[4].ends_with("line 5: q2 'x' is not a number"),
+        "{}",
+        lines[4]
+    );
+    assert!(stderr.contains(":5: q2 'x' is not a number"), "{stderr}");
+}

@@ -15,6 +15,7 @@ use crate::query::{AngleUnit, Answer, Evaluator, Joints, Measured, Query};
 use crate::report::{Cell, Format, RowFormat, RowWriter};
 mod capped;
 mod stream;
+mod torque_rows;
 
 pub use capped::MAX_LINE_BYTES;
 use capped::{record_line, Capped};
@@ -592,9 +593,9 @@ impl Batch<'_> {
         Ok((csv_in, header))
     }
 
-    /// One record's cells (passed-through text, then results and an empty error) and the
-    /// first joint past its limit; or why it failed, with the cells so far (results empty).
-    #[allow(clippy::type_complexity)]
+    /// One record's cells into `s.cells` (passed-through text, then results and an empty
+    /// error) and the first joint past its limit; or why it failed, with the cells so far
+    /// (results empty).
     fn row(
         &self,
         eval: &mut Evaluator,
@@ -602,24 +603,33 @@ impl Batch<'_> {
         record: &csv::StringRecord,
         fields: usize,
         results: usize,
-    ) -> std::result::Result<(Vec<Cell>, Option<String>), (String, Vec<Cell>)> {
-        let mut cells: Vec<Cell> = layout
-            .passthrough
-            .iter()
-            .map(|i| Cell::Text(record.get(*i).unwrap_or("").to_string()))
-            .collect();
-        match self
-            .shape(record, fields)
-            .and_then(|()| self.compute(eval, layout, record))
-        {
-            Ok((v, over)) => {
-                cells.extend(v.into_iter().map(Cell::Number));
-                cells.push(Cell::Empty);
-                Ok((cells, over))
+        s: &mut torque_rows::Scratch,
+    ) -> std::result::Result<Option<String>, String> {
+        s.cells.clear();
+        s.cells.extend(
+            layout
+                .passthrough
+                .iter()
+                .map(|i| Cell::Text(record.get(*i).unwrap_or("").to_string())),
+        );
+        let answered = self.shape(record, fields).and_then(|()| {
+            if let Some(fast) = self.torque_row(eval, layout, record, s) {
+                return fast;
+            }
+            let (v, over) = self.compute(eval, layout, record)?;
+            s.values.clear();
+            s.values.extend(v);
+            Ok(over)
+        });
+        match answered {
+            Ok(over) => {
+                s.cells.extend(s.values.iter().map(|v| Cell::Number(*v)));
+                s.cells.push(Cell::Empty);
+                Ok(over)
             }
             Err(why) => {
-                cells.extend(std::iter::repeat_n(Cell::Empty, results));
-                Err((why, cells))
+                s.cells.extend(std::iter::repeat_n(Cell::Empty, results));
+                Err(why)
             }
         }
     }

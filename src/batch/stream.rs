@@ -152,15 +152,16 @@ impl Batch<'_> {
         let Block { bytes, rows } = &mut read.answered;
         bytes.clear();
         rows.clear();
+        let mut s = super::torque_rows::Scratch::default();
         for (source, record) in read.sources.iter().zip(&read.records) {
-            let (line, cells, outcome) = match source {
+            let (line, written, outcome) = match source {
                 &Source::Row { line } => {
-                    match self.row(eval, shape.layout, record, shape.fields, shape.results) {
-                        Ok((cells, Some(why))) => (line, Some(cells), Outcome::Over(why)),
-                        Ok((cells, None)) => (line, Some(cells), Outcome::Fine),
-                        Err((why, mut cells)) => {
-                            cells.push(Cell::Text(format!("line {line}: {why}")));
-                            (line, Some(cells), Outcome::Failed(why))
+                    match self.row(eval, shape.layout, record, shape.fields, shape.results, &mut s) {
+                        Ok(Some(why)) => (line, true, Outcome::Over(why)),
+                        Ok(None) => (line, true, Outcome::Fine),
+                        Err(why) => {
+                            s.cells.push(Cell::Text(format!("line {line}: {why}")));
+                            (line, true, Outcome::Failed(why))
                         }
                     }
                 }
@@ -170,19 +171,20 @@ impl Batch<'_> {
                     fatal: false,
                 } => {
                     // The row still appears, with only its error.
-                    let mut cells = vec![Cell::Empty; shape.empty_row];
-                    cells.push(Cell::Text(format!("line {line}: {why}")));
-                    (*line, Some(cells), Outcome::Failed(why.clone()))
+                    s.cells.clear();
+                    s.cells.resize(shape.empty_row, Cell::Empty);
+                    s.cells.push(Cell::Text(format!("line {line}: {why}")));
+                    (*line, true, Outcome::Failed(why.clone()))
                 }
                 Source::Unreadable {
                     line,
                     why,
                     fatal: true,
-                } => (*line, None, Outcome::Fatal(why.clone())),
+                } => (*line, false, Outcome::Fatal(why.clone())),
             };
-            if let Some(cells) = cells {
+            if written {
                 // Writing into a Vec cannot fail.
-                let _ = format.write_cells(&mut numbers, bytes, &cells);
+                let _ = format.write_cells(&mut numbers, bytes, &s.cells);
             }
             rows.push(Answered {
                 end: bytes.len(),
