@@ -128,9 +128,9 @@ impl Plot {
         Ok((x0, x1, y0, y1))
     }
 
-    /// Renders the plot as SVG text: drawn at [`SCALE`] times its display size, so that
+    /// Renders the plot as SVG text: drawn at four times its display size, so that
     /// the whole-pixel coordinates of the drawing are a quarter pixel on screen and lines
-    /// are smooth; each series has its own colour and dash pattern ([`DASHES`]), so curves
+    /// are smooth; each series has its own colour and dash pattern ([`dash_pattern`]), so curves
     /// that coincide both show; the legend sits beside the plot, over no data.
     pub fn render(&self) -> Result<String> {
         let fail = |e: &dyn std::fmt::Display| Error::input(format!("cannot draw the plot: {e}"));
