@@ -9,6 +9,7 @@ pub mod gravity;
 pub mod ik;
 pub mod jacobian;
 pub mod linalg;
+pub(crate) mod plane;
 pub mod sensor;
 pub mod stiffness;
 pub mod torques;

@@ -10,6 +10,7 @@ use crate::algo::ik::{self, IkOptions, IkWorkspace};
 use crate::algo::jacobian::tool_jacobian;
 use crate::algo::linalg::Inversion;
 use crate::algo::linalg::{condition_number, manipulability};
+use crate::algo::plane::PlaneChain;
 use crate::algo::torques::{check_q, check_wrench, torques_unchecked, wrench_from_torques, Gravity, Load};
 use crate::algo::weighing::ComFit;
 use crate::algo::weighing::{weigh, Measurement};
@@ -39,6 +40,8 @@ pub struct Evaluator<'r> {
     iws: IkWorkspace,
     /// Carries IK seeds from query to query when the evaluator walks a path.
     tracker: Option<SeedTracker>,
+    /// The chain in plane coordinates, for an arm that moves in the xy plane.
+    plane: Option<PlaneChain>,
 }
 
 impl<'r> Evaluator<'r> {
@@ -49,6 +52,7 @@ impl<'r> Evaluator<'r> {
             ws: Workspace::new(robot),
             iws: IkWorkspace::new(robot),
             tracker: None,
+            plane: PlaneChain::of(robot),
         }
     }
 
@@ -109,6 +113,12 @@ impl<'r> Evaluator<'r> {
             } else {
                 self.solve_pose(goal, q)?;
             }
+        }
+        if let Some(plane) = self.plane.as_ref().filter(|p| p.gravity_free(load)) {
+            // A point of a sweep reads tau and G only.
+            plane.torques(q, wrench, frame, self.ws.tau.as_mut_slice());
+            self.ws.gravity.fill(0.0);
+            return Ok(&self.ws.tau);
         }
         Ok(torques_unchecked(
             self.robot,
