@@ -42,6 +42,7 @@ pub mod error;
 pub mod input;
 pub mod load;
 pub mod model;
+mod pool;
 pub mod query;
 pub mod report;
 pub mod sweep;

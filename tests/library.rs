@@ -306,3 +306,66 @@ fn a_cancelled_search_says_so() {
     let e = ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q).unwrap_err();
     assert!(matches!(e, Error::Cancelled), "{e}");
 }
+
+/// The sweep and batch engines may be called from inside a rayon pool (a caller's own
+/// parallel loop), even one of a single thread: they must not wait on work that only the
+/// waiting thread could run.
+#[test]
+fn engines_run_inside_a_one_thread_pool() {
+    let robot = builtin::load("vertical-2r").unwrap();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    let robot_for_pool = robot.clone();
+    std::thread::spawn(move || {
+        let robot = robot_for_pool;
+        let rows = pool.install(|| {
+            let sweep = Sweep {
+                robot: &robot,
+                range: SweepRange::parse("q2=0:90", Some(50_000)).unwrap(),
+                swept: Swept::joint(&robot, 1, vec![0.0, 0.0], AngleUnit::Degrees).unwrap(),
+                wrench: vec![0.0, 0.0],
+                frame: Frame::World,
+                load: Load::gravity(),
+                unit: AngleUnit::Degrees,
+                capacity: None,
+                on_failure: OnFailure::Skip,
+            };
+            let format = RowFormat::new(Format::Csv, sweep.columns(), 4);
+            let summary = sweep
+                .run(&format, 0, &AtomicBool::new(false), |_| Ok(()))
+                .unwrap();
+            let batch = Batch {
+                robot: &robot,
+                job: Job::Torques {
+                    force: vec![0.0, 0.0],
+                    frame: Frame::World,
+                    load: Load::gravity(),
+                },
+                unit: AngleUnit::Degrees,
+                ik: IkOptions::default(),
+                fixed: None,
+                on_error: OnRowError::Continue,
+                delimiter: b',',
+                explain: |e| e.to_string(),
+            };
+            let input: String = std::iter::once("q1,q2\n".to_string())
+                .chain((0..5000).map(|k| format!("{k},1\n")))
+                .collect();
+            let out = Output {
+                writer: Vec::new(),
+                name: "memory",
+                format: Format::Csv,
+                flush_each_row: false,
+            };
+            let batched = batch
+                .run(std::io::Cursor::new(input.into_bytes()), "rows", out, &mut |_| {})
+                .unwrap();
+            (summary.tally.written, batched.total)
+        });
+        let _ = tx.send(rows);
+    });
+    let rows = rx
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("the engines finished inside a one-thread pool");
+    assert_eq!(rows, (50_000, 5000));
+}

@@ -286,7 +286,7 @@ pub(super) fn run<R: Read + Send + 'static, W: Write>(
         let mut waiting: BTreeMap<u64, Records> = BTreeMap::new();
         let (mut sent, mut written, mut end) = (0u64, 0u64, false);
         while !end || written < sent {
-            let Ok(event) = events.recv() else {
+            let Some(event) = crate::pool::recv_helping(&events) else {
                 break;
             };
             match event {

@@ -366,7 +366,7 @@ impl Sweep<'_> {
                     });
                     started += 1;
                 }
-                let Ok((k, c)) = done.recv() else {
+                let Some((k, c)) = crate::pool::recv_helping(&done) else {
                     break;
                 };
                 waiting.insert(k, c);
