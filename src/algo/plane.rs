@@ -1,3 +1,4 @@
+//! The plane: rigid motions of the xy plane (also the planar IK solver's), and
 //! `tau = J^T F` for an arm that moves in the xy plane (revolute joints about z, prismatic
 //! joints along in-plane axes), worked in plane coordinates: one angle and two coordinates
 //! per frame instead of quaternions and 3-vectors. The sweep uses it at every point where
@@ -10,25 +11,51 @@
 
 use crate::algo::torques::{Gravity, Load};
 use crate::model::{Component, Frame, JointKind, Robot};
-use nalgebra::{Isometry3, Vector2};
+use nalgebra::{Isometry3, UnitQuaternion, Vector2};
 
-/// A placement in the plane: rotate by `angle` about z, translate by `t`.
+/// A rigid motion of the plane: rotate by `angle`, then translate by `t`.
 #[derive(Debug, Clone, Copy)]
-struct Placement {
-    angle: f64,
-    t: Vector2<f64>,
+pub(crate) struct Motion2 {
+    pub(crate) angle: f64,
+    pub(crate) t: Vector2<f64>,
 }
 
-impl Placement {
-    /// The in-plane part of an isometry whose rotation is about z (the z offset does not
-    /// change in-plane lever arms).
-    fn of(iso: &Isometry3<f64>) -> Placement {
-        let q = iso.rotation.quaternion();
-        Placement {
-            angle: 2.0 * q.k.atan2(q.w),
+impl Motion2 {
+    /// The in-plane part of a 3D isometry, if its rotation is about z alone.
+    pub(crate) fn from_isometry(iso: &Isometry3<f64>) -> Option<Motion2> {
+        let angle = z_angle(&iso.rotation)?;
+        Some(Motion2 {
+            angle,
             t: Vector2::new(iso.translation.x, iso.translation.y),
+        })
+    }
+
+    /// `v` rotated by `angle`.
+    pub(crate) fn rotate(angle: f64, v: Vector2<f64>) -> Vector2<f64> {
+        Motion2::rotate_by(angle.sin_cos(), v)
+    }
+
+    /// `v` rotated by the angle whose sine and cosine are `s`, `c`.
+    pub(crate) fn rotate_by((s, c): (f64, f64), v: Vector2<f64>) -> Vector2<f64> {
+        Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+    }
+
+    /// `self` then `other` (other expressed in self's frame).
+    pub(crate) fn then(self, other: &Motion2) -> Motion2 {
+        Motion2 {
+            angle: self.angle + other.angle,
+            t: self.t + Motion2::rotate(self.angle, other.t),
         }
     }
+}
+
+/// The rotation angle about z of a rotation about z alone (within rounding).
+pub(crate) fn z_angle(r: &UnitQuaternion<f64>) -> Option<f64> {
+    let q = r.quaternion();
+    if q.i.abs() > 1e-12 || q.j.abs() > 1e-12 {
+        return None;
+    }
+    Some(2.0 * q.k.atan2(q.w))
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -42,9 +69,9 @@ enum Motion {
 /// A planar arm's chain in plane coordinates.
 #[derive(Debug, Clone)]
 pub(crate) struct PlaneChain {
-    base: Placement,
-    joints: Vec<(Placement, Motion)>,
-    tool: Placement,
+    base: Motion2,
+    joints: Vec<(Motion2, Motion)>,
+    tool: Motion2,
     /// Where fx, fy and mz stand in a wrench of the robot's task components.
     slots: [Option<usize>; 3],
     /// Every link is massless.
@@ -55,11 +82,6 @@ pub(crate) struct PlaneChain {
 
 /// Joints at most (the frames are kept on the stack).
 const MAX_JOINTS: usize = 16;
-
-/// Rotates `v` by the angle whose sine and cosine are `s`, `c`.
-fn turn((s, c): (f64, f64), v: Vector2<f64>) -> Vector2<f64> {
-    Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
-}
 
 impl PlaneChain {
     /// The chain of `robot` if it moves in the xy plane and its task space is x, y (and
@@ -85,16 +107,16 @@ impl PlaneChain {
                     JointKind::Revolute => Motion::Revolute(j.axis.z.signum()),
                     JointKind::Prismatic => Motion::Prismatic(Vector2::new(j.axis.x, j.axis.y)),
                 };
-                (Placement::of(&j.placement), motion)
+                Some((Motion2::from_isometry(&j.placement)?, motion))
             })
-            .collect();
+            .collect::<Option<_>>()?;
         let massless = robot.joints.iter().all(|j| j.mass == 0.0);
         let g = robot.gravity;
         let flat = g.x.abs() <= 1e-12 * g.norm() && g.y.abs() <= 1e-12 * g.norm();
         Some(PlaneChain {
-            base: Placement::of(&robot.base),
+            base: Motion2::from_isometry(&robot.base)?,
             joints,
-            tool: Placement::of(&robot.tool),
+            tool: Motion2::from_isometry(&robot.tool)?,
             slots,
             massless,
             flat,
@@ -122,7 +144,7 @@ impl PlaneChain {
         let mut origins = [Vector2::zeros(); MAX_JOINTS];
         let mut slides = [Vector2::zeros(); MAX_JOINTS];
         for (i, ((placement, motion), qi)) in self.joints.iter().zip(q).enumerate() {
-            at += turn(trig, placement.t);
+            at += Motion2::rotate_by(trig, placement.t);
             angle += placement.angle;
             origins[i] = at;
             match motion {
@@ -132,15 +154,15 @@ impl PlaneChain {
                 }
                 Motion::Prismatic(axis) => {
                     trig = angle.sin_cos();
-                    let d = turn(trig, *axis);
+                    let d = Motion2::rotate_by(trig, *axis);
                     slides[i] = d;
                     at += d * *qi;
                 }
             }
         }
-        let tool = at + turn(trig, self.tool.t);
+        let tool = at + Motion2::rotate_by(trig, self.tool.t);
         if frame == Frame::Tool {
-            fxy = turn((angle + self.tool.angle).sin_cos(), fxy);
+            fxy = Motion2::rotate_by((angle + self.tool.angle).sin_cos(), fxy);
         }
         for (i, (_, motion)) in self.joints.iter().enumerate() {
             tau[i] = match motion {

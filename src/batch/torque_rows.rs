@@ -90,14 +90,7 @@ impl Batch<'_> {
             let u = t.abs() / max;
             s.values.push(u);
             if u > 1.0 && over.is_none() {
-                over = Some(format!(
-                    "joint {} ({}) needs {:.4} {unit}, beyond its tau_max of {max} {unit} ({:.1} %)",
-                    i + 1,
-                    j.name,
-                    t.abs(),
-                    u * 100.0,
-                    unit = j.kind.effort_unit()
-                ));
+                over = Some(crate::query::over_limit(robot, i, t, max));
             }
         }
         if !s.values.iter().all(|v| v.is_finite()) {

@@ -33,6 +33,19 @@ pub struct TorquesAnswer {
     pub currents: Option<Vec<f64>>,
 }
 
+/// The sentence for joint `i` needing `tau`, beyond its `tau_max` of `max`.
+pub(crate) fn over_limit(robot: &Robot, i: usize, tau: f64, max: f64) -> String {
+    let j = &robot.joints[i];
+    format!(
+        "joint {} ({}) needs {:.4} {unit}, beyond its tau_max of {max} {unit} ({:.1} %)",
+        i + 1,
+        j.name,
+        tau.abs(),
+        tau.abs() / max * 100.0,
+        unit = j.kind.effort_unit()
+    )
+}
+
 impl TorquesAnswer {
     /// One sentence per joint past its `tau_max`, in joint order.
     pub fn over_limits(&self, robot: &Robot) -> Vec<String> {
@@ -42,15 +55,7 @@ impl TorquesAnswer {
                 continue;
             };
             if *u > 1.0 {
-                let j = &robot.joints[i];
-                out.push(format!(
-                    "joint {} ({}) needs {:.4} {unit}, beyond its tau_max of {max} {unit} ({:.1} %)",
-                    i + 1,
-                    j.name,
-                    self.tau[i].abs(),
-                    u * 100.0,
-                    unit = j.kind.effort_unit()
-                ));
+                out.push(over_limit(robot, i, self.tau[i], max));
             }
         }
         out

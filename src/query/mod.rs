@@ -12,6 +12,7 @@ pub mod from_spec;
 mod tracker;
 pub mod warnings;
 
+pub(crate) use answer::over_limit;
 pub use answer::{
     Answer, CapacityAnswer, Configuration, EllipsoidAnswer, FkAnswer, IkAnswer, JacobianAnswer, MassAnswer,
     SensorAnswer, StiffnessAnswer, TorquesAnswer, WrenchAnswer,

@@ -53,10 +53,9 @@ impl Walker<'_, '_> {
         let robot = self.sweep.robot;
         let opts = match seed {
             Some(s) => {
-                self.next.seed.get_or_insert_with(Vec::new).clear();
-                if let Some(v) = self.next.seed.as_mut() {
-                    v.extend_from_slice(s);
-                }
+                let carried = self.next.seed.get_or_insert_with(Vec::new);
+                carried.clear();
+                carried.extend_from_slice(s);
                 &self.next
             }
             None => &self.first,

@@ -1,52 +1,13 @@
 //! Closed-form inverse kinematics of planar 2R and 3R arms of any link lengths and offsets:
 //! the chain is reduced to rigid motions of the plane, then solved by the law of cosines.
 
+use crate::algo::plane::{z_angle, Motion2};
 use crate::error::{Error, Result};
 use crate::model::{Component, JointKind, Robot};
-use nalgebra::{Isometry3, UnitQuaternion, Vector2};
+use nalgebra::{Isometry3, Vector2};
 
 use super::Elbow;
 use crate::model::transform::wrap_angle;
-
-/// A rigid motion of the plane: rotate by `angle`, then translate by `t`.
-#[derive(Debug, Clone, Copy)]
-struct Motion2 {
-    angle: f64,
-    t: Vector2<f64>,
-}
-
-impl Motion2 {
-    /// The in-plane part of a 3D isometry, if its rotation is about z alone.
-    fn from_isometry(iso: &Isometry3<f64>) -> Option<Motion2> {
-        let angle = z_angle(&iso.rotation)?;
-        Some(Motion2 {
-            angle,
-            t: Vector2::new(iso.translation.x, iso.translation.y),
-        })
-    }
-
-    fn rotate(angle: f64, v: Vector2<f64>) -> Vector2<f64> {
-        let (s, c) = angle.sin_cos();
-        Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
-    }
-
-    /// `self` then `other` (other expressed in self's frame).
-    fn then(self, other: &Motion2) -> Motion2 {
-        Motion2 {
-            angle: self.angle + other.angle,
-            t: self.t + Motion2::rotate(self.angle, other.t),
-        }
-    }
-}
-
-/// The rotation angle about z of a rotation about z alone (within rounding).
-fn z_angle(r: &UnitQuaternion<f64>) -> Option<f64> {
-    let q = r.quaternion();
-    if q.i.abs() > 1e-12 || q.j.abs() > 1e-12 {
-        return None;
-    }
-    Some(2.0 * q.k.atan2(q.w))
-}
 
 /// An all-revolute chain of 2 or 3 joints about z, with in-plane placements, and the task
 /// space [x, y] (2R) or [x, y, rz] (3R).
