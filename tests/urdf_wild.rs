@@ -212,19 +212,6 @@ fn the_tool_link_is_chosen_by_stated_rules() {
     assert!(e.contains("no single tool link: 2 leaves tie with 3 movable joints above each (left, right): choose one with --tip"), "{e}");
 }
 
-#[test]
-fn a_mimic_joint_on_the_chain_is_named() {
-    let dir = tempfile::tempdir().unwrap();
-    let text = tree(&[("f", "b", "revolute")]).replace(
-        "<axis xyz=\"0 0 1\"/></joint>\n</robot>",
-        "<axis xyz=\"0 0 1\"/><mimic joint=\"j2\" multiplier=\"2\"/></joint>\n</robot>",
-    );
-    let p = write(dir.path(), "mimic.urdf", &text);
-    let out = run(&["check", "--robot", p.to_str().unwrap()]);
-    assert_eq!(out.code, 0, "{}", out.stderr);
-    assert!(out.stderr.contains("joint 'to_f' mimics 'j2'"), "{}", out.stderr);
-}
-
 /// Files built to exhaust a parser are refused within a second, with one short line.
 #[test]
 fn hostile_urdfs_are_refused_quickly() {

@@ -28,8 +28,27 @@ pub fn forward_kinematics<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -
 /// [`forward_kinematics`] for callers that have checked `q`'s length (the kernels).
 pub(crate) fn fk_unchecked<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w Isometry3<f64> {
     debug_assert_eq!(q.len(), robot.dof());
+    match &robot.coupling {
+        None => walk(robot, &robot.joints, q.iter().copied(), ws),
+        Some(c) => {
+            let values = c
+                .follows
+                .iter()
+                .map(|f| f.multiplier * q[f.coordinate] + f.offset);
+            walk(robot, &c.chain, values, ws)
+        }
+    }
+}
+
+/// The chain's frames from its joint values, base to tool.
+fn walk<'w>(
+    robot: &Robot,
+    chain: &[crate::model::Joint],
+    values: impl Iterator<Item = f64>,
+    ws: &'w mut Workspace,
+) -> &'w Isometry3<f64> {
     let mut t = robot.base;
-    for (i, (joint, &qi)) in robot.joints.iter().zip(q).enumerate() {
+    for (i, (joint, qi)) in chain.iter().zip(values).enumerate() {
         // Most placements are pure translations (planar links, DH links without twist) and
         // most axes are z: those cases skip the products with identity and zero entries.
         let pr = &joint.placement.rotation;

@@ -24,18 +24,27 @@ pub fn gravity_torques(robot: &Robot, ws: &mut Workspace, payload: f64) {
     let g = robot.gravity;
     let mut mass = payload;
     let mut moment: Vector3<f64> = ws.tool.translation.vector * payload;
-    for i in (0..robot.dof()).rev() {
-        let joint = &robot.joints[i];
+    if robot.coupling.is_some() {
+        ws.gravity.fill(0.0);
+    }
+    let chain = robot.chain();
+    for i in (0..chain.len()).rev() {
+        let joint = &chain[i];
         mass += joint.mass;
         moment += ws.coms[i] * joint.mass;
         let z = &ws.axes[i];
-        ws.gravity[i] = match joint.kind {
+        let effort = match joint.kind {
             JointKind::Revolute => {
                 let o = ws.frames[i].translation.vector;
                 -z.dot(&(moment - o * mass).cross(&g))
             }
             JointKind::Prismatic => -mass * z.dot(&g),
         };
+        // By virtual work a coordinate bears its joints' efforts times their multipliers.
+        match &robot.coupling {
+            None => ws.gravity[i] = effort,
+            Some(c) => ws.gravity[c.follows[i].coordinate] += c.follows[i].multiplier * effort,
+        }
     }
 }
 

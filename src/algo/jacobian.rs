@@ -36,29 +36,56 @@ pub(crate) fn column(
 pub fn tool_jacobian(robot: &Robot, ws: &mut Workspace, frame: Frame) {
     let p = ws.tool.translation.vector;
     let to_tool = ws.tool.rotation.inverse();
-    for (i, joint) in robot.joints.iter().enumerate() {
-        let (mut v, mut w) = column(joint.kind, &ws.axes[i], &ws.frames[i].translation.vector, &p);
-        if frame == Frame::Tool {
-            v = to_tool * v;
-            w = to_tool * w;
+    let in_frame = |(v, w): (Vector3<f64>, Vector3<f64>)| match frame {
+        Frame::Tool => (to_tool * v, to_tool * w),
+        Frame::World => (v, w),
+    };
+    match &robot.coupling {
+        None => {
+            for (i, joint) in robot.joints.iter().enumerate() {
+                let (v, w) = in_frame(column(
+                    joint.kind,
+                    &ws.axes[i],
+                    &ws.frames[i].translation.vector,
+                    &p,
+                ));
+                let mut col = ws.jacobian.column_mut(i);
+                col.fixed_rows_mut::<3>(0).copy_from(&v);
+                col.fixed_rows_mut::<3>(3).copy_from(&w);
+            }
         }
-        let mut col = ws.jacobian.column_mut(i);
-        col.fixed_rows_mut::<3>(0).copy_from(&v);
-        col.fixed_rows_mut::<3>(3).copy_from(&w);
+        Some(c) => {
+            ws.jacobian.fill(0.0);
+            for (i, (joint, f)) in c.chain.iter().zip(&c.follows).enumerate() {
+                let (v, w) = in_frame(column(
+                    joint.kind,
+                    &ws.axes[i],
+                    &ws.frames[i].translation.vector,
+                    &p,
+                ));
+                let mut col = ws.jacobian.column_mut(f.coordinate);
+                col.fixed_rows_mut::<3>(0).axpy(f.multiplier, &v, 1.0);
+                col.fixed_rows_mut::<3>(3).axpy(f.multiplier, &w, 1.0);
+            }
+        }
     }
     for (r, c) in robot.task_space.components().iter().enumerate() {
         ws.task_jacobian.row_mut(r).copy_from(&ws.jacobian.row(c.row()));
     }
 }
 
-/// Linear Jacobian (3 x n, world axes) of link `k`'s centre of mass after forward kinematics:
-/// joints after `k` do not move it, so their columns are zero.
+/// Linear Jacobian (3 x n, world axes) of the centre of mass of chain link `k` (the link
+/// chain joint `k` moves) after forward kinematics: joints after `k` do not move it.
 pub fn com_jacobian(robot: &Robot, ws: &Workspace, k: usize) -> Matrix3xX<f64> {
     let mut j = Matrix3xX::zeros(robot.dof());
     let c = ws.coms[k];
-    for (i, joint) in robot.joints.iter().enumerate().take(k + 1) {
+    for (i, joint) in robot.chain().iter().enumerate().take(k + 1) {
         let (v, _) = column(joint.kind, &ws.axes[i], &ws.frames[i].translation.vector, &c);
-        j.column_mut(i).copy_from(&v);
+        let (coordinate, multiplier) = robot.coupling.as_ref().map_or((i, 1.0), |c| {
+            let f = c.follows[i];
+            (f.coordinate, f.multiplier)
+        });
+        j.column_mut(coordinate).axpy(multiplier, &v, 1.0);
     }
     j
 }

@@ -87,7 +87,7 @@ impl PlaneChain {
     /// The chain of `robot` if it moves in the xy plane and its task space is x, y (and
     /// rz); `None` otherwise.
     pub(crate) fn of(robot: &Robot) -> Option<PlaneChain> {
-        if !robot.is_planar() || robot.dof() > MAX_JOINTS {
+        if !robot.is_planar() || robot.dof() > MAX_JOINTS || robot.coupling.is_some() {
             return None;
         }
         let mut slots = [None; 3];

@@ -127,12 +127,20 @@ pub(crate) fn torques_unchecked<'w>(
 ) -> &'w DVector<f64> {
     fk_unchecked(robot, ws, q);
     // A massless arm without payload has G = 0 whatever the pose.
-    if load.gravity == Gravity::On && (load.payload > 0.0 || robot.joints.iter().any(|j| j.mass > 0.0)) {
+    if load.gravity == Gravity::On && (load.payload > 0.0 || robot.chain().iter().any(|j| j.mass > 0.0)) {
         gravity_torques(robot, ws, load.payload);
     } else {
         ws.gravity.fill(0.0);
     }
     let comps = robot.task_space.components();
+    if robot.coupling.is_some() {
+        crate::algo::jacobian::tool_jacobian(robot, ws, frame);
+        for i in 0..robot.dof() {
+            let column = ws.task_jacobian.column(i);
+            ws.tau[i] = ws.gravity[i] + column.iter().zip(wrench).map(|(j, f)| j * f).sum::<f64>();
+        }
+        return &ws.tau;
+    }
     let p = ws.tool.translation.vector;
     let to_tool = ws.tool.rotation.inverse();
     for (i, joint) in robot.joints.iter().enumerate() {

@@ -1,6 +1,7 @@
 //! `statics check`: validate a description and summarise the model it produces.
 
 use super::{OutputArgs, Result, RobotArg};
+use crate::cli::check_coupling as coupling;
 use clap::Args;
 use statics::model::{Joint, Robot};
 use statics::report::{json_number, number, table, Cell, Format, Machine, Report, Rows};
@@ -20,7 +21,7 @@ fn shown_limits(j: &Joint) -> Option<(f64, f64)> {
         .map(|(lo, hi)| (unit.joint_to_user(j.kind, lo), unit.joint_to_user(j.kind, hi)))
 }
 
-fn limits_text(j: &Joint, p: usize) -> String {
+pub(super) fn limits_text(j: &Joint, p: usize) -> String {
     let unit = statics::AngleUnit::Degrees.joint_symbol(j.kind);
     shown_limits(j).map_or("-".into(), |(lo, hi)| {
         format!("[{}, {}] {unit}", table::fixed(lo, p), table::fixed(hi, p))
@@ -42,12 +43,19 @@ fn json(robot: &Robot) -> serde_json::Value {
     let joints: Vec<serde_json::Value> = robot
         .joints
         .iter()
-        .map(|j| {
+        .enumerate()
+        .map(|(i, j)| {
+            // A coordinate of a coupled chain carries the links its joints move.
+            let mass: f64 = robot
+                .chain_follows()
+                .filter(|(_, f)| f.coordinate == i)
+                .map(|(j, _)| j.mass)
+                .sum();
             serde_json::json!({
                 "name": j.name,
                 "type": j.kind.name(),
                 "axis": j.axis.as_slice(),
-                "mass": json_number(j.mass),
+                "mass": json_number(mass),
                 "limits": shown_limits(j).map(|(lo, hi)| [lo, hi]),
                 "tau_max": j.tau_max,
                 "gear_ratio": j.drive.gear_ratio,
@@ -57,7 +65,7 @@ fn json(robot: &Robot) -> serde_json::Value {
             })
         })
         .collect();
-    serde_json::json!({
+    let mut out = serde_json::json!({
         "name": robot.name,
         "convention": robot.convention,
         "dof": robot.dof(),
@@ -68,27 +76,53 @@ fn json(robot: &Robot) -> serde_json::Value {
         "gravity": robot.gravity.as_slice(),
         "total_mass": json_number(robot.total_mass()),
         "joints": joints,
-    })
+    });
+    if robot.coupling.is_some() {
+        let chain: Vec<serde_json::Value> = robot
+            .chain_follows()
+            .map(|(j, f)| {
+                serde_json::json!({
+                    "name": j.name,
+                    "type": j.kind.name(),
+                    "axis": j.axis.as_slice(),
+                    "mass": json_number(j.mass),
+                    "limits": shown_limits(j).map(|(lo, hi)| [lo, hi]),
+                    "coordinate": f.coordinate + 1,
+                    "multiplier": f.multiplier,
+                    "offset": statics::AngleUnit::Degrees.joint_to_user(j.kind, f.offset),
+                })
+            })
+            .collect();
+        out["chain"] = chain.into();
+    }
+    out
 }
 
-/// One row per joint; limits in degrees (revolute) or metres, empty cells where unknown.
+/// One row per joint (per chain joint, with its coordinate, for a coupled robot); limits
+/// in degrees (revolute) or metres, empty cells where unknown.
 fn csv(robot: &Robot) -> Result<String> {
-    let names = ["joint", "name", "type", "mass", "lower", "upper", "tau_max"];
+    let mut names = vec!["joint", "name", "type", "mass", "lower", "upper", "tau_max"];
+    if robot.coupling.is_some() {
+        names.extend(["multiplier", "offset"]);
+    }
     let rows = robot
-        .joints
-        .iter()
-        .enumerate()
-        .map(|(i, j)| {
+        .chain_follows()
+        .map(|(j, f)| {
             let (lo, hi) = shown_limits(j).unzip();
-            vec![
-                Cell::Text((i + 1).to_string()),
+            let mut row = vec![
+                Cell::Text((f.coordinate + 1).to_string()),
                 Cell::Text(j.name.clone()),
                 Cell::Text(j.kind.name().into()),
                 Cell::Number(j.mass),
                 lo.into(),
                 hi.into(),
                 j.tau_max.into(),
-            ]
+            ];
+            if robot.coupling.is_some() {
+                let offset = statics::AngleUnit::Degrees.joint_to_user(j.kind, f.offset);
+                row.extend([Cell::Number(f.multiplier), Cell::Number(offset)]);
+            }
+            row
         })
         .collect();
     let report = Report {
@@ -108,64 +142,74 @@ pub fn run(args: &CheckArgs) -> Result<String> {
     Ok(match args.output.format.into() {
         Format::Json => format!("{}\n", json(&robot)),
         Format::Csv => csv(&robot)?,
-        Format::Table => {
-            let driven = robot
-                .joints
-                .iter()
-                .any(|j| j.drive != statics::model::Drive::default());
-            let mut header = vec!["joint", "name", "type", "axis", "mass (kg)", "limits", "tau_max"];
-            if driven {
-                header.push("drive (N, kt, eta, friction)");
-            }
-            let mut t = table::new(&header, 4);
-            for (i, j) in robot.joints.iter().enumerate() {
-                let d = &j.drive;
-                let drive = format!(
-                    "{}:1, {}, {} %, +/-{} {}",
-                    number(d.gear_ratio),
-                    d.torque_constant.map_or("no kt".into(), |k| format!(
-                        "{} {}/A",
-                        number(k),
-                        j.kind.effort_unit()
-                    )),
-                    number(d.efficiency * 100.0),
-                    number(d.friction),
-                    j.kind.effort_unit()
-                );
-                let mut row = vec![
-                    format!("{}", i + 1),
-                    j.name.clone(),
-                    j.kind.name().to_string(),
-                    axis_text(&j.axis),
-                    table::fixed(j.mass, p),
-                    limits_text(j, p),
-                    j.tau_max.map_or("-".into(), |v| {
-                        format!("{} {}", table::fixed(v, p), j.kind.effort_unit())
-                    }),
-                ];
-                if driven {
-                    row.push(drive);
-                }
-                t.add_row(row);
-            }
-            let g = robot.gravity;
-            format!(
-                "{}: ok\n{}{}convention: {}, {} joint{}, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\n\n{t}\n",
-                robot.name,
-                robot.description.as_ref().map_or(String::new(), |d| format!("{d}\n")),
-                robot.chain_ends.as_ref().map_or(String::new(), |c| format!(
-                    "chain: {} -> {} (axes in each joint's frame; masses of every link each joint carries)\ntip: {}\n",
-                    c.root, c.tip, c.tip_rule
-                )),
-                robot.convention,
-                robot.dof(),
-                if robot.dof() == 1 { "" } else { "s" },
-                robot.task_space,
-                g.x,
-                g.y,
-                g.z,
-                table::fixed(robot.total_mass(), p)
-            )
-        }
+        Format::Table => summary(&robot, p),
     })
+}
+
+fn summary(robot: &Robot, p: usize) -> String {
+    let driven = robot
+        .joints
+        .iter()
+        .any(|j| j.drive != statics::model::Drive::default());
+    let mut header = vec!["joint", "name", "type", "axis", "mass (kg)", "limits", "tau_max"];
+    if driven {
+        header.push("drive (N, kt, eta, friction)");
+    }
+    if robot.coupling.is_some() {
+        header.push("moves as");
+    }
+    let mut t = table::new(&header, 4);
+    for (j, f) in robot.chain_follows() {
+        let i = f.coordinate;
+        let d = &j.drive;
+        let drive = format!(
+            "{}:1, {}, {} %, +/-{} {}",
+            number(d.gear_ratio),
+            d.torque_constant.map_or("no kt".into(), |k| format!(
+                "{} {}/A",
+                number(k),
+                j.kind.effort_unit()
+            )),
+            number(d.efficiency * 100.0),
+            number(d.friction),
+            j.kind.effort_unit()
+        );
+        let mut row = vec![
+            format!("{}", i + 1),
+            j.name.clone(),
+            j.kind.name().to_string(),
+            axis_text(&j.axis),
+            table::fixed(j.mass, p),
+            limits_text(j, p),
+            j.tau_max.map_or("-".into(), |v| {
+                format!("{} {}", table::fixed(v, p), j.kind.effort_unit())
+            }),
+        ];
+        if driven {
+            row.push(drive);
+        }
+        if robot.coupling.is_some() {
+            row.push(coupling::moves_as(robot, j, f, p));
+        }
+        t.add_row(row);
+    }
+    let g = robot.gravity;
+    format!(
+        "{}: ok\n{}{}convention: {}, {} joint{}, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\n\n{t}\n{}",
+        robot.name,
+        robot.description.as_ref().map_or(String::new(), |d| format!("{d}\n")),
+        robot.chain_ends.as_ref().map_or(String::new(), |c| format!(
+            "chain: {} -> {} (axes in each joint's frame; masses of every link each joint carries)\ntip: {}\n",
+            c.root, c.tip, c.tip_rule
+        )),
+        robot.convention,
+        robot.dof(),
+        if robot.dof() == 1 { "" } else { "s" },
+        robot.task_space,
+        g.x,
+        g.y,
+        g.z,
+        table::fixed(robot.total_mass(), p),
+        coupling::text(robot, p)
+    )
 }

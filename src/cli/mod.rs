@@ -4,6 +4,7 @@
 mod batch;
 mod capacity;
 mod check;
+mod check_coupling;
 mod drive_args;
 mod ellipsoid;
 mod estimate_mass;

@@ -86,10 +86,19 @@ pub fn named_quantities(flag: &str, text: &str) -> Result<Vec<(String, f64, Opti
 /// Checks that `values` has one entry per joint of `robot`; `what` names the quantity.
 pub fn per_joint(flag: &str, robot: &Robot, values: &[f64], what: &str) -> Result<()> {
     if values.len() != robot.dof() {
+        let joints = match &robot.coupling {
+            Some(c) => format!(
+                "{} independent joints (its chain of {} has {} that follow{} another by <mimic>)",
+                robot.dof(),
+                c.chain.len(),
+                robot.followers(),
+                if robot.followers() == 1 { "s" } else { "" }
+            ),
+            None => format!("{} joints", robot.dof()),
+        };
         return Err(Error::input(format!(
-            "{flag}: {} has {} joints, so it needs {} {what}, but {} {} given",
+            "{flag}: {} has {joints}, so it needs {} {what}, but {} {} given",
             robot.name,
-            robot.dof(),
             robot.dof(),
             values.len(),
             if values.len() == 1 { "was" } else { "were" }

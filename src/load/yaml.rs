@@ -100,7 +100,7 @@ fn attach_sensor(
     }
     let placement = flange * placement(file.xyz, file.rpy.map(f64::to_radians));
     let com = Vector3::from(com);
-    if let Some(last) = robot.joints.last_mut() {
+    if let Some(last) = robot.chain_mut().last_mut() {
         let c = placement.transform_point(&nalgebra::Point3::from(com)).coords;
         let total = last.mass + mass;
         if total > 0.0 {
@@ -597,6 +597,7 @@ fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         planar: false,
         chain_ends: None,
         sensor: None,
+        coupling: None,
         home: None,
     };
     robot.planar = robot.is_planar();

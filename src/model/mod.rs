@@ -4,11 +4,13 @@
 //!
 //! Internal units are SI and radians throughout; degrees live only in loaders and the CLI.
 
+pub mod coupling;
 pub mod drive;
 pub mod task;
 pub mod transform;
 mod workspace;
 
+pub use coupling::{Coupling, Follow};
 pub use drive::Drive;
 pub use task::{Component, Frame, TaskSpace};
 pub use workspace::Workspace;
@@ -80,7 +82,9 @@ pub struct Robot {
     pub convention: String,
     /// A line about the robot and where its numbers come from.
     pub description: Option<String>,
-    /// The joints from the base to the tool.
+    /// The joints from the base to the tool, one per entry of q. When some joints follow
+    /// others ([`Robot::coupling`]) these are the coordinates, and only their names,
+    /// kinds, limits, efforts and drives count: the kinematics is in the coupling's chain.
     pub joints: Vec<Joint>,
     /// World pose of the chain's root.
     pub base: Isometry3<f64>,
@@ -99,6 +103,8 @@ pub struct Robot {
     pub home: Option<Vec<f64>>,
     /// A wrist force/torque sensor between the flange and the end-effector.
     pub sensor: Option<Sensor>,
+    /// The physical chain, when some of its joints follow others (URDF `<mimic>`).
+    pub coupling: Option<Coupling>,
 }
 
 /// A wrist force/torque sensor (section 6.4.2). A reading is the wrench the end-effector
@@ -134,9 +140,58 @@ impl Robot {
         self.joints.len()
     }
 
+    /// The joints the kinematics runs on, base to tool: the coupling's chain, else `joints`.
+    pub fn chain(&self) -> &[Joint] {
+        self.coupling.as_ref().map_or(&self.joints, |c| &c.chain)
+    }
+
+    /// [`Robot::chain`], to change (a loader adding a link's load).
+    pub fn chain_mut(&mut self) -> &mut [Joint] {
+        match &mut self.coupling {
+            Some(c) => &mut c.chain,
+            None => &mut self.joints,
+        }
+    }
+
+    /// Each chain joint with the coordinate that moves it and how (multiplier 1, offset 0
+    /// and its own index for every joint of an uncoupled chain).
+    pub fn chain_follows(&self) -> impl Iterator<Item = (&Joint, Follow)> + '_ {
+        let own = |(i, j)| {
+            (
+                j,
+                Follow {
+                    coordinate: i,
+                    multiplier: 1.0,
+                    offset: 0.0,
+                },
+            )
+        };
+        let (plain, coupled) = match &self.coupling {
+            None => (Some(self.joints.iter().enumerate().map(own)), None),
+            Some(c) => (None, Some(c.chain.iter().zip(c.follows.iter().copied()))),
+        };
+        plain.into_iter().flatten().chain(coupled.into_iter().flatten())
+    }
+
+    /// How many chain joints follow another joint (URDF `<mimic>`) instead of being
+    /// coordinates of their own.
+    pub fn followers(&self) -> usize {
+        self.coupling.as_ref().map_or(0, |c| {
+            (c.chain.iter().zip(&c.follows))
+                .filter(|(j, f)| self.joints[f.coordinate].name != j.name)
+                .count()
+        })
+    }
+
+    /// True when a full turn of coordinate `i` brings the arm back where it was: a revolute
+    /// joint, and any joints that follow it turn by whole multiples of it.
+    pub fn periodic(&self, i: usize) -> bool {
+        self.joints[i].kind == JointKind::Revolute && self.coupling.as_ref().is_none_or(|c| c.periodic(i))
+    }
+
     /// Mass of every link the joints carry, kg.
     pub fn total_mass(&self) -> f64 {
-        self.joints.iter().map(|j| j.mass).sum()
+        self.chain().iter().map(|j| j.mass).sum()
     }
 
     /// True when every joint moves the tool within planes parallel to the base's x-y plane:
@@ -146,7 +201,7 @@ impl Robot {
         let about_z = |r: &nalgebra::UnitQuaternion<f64>| r.i.abs() < 1e-12 && r.j.abs() < 1e-12;
         about_z(&self.base.rotation)
             && about_z(&self.tool.rotation)
-            && self.joints.iter().all(|j| {
+            && self.chain().iter().all(|j| {
                 about_z(&j.placement.rotation)
                     && match j.kind {
                         JointKind::Revolute => (j.axis.z.abs() - 1.0).abs() < 1e-12,
@@ -254,7 +309,13 @@ impl Robot {
                 return Err(err(format!("{what} transform is not finite")));
             }
         }
-        for (i, j) in self.joints.iter().enumerate() {
+        self.validate_coupling(&err)?;
+        for (i, j) in self
+            .joints
+            .iter()
+            .enumerate()
+            .chain(self.coupling.iter().flat_map(|c| c.chain.iter().enumerate()))
+        {
             let at = format!("joint {} ({})", i + 1, j.name);
             if !j.mass.is_finite() || j.mass < 0.0 {
                 return Err(err(format!("{at}: mass {} must be a finite number >= 0", j.mass)));
@@ -276,6 +337,39 @@ impl Robot {
                 if !t.is_finite() || t <= 0.0 {
                     return Err(err(format!("{at}: tau_max {t} must be a finite number > 0")));
                 }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Robot {
+    fn validate_coupling(&self, err: &dyn Fn(String) -> Error) -> Result<()> {
+        let Some(c) = &self.coupling else {
+            return Ok(());
+        };
+        if c.chain.len() != c.follows.len() || c.chain.len() > MAX_JOINTS {
+            return Err(err(format!(
+                "the coupled chain has {} joints and {} couplings (at most {MAX_JOINTS})",
+                c.chain.len(),
+                c.follows.len()
+            )));
+        }
+        for (j, f) in c.chain.iter().zip(&c.follows) {
+            if f.coordinate >= self.joints.len()
+                || !f.multiplier.is_finite()
+                || f.multiplier == 0.0
+                || !f.offset.is_finite()
+            {
+                return Err(err(format!(
+                    "joint {} follows coordinate {} with multiplier {} and offset {}: needs one of the {} coordinates, \
+                     a finite non-zero multiplier and a finite offset",
+                    j.name,
+                    f.coordinate + 1,
+                    f.multiplier,
+                    f.offset,
+                    self.joints.len()
+                )));
             }
         }
         Ok(())

@@ -7,7 +7,8 @@ use nalgebra::{DMatrix, DVector, Isometry3, Matrix6xX, Vector3};
 /// Scratch space of one robot's evaluations: written by the algorithms, read by callers.
 #[derive(Debug, Clone)]
 pub struct Workspace {
-    /// World pose of each joint's moving frame (after its motion).
+    /// World pose of each chain joint's moving frame (after its motion); the chain is
+    /// [`Robot::chain`], which has more joints than q has values when some are coupled.
     pub frames: Vec<Isometry3<f64>>,
     /// World direction of each joint axis.
     pub axes: Vec<Vector3<f64>>,
@@ -30,10 +31,11 @@ impl Workspace {
     /// Scratch space sized for `robot`.
     pub fn new(robot: &Robot) -> Workspace {
         let n = robot.dof();
+        let links = robot.chain().len();
         Workspace {
-            frames: vec![Isometry3::identity(); n],
-            axes: vec![Vector3::zeros(); n],
-            coms: vec![Vector3::zeros(); n],
+            frames: vec![Isometry3::identity(); links],
+            axes: vec![Vector3::zeros(); links],
+            coms: vec![Vector3::zeros(); links],
             tool: Isometry3::identity(),
             jacobian: Matrix6xX::zeros(n),
             task_jacobian: DMatrix::zeros(robot.task_space.len(), n),

@@ -5,7 +5,7 @@
 //! as a few well-separated representatives.
 
 use crate::model::transform::wrap_angle;
-use crate::model::{JointKind, Robot};
+use crate::model::Robot;
 
 /// The configuration solutions are compared with: the seed, else the robot's home.
 pub(crate) fn reference<'a>(robot: &'a Robot, seed: Option<&'a [f64]>, zeros: &'a [f64]) -> &'a [f64] {
@@ -15,13 +15,15 @@ pub(crate) fn reference<'a>(robot: &'a Robot, seed: Option<&'a [f64]>, zeros: &'
 /// The joint-space distance between two configurations, each revolute difference taken
 /// modulo a turn (so that 350 deg and -10 deg are 20 deg apart, not 340).
 pub fn distance(robot: &Robot, a: &[f64], b: &[f64]) -> f64 {
-    robot
-        .joints
-        .iter()
-        .zip(a.iter().zip(b))
-        .map(|(j, (x, y))| match j.kind {
-            JointKind::Revolute => wrap_angle(x - y),
-            JointKind::Prismatic => x - y,
+    a.iter()
+        .zip(b)
+        .enumerate()
+        .map(|(i, (x, y))| {
+            if robot.periodic(i) {
+                wrap_angle(x - y)
+            } else {
+                x - y
+            }
         })
         .map(|d| d * d)
         .sum::<f64>()

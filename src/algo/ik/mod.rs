@@ -12,7 +12,7 @@ use self::planar::PlanarArm;
 use crate::algo::fk::fk_unchecked;
 use crate::error::{Error, Result};
 use crate::model::transform::wrap_angle;
-use crate::model::{JointKind, Robot, Workspace};
+use crate::model::{Robot, Workspace};
 use nalgebra::{DMatrix, Isometry3};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -146,8 +146,8 @@ pub fn residual(robot: &Robot, ws: &mut Workspace, target: &Isometry3<f64>, q: &
 /// Brings revolute angles into (-pi, pi] where the limits allow, so that equal
 /// configurations compare equal.
 pub fn normalize(robot: &Robot, q: &mut [f64]) {
-    for (j, v) in robot.joints.iter().zip(q.iter_mut()) {
-        if j.kind != JointKind::Revolute {
+    for (i, (j, v)) in robot.joints.iter().zip(q.iter_mut()).enumerate() {
+        if !robot.periodic(i) {
             continue;
         }
         let wrapped = wrap_angle(*v);

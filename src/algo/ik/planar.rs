@@ -41,6 +41,9 @@ impl PlanarArm {
     /// The closed-form solver of a planar 2R or 3R arm (all joints revolute about z, task space
     /// x y or x y rz); `None` for any other robot.
     pub fn from_robot(robot: &Robot) -> Option<PlanarArm> {
+        if robot.coupling.is_some() {
+            return None;
+        }
         let n = robot.dof();
         let task_ok = match n {
             2 => robot.task_space.components() == [Component::X, Component::Y],

@@ -470,6 +470,7 @@ fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoi
         planar: false,
         home: None,
         sensor: None,
+        coupling: None,
         chain_ends: Some(ChainEnds {
             root: bodies[root].name.clone(),
             tip: tip.name,

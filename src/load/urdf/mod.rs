@@ -4,6 +4,7 @@
 //! every link's mass is carried by the joint that moves it, including links on branches
 //! off the path (held at their zero position) and links beyond the tip.
 
+mod mimic;
 mod read;
 mod tree;
 
@@ -69,12 +70,7 @@ fn chain<'a>(
         };
         let axis = unit_axis(Vector3::from(j.axis))
             .ok_or_else(|| model_err(format!("joint '{}' has a zero-length axis {:?}", j.name, j.axis)))?;
-        let written = j.limit.unwrap_or_default();
-        let limits = match (j.kind, written.lower, written.upper) {
-            (Kind::Continuous, ..) => None,
-            (_, Some(lo), Some(hi)) if lo < hi => Some((lo, hi)),
-            _ => None,
-        };
+        let (_, limits, tau_max) = motion_of(j);
         joints.push(Joint {
             name: j.name.to_string(),
             kind,
@@ -83,13 +79,29 @@ fn chain<'a>(
             mass: 0.0,
             com: Vector3::zeros(),
             limits,
-            tau_max: written.effort.filter(|e| *e > 0.0),
+            tau_max,
             drive: Default::default(),
         });
         pending = Isometry3::identity();
         link_body.push((j.child, Some(joints.len() - 1), Isometry3::identity()));
     }
     Ok((joints, link_body, pending))
+}
+
+/// A movable joint's kind, limits (none for continuous joints, or when not both written
+/// with lower < upper) and effort limit.
+fn motion_of(j: &UrdfJoint) -> (JointKind, Option<(f64, f64)>, Option<f64>) {
+    let written = j.limit.unwrap_or_default();
+    let limits = match (j.kind, written.lower, written.upper) {
+        (Kind::Continuous, ..) => None,
+        (_, Some(lo), Some(hi)) if lo < hi => Some((lo, hi)),
+        _ => None,
+    };
+    let kind = match j.kind {
+        Kind::Prismatic => JointKind::Prismatic,
+        _ => JointKind::Revolute,
+    };
+    (kind, limits, written.effort.filter(|e| *e > 0.0))
 }
 
 /// Gives each joint the mass and centre of mass of every link it carries: the path links,
@@ -181,13 +193,24 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
             crate::error::name_list(&massless)
         ));
     }
-    for j in path.iter().filter(|j| j.kind.is_movable()) {
-        if let Some(master) = j.mimic {
-            warnings.push(format!(
-                "{source}: joint '{}' mimics '{master}' in the robot; statics treats it as an independent joint of the chain, with its own value in --q",
-                j.name
-            ));
-        }
+    let movable: Vec<&UrdfJoint> = path.iter().copied().filter(|j| j.kind.is_movable()).collect();
+    let (joints, coupling) = mimic::couple(&movable, joints, &urdf.joints, (&skimmed, source))?;
+    let coordinates: HashSet<&str> = joints.iter().map(|j| j.name.as_str()).collect();
+    let left_behind: Vec<&str> = urdf
+        .joints
+        .iter()
+        .filter(|j| j.kind.is_movable() && !on_path.contains(j.child))
+        .filter(|j| coordinates.contains(j.name) || j.mimic.is_some_and(|m| coordinates.contains(m.joint)))
+        .map(|j| j.name)
+        .collect();
+    if !left_behind.is_empty() {
+        warnings.push(format!(
+            "{source}: joint{} {} off the chain move{} with its coordinates (<mimic>), but the links {} are held at their zero position in G",
+            if left_behind.len() == 1 { "" } else { "s" },
+            crate::error::name_list(&left_behind),
+            if left_behind.len() == 1 { "s" } else { "" },
+            if left_behind.len() == 1 { "it moves" } else { "they move" },
+        ));
     }
     let mut robot = Robot {
         name: urdf.name.to_string(),
@@ -201,6 +224,7 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
         planar: false,
         home: None,
         sensor: None,
+        coupling,
         chain_ends: Some(ChainEnds {
             root: root.to_string(),
             tip,

@@ -52,10 +52,20 @@ pub struct UrdfJoint<'a> {
     pub origin: Isometry3<f64>,
     pub axis: [f64; 3],
     pub limit: Option<WrittenLimit>,
-    /// The joint named by `<mimic joint=...>`, which this one follows in the robot.
-    pub mimic: Option<&'a str>,
+    /// `<mimic>`: this joint follows another in the robot.
+    pub mimic: Option<Mimic<'a>>,
     /// Byte offset of the joint element, for messages about it (the line is counted only
     /// when there is something to say).
+    pub at: usize,
+}
+
+/// `<mimic joint multiplier offset>`: the joint's value is `multiplier * q_joint + offset`.
+#[derive(Debug, Clone, Copy)]
+pub struct Mimic<'a> {
+    pub joint: &'a str,
+    pub multiplier: f64,
+    pub offset: f64,
+    /// Byte offset of the element.
     pub at: usize,
 }
 
@@ -239,7 +249,24 @@ fn joint<'a>(node: Node<'a, '_>, err: &ErrAt) -> Result<UrdfJoint<'a>> {
         }
     };
     let mimic = match only_child(node, "mimic", err)? {
-        Some(m) => Some(required(m, "joint", err)?),
+        Some(m) => {
+            let multiplier = numbers::<1>(m, "multiplier", err)?.map_or(1.0, |[v]| v);
+            if multiplier == 0.0 {
+                return Err(err(
+                    m,
+                    format!(
+                        "{} has multiplier=\"0\": the joint would not move; make it fixed",
+                        describe(m)
+                    ),
+                ));
+            }
+            Some(Mimic {
+                joint: required(m, "joint", err)?,
+                multiplier,
+                offset: numbers::<1>(m, "offset", err)?.map_or(0.0, |[v]| v),
+                at: m.range().start,
+            })
+        }
         None => None,
     };
     Ok(UrdfJoint {

@@ -1,0 +1,58 @@
+//! Joints that move together (URDF `<mimic>`: gripper fingers, linkages). The chain then
+//! has more joints than the arm has coordinates: each chain joint follows one coordinate,
+//! `q_joint = multiplier * q + offset`, so the Jacobian's column of a coordinate is the sum
+//! of its joints' columns times their multipliers, and by virtual work the effort of a
+//! coordinate is the same weighted sum of its joints' efforts.
+
+use super::{Joint, JointKind};
+
+/// How one chain joint moves with the coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Follow {
+    /// Index of the coordinate (the entry of q) that moves the joint.
+    pub coordinate: usize,
+    /// Joint motion per unit of the coordinate.
+    pub multiplier: f64,
+    /// Joint value when the coordinate is zero (rad or m).
+    pub offset: f64,
+}
+
+/// The physical chain of a robot whose joints are not all independent. The robot's
+/// `joints` are then its coordinates: the name, kind, limits, effort and drive of each
+/// entry of q.
+#[derive(Debug, Clone)]
+pub struct Coupling {
+    /// The joints from the base to the tool, with their own placements, axes and masses.
+    pub chain: Vec<Joint>,
+    /// One entry per chain joint.
+    pub follows: Vec<Follow>,
+}
+
+impl Coupling {
+    /// The joints that follow coordinate `i`, with how.
+    pub fn followers(&self, i: usize) -> impl Iterator<Item = (&Joint, &Follow)> {
+        self.chain
+            .iter()
+            .zip(&self.follows)
+            .filter(move |(_, f)| f.coordinate == i)
+    }
+
+    /// True when every joint of coordinate `i` comes back to where it was after the
+    /// coordinate turns by a full turn: revolute joints moved by a whole multiple of it.
+    pub fn periodic(&self, i: usize) -> bool {
+        self.followers(i)
+            .all(|(j, f)| j.kind == JointKind::Revolute && f.multiplier == f.multiplier.round())
+    }
+
+    /// The chain joint values at the coordinates `q`, into `out`.
+    pub fn chain_values(&self, q: &[f64], out: &mut [f64]) {
+        for (v, f) in out.iter_mut().zip(&self.follows) {
+            *v = f.multiplier * q[f.coordinate] + f.offset;
+        }
+    }
+
+    /// True when the chain joint follows another joint (is not the coordinate's own).
+    pub fn is_follower(&self, chain_index: usize, coordinate_name: &str) -> bool {
+        self.chain[chain_index].name != coordinate_name
+    }
+}
