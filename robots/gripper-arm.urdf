@@ -4,11 +4,11 @@
      Written for statics' README and tests; numbers are round, not a real product. -->
 <robot name="gripper-arm">
   <link name="base"/>
-  <link name="upper"><inertial><origin xyz="0 0 0.15"/><mass value="3.0"/></inertial></link>
-  <link name="arm"><inertial><origin xyz="0.2 0 0"/><mass value="2.0"/></inertial></link>
-  <link name="forearm"><inertial><origin xyz="0.15 0 0"/><mass value="1.2"/></inertial></link>
-  <link name="finger_a"><inertial><origin xyz="0.04 0 0"/><mass value="0.1"/></inertial></link>
-  <link name="finger_b"><inertial><origin xyz="0.04 0 0"/><mass value="0.1"/></inertial></link>
+  <link name="upper"><inertial><origin xyz="0 0 0.15"/><mass value="3.0"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <link name="arm"><inertial><origin xyz="0.2 0 0"/><mass value="2.0"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <link name="forearm"><inertial><origin xyz="0.15 0 0"/><mass value="1.2"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <link name="finger_a"><inertial><origin xyz="0.04 0 0"/><mass value="0.1"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <link name="finger_b"><inertial><origin xyz="0.04 0 0"/><mass value="0.1"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
   <link name="pad_b"/>
   <joint name="yaw" type="revolute">
     <parent link="base"/><child link="upper"/><axis xyz="0 0 1"/>

@@ -373,3 +373,66 @@ fn inverse_kinematics_solves_for_the_coordinates() {
     let gz: f64 = (0..3).map(|k| L[k] * reached[k].sin()).sum();
     assert!((gx - x).abs() < 1e-6 && (gz - z).abs() < 1e-6, "{v}");
 }
+
+/// The arm of [`lift`] as MJCF, the wrist coupled by `<equality><joint>` (`polycoef` a0 = B,
+/// a1 = K), tool point at a site.
+fn lift_mjcf() -> String {
+    let inertial = |k: usize| {
+        format!(
+            "<inertial pos=\"{} 0 0\" mass=\"{}\" diaginertia=\"0.001 0.001 0.001\"/>",
+            C[k], M[k]
+        )
+    };
+    format!(
+        "<mujoco model=\"lift\"><compiler angle=\"radian\"/><worldbody>\n\
+         <body name=\"l1\"><joint name=\"shoulder\" axis=\"0 -1 0\" range=\"-2 2\"/>{}\n\
+         <body name=\"l2\" pos=\"{} 0 0\"><joint name=\"elbow\" axis=\"0 -1 0\" range=\"-2.5 2.5\"/>{}\n\
+         <body name=\"l3\" pos=\"{} 0 0\"><joint name=\"wrist\" axis=\"0 -1 0\" range=\"-1 1\"/>{}\n\
+         <site name=\"tip\" pos=\"{} 0 0\"/></body></body></body></worldbody>\n\
+         <equality><joint joint1=\"wrist\" joint2=\"elbow\" polycoef=\"{B} {K} 0 0 0\"/></equality></mujoco>\n",
+        inertial(0),
+        L[0],
+        inertial(1),
+        L[1],
+        inertial(2),
+        L[2]
+    )
+}
+
+#[test]
+fn mjcf_joint_equalities_couple_like_urdf_mimics() {
+    let dir = tempfile::tempdir().unwrap();
+    let (urdf, _) = load(dir.path(), "lift.urdf", &lift(true), None);
+    let (mjcf, _) = load(dir.path(), "lift.xml", &lift_mjcf(), Some("tip"));
+    assert_eq!(mjcf.dof(), 2);
+    assert_eq!(mjcf.joints[1].limits, urdf.joints[1].limits);
+    let (mut wu, mut wm) = (Workspace::new(&urdf), Workspace::new(&mjcf));
+    let mut rng = Rng(5);
+    for _ in 0..20 {
+        let q = rng.q(&urdf);
+        let wrench: Vec<f64> = (0..6).map(|_| rng.range(-10.0, 10.0)).collect();
+        let a = joint_torques(&urdf, &mut wu, &q, &wrench, Frame::Tool, Load::gravity())
+            .unwrap()
+            .clone();
+        let b = joint_torques(&mjcf, &mut wm, &q, &wrench, Frame::Tool, Load::gravity()).unwrap();
+        assert!((a - b).norm() < 1e-10, "{q:?}");
+    }
+}
+
+#[test]
+fn mjcf_equality_offsets_count_from_each_joints_ref() {
+    // q1 - ref1 = a0 + a1 (q2 - ref2): offset ref1 + a0 - a1 ref2, with refs in degrees.
+    let text = "<mujoco><worldbody><body name=\"a\"><joint name=\"j2\" axis=\"0 0 1\" ref=\"20\"/>\
+                <body name=\"b\" pos=\"1 0 0\"><joint name=\"j1\" axis=\"0 0 1\" ref=\"10\"/>\
+                <inertial pos=\"0.5 0 0\" mass=\"1\" diaginertia=\"1 1 1\"/></body></body></worldbody>\
+                <equality><joint joint1=\"j1\" joint2=\"j2\" polycoef=\"0.05 2\"/></equality></mujoco>";
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("refs.xml");
+    std::fs::write(&path, text).unwrap();
+    let v = json(&["check", "--robot", path.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(v["dof"], 1);
+    let offset = v["chain"][1]["offset"].as_f64().unwrap();
+    let want = 10.0 + 0.05_f64.to_degrees() - 2.0 * 20.0;
+    assert!((offset - want).abs() < 1e-9, "{offset} vs {want}");
+    assert_eq!(v["chain"][1]["multiplier"], 2.0);
+}

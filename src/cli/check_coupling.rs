@@ -29,8 +29,9 @@ pub fn text(robot: &Robot, p: usize) -> String {
     };
     let followers = robot.followers();
     let mut text = format!(
-        "\ncoupled (URDF <mimic>): {followers} joint{} of the chain follow{} another, so --q takes {} values, one per \
+        "\ncoupled ({}): {followers} joint{} of the chain follow{} another, so --q takes {} values, one per \
          number in the joint column\n",
+        c.written_as,
         if followers == 1 { "" } else { "s" },
         if followers == 1 { "s" } else { "" },
         robot.dof()

@@ -88,11 +88,12 @@ pub fn per_joint(flag: &str, robot: &Robot, values: &[f64], what: &str) -> Resul
     if values.len() != robot.dof() {
         let joints = match &robot.coupling {
             Some(c) => format!(
-                "{} independent joints (its chain of {} has {} that follow{} another by <mimic>)",
+                "{} independent joints (its chain of {} has {} that follow{} another by {})",
                 robot.dof(),
                 c.chain.len(),
                 robot.followers(),
-                if robot.followers() == 1 { "s" } else { "" }
+                if robot.followers() == 1 { "s" } else { "" },
+                c.written_as
             ),
             None => format!("{} joints", robot.dof()),
         };

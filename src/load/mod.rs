@@ -2,6 +2,7 @@
 //! `--robot` takes a built-in name or a file path; [`resolve`] decides which.
 
 pub mod builtin;
+mod coupling;
 pub mod mjcf;
 pub mod spec;
 pub mod urdf;

@@ -26,6 +26,8 @@ pub struct Coupling {
     pub chain: Vec<Joint>,
     /// One entry per chain joint.
     pub follows: Vec<Follow>,
+    /// What wrote the coupling, for messages: `<mimic>` (URDF), `<equality><joint>` (MJCF).
+    pub written_as: &'static str,
 }
 
 impl Coupling {

@@ -5,6 +5,7 @@
 //! in G, including bodies off the path (held at qpos0) and beyond the tip.
 
 mod attrs;
+mod equality;
 mod inertia;
 mod tree;
 
@@ -13,6 +14,7 @@ use crate::load::urdf::{ChainChoice, Loaded};
 use crate::model::{unit_axis, ChainEnds, Joint, JointKind, Robot, TaskSpace};
 use attrs::{Compiler, Defaults};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use std::collections::HashMap;
 use std::path::Path;
 use tree::El;
 
@@ -210,7 +212,8 @@ pub fn parse(text: &str, source: &str, path: Option<&Path>, choice: &ChainChoice
         }
     }
     let name = root.get("model").map_or_else(|| stem(source), str::to_string);
-    build(reader, name, gravity, choice)
+    let equalities = equality::read(&root)?;
+    build(reader, name, gravity, choice, &equalities)
 }
 
 fn world() -> Body {
@@ -399,7 +402,13 @@ fn model_joint(j: &MjJoint, placement: Isometry3<f64>) -> Result<Joint> {
     })
 }
 
-fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoice) -> Result<Loaded> {
+fn build(
+    reader: Reader,
+    name: String,
+    gravity: Vector3<f64>,
+    choice: &ChainChoice,
+    equalities: &equality::Equalities,
+) -> Result<Loaded> {
     let Reader { bodies, source, .. } = reader;
     let root = match &choice.root {
         Some(r) => bodies
@@ -458,6 +467,7 @@ fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoi
             crate::error::name_list(&gravcomp)
         ));
     }
+    let (joints, coupling) = couple_joints(&bodies, &on_path, joints, equalities, &mut warnings, source)?;
     let mut robot = Robot {
         name,
         convention: "mjcf".into(),
@@ -470,7 +480,7 @@ fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoi
         planar: false,
         home: None,
         sensor: None,
-        coupling: None,
+        coupling,
         chain_ends: Some(ChainEnds {
             root: bodies[root].name.clone(),
             tip: tip.name,
@@ -483,6 +493,79 @@ fn build(reader: Reader, name: String, gravity: Vector3<f64>, choice: &ChainChoi
     robot.planar = robot.is_planar();
     robot.validate(source)?;
     Ok(Loaded { robot, warnings })
+}
+
+/// The chain's coordinates where `<equality><joint>` couples its joints, with a warning
+/// for joints off the chain that move with it and for loops closed on the chain.
+fn couple_joints(
+    bodies: &[Body],
+    on_path: &std::collections::HashSet<usize>,
+    joints: Vec<Joint>,
+    equalities: &equality::Equalities,
+    warnings: &mut Vec<String>,
+    source: &str,
+) -> Result<(Vec<Joint>, Option<crate::model::Coupling>)> {
+    use crate::load::coupling::{couple, Known, Lead, Leads};
+    let all: HashMap<&str, &MjJoint> = bodies
+        .iter()
+        .flat_map(|b| &b.joints)
+        .map(|j| (j.name.as_str(), j))
+        .collect();
+    let refs = |n: &str| all.get(n).map_or(0.0, |j| j.reference);
+    let mut of = HashMap::new();
+    for (k, e) in equalities.joints.iter().enumerate() {
+        let on_chain = joints.iter().any(|j| j.name == e.joint1);
+        let Some((master, multiplier, offset)) = e.linear(refs, on_chain)? else {
+            continue;
+        };
+        let lead = Lead {
+            master,
+            multiplier,
+            offset,
+            at: k,
+        };
+        if of.insert(e.joint1.as_str(), lead).is_some() && on_chain {
+            return Err(Error::Parse {
+                location: e.at.clone(),
+                message: format!(
+                    "joint '{}' is coupled twice by <equality><joint>: keep one",
+                    e.joint1
+                ),
+            });
+        }
+    }
+    let known = |n: &str| {
+        all.get(n).map(|j| match j.kind {
+            Kind::Hinge => Known::Moves(JointKind::Revolute, j.range, None),
+            Kind::Slide => Known::Moves(JointKind::Prismatic, j.range, None),
+            _ => Known::Still,
+        })
+    };
+    let locate = |k: usize| equalities.joints[k].at.clone();
+    let leads = Leads {
+        tag: "<equality><joint>",
+        of,
+        known: &known,
+        locate: &locate,
+    };
+    let (joints, coupling) = couple(joints, &leads)?;
+    let off_chain = (0..bodies.len())
+        .filter(|b| !on_path.contains(b))
+        .flat_map(|b| &bodies[b].joints)
+        .map(|j| j.name.as_str());
+    warnings.extend(leads.held_still(source, &joints, off_chain));
+    for (tag, [a, b]) in &equalities.ties {
+        if on_path
+            .iter()
+            .any(|&k| bodies[k].name == *a || bodies[k].name == *b)
+        {
+            warnings.push(format!(
+                "{source}: <equality><{tag}> ties bodies '{a}' and '{b}' into a loop with the chain; statics models an open \
+                 chain and ignores it, so the force the loop carries is not in the answers"
+            ));
+        }
+    }
+    Ok((joints, coupling))
 }
 
 /// The mass each model joint carries, and the bodies with gravcomp: the path bodies and

@@ -61,7 +61,6 @@ fn used_by_statics(open: &[&[u8]], name: &[u8]) -> bool {
                 | b"actuator"
                 | b"sensor"
                 | b"tendon"
-                | b"equality"
                 | b"keyframe"
                 | b"extension"
                 | b"custom"

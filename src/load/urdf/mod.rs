@@ -4,15 +4,15 @@
 //! every link's mass is carried by the joint that moves it, including links on branches
 //! off the path (held at their zero position) and links beyond the tip.
 
-mod mimic;
 mod read;
 mod tree;
 
 use crate::error::{Error, Result};
+use crate::load::coupling::{couple, Known, Lead, Leads};
 use crate::model::{unit_axis, ChainEnds, Joint, JointKind, Robot, TaskSpace};
 use nalgebra::{Isometry3, Point3, Vector3};
 use read::{Kind, UrdfJoint};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use tree::Tree;
 
 /// Which part of the tree becomes the chain.
@@ -193,25 +193,45 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
             crate::error::name_list(&massless)
         ));
     }
-    let movable: Vec<&UrdfJoint> = path.iter().copied().filter(|j| j.kind.is_movable()).collect();
-    let (joints, coupling) = mimic::couple(&movable, joints, &urdf.joints, (&skimmed, source))?;
-    let coordinates: HashSet<&str> = joints.iter().map(|j| j.name.as_str()).collect();
-    let left_behind: Vec<&str> = urdf
-        .joints
-        .iter()
-        .filter(|j| j.kind.is_movable() && !on_path.contains(j.child))
-        .filter(|j| coordinates.contains(j.name) || j.mimic.is_some_and(|m| coordinates.contains(m.joint)))
-        .map(|j| j.name)
-        .collect();
-    if !left_behind.is_empty() {
-        warnings.push(format!(
-            "{source}: joint{} {} off the chain move{} with its coordinates (<mimic>), but the links {} are held at their zero position in G",
-            if left_behind.len() == 1 { "" } else { "s" },
-            crate::error::name_list(&left_behind),
-            if left_behind.len() == 1 { "s" } else { "" },
-            if left_behind.len() == 1 { "it moves" } else { "they move" },
-        ));
-    }
+    let (joints, coupling) = {
+        let by_name: HashMap<&str, &UrdfJoint> = urdf.joints.iter().map(|j| (j.name, j)).collect();
+        let known = |name: &str| {
+            by_name.get(name).map(|j| match j.kind.is_movable() {
+                true => {
+                    let (kind, limits, tau_max) = motion_of(j);
+                    Known::Moves(kind, limits, tau_max)
+                }
+                false => Known::Still,
+            })
+        };
+        let locate = |at: usize| skimmed.location(source, at);
+        let leads = Leads {
+            tag: "<mimic>",
+            of: (urdf.joints.iter())
+                .filter_map(|j| {
+                    j.mimic.map(|m| {
+                        (
+                            j.name,
+                            Lead {
+                                master: m.joint,
+                                multiplier: m.multiplier,
+                                offset: m.offset,
+                                at: m.at,
+                            },
+                        )
+                    })
+                })
+                .collect(),
+            known: &known,
+            locate: &locate,
+        };
+        let (joints, coupling) = couple(joints, &leads)?;
+        let off_chain = (urdf.joints.iter())
+            .filter(|j| j.kind.is_movable() && !on_path.contains(j.child))
+            .map(|j| j.name);
+        warnings.extend(leads.held_still(source, &joints, off_chain));
+        (joints, coupling)
+    };
     let mut robot = Robot {
         name: urdf.name.to_string(),
         convention: "urdf".into(),
