@@ -132,11 +132,16 @@ impl PlaneChain {
         }
     }
 
+    /// The in-plane force and the moment about z of a wrench given in task components.
+    pub(crate) fn in_plane(&self, wrench: &[f64]) -> (Vector2<f64>, f64) {
+        let f = |slot: Option<usize>| slot.map_or(0.0, |k| wrench[k]);
+        (Vector2::new(f(self.slots[0]), f(self.slots[1])), f(self.slots[2]))
+    }
+
     /// `tau = J^T F` at `q` for the wrench `wrench` (task components) in `frame`'s axes,
     /// into `tau`.
     pub(crate) fn torques(&self, q: &[f64], wrench: &[f64], frame: Frame, tau: &mut [f64]) {
-        let f = |slot: Option<usize>| slot.map_or(0.0, |k| wrench[k]);
-        let (mut fxy, mz) = (Vector2::new(f(self.slots[0]), f(self.slots[1])), f(self.slots[2]));
+        let (mut fxy, mz) = self.in_plane(wrench);
         // Joint origins and the directions of prismatic axes, in the plane.
         let mut angle = self.base.angle;
         let mut at = self.base.t;

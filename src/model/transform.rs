@@ -66,6 +66,11 @@ pub fn rpy_from_rotation(r: &UnitQuaternion<f64>) -> [f64; 3] {
 
 /// An angle in (-pi, pi].
 pub fn wrap_angle(a: f64) -> f64 {
+    // Most angles are in range already, and are returned as they are (the remainder would
+    // round a negative one).
+    if a > -PI && a <= PI {
+        return a;
+    }
     let w = a.rem_euclid(2.0 * PI);
     if w > PI {
         w - 2.0 * PI

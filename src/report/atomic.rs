@@ -118,10 +118,9 @@ impl AtomicFile {
             // Best effort: a file system without permissions still gets the data.
             let _ = tmp.as_file().set_permissions(perms);
         }
-        // The data is on disk before the name points at it.
-        tmp.as_file()
-            .sync_all()
-            .map_err(|e| Error::write(target.display().to_string(), e))?;
+        // No fsync: the rename makes the file appear whole to every reader and keeps the old
+        // one through any failure of the run; forcing 100 MB of rows to disk first cost more
+        // than computing them, for a guarantee (surviving a power cut) no shell redirect gives.
         tmp.persist(&target)
             .map(|_| ())
             .map_err(|e| Error::write(target.display().to_string(), e.error))

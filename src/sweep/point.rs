@@ -1,7 +1,6 @@
 //! One point of a sweep, and a chunk of consecutive points evaluated by one thread.
 
 use super::{Block, OnFailure, Sample, Sweep, Swept, Tally};
-use crate::model::JointKind;
 use crate::query::{Evaluator, PoseGoal};
 use crate::report::RowFormat;
 use nalgebra::Vector6;
@@ -91,22 +90,31 @@ impl<'r> PointEvaluator<'r> {
                 sweep.load,
             )
             .map_err(|e| e.to_string())?;
-        if !tau.iter().all(|t| t.is_finite()) {
+        if !tau.as_slice().iter().all(|t| t.is_finite()) {
             return Err("the joint torques are not finite here".into());
         }
         let ws = self.eval.workspace();
         let row = &mut self.row;
         row[0] = v;
-        for (j, joint) in robot.joints.iter().enumerate() {
-            row[1 + j] = match (&sweep.swept, joint.kind) {
-                // Joint values as the user wrote them, not back from radians.
-                (Swept::Joint { index, .. }, _) if *index == j => v,
-                (Swept::Joint { shown, .. }, _) => shown[j],
-                (_, JointKind::Revolute) => sweep.unit.joint_to_user(JointKind::Revolute, self.q[j]),
-                _ => self.q[j],
-            };
-            row[1 + n + j] = ws.tau[j];
-            row[1 + 2 * n + j] = ws.gravity[j];
+        let (shown, rest) = row[1..].split_at_mut(n);
+        let (taus, rest) = rest.split_at_mut(n);
+        taus.copy_from_slice(ws.tau.as_slice());
+        rest[..n].copy_from_slice(ws.gravity.as_slice());
+        match &sweep.swept {
+            // Joint values as the user wrote them, not back from radians.
+            Swept::Joint {
+                index,
+                shown: written,
+                ..
+            } => {
+                shown.copy_from_slice(written);
+                shown[*index] = v;
+            }
+            Swept::Pose { .. } => {
+                for ((out, joint), q) in shown.iter_mut().zip(&robot.joints).zip(&self.q) {
+                    *out = sweep.unit.joint_to_user(joint.kind, *q);
+                }
+            }
         }
         for (k, &j) in plan.limited.iter().enumerate() {
             let u = ws.tau[j].abs() / robot.joints[j].tau_max.unwrap_or(f64::INFINITY);

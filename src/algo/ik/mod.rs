@@ -106,6 +106,8 @@ pub struct IkWorkspace {
     /// Copy of the task Jacobian at `q`, kept while trial steps overwrite the workspace.
     jac: DMatrix<f64>,
     planar: Option<PlanarArm>,
+    /// What the last target's orientation fixed for the planar solver.
+    tool_pose: Option<planar::ToolPose>,
 }
 
 impl IkWorkspace {
@@ -118,6 +120,7 @@ impl IkWorkspace {
             dq: vec![0.0; n],
             jac: DMatrix::zeros(robot.task_space.len(), n),
             planar: PlanarArm::from_robot(robot),
+            tool_pose: None,
         }
     }
 
@@ -195,6 +198,31 @@ pub fn solve(
     solve_unchecked(robot, ws, iws, target, opts, q)
 }
 
+/// The closed-form solution of a planar arm (`None` for other arms) and where its joints
+/// then are, refused outside the joint limits; lengths checked by the caller.
+pub(crate) fn solve_planar(
+    robot: &Robot,
+    iws: &mut IkWorkspace,
+    target: &Isometry3<f64>,
+    opts: &IkOptions,
+    q: &mut [f64],
+) -> Option<Result<planar::PlanarFrames>> {
+    let arm = iws.planar.as_ref()?;
+    let solved = arm.solve_frames(target, opts.elbow, q, &mut iws.tool_pose);
+    if let (Ok(_), Some(i)) = (&solved, within_limits(robot, q)) {
+        return Some(Err(Error::NoSolution(format!(
+            "the elbow-{} solution puts joint {} ({}) outside its limits; try the other elbow branch",
+            match opts.elbow {
+                Elbow::Up => "up",
+                Elbow::Down => "down",
+            },
+            i + 1,
+            robot.joints[i].name
+        ))));
+    }
+    Some(solved)
+}
+
 /// [`solve`] for callers that checked the lengths once (a sweep's points).
 pub(crate) fn solve_unchecked(
     robot: &Robot,
@@ -204,20 +232,8 @@ pub(crate) fn solve_unchecked(
     opts: &IkOptions,
     q: &mut [f64],
 ) -> Result<()> {
-    if let Some(arm) = &iws.planar {
-        arm.solve(target, opts.elbow, q)?;
-        if let Some(i) = within_limits(robot, q) {
-            return Err(Error::NoSolution(format!(
-                "the elbow-{} solution puts joint {} ({}) outside its limits; try the other elbow branch",
-                match opts.elbow {
-                    Elbow::Up => "up",
-                    Elbow::Down => "down",
-                },
-                i + 1,
-                robot.joints[i].name
-            )));
-        }
-        return Ok(());
+    if let Some(solved) = solve_planar(robot, iws, target, opts, q) {
+        return solved.map(|_| ());
     }
     if let (Some(seed), Strategy::Continue) = (&opts.seed, opts.strategy) {
         iws.q.copy_from_slice(seed);

@@ -3,8 +3,8 @@
 
 use crate::algo::plane::{z_angle, Motion2};
 use crate::error::{Error, Result};
-use crate::model::{Component, JointKind, Robot};
-use nalgebra::{Isometry3, Vector2};
+use crate::model::{Component, Frame, JointKind, Robot};
+use nalgebra::{Isometry3, UnitQuaternion, Vector2};
 
 use super::Elbow;
 use crate::model::transform::wrap_angle;
@@ -23,6 +23,11 @@ pub struct PlanarArm {
     /// The triangle of the law of cosines: joint 2's offset from joint 1 and the point
     /// joints 1 and 2 place (the tool for 2R, joint 3 for 3R), their lengths and angles.
     reach: Reach,
+    /// Sine and cosine of the root's angle, and of the turn from u's direction to tip's.
+    root_turn: (f64, f64),
+    tip_turn: (f64, f64),
+    /// Sine and cosine of the tool's angle in the last joint's frame.
+    tool_turn: (f64, f64),
 }
 
 /// Lengths and directions of the two sides of the arm's triangle: fixed by the links, so
@@ -30,11 +35,63 @@ pub struct PlanarArm {
 #[derive(Debug, Clone, Copy)]
 struct Reach {
     u: Vector2<f64>,
-    tip: Vector2<f64>,
     lu: f64,
     lt: f64,
     gu: f64,
     gt: f64,
+}
+
+/// The solved triangle: joint values 1 and 2, and the rotations they make (sine, cosine)
+/// in joint 1's frame, so that the joints' positions follow without more trigonometry.
+struct TwoLink {
+    q1: f64,
+    q2: f64,
+    /// The rotation by q1.
+    turn1: (f64, f64),
+    /// The rotation by q1 + the placement of joint 2 + q2: link 2's direction.
+    turn2: (f64, f64),
+}
+
+/// Rotations composed: the angle `a + b` as a sine and cosine.
+fn compose((sa, ca): (f64, f64), (sb, cb): (f64, f64)) -> (f64, f64) {
+    (sa * cb + ca * sb, ca * cb - sa * sb)
+}
+
+/// Where a solved arm's joints and tool are, in the base's plane coordinates: joint axes
+/// (2 or 3), the tool point and the tool's direction (sine, cosine), for `tau = J^T F`.
+pub(crate) struct PlanarFrames {
+    origins: [Vector2<f64>; 3],
+    joints: usize,
+    tool: Vector2<f64>,
+    tool_turn: (f64, f64),
+}
+
+impl PlanarFrames {
+    /// `tau = J^T F` for the in-plane force `fxy` and moment `mz` in `frame`'s axes; every
+    /// joint of a [`PlanarArm`] turns about +z, so `tau_i = (tool - o_i) x F + mz`.
+    pub(crate) fn torques(&self, fxy: Vector2<f64>, mz: f64, frame: Frame, tau: &mut [f64]) {
+        let f = match frame {
+            Frame::World => fxy,
+            Frame::Tool => Motion2::rotate_by(self.tool_turn, fxy),
+        };
+        for (t, o) in tau.iter_mut().zip(&self.origins[..self.joints]) {
+            let r = self.tool - o;
+            *t = r.x * f.y - r.y * f.x + mz;
+        }
+    }
+}
+
+/// What a target's orientation fixes for a 3R arm, kept between solves: a sweep along a
+/// position moves the target without turning it.
+#[derive(Debug, Clone, Copy)]
+pub struct ToolPose {
+    rotation: UnitQuaternion<f64>,
+    /// World angle of joint 3's moving frame.
+    theta3: f64,
+    /// From joint 3's axis to the tool point, world axes.
+    offset: Vector2<f64>,
+    /// The tool's direction, sine and cosine.
+    turn: (f64, f64),
 }
 
 impl PlanarArm {
@@ -74,7 +131,6 @@ impl PlanarArm {
         let (u, tip) = (reach_vectors[0], reach_vectors[1]);
         let reach = Reach {
             u,
-            tip,
             lu: u.norm(),
             lt: tip.norm(),
             gu: u.y.atan2(u.x),
@@ -82,6 +138,9 @@ impl PlanarArm {
         };
         Some(PlanarArm {
             unroot: (-root.angle).sin_cos(),
+            root_turn: root.angle.sin_cos(),
+            tip_turn: (reach.gu - reach.gt).sin_cos(),
+            tool_turn: tool.angle.sin_cos(),
             root,
             links,
             tool,
@@ -91,17 +150,12 @@ impl PlanarArm {
 
     /// Joints 1 and 2 placing the triangle's tip (the tool for 2R, joint 3's axis for 3R)
     /// at `target` (world).
-    fn two_link(&self, target: Vector2<f64>, elbow: Elbow) -> Result<(f64, f64)> {
+    fn two_link(&self, target: Vector2<f64>, elbow: Elbow) -> Result<TwoLink> {
         let (s, c) = self.unroot;
         let d0 = target - self.root.t;
         let p = Vector2::new(c * d0.x - s * d0.y, s * d0.x + c * d0.y);
         let Reach {
-            u,
-            tip,
-            lu,
-            lt,
-            gu,
-            gt,
+            u, lu, lt, gu, gt, ..
         } = self.reach;
         let beta = self.links[0].angle;
         let d = p.norm();
@@ -126,36 +180,89 @@ impl PlanarArm {
                 )));
             }
         }
-        let psi = match elbow {
-            Elbow::Up => -c.acos(),
-            Elbow::Down => c.acos(),
-        };
         // psi is the angle from link 1's direction u to link 2's direction R(beta + q2) tip.
+        let (psi, sin_psi) = match elbow {
+            Elbow::Up => (-c.acos(), -(1.0 - c * c).max(0.0).sqrt()),
+            Elbow::Down => (c.acos(), (1.0 - c * c).max(0.0).sqrt()),
+        };
         let q2 = wrap_angle(psi + gu - gt - beta);
-        let w = u + Motion2::rotate(beta + q2, tip);
-        let q1 = wrap_angle(p.y.atan2(p.x) - w.y.atan2(w.x));
-        Ok((q1, q2))
+        // Joint 2 (in joint 1's frame at q1 = 0) plus link 2: the triangle's tip, which q1
+        // turns onto p.
+        let w = u + Motion2::rotate_by((sin_psi, c), u) * (lt / lu);
+        let (cross, dot) = (w.x * p.y - w.y * p.x, w.dot(&p));
+        // |w| |p|: both are bounded by the arm's reach, so the squares cannot overflow.
+        let h = (cross * cross + dot * dot).sqrt();
+        // A target on joint 1's axis (a folded arm of equal links) is reached at any q1.
+        let turn1 = if h > 0.0 { (cross / h, dot / h) } else { (0.0, 1.0) };
+        let q1 = match cross.atan2(dot) {
+            a if a == -std::f64::consts::PI => -a,
+            a => a,
+        };
+        let turn2 = compose(turn1, compose((sin_psi, c), self.tip_turn));
+        Ok(TwoLink { q1, q2, turn1, turn2 })
     }
 
     /// Joint values for `target` (only the task components count) on the `elbow` branch.
     pub fn solve(&self, target: &Isometry3<f64>, elbow: Elbow, q: &mut [f64]) -> Result<()> {
-        let p = Vector2::new(target.translation.x, target.translation.y);
-        if self.links.len() == 1 {
-            let (q1, q2) = self.two_link(p, elbow)?;
-            q[0] = q1;
-            q[1] = q2;
-            return Ok(());
+        self.solve_frames(target, elbow, q, &mut None).map(|_| ())
+    }
+
+    /// What `target`'s orientation fixes for a 3R arm (`pose` keeps the last one).
+    fn tool_pose(&self, rotation: &UnitQuaternion<f64>, pose: &mut Option<ToolPose>) -> ToolPose {
+        if let Some(kept) = pose.filter(|p| p.rotation == *rotation) {
+            return kept;
         }
-        let phi = z_angle(&target.rotation).unwrap_or_else(|| target.rotation.euler_angles().2);
-        // World angle of joint 3's moving frame, and the position of joint 3's axis.
+        let phi = z_angle(rotation).unwrap_or_else(|| rotation.euler_angles().2);
         let theta3 = phi - self.tool.angle;
-        let wrist = p - Motion2::rotate(theta3, self.tool.t);
-        let (q1, q2) = self.two_link(wrist, elbow)?;
-        let before3 = self.root.angle + q1 + self.links[0].angle + q2 + self.links[1].angle;
-        q[0] = q1;
-        q[1] = q2;
-        q[2] = wrap_angle(theta3 - before3);
-        Ok(())
+        let fresh = ToolPose {
+            rotation: *rotation,
+            theta3,
+            offset: Motion2::rotate(theta3, self.tool.t),
+            turn: phi.sin_cos(),
+        };
+        *pose = Some(fresh);
+        fresh
+    }
+
+    /// [`PlanarArm::solve`], and where the joints and the tool then are; `pose` keeps what
+    /// the target's orientation fixes from one call to the next.
+    pub(crate) fn solve_frames(
+        &self,
+        target: &Isometry3<f64>,
+        elbow: Elbow,
+        q: &mut [f64],
+        pose: &mut Option<ToolPose>,
+    ) -> Result<PlanarFrames> {
+        let p = Vector2::new(target.translation.x, target.translation.y);
+        let world = |v: Vector2<f64>| self.root.t + Motion2::rotate_by(self.root_turn, v);
+        let root = self.root.t;
+        if self.links.len() == 1 {
+            let t = self.two_link(p, elbow)?;
+            q[0] = t.q1;
+            q[1] = t.q2;
+            let elbow_at = world(Motion2::rotate_by(t.turn1, self.reach.u));
+            let tool_turn = compose(compose(self.root_turn, t.turn2), self.tool_turn);
+            return Ok(PlanarFrames {
+                origins: [root, elbow_at, Vector2::zeros()],
+                joints: 2,
+                tool: p,
+                tool_turn,
+            });
+        }
+        // World angle of joint 3's moving frame, and the position of joint 3's axis.
+        let pose = self.tool_pose(&target.rotation, pose);
+        let wrist = p - pose.offset;
+        let t = self.two_link(wrist, elbow)?;
+        let before3 = self.root.angle + t.q1 + self.links[0].angle + t.q2 + self.links[1].angle;
+        q[0] = t.q1;
+        q[1] = t.q2;
+        q[2] = wrap_angle(pose.theta3 - before3);
+        Ok(PlanarFrames {
+            origins: [root, world(Motion2::rotate_by(t.turn1, self.reach.u)), wrist],
+            joints: 3,
+            tool: p,
+            tool_turn: pose.turn,
+        })
     }
 }
 
@@ -208,5 +315,72 @@ mod tests {
         assert!(PlanarArm::from_robot(&builtin::load("planar-pr").unwrap()).is_none());
         assert!(PlanarArm::from_robot(&builtin::load("puma560").unwrap()).is_none());
         assert!(PlanarArm::from_robot(&builtin::load("vertical-2r").unwrap()).is_some());
+    }
+
+    /// The joints' places from the solver give the same `tau = J^T F` as forward
+    /// kinematics and the general kernel, on 2R and 3R arms with turned bases, offset
+    /// links and tools, both elbows, both frames.
+    #[test]
+    fn solved_frames_give_the_general_kernels_torques() {
+        use crate::algo::fk::forward_kinematics;
+        use crate::algo::torques::{torques_unchecked, Load};
+        use nalgebra::{Translation3, UnitQuaternion};
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for (name, trial) in ["vertical-2r", "planar-3r"]
+            .iter()
+            .flat_map(|n| (0..40).map(move |t| (*n, t)))
+        {
+            let mut robot = builtin::load(name).unwrap();
+            let mut motion = |scale: f64| {
+                Isometry3::from_parts(
+                    Translation3::new(scale * next(), scale * next(), 0.0),
+                    UnitQuaternion::from_euler_angles(0.0, 0.0, 3.0 * next()),
+                )
+            };
+            robot.base = motion(0.3);
+            robot.tool = motion(0.2);
+            for j in &mut robot.joints {
+                j.placement = motion(0.6);
+                j.limits = None;
+            }
+            let Some(arm) = PlanarArm::from_robot(&robot) else {
+                panic!("{name} trial {trial}: no closed form")
+            };
+            let mut ws = crate::model::Workspace::new(&robot);
+            let n = robot.dof();
+            let q0: Vec<f64> = (0..n).map(|_| 3.0 * next()).collect();
+            let target = *forward_kinematics(&robot, &mut ws, &q0).unwrap();
+            let wrench: Vec<f64> = (0..robot.task_space.len()).map(|_| 10.0 * next()).collect();
+            let (fxy, mz) = (
+                Vector2::new(wrench[0], wrench[1]),
+                wrench.get(2).copied().unwrap_or(0.0),
+            );
+            for elbow in [Elbow::Up, Elbow::Down] {
+                let mut q = vec![0.0; n];
+                let frames = arm.solve_frames(&target, elbow, &mut q, &mut None).unwrap();
+                let reached = forward_kinematics(&robot, &mut ws, &q)
+                    .unwrap()
+                    .translation
+                    .vector;
+                assert!(
+                    (reached - target.translation.vector).norm() < 1e-9,
+                    "{name} {trial}"
+                );
+                for frame in [Frame::World, Frame::Tool] {
+                    let mut tau = vec![0.0; n];
+                    frames.torques(fxy, mz, frame, &mut tau);
+                    let want = torques_unchecked(&robot, &mut ws, &q, &wrench, frame, Load::none());
+                    for (a, b) in tau.iter().zip(want.iter()) {
+                        assert!((a - b).abs() < 1e-10, "{name} {trial} {frame}: {tau:?} vs {want}");
+                    }
+                }
+            }
+        }
     }
 }
