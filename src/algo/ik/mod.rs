@@ -200,6 +200,7 @@ pub fn solve(
 
 /// The closed-form solution of a planar arm (`None` for other arms) and where its joints
 /// then are, refused outside the joint limits; lengths checked by the caller.
+#[inline]
 pub(crate) fn solve_planar(
     robot: &Robot,
     iws: &mut IkWorkspace,

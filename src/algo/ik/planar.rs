@@ -23,6 +23,7 @@ pub struct PlanarArm {
     /// The triangle of the law of cosines: joint 2's offset from joint 1 and the point
     /// joints 1 and 2 place (the tool for 2R, joint 3 for 3R), their lengths and angles.
     reach: Reach,
+    law: Law,
     /// Sine and cosine of the root's angle, and of the turn from u's direction to tip's.
     root_turn: (f64, f64),
     tip_turn: (f64, f64),
@@ -39,6 +40,17 @@ struct Reach {
     lt: f64,
     gu: f64,
     gt: f64,
+}
+
+/// The law of cosines' constants for the arm's triangle.
+#[derive(Debug, Clone, Copy)]
+struct Law {
+    /// 1 / (2 lu lt).
+    inv_2ab: f64,
+    /// lt / lu.
+    ratio: f64,
+    /// q2 = psi + this (the side directions and joint 2's placement angle).
+    q2_offset: f64,
 }
 
 /// The solved triangle: joint values 1 and 2, and the rotations they make (sine, cosine)
@@ -138,6 +150,11 @@ impl PlanarArm {
         };
         Some(PlanarArm {
             unroot: (-root.angle).sin_cos(),
+            law: Law {
+                inv_2ab: 1.0 / (2.0 * reach.lu * reach.lt),
+                ratio: reach.lt / reach.lu,
+                q2_offset: reach.gu - reach.gt - links[0].angle,
+            },
             root_turn: root.angle.sin_cos(),
             tip_turn: (reach.gu - reach.gt).sin_cos(),
             tool_turn: tool.angle.sin_cos(),
@@ -150,21 +167,20 @@ impl PlanarArm {
 
     /// Joints 1 and 2 placing the triangle's tip (the tool for 2R, joint 3's axis for 3R)
     /// at `target` (world).
+    #[inline]
     fn two_link(&self, target: Vector2<f64>, elbow: Elbow) -> Result<TwoLink> {
         let (s, c) = self.unroot;
         let d0 = target - self.root.t;
         let p = Vector2::new(c * d0.x - s * d0.y, s * d0.x + c * d0.y);
-        let Reach {
-            u, lu, lt, gu, gt, ..
-        } = self.reach;
-        let beta = self.links[0].angle;
-        let d = p.norm();
-        let mut c = (d * d - lu * lu - lt * lt) / (2.0 * lu * lt);
+        let Reach { u, lu, lt, .. } = self.reach;
+        let d2 = p.norm_squared();
+        let mut c = (d2 - lu * lu - lt * lt) * self.law.inv_2ab;
         if c.abs() > 1.0 {
+            let d = d2.sqrt();
             // Exactly at full stretch or full fold, rounding may step just outside [-1, 1].
             if c.abs() - 1.0 < 1e-9 {
                 c = c.clamp(-1.0, 1.0);
-            } else if d > lu + lt {
+            } else if c > 0.0 {
                 return Err(Error::NoSolution(format!(
                     "the pose is out of reach by {:.6} m: the target is {d:.6} m from joint 1, \
                      the arm reaches {:.6} m",
@@ -185,15 +201,20 @@ impl PlanarArm {
             Elbow::Up => (-c.acos(), -(1.0 - c * c).max(0.0).sqrt()),
             Elbow::Down => (c.acos(), (1.0 - c * c).max(0.0).sqrt()),
         };
-        let q2 = wrap_angle(psi + gu - gt - beta);
+        let q2 = wrap_angle(psi + self.law.q2_offset);
         // Joint 2 (in joint 1's frame at q1 = 0) plus link 2: the triangle's tip, which q1
         // turns onto p.
-        let w = u + Motion2::rotate_by((sin_psi, c), u) * (lt / lu);
+        let w = u + Motion2::rotate_by((sin_psi, c), u) * self.law.ratio;
         let (cross, dot) = (w.x * p.y - w.y * p.x, w.dot(&p));
         // |w| |p|: both are bounded by the arm's reach, so the squares cannot overflow.
         let h = (cross * cross + dot * dot).sqrt();
         // A target on joint 1's axis (a folded arm of equal links) is reached at any q1.
-        let turn1 = if h > 0.0 { (cross / h, dot / h) } else { (0.0, 1.0) };
+        let turn1 = if h > 0.0 {
+            let k = 1.0 / h;
+            (cross * k, dot * k)
+        } else {
+            (0.0, 1.0)
+        };
         let q1 = match cross.atan2(dot) {
             a if a == -std::f64::consts::PI => -a,
             a => a,
@@ -226,6 +247,7 @@ impl PlanarArm {
 
     /// [`PlanarArm::solve`], and where the joints and the tool then are; `pose` keeps what
     /// the target's orientation fixes from one call to the next.
+    #[inline]
     pub(crate) fn solve_frames(
         &self,
         target: &Isometry3<f64>,
