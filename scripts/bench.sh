@@ -33,47 +33,57 @@ PY
 
 peak_rss() { /usr/bin/time -f "%M" "$@" 2>&1 >/dev/null | tail -n 1; }
 
-# Mean wall, user and system seconds of each command, into $OUT/NAME.json.
+# Each pair of commands run alternately, 15 times each after 2 warm-ups, through the shell:
+# the median wall and CPU (user + sys) seconds of each, into $OUT/NAME.json. Alternating
+# keeps a slow minute of this noisy shared machine from landing on one side only.
 measure() {
-  local name=$1; shift
-  hyperfine --warmup 2 --runs 10 -N --export-json "$OUT/$name.json" "$@" >/dev/null
-}
-measure_shell() {
-  local name=$1; shift
-  hyperfine --warmup 2 --runs 10 --export-json "$OUT/$name.json" "$@" >/dev/null
+  local name=$1
+  python3 - "$OUT/$name.json" "$2" "$3" <<'PY'
+import json, resource, statistics, subprocess, sys, time
+out, commands = sys.argv[1], sys.argv[2:]
+wall, cpu = [[] for _ in commands], [[] for _ in commands]
+for k in range(17):
+    for i, c in enumerate(commands):
+        r0, t0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
+        subprocess.run(c, shell=True, stdout=subprocess.DEVNULL, check=True)
+        t1, r1 = time.perf_counter(), resource.getrusage(resource.RUSAGE_CHILDREN)
+        if k >= 2:
+            wall[i].append(t1 - t0)
+            cpu[i].append(r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime)
+json.dump([{"wall": statistics.median(w), "cpu": statistics.median(c)} for w, c in zip(wall, cpu)], open(out, "w"))
+PY
 }
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%F)"
-measure ik "env RAYON_NUM_THREADS=1 $IKSWEEP" "$IKSWEEP"
+measure ik "RAYON_NUM_THREADS=1 $IKSWEEP" "$IKSWEEP"
 measure batch "$FLOOR batch $OUT/q1e6.csv 6" "$BATCH"
 measure sweep_null "$FLOOR sweep 1000000" "$SWEEP3R"
-measure_shell sweep_file "$FLOOR sweep 1000000 > $OUT/floor.csv" "$SWEEP3R -o $OUT/sweep.csv"
-measure query "$QUERY"
+measure sweep_file "$FLOOR sweep 1000000 > $OUT/floor.csv" "$SWEEP3R -o $OUT/sweep.csv"
+hyperfine --warmup 2 --runs 10 -N --export-json "$OUT/query.json" "$QUERY" >/dev/null
 
 python3 - "$OUT" <<'PY'
 import json, sys
 out = sys.argv[1]
 def runs(name):
-    return json.load(open(f"{out}/{name}.json"))["results"]
+    return json.load(open(f"{out}/{name}.json"))
 def line(label, a, b, target, higher_is_better=False):
     ratio = a / b
     ok = ratio >= target if higher_is_better else ratio <= target
     sign = ">=" if higher_is_better else "<="
     print(f"  {label:58s} {ratio:5.2f}x (target {sign} {target}x: {'ok' if ok else 'MISSED'})")
 ik = runs("ik")
-print("ratios (hyperfine means, 10 runs):")
-print(f"  numerical-IK sweep, 1e5 puma560 points: 1 thread {ik[0]['mean']*1e3:.0f} ms, every core {ik[1]['mean']*1e3:.0f} ms")
-line("  speed-up on every core over one thread", ik[0]["mean"], ik[1]["mean"], 1.7, True)
+print("ratios (medians of 15 alternating runs):")
+print(f"  numerical-IK sweep, 1e5 puma560 points: 1 thread {ik[0]['wall']*1e3:.0f} ms, every core {ik[1]['wall']*1e3:.0f} ms")
+line("  speed-up on every core over one thread", ik[0]["wall"], ik[1]["wall"], 1.7, True)
 b = runs("batch")
-print(f"  batch, 1e6 puma560 torque rows: floor {b[0]['mean']*1e3:.0f} ms, statics {b[1]['mean']*1e3:.0f} ms")
-line("  statics / floor, wall", b[1]["mean"], b[0]["mean"], 1.5)
+print(f"  batch, 1e6 puma560 torque rows: floor {b[0]['wall']*1e3:.0f} ms, statics {b[1]['wall']*1e3:.0f} ms")
+line("  statics / floor, wall", b[1]["wall"], b[0]["wall"], 1.5)
 for name, where in [("sweep_null", "/dev/null"), ("sweep_file", "a file")]:
     r = runs(name)
-    cpu = lambda x: x["user"] + x["system"]
-    print(f"  figure 6.2 sweep, 1e6 points to {where}: floor {r[0]['mean']*1e3:.0f} ms, statics {r[1]['mean']*1e3:.0f} ms")
-    line("  statics / floor, wall", r[1]["mean"], r[0]["mean"], 1.15)
-    line("  statics / floor, CPU (user + sys)", cpu(r[1]), cpu(r[0]), 1.15)
-q = runs("query")[0]
+    print(f"  figure 6.2 sweep, 1e6 points to {where}: floor {r[0]['wall']*1e3:.0f} ms, statics {r[1]['wall']*1e3:.0f} ms")
+    line("  statics / floor, wall", r[1]["wall"], r[0]["wall"], 1.15)
+    line("  statics / floor, CPU (user + sys)", r[1]["cpu"], r[0]["cpu"], 1.15)
+q = json.load(open(f"{out}/query.json"))["results"][0]
 print(f"  one query (puma560 torques, JSON): {q['mean']*1e3:.2f} ms")
 PY
 

@@ -1,6 +1,6 @@
 //! Gravity torques G(q): the joint efforts that hold the arm (and a payload) still.
 
-use crate::model::{JointKind, Robot, Workspace};
+use crate::model::{Joint, JointKind, Robot, Workspace};
 use nalgebra::Vector3;
 
 /// `G(q) = - sum_k J_ck(q)^T m_k g`, plus `- J_v(q)^T m_p g` for a point payload `m_p` at
@@ -21,13 +21,31 @@ use nalgebra::Vector3;
 /// # Ok::<(), statics::Error>(())
 /// ```
 pub fn gravity_torques(robot: &Robot, ws: &mut Workspace, payload: f64) {
-    let g = robot.gravity;
+    match &robot.coupling {
+        None => suffix_sums(&robot.joints, robot.gravity, ws, payload, |gravity, i, effort| {
+            gravity[i] = effort
+        }),
+        Some(c) => {
+            ws.gravity.fill(0.0);
+            // By virtual work a coordinate bears its joints' efforts times their multipliers.
+            suffix_sums(&c.chain, robot.gravity, ws, payload, |gravity, i, effort| {
+                gravity[c.follows[i].coordinate] += c.follows[i].multiplier * effort;
+            });
+        }
+    }
+}
+
+/// The suffix-sum recursion over `chain` (tool to base), handing each joint's effort to
+/// `deposit`; generic so that the plain chain's loop has no coupling in it.
+fn suffix_sums(
+    chain: &[Joint],
+    g: Vector3<f64>,
+    ws: &mut Workspace,
+    payload: f64,
+    mut deposit: impl FnMut(&mut [f64], usize, f64),
+) {
     let mut mass = payload;
     let mut moment: Vector3<f64> = ws.tool.translation.vector * payload;
-    if robot.coupling.is_some() {
-        ws.gravity.fill(0.0);
-    }
-    let chain = robot.chain();
     for i in (0..chain.len()).rev() {
         let joint = &chain[i];
         mass += joint.mass;
@@ -40,11 +58,7 @@ pub fn gravity_torques(robot: &Robot, ws: &mut Workspace, payload: f64) {
             }
             JointKind::Prismatic => -mass * z.dot(&g),
         };
-        // By virtual work a coordinate bears its joints' efforts times their multipliers.
-        match &robot.coupling {
-            None => ws.gravity[i] = effort,
-            Some(c) => ws.gravity[c.follows[i].coordinate] += c.follows[i].multiplier * effort,
-        }
+        deposit(ws.gravity.as_mut_slice(), i, effort);
     }
 }
 
