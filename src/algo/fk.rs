@@ -6,7 +6,8 @@ use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// `T_i = T_{i-1} placement_i motion_i(q_i)` with `T_0 = base`, then `T_tool = T_n tool`.
 /// Fills the joint frames, world axes and centre-of-mass positions of `ws` and returns the
-/// tool pose. `q` holds one value per joint (rad or m); another length is an error. The
+/// tool pose. `q` holds one value per joint (rad or m), per coordinate where joints are
+/// coupled ([`crate::model::Robot::coupling`]); another length is an error. The
 /// centre of mass of a massless link is not computed (it is set to the joint origin):
 /// nothing weighs it.
 ///

@@ -62,6 +62,8 @@ struct TwoLink {
     turn1: (f64, f64),
     /// The rotation by q1 + the placement of joint 2 + q2: link 2's direction.
     turn2: (f64, f64),
+    /// The triangle's tip as placed, in joint 1's frame, where that is not the target.
+    reached: Option<Vector2<f64>>,
 }
 
 /// Rotations composed: the angle `a + b` as a sine and cosine.
@@ -175,7 +177,8 @@ impl PlanarArm {
         let Reach { u, lu, lt, .. } = self.reach;
         let d2 = p.norm_squared();
         let mut c = (d2 - lu * lu - lt * lt) * self.law.inv_2ab;
-        if c.abs() > 1.0 {
+        let clamped = c.abs() > 1.0;
+        if clamped {
             let d = d2.sqrt();
             // Exactly at full stretch or full fold, rounding may step just outside [-1, 1].
             if c.abs() - 1.0 < 1e-9 {
@@ -220,7 +223,16 @@ impl PlanarArm {
             a => a,
         };
         let turn2 = compose(turn1, compose((sin_psi, c), self.tip_turn));
-        Ok(TwoLink { q1, q2, turn1, turn2 })
+        // Where the triangle's tip lands: the target, unless it lay a hair beyond full
+        // stretch or fold (then the arm's pose there).
+        let reached = clamped.then(|| Motion2::rotate_by(turn1, w));
+        Ok(TwoLink {
+            q1,
+            q2,
+            turn1,
+            turn2,
+            reached,
+        })
     }
 
     /// Joint values for `target` (only the task components count) on the `elbow` branch.
@@ -267,7 +279,7 @@ impl PlanarArm {
             return Ok(PlanarFrames {
                 origins: [root, elbow_at, Vector2::zeros()],
                 joints: 2,
-                tool: p,
+                tool: t.reached.map_or(p, world),
                 tool_turn,
             });
         }
@@ -279,10 +291,13 @@ impl PlanarArm {
         q[0] = t.q1;
         q[1] = t.q2;
         q[2] = wrap_angle(pose.theta3 - before3);
+        let (joint3, tool) = t
+            .reached
+            .map_or((wrist, p), |r| (world(r), world(r) + pose.offset));
         Ok(PlanarFrames {
-            origins: [root, world(Motion2::rotate_by(t.turn1, self.reach.u)), wrist],
+            origins: [root, world(Motion2::rotate_by(t.turn1, self.reach.u)), joint3],
             joints: 3,
-            tool: p,
+            tool,
             tool_turn: pose.turn,
         })
     }
@@ -376,7 +391,12 @@ mod tests {
             };
             let mut ws = crate::model::Workspace::new(&robot);
             let n = robot.dof();
-            let q0: Vec<f64> = (0..n).map(|_| 3.0 * next()).collect();
+            let mut q0: Vec<f64> = (0..n).map(|_| 3.0 * next()).collect();
+            // Every other arm at full stretch (psi = 0), where the law of cosines rounds to
+            // just outside [-1, 1] and is clamped.
+            if trial % 2 == 0 {
+                q0[1] = wrap_angle(-arm.law.q2_offset);
+            }
             let target = *forward_kinematics(&robot, &mut ws, &q0).unwrap();
             let wrench: Vec<f64> = (0..robot.task_space.len()).map(|_| 10.0 * next()).collect();
             let (fxy, mz) = (
