@@ -130,6 +130,11 @@ enum Command {
     /// Forward kinematics: tool position and orientation (roll, pitch, yaw)
     Fk(fk::FkArgs),
     /// Validate a robot description and summarise it
+    ///
+    /// Prints the format, the chain from root to tip and which rule chose the tip, every joint
+    /// (axis, mass it carries, limits, effort limit, drive), the total mass and, where joints
+    /// are coupled (URDF <mimic>, MJCF <equality><joint>), what each joint of the chain moves
+    /// as and how many values --q takes.
     Check(check::CheckArgs),
     /// List the built-in robots, or print one's YAML description
     Robots(robots::RobotsArgs),
