@@ -43,11 +43,12 @@ pub fn tool_jacobian(robot: &Robot, ws: &mut Workspace, frame: Frame) {
     match &robot.coupling {
         None => {
             for (i, joint) in robot.joints.iter().enumerate() {
-                let (mut v, mut w) = column(joint.kind, &ws.axes[i], &ws.frames[i].translation.vector, &p);
-                if frame == Frame::Tool {
-                    v = to_tool * v;
-                    w = to_tool * w;
-                }
+                let (v, w) = in_frame(column(
+                    joint.kind,
+                    &ws.axes[i],
+                    &ws.frames[i].translation.vector,
+                    &p,
+                ));
                 let mut col = ws.jacobian.column_mut(i);
                 col.fixed_rows_mut::<3>(0).copy_from(&v);
                 col.fixed_rows_mut::<3>(3).copy_from(&w);

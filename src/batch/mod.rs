@@ -418,15 +418,27 @@ impl Batch<'_> {
         Ok((tau, Some(bands)))
     }
 
+    /// The row's wrench cells (fx .. mz), into their task components of `into`.
+    fn components(
+        &self,
+        layout: &Layout,
+        record: &csv::StringRecord,
+        into: &mut [f64],
+    ) -> std::result::Result<(), String> {
+        let names = self.robot.task_space.components();
+        for (i, k) in &layout.force {
+            into[*k] = cell(record, *i, names[*k].wrench_name())?;
+        }
+        Ok(())
+    }
+
     /// The query a row stands for.
     fn query(&self, layout: &Layout, record: &csv::StringRecord) -> std::result::Result<Query, String> {
         let joints = self.joints(layout, record)?;
         Ok(match &self.job {
             Job::Torques { force, frame, load } => {
                 let mut wrench = force.clone();
-                for (i, k) in &layout.force {
-                    wrench[*k] = cell(record, *i, self.robot.task_space.components()[*k].wrench_name())?;
-                }
+                self.components(layout, record, &mut wrench)?;
                 Query::Torques {
                     joints,
                     wrench,
@@ -462,9 +474,7 @@ impl Batch<'_> {
             }
             Job::Sensor { frame } => {
                 let mut reading = vec![0.0; self.robot.task_space.len()];
-                for (i, k) in &layout.force {
-                    reading[*k] = cell(record, *i, self.robot.task_space.components()[*k].wrench_name())?;
-                }
+                self.components(layout, record, &mut reading)?;
                 Query::Sensor {
                     joints,
                     reading,

@@ -37,7 +37,8 @@ pub fn text(robot: &Robot, p: usize) -> String {
         robot.dof()
     );
     for (i, j) in robot.joints.iter().enumerate() {
-        if c.followers(i).count() > 1 || c.followers(i).any(|(f, _)| f.name != j.name) {
+        // A coordinate is coupled when some other joint of the chain follows it.
+        if c.followers(i).any(|(f, _)| f.name != j.name) {
             let range = if j.limits.is_some() {
                 super::check::limits_text(j, p)
             } else {

@@ -45,16 +45,4 @@ impl Coupling {
         self.followers(i)
             .all(|(j, f)| j.kind == JointKind::Revolute && f.multiplier == f.multiplier.round())
     }
-
-    /// The chain joint values at the coordinates `q`, into `out`.
-    pub fn chain_values(&self, q: &[f64], out: &mut [f64]) {
-        for (v, f) in out.iter_mut().zip(&self.follows) {
-            *v = f.multiplier * q[f.coordinate] + f.offset;
-        }
-    }
-
-    /// True when the chain joint follows another joint (is not the coordinate's own).
-    pub fn is_follower(&self, chain_index: usize, coordinate_name: &str) -> bool {
-        self.chain[chain_index].name != coordinate_name
-    }
 }

@@ -156,21 +156,13 @@ impl Robot {
     /// Each chain joint with the coordinate that moves it and how (multiplier 1, offset 0
     /// and its own index for every joint of an uncoupled chain).
     pub fn chain_follows(&self) -> impl Iterator<Item = (&Joint, Follow)> + '_ {
-        let own = |(i, j)| {
-            (
-                j,
-                Follow {
-                    coordinate: i,
-                    multiplier: 1.0,
-                    offset: 0.0,
-                },
-            )
+        let own = |coordinate| Follow {
+            coordinate,
+            multiplier: 1.0,
+            offset: 0.0,
         };
-        let (plain, coupled) = match &self.coupling {
-            None => (Some(self.joints.iter().enumerate().map(own)), None),
-            Some(c) => (None, Some(c.chain.iter().zip(c.follows.iter().copied()))),
-        };
-        plain.into_iter().flatten().chain(coupled.into_iter().flatten())
+        let coupling = self.coupling.as_ref();
+        (self.chain().iter().enumerate()).map(move |(i, j)| (j, coupling.map_or(own(i), |c| c.follows[i])))
     }
 
     /// How many chain joints follow another joint (URDF `<mimic>`) instead of being

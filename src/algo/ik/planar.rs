@@ -38,8 +38,6 @@ struct Reach {
     u: Vector2<f64>,
     lu: f64,
     lt: f64,
-    gu: f64,
-    gt: f64,
 }
 
 /// The law of cosines' constants for the arm's triangle.
@@ -147,18 +145,18 @@ impl PlanarArm {
             u,
             lu: u.norm(),
             lt: tip.norm(),
-            gu: u.y.atan2(u.x),
-            gt: tip.y.atan2(tip.x),
         };
+        // The turn from u's direction to tip's.
+        let between = u.y.atan2(u.x) - tip.y.atan2(tip.x);
         Some(PlanarArm {
             unroot: (-root.angle).sin_cos(),
             law: Law {
                 inv_2ab: 1.0 / (2.0 * reach.lu * reach.lt),
                 ratio: reach.lt / reach.lu,
-                q2_offset: reach.gu - reach.gt - links[0].angle,
+                q2_offset: between - links[0].angle,
             },
             root_turn: root.angle.sin_cos(),
-            tip_turn: (reach.gu - reach.gt).sin_cos(),
+            tip_turn: between.sin_cos(),
             tool_turn: tool.angle.sin_cos(),
             root,
             links,
