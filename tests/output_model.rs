@@ -101,7 +101,7 @@ fn write_rows(format: RowFormat, rows: &[[f64; 2]]) -> Vec<u8> {
     let mut w = RowWriter::new(Vec::new(), format.clone()).unwrap();
     for r in rows {
         let mut line = Vec::new();
-        format.write_numbers(&mut numbers, &mut line, r).unwrap();
+        format.write_numbers(&mut numbers, &mut line, r);
         w.rows_formatted(&line, 1).unwrap();
     }
     w.finish().unwrap()
@@ -149,9 +149,9 @@ fn blocks_of_rows_match_single_rows() {
         let f = RowFormat::new(format, vec!["a".into(), "b".into()], 3);
         let mut numbers = ryu::Buffer::new();
         let (mut block1, mut block2) = (Vec::new(), Vec::new());
-        f.write_numbers(&mut numbers, &mut block1, &[1.0, 2.0]).unwrap();
-        f.write_numbers(&mut numbers, &mut block1, &[3.0, 4.0]).unwrap();
-        f.write_numbers(&mut numbers, &mut block2, &[5.0, 6.0]).unwrap();
+        f.write_numbers(&mut numbers, &mut block1, &[1.0, 2.0]);
+        f.write_numbers(&mut numbers, &mut block1, &[3.0, 4.0]);
+        f.write_numbers(&mut numbers, &mut block2, &[5.0, 6.0]);
         let mut w = RowWriter::new(Vec::new(), f.clone()).unwrap();
         w.rows_formatted(&block1, 2).unwrap();
         w.rows_formatted(&block2, 1).unwrap();

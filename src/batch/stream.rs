@@ -183,8 +183,7 @@ impl Batch<'_> {
                 } => (*line, false, Outcome::Fatal(why.clone())),
             };
             if written {
-                // Writing into a Vec cannot fail.
-                let _ = format.write_cells(&mut numbers, bytes, &s.cells);
+                format.write_cells(&mut numbers, bytes, &s.cells);
             }
             rows.push(Answered {
                 end: bytes.len(),

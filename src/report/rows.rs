@@ -35,24 +35,22 @@ impl From<Option<f64>> for Cell {
 
 /// Writes a number in CSV: shortest round trip, `inf`/`-inf`, empty for NaN.
 #[inline(always)]
-fn csv_number(numbers: &mut ryu::Buffer, out: &mut impl Write, v: f64) -> io::Result<()> {
+fn csv_number(numbers: &mut ryu::Buffer, out: &mut Vec<u8>, v: f64) {
     if v.is_finite() {
         // Adding 0.0 turns -0.0 into 0.0, which scripts compare more happily.
-        out.write_all(numbers.format_finite(v + 0.0).as_bytes())
+        out.extend_from_slice(numbers.format_finite(v + 0.0).as_bytes())
     } else if v.is_infinite() {
-        out.write_all(if v > 0.0 { b"inf" } else { b"-inf" })
-    } else {
-        Ok(())
+        out.extend_from_slice(if v > 0.0 { b"inf" } else { b"-inf" })
     }
 }
 
 /// Writes a number in JSON: shortest round trip, `null` when not finite (JSON has no NaN).
 #[inline(always)]
-fn json_number(numbers: &mut ryu::Buffer, out: &mut impl Write, v: f64) -> io::Result<()> {
+fn json_number(numbers: &mut ryu::Buffer, out: &mut Vec<u8>, v: f64) {
     if v.is_finite() {
-        out.write_all(numbers.format_finite(v + 0.0).as_bytes())
+        out.extend_from_slice(numbers.format_finite(v + 0.0).as_bytes())
     } else {
-        out.write_all(b"null")
+        out.extend_from_slice(b"null")
     }
 }
 
@@ -71,18 +69,18 @@ fn json_text(text: &str) -> String {
 
 /// What a row is made of: plain numbers (the allocation-free path of sweeps) or cells.
 trait Item {
-    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()>;
-    fn json(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()>;
+    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>);
+    fn json(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>);
     fn text(&self, precision: usize) -> String;
 }
 
 impl Item for f64 {
     #[inline(always)]
-    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()> {
+    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>) {
         csv_number(numbers, out, *self)
     }
     #[inline(always)]
-    fn json(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()> {
+    fn json(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>) {
         json_number(numbers, out, *self)
     }
     fn text(&self, precision: usize) -> String {
@@ -91,18 +89,18 @@ impl Item for f64 {
 }
 
 impl Item for Cell {
-    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()> {
+    fn csv(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>) {
         match self {
             Cell::Number(v) => csv_number(numbers, out, *v),
-            Cell::Text(t) => out.write_all(csv_text(t).as_bytes()),
-            Cell::Empty => Ok(()),
+            Cell::Text(t) => out.extend_from_slice(csv_text(t).as_bytes()),
+            Cell::Empty => {}
         }
     }
-    fn json(&self, numbers: &mut ryu::Buffer, out: &mut impl Write) -> io::Result<()> {
+    fn json(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>) {
         match self {
             Cell::Number(v) => json_number(numbers, out, *v),
-            Cell::Text(t) => out.write_all(json_text(t).as_bytes()),
-            Cell::Empty => out.write_all(b"null"),
+            Cell::Text(t) => out.extend_from_slice(json_text(t).as_bytes()),
+            Cell::Empty => out.extend_from_slice(b"null"),
         }
     }
     fn text(&self, precision: usize) -> String {
@@ -172,59 +170,45 @@ impl RowFormat {
 
     /// Appends one row of numbers (one per column). JSON rows always start with `,\n`;
     /// [`RowWriter`] drops the comma before the first row of the output.
-    pub fn write_numbers(
-        &self,
-        numbers: &mut ryu::Buffer,
-        out: &mut impl Write,
-        values: &[f64],
-    ) -> io::Result<()> {
+    pub fn write_numbers(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>, values: &[f64]) {
         self.write_row(numbers, out, values)
     }
 
     /// Appends one row of cells (one per column), like [`RowFormat::write_numbers`].
-    pub fn write_cells(
-        &self,
-        numbers: &mut ryu::Buffer,
-        out: &mut impl Write,
-        cells: &[Cell],
-    ) -> io::Result<()> {
+    pub fn write_cells(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>, cells: &[Cell]) {
         self.write_row(numbers, out, cells)
     }
 
     #[inline(always)]
-    fn write_row<T: Item>(
-        &self,
-        numbers: &mut ryu::Buffer,
-        out: &mut impl Write,
-        items: &[T],
-    ) -> io::Result<()> {
+    fn write_row<T: Item>(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>, items: &[T]) {
         debug_assert_eq!(items.len(), self.names.len());
         match self.format {
             Format::Csv => {
                 for (i, v) in items.iter().enumerate() {
                     if i > 0 {
-                        out.write_all(b",")?;
+                        out.push(b',');
                     }
-                    v.csv(numbers, out)?;
+                    v.csv(numbers, out);
                 }
-                out.write_all(b"\n")
+                out.push(b'\n');
             }
             Format::Json => {
-                out.write_all(b",\n{")?;
+                out.extend_from_slice(b",\n{");
                 for (i, (k, v)) in self.keys.iter().zip(items).enumerate() {
                     if i > 0 {
-                        out.write_all(b",")?;
+                        out.push(b',');
                     }
-                    out.write_all(k.as_bytes())?;
-                    v.json(numbers, out)?;
+                    out.extend_from_slice(k.as_bytes());
+                    v.json(numbers, out);
                 }
-                out.write_all(b"}")
+                out.push(b'}');
             }
             Format::Table => {
                 for (v, w) in items.iter().zip(&self.widths) {
-                    write!(out, "| {:>w$} ", v.text(self.precision))?;
+                    // Writing into a Vec cannot fail.
+                    let _ = write!(out, "| {:>w$} ", v.text(self.precision));
                 }
-                out.write_all(b"|\n")
+                out.extend_from_slice(b"|\n");
             }
         }
     }
@@ -279,7 +263,7 @@ impl<W: Write> RowWriter<W> {
     pub fn write_cells(&mut self, cells: &[Cell]) -> io::Result<()> {
         let mut line = std::mem::take(&mut self.line);
         line.clear();
-        self.format.write_cells(&mut self.numbers, &mut line, cells)?;
+        self.format.write_cells(&mut self.numbers, &mut line, cells);
         let r = self.rows_formatted(&line, 1);
         self.line = line;
         r
@@ -306,11 +290,11 @@ pub(crate) fn single(format: Format, names: &[String], cells: &[Cell]) -> String
     let f = RowFormat::new(format, names.to_vec(), 4);
     let mut out = Vec::new();
     let mut numbers = ryu::Buffer::new();
-    // Writing into a Vec cannot fail.
     if format == Format::Csv {
+        // Writing into a Vec cannot fail.
         let _ = f.header(&mut out);
     }
-    let _ = f.write_cells(&mut numbers, &mut out, cells);
+    f.write_cells(&mut numbers, &mut out, cells);
     if format == Format::Json {
         out.drain(..2);
         out.push(b'\n');
@@ -328,7 +312,7 @@ pub(crate) fn many(format: Format, names: &[String], rows: &[Vec<Cell>]) -> Stri
             out.push(b'[');
             for (i, r) in rows.iter().enumerate() {
                 let start = out.len();
-                let _ = f.write_cells(&mut numbers, &mut out, r);
+                f.write_cells(&mut numbers, &mut out, r);
                 // Compact: no line break, and no comma before the first object.
                 let from = if i == 0 { start } else { start + 1 };
                 out.drain(from..start + 2);
@@ -338,7 +322,7 @@ pub(crate) fn many(format: Format, names: &[String], rows: &[Vec<Cell>]) -> Stri
         _ => {
             let _ = f.header(&mut out);
             for r in rows {
-                let _ = f.write_cells(&mut numbers, &mut out, r);
+                f.write_cells(&mut numbers, &mut out, r);
             }
         }
     }

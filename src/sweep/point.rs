@@ -1,5 +1,6 @@
 //! One point of a sweep, and a chunk of consecutive points evaluated by one thread.
 
+use super::closed_form::ClosedForm;
 use super::{Block, OnFailure, Sample, Sweep, Swept, Tally};
 use crate::query::{Evaluator, PoseGoal};
 use crate::report::RowFormat;
@@ -35,6 +36,8 @@ pub(super) struct PointEvaluator<'r> {
     q: Vec<f64>,
     /// The pose goal whose target is rewritten at every point.
     goal: Option<PoseGoal>,
+    /// The closed-form planar path, where the sweep has one (instead of `eval`).
+    pub(super) closed_form: Option<ClosedForm>,
     row: Vec<f64>,
     numbers: ryu::Buffer,
 }
@@ -57,13 +60,29 @@ impl<'r> PointEvaluator<'r> {
             eval: Evaluator::tracking(robot),
             q,
             goal,
+            closed_form: ClosedForm::of(plan.sweep),
             row: vec![0.0; plan.width],
             numbers: ryu::Buffer::new(),
         }
     }
 
+    /// The same evaluator with every point through the general evaluator.
+    #[cfg(test)]
+    pub(super) fn general(self) -> PointEvaluator<'r> {
+        PointEvaluator {
+            closed_form: None,
+            ..self
+        }
+    }
+
+    /// The row of the last point evaluated.
+    #[cfg(test)]
+    pub(super) fn row(&self) -> &[f64] {
+        &self.row
+    }
+
     /// Evaluates point `i` into `self.row`; `Err` says why it cannot be computed.
-    fn point(&mut self, plan: &Plan, i: u64, tally: &mut Tally) -> Result<(), String> {
+    pub(super) fn point(&mut self, plan: &Plan, i: u64, tally: &mut Tally) -> Result<(), String> {
         let sweep = plan.sweep;
         let robot = sweep.robot;
         let n = robot.dof();
@@ -79,45 +98,53 @@ impl<'r> PointEvaluator<'r> {
             },
             (Swept::Pose { .. }, None) => return Err("no pose to solve".into()),
         }
-        // Lengths were checked once for the whole sweep (Sweep::check).
-        let tau = self
-            .eval
-            .pose_torques_unchecked(
-                self.goal.as_ref(),
-                &mut self.q,
-                &sweep.wrench,
-                sweep.frame,
-                sweep.load,
-            )
-            .map_err(|e| e.to_string())?;
-        if !tau.as_slice().iter().all(|t| t.is_finite()) {
-            return Err("the joint torques are not finite here".into());
-        }
-        let ws = self.eval.workspace();
         let row = &mut self.row;
         row[0] = v;
-        let (shown, rest) = row[1..].split_at_mut(n);
-        let (taus, rest) = rest.split_at_mut(n);
-        taus.copy_from_slice(ws.tau.as_slice());
-        rest[..n].copy_from_slice(ws.gravity.as_slice());
-        match &sweep.swept {
-            // Joint values as the user wrote them, not back from radians.
-            Swept::Joint {
-                index,
-                shown: written,
-                ..
-            } => {
-                shown.copy_from_slice(written);
-                shown[*index] = v;
+        match (&mut self.closed_form, &self.goal) {
+            (Some(cf), Some(goal)) => {
+                cf.point(robot, &goal.target, &mut self.q, &mut row[1..1 + 3 * n])
+                    .map_err(|e| e.to_string())?;
             }
-            Swept::Pose { .. } => {
-                for ((out, joint), q) in shown.iter_mut().zip(&robot.joints).zip(&self.q) {
-                    *out = sweep.unit.joint_to_user(joint.kind, *q);
+            _ => {
+                // Lengths were checked once for the whole sweep (Sweep::check).
+                self.eval
+                    .pose_torques_unchecked(
+                        self.goal.as_ref(),
+                        &mut self.q,
+                        &sweep.wrench,
+                        sweep.frame,
+                        sweep.load,
+                    )
+                    .map_err(|e| e.to_string())?;
+                let ws = self.eval.workspace();
+                let (shown, rest) = row[1..].split_at_mut(n);
+                let (taus, rest) = rest.split_at_mut(n);
+                taus.copy_from_slice(ws.tau.as_slice());
+                rest[..n].copy_from_slice(ws.gravity.as_slice());
+                match &sweep.swept {
+                    // Joint values as the user wrote them, not back from radians.
+                    Swept::Joint {
+                        index,
+                        shown: written,
+                        ..
+                    } => {
+                        shown.copy_from_slice(written);
+                        shown[*index] = v;
+                    }
+                    Swept::Pose { .. } => {
+                        for ((out, joint), q) in shown.iter_mut().zip(&robot.joints).zip(&self.q) {
+                            *out = sweep.unit.joint_to_user(joint.kind, *q);
+                        }
+                    }
                 }
             }
         }
+        let tau = &row[1 + n..1 + 2 * n];
+        if !tau.iter().all(|t| t.is_finite()) {
+            return Err("the joint torques are not finite here".into());
+        }
         for (k, &j) in plan.limited.iter().enumerate() {
-            let u = ws.tau[j].abs() / robot.joints[j].tau_max.unwrap_or(f64::INFINITY);
+            let u = row[1 + n + j].abs() / robot.joints[j].tau_max.unwrap_or(f64::INFINITY);
             row[1 + 3 * n + k] = u;
             if u > 1.0 {
                 if sweep.on_failure == OnFailure::Stop {
@@ -190,9 +217,7 @@ impl<'r> Chunk<'r> {
             match self.eval.point(plan, i, &mut self.tally) {
                 Ok(()) if self.tally.stop.is_some() => return,
                 Ok(()) => {
-                    // Writing into a Vec cannot fail.
-                    let _ =
-                        format.write_numbers(&mut self.eval.numbers, &mut self.block.bytes, &self.eval.row);
+                    format.write_numbers(&mut self.eval.numbers, &mut self.block.bytes, &self.eval.row);
                     self.block.rows += 1;
                     self.tally.written += 1;
                     let last = i + 1 == sweep.range.count;

@@ -210,18 +210,26 @@ pub(crate) fn solve_planar(
 ) -> Option<Result<planar::PlanarFrames>> {
     let arm = iws.planar.as_ref()?;
     let solved = arm.solve_frames(target, opts.elbow, q, &mut iws.tool_pose);
-    if let (Ok(_), Some(i)) = (&solved, within_limits(robot, q)) {
-        return Some(Err(Error::NoSolution(format!(
-            "the elbow-{} solution puts joint {} ({}) outside its limits; try the other elbow branch",
-            match opts.elbow {
-                Elbow::Up => "up",
-                Elbow::Down => "down",
-            },
-            i + 1,
-            robot.joints[i].name
-        ))));
+    if let (Ok(_), Some(e)) = (&solved, branch_outside_limits(robot, q, opts.elbow)) {
+        return Some(Err(e));
     }
     Some(solved)
+}
+
+/// The error for a closed-form solution `q` on the `elbow` branch that leaves a joint's
+/// limits, if it does.
+#[inline]
+pub(crate) fn branch_outside_limits(robot: &Robot, q: &[f64], elbow: Elbow) -> Option<Error> {
+    let i = within_limits(robot, q)?;
+    Some(Error::NoSolution(format!(
+        "the elbow-{} solution puts joint {} ({}) outside its limits; try the other elbow branch",
+        match elbow {
+            Elbow::Up => "up",
+            Elbow::Down => "down",
+        },
+        i + 1,
+        robot.joints[i].name
+    )))
 }
 
 /// [`solve`] for callers that checked the lengths once (a sweep's points).

@@ -167,7 +167,7 @@ impl PlanarArm {
 
     /// Joints 1 and 2 placing the triangle's tip (the tool for 2R, joint 3's axis for 3R)
     /// at `target` (world).
-    #[inline]
+    #[inline(always)]
     fn two_link(&self, target: Vector2<f64>, elbow: Elbow) -> Result<TwoLink> {
         let (s, c) = self.unroot;
         let d0 = target - self.root.t;
@@ -239,25 +239,26 @@ impl PlanarArm {
     }
 
     /// What `target`'s orientation fixes for a 3R arm (`pose` keeps the last one).
-    fn tool_pose(&self, rotation: &UnitQuaternion<f64>, pose: &mut Option<ToolPose>) -> ToolPose {
-        if let Some(kept) = pose.filter(|p| p.rotation == *rotation) {
-            return kept;
+    #[inline(always)]
+    fn tool_pose<'p>(&self, rotation: &UnitQuaternion<f64>, pose: &'p mut Option<ToolPose>) -> &'p ToolPose {
+        if pose.as_ref().is_some_and(|p| p.rotation != *rotation) {
+            *pose = None;
         }
-        let phi = z_angle(rotation).unwrap_or_else(|| rotation.euler_angles().2);
-        let theta3 = phi - self.tool.angle;
-        let fresh = ToolPose {
-            rotation: *rotation,
-            theta3,
-            offset: Motion2::rotate(theta3, self.tool.t),
-            turn: phi.sin_cos(),
-        };
-        *pose = Some(fresh);
-        fresh
+        pose.get_or_insert_with(|| {
+            let phi = z_angle(rotation).unwrap_or_else(|| rotation.euler_angles().2);
+            let theta3 = phi - self.tool.angle;
+            ToolPose {
+                rotation: *rotation,
+                theta3,
+                offset: Motion2::rotate(theta3, self.tool.t),
+                turn: phi.sin_cos(),
+            }
+        })
     }
 
     /// [`PlanarArm::solve`], and where the joints and the tool then are; `pose` keeps what
     /// the target's orientation fixes from one call to the next.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn solve_frames(
         &self,
         target: &Isometry3<f64>,
