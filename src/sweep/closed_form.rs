@@ -2,8 +2,8 @@
 //! (the figure 6.2 sweep): the closed-form solver places the joints as it solves, and
 //! `tau = J^T F` from those places goes straight into the row, with everything that is
 //! the same at every point (the wrench in the plane, the unit factor, whether any joint
-//! has limits) worked out once. It answers exactly as the evaluator's planar branch does
-//! (`tests/library.rs` compares the rows).
+//! has limits) worked out once. It answers bit for bit as the general evaluator's planar
+//! branch does (the test below compares them row by row).
 
 use super::{Sweep, Swept};
 use crate::algo::ik::planar::{PlanarArm, ToolPose};

@@ -98,47 +98,14 @@ impl<'r> PointEvaluator<'r> {
             },
             (Swept::Pose { .. }, None) => return Err("no pose to solve".into()),
         }
-        let row = &mut self.row;
-        row[0] = v;
+        self.row[0] = v;
         match (&mut self.closed_form, &self.goal) {
-            (Some(cf), Some(goal)) => {
-                cf.point(robot, &goal.target, &mut self.q, &mut row[1..1 + 3 * n])
-                    .map_err(|e| e.to_string())?;
-            }
-            _ => {
-                // Lengths were checked once for the whole sweep (Sweep::check).
-                self.eval
-                    .pose_torques_unchecked(
-                        self.goal.as_ref(),
-                        &mut self.q,
-                        &sweep.wrench,
-                        sweep.frame,
-                        sweep.load,
-                    )
-                    .map_err(|e| e.to_string())?;
-                let ws = self.eval.workspace();
-                let (shown, rest) = row[1..].split_at_mut(n);
-                let (taus, rest) = rest.split_at_mut(n);
-                taus.copy_from_slice(ws.tau.as_slice());
-                rest[..n].copy_from_slice(ws.gravity.as_slice());
-                match &sweep.swept {
-                    // Joint values as the user wrote them, not back from radians.
-                    Swept::Joint {
-                        index,
-                        shown: written,
-                        ..
-                    } => {
-                        shown.copy_from_slice(written);
-                        shown[*index] = v;
-                    }
-                    Swept::Pose { .. } => {
-                        for ((out, joint), q) in shown.iter_mut().zip(&robot.joints).zip(&self.q) {
-                            *out = sweep.unit.joint_to_user(joint.kind, *q);
-                        }
-                    }
-                }
-            }
+            (Some(cf), Some(goal)) => cf
+                .point(robot, &goal.target, &mut self.q, &mut self.row[1..1 + 3 * n])
+                .map_err(|e| e.to_string())?,
+            _ => self.through_evaluator(sweep, v)?,
         }
+        let row = &mut self.row;
         let tau = &row[1 + n..1 + 2 * n];
         if !tau.iter().all(|t| t.is_finite()) {
             return Err("the joint torques are not finite here".into());
@@ -171,6 +138,44 @@ impl<'r> PointEvaluator<'r> {
                 .map_err(|e| e.to_string())?;
             self.row[plan.width - 2] = c.magnitude;
             self.row[plan.width - 1] = (c.limiting_joint + 1) as f64;
+        }
+        Ok(())
+    }
+    /// The row's joint values, efforts and gravity efforts at the point whose swept value
+    /// is `v`, by the general evaluator.
+    fn through_evaluator(&mut self, sweep: &Sweep, v: f64) -> Result<(), String> {
+        let robot = sweep.robot;
+        let n = robot.dof();
+        // Lengths were checked once for the whole sweep (Sweep::check).
+        self.eval
+            .pose_torques_unchecked(
+                self.goal.as_ref(),
+                &mut self.q,
+                &sweep.wrench,
+                sweep.frame,
+                sweep.load,
+            )
+            .map_err(|e| e.to_string())?;
+        let ws = self.eval.workspace();
+        let (shown, rest) = self.row[1..].split_at_mut(n);
+        let (taus, rest) = rest.split_at_mut(n);
+        taus.copy_from_slice(ws.tau.as_slice());
+        rest[..n].copy_from_slice(ws.gravity.as_slice());
+        match &sweep.swept {
+            // Joint values as the user wrote them, not back from radians.
+            Swept::Joint {
+                index,
+                shown: written,
+                ..
+            } => {
+                shown.copy_from_slice(written);
+                shown[*index] = v;
+            }
+            Swept::Pose { .. } => {
+                for ((out, joint), q) in shown.iter_mut().zip(&robot.joints).zip(&self.q) {
+                    *out = sweep.unit.joint_to_user(joint.kind, *q);
+                }
+            }
         }
         Ok(())
     }
