@@ -98,7 +98,8 @@ mod tests {
 
     /// Row for row and message for message, the closed-form path answers as the general
     /// evaluator's planar branch: 2R and 3R, both elbows, both frames, both units, a sweep
-    /// of x and one of phi, points out of reach and points outside joint limits.
+    /// of x and one of phi, points out of reach and points outside joint limits, effort
+    /// limits and the capacity columns.
     #[test]
     fn rows_and_failures_match_the_evaluator() {
         let cases = [
@@ -116,6 +117,9 @@ mod tests {
                 robot.gravity = nalgebra::Vector3::zeros();
                 if limits {
                     robot.joints[0].limits = Some((-1.0, 2.0));
+                    for j in &mut robot.joints {
+                        j.tau_max = Some(4.0);
+                    }
                 }
                 let template =
                     PoseTemplate::parse(&robot, Some(pose), Some(comp), AngleUnit::Degrees).unwrap();
@@ -137,18 +141,18 @@ mod tests {
                     frame,
                     load: Load::gravity(),
                     unit,
-                    capacity: None,
+                    capacity: limits.then(|| vec![1.0; robot.task_space.len()]),
                     on_failure: OnFailure::Skip,
                 };
                 let plan = Plan::new(&sweep, 0);
                 let mut fast = PointEvaluator::new(&plan);
                 assert!(fast.closed_form.is_some(), "{name}: no closed-form path");
                 let mut general = PointEvaluator::new(&plan).general();
-                let mut tally = Tally::new(n);
+                let (mut tally, mut general_tally) = (Tally::new(n), Tally::new(n));
                 let (mut solved, mut failed) = (0, 0);
                 for i in 0..sweep.range.count {
                     let a = fast.point(&plan, i, &mut tally);
-                    let b = general.point(&plan, i, &mut tally);
+                    let b = general.point(&plan, i, &mut general_tally);
                     assert_eq!(a, b, "{name} point {i}");
                     if a.is_ok() {
                         let bits = |r: &[f64]| r.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
