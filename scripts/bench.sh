@@ -55,6 +55,11 @@ PY
 }
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%F)"
+echo "commands (S = target/release/statics, FLOOR = target/release/examples/floor, \$OUT = the generated inputs):"
+for c in "$IKSWEEP" "$BATCH" "$SWEEP3R" "$FLOOR batch $OUT/q1e6.csv 6" "$FLOOR sweep 1000000" "$QUERY"; do
+  c=${c//$FLOOR/FLOOR}; c=${c//$S/S}; echo "  ${c//$OUT/\$OUT}"
+done
+echo "  (the IK sweep also with RAYON_NUM_THREADS=1; the figure 6.2 sweep and its floor to /dev/null, then to a file with -o and >)"
 measure ik "RAYON_NUM_THREADS=1 $IKSWEEP" "$IKSWEEP"
 measure batch "$FLOOR batch $OUT/q1e6.csv 6" "$BATCH"
 measure sweep_null "$FLOOR sweep 1000000" "$SWEEP3R"
