@@ -212,9 +212,12 @@ fn the_tool_link_is_chosen_by_stated_rules() {
     assert!(e.contains("no single tool link: 2 leaves tie with 3 movable joints above each (left, right): choose one with --tip"), "{e}");
 }
 
-/// Files built to exhaust a parser are refused within a second, with one short line.
+/// Files built to exhaust a parser are refused within a second, with one short line (the
+/// 40,000-leaf file takes 0.3 s in a release build; a debug build is about eight times
+/// slower, and CI runs tests side by side, so a debug build is allowed ten seconds).
 #[test]
 fn hostile_urdfs_are_refused_quickly() {
+    let limit = Duration::from_secs(if cfg!(debug_assertions) { 10 } else { 1 });
     let dir = tempfile::tempdir().unwrap();
     let deep = format!(
         "<robot name='d'>{}{}</robot>",
@@ -240,11 +243,7 @@ fn hostile_urdfs_are_refused_quickly() {
         let p = write(dir.path(), name, &text);
         let start = Instant::now();
         let e = error(&["check", "--robot", p.to_str().unwrap()]);
-        assert!(
-            start.elapsed() < Duration::from_secs(3),
-            "{name}: {:?}",
-            start.elapsed()
-        );
+        assert!(start.elapsed() < limit, "{name}: {:?}", start.elapsed());
         assert!(e.contains(says), "{name}: {e}");
         assert!(e.len() < 400, "{name}: {} bytes", e.len());
     }
