@@ -2,48 +2,16 @@
 //! torques (FK + Jacobian + G + J^T F) and a warm-started numerical IK solve.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-// A global allocator is unsafe to implement; this one only counts and forwards to System.
-#![allow(unsafe_code)]
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+#[path = "common/counting.rs"]
+mod counting;
 
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
+use counting::allocations;
 use statics::algo::fk::forward_kinematics;
 use statics::algo::ik::{self, IkOptions, IkWorkspace};
 use statics::algo::torques::{joint_torques, Load};
 use statics::load::builtin;
 use statics::model::{Frame, Workspace};
-
-/// Allocations made by `f`; the test harness may allocate on other threads, so the count
-/// is taken as the minimum over a few tries.
-fn allocations(mut f: impl FnMut()) -> usize {
-    (0..5)
-        .map(|_| {
-            let before = ALLOCATIONS.load(Ordering::SeqCst);
-            f();
-            ALLOCATIONS.load(Ordering::SeqCst) - before
-        })
-        .min()
-        .unwrap_or(0)
-}
 
 #[test]
 fn the_counter_sees_allocations() {
