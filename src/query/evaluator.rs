@@ -107,17 +107,8 @@ impl<'r> Evaluator<'r> {
         frame: Frame,
         load: Load,
     ) -> Result<&DVector<f64>> {
-        let plane = self.plane.as_ref().filter(|p| p.gravity_free(load));
-        if let (Some(goal), Some(plane)) = (goal, plane) {
-            // A closed-form planar solution places the joints as it goes: tau = J^T F from
-            // those places, with no forward kinematics.
-            if let Some(frames) = ik::solve_planar(self.robot, &mut self.iws, &goal.target, &goal.ik, q) {
-                let (fxy, mz) = plane.in_plane(wrench);
-                frames?.torques(fxy, mz, frame, self.ws.tau.as_mut_slice());
-                self.ws.gravity.as_mut_slice().fill(0.0);
-                return Ok(&self.ws.tau);
-            }
-        }
+        // (A sweep of a closed-form planar arm that gravity does not load takes its own
+        // path, crate::sweep::closed_form, and does not come here.)
         if let Some(goal) = goal {
             if self.iws.closed_form() {
                 ik::solve_unchecked(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q)?;

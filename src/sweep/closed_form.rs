@@ -2,8 +2,8 @@
 //! (the figure 6.2 sweep): the closed-form solver places the joints as it solves, and
 //! `tau = J^T F` from those places goes straight into the row, with everything that is
 //! the same at every point (the wrench in the plane, the unit factor, whether any joint
-//! has limits) worked out once. It answers bit for bit as the general evaluator's planar
-//! branch does (the test below compares them row by row).
+//! has limits) worked out once. The test below holds it to the general evaluator row by
+//! row: the same joint values and messages, the same efforts to rounding.
 
 use super::{Sweep, Swept};
 use crate::algo::ik::planar::{PlanarArm, ToolPose};
@@ -97,7 +97,7 @@ mod tests {
     use crate::query::AngleUnit;
 
     /// Row for row and message for message, the closed-form path answers as the general
-    /// evaluator's planar branch: 2R and 3R, both elbows, both frames, both units, a sweep
+    /// evaluator (the same solver, then forward kinematics and J^T F in the plane): 2R and 3R, both elbows, both frames, both units, a sweep
     /// of x and one of phi, points out of reach and points outside joint limits, effort
     /// limits and the capacity columns.
     #[test]
@@ -155,8 +155,18 @@ mod tests {
                     let b = general.point(&plan, i, &mut general_tally);
                     assert_eq!(a, b, "{name} point {i}");
                     if a.is_ok() {
-                        let bits = |r: &[f64]| r.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-                        assert_eq!(bits(fast.row()), bits(general.row()), "{name} point {i}");
+                        let (f, g) = (fast.row(), general.row());
+                        // The same solver: the same joint values, to the bit.
+                        let bits = |r: &[f64]| r[..1 + n].iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                        assert_eq!(bits(f), bits(g), "{name} point {i}");
+                        // Efforts from the solver's joint places against the plane kernel's
+                        // forward kinematics at those joint values: equal to rounding.
+                        for (k, (x, y)) in f.iter().zip(g).enumerate().skip(1 + n) {
+                            assert!(
+                                (x - y).abs() <= 1e-12 * y.abs().max(1.0),
+                                "{name} point {i} cell {k}: {x} vs {y}"
+                            );
+                        }
                         solved += 1;
                     } else {
                         failed += 1;
