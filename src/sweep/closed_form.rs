@@ -76,7 +76,7 @@ impl ClosedForm {
         let (shown, rest) = row.split_at_mut(n);
         let (tau, g) = rest.split_at_mut(n);
         frames.torques(self.fxy, self.mz, self.frame, tau);
-        g[..n].fill(0.0);
+        g.fill(0.0);
         for (s, v) in shown.iter_mut().zip(q.iter()) {
             *s = v * self.to_shown;
         }
@@ -97,9 +97,9 @@ mod tests {
     use crate::query::AngleUnit;
 
     /// Row for row and message for message, the closed-form path answers as the general
-    /// evaluator (the same solver, then forward kinematics and J^T F in the plane): 2R and 3R, both elbows, both frames, both units, a sweep
-    /// of x and one of phi, points out of reach and points outside joint limits, effort
-    /// limits and the capacity columns.
+    /// evaluator (the same solver, then forward kinematics and J^T F in the plane): 2R and
+    /// 3R, both elbows, both frames, both units, a sweep of x and one of phi, points out of
+    /// reach and points outside joint limits, effort limits and the capacity columns.
     #[test]
     fn rows_and_failures_match_the_evaluator() {
         let cases = [
