@@ -141,6 +141,7 @@ impl<'r> PointEvaluator<'r> {
         }
         Ok(())
     }
+
     /// The row's joint values, efforts and gravity efforts at the point whose swept value
     /// is `v`, by the general evaluator.
     fn through_evaluator(&mut self, sweep: &Sweep, v: f64) -> Result<(), String> {

@@ -198,24 +198,6 @@ pub fn solve(
     solve_unchecked(robot, ws, iws, target, opts, q)
 }
 
-/// The closed-form solution of a planar arm (`None` for other arms) and where its joints
-/// then are, refused outside the joint limits; lengths checked by the caller.
-#[inline]
-pub(crate) fn solve_planar(
-    robot: &Robot,
-    iws: &mut IkWorkspace,
-    target: &Isometry3<f64>,
-    opts: &IkOptions,
-    q: &mut [f64],
-) -> Option<Result<planar::PlanarFrames>> {
-    let arm = iws.planar.as_ref()?;
-    let solved = arm.solve_frames(target, opts.elbow, q, &mut iws.tool_pose);
-    if let (Ok(_), Some(e)) = (&solved, branch_outside_limits(robot, q, opts.elbow)) {
-        return Some(Err(e));
-    }
-    Some(solved)
-}
-
 /// The error for a closed-form solution `q` on the `elbow` branch that leaves a joint's
 /// limits, if it does.
 #[inline]
@@ -241,8 +223,9 @@ pub(crate) fn solve_unchecked(
     opts: &IkOptions,
     q: &mut [f64],
 ) -> Result<()> {
-    if let Some(solved) = solve_planar(robot, iws, target, opts, q) {
-        return solved.map(|_| ());
+    if let Some(arm) = &iws.planar {
+        arm.solve_frames(target, opts.elbow, q, &mut iws.tool_pose)?;
+        return branch_outside_limits(robot, q, opts.elbow).map_or(Ok(()), Err);
     }
     if let (Some(seed), Strategy::Continue) = (&opts.seed, opts.strategy) {
         iws.q.copy_from_slice(seed);
