@@ -339,3 +339,69 @@ fn batch_rows_read_the_sensor() {
         assert!((values[k] - contact[k]).abs() < 1e-9, "{}", lines[1]);
     }
 }
+
+/// A planar arm whose task space holds forces only: free-air readings are m g_s + b with
+/// g_s = Rz(q1 + q2)^T g, worked out here by hand.
+fn force_only_calibration(dir: &Path) -> (PathBuf, PathBuf) {
+    let robot = dir.join("planar-sensor.yaml");
+    std::fs::write(
+        &robot,
+        "name: planar-sensor\nconvention: planar\ngravity: [0, -9.81, 0]\njoints:\n  - {name: a, type: revolute, a: 0.4, mass: 2, com: [-0.2, 0, 0]}\n  - {name: b, type: revolute, a: 0.3, mass: 1, com: [-0.15, 0, 0]}\nsensor: {xyz: [0, 0, 0], rpy: [0, 0, 0], load: {mass: 0.4, com: [0.05, 0, 0]}, bias: [0, 0]}\n",
+    )
+    .unwrap();
+    let (m, b) = (0.5, [0.3, -0.2]);
+    let mut csv = String::from("q1,q2,fx,fy\n");
+    for (q1, q2) in [(0.0, 0.0), (30.0, 45.0), (-60.0, 100.0), (120.0, -30.0)] {
+        let t = f64::to_radians(q1 + q2);
+        let g = [-9.81 * t.sin(), -9.81 * t.cos()];
+        csv += &format!("{q1},{q2},{},{}\n", m * g[0] + b[0], m * g[1] + b[1]);
+    }
+    let log = dir.join("force-only.csv");
+    std::fs::write(&log, csv).unwrap();
+    (robot, log)
+}
+
+#[test]
+fn a_force_only_calibration_keeps_the_centre_of_mass_it_cannot_see() {
+    let dir = tempfile::tempdir().unwrap();
+    let (robot, log) = force_only_calibration(dir.path());
+    let out_path = dir.path().join("calibrated.yaml");
+    let out = run(&[
+        "sensor-calibrate",
+        "--robot",
+        robot.to_str().unwrap(),
+        "--measurements",
+        log.to_str().unwrap(),
+        "-o",
+        out_path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stdout.contains(
+            "centre of mass: not observable from force-only readings; kept [0.05, 0, 0] from the file"
+        ),
+        "{}",
+        out.stdout
+    );
+    // No moment was read, so no moment residual is shown.
+    assert!(!out.stdout.contains("N m"), "{}", out.stdout);
+    let written: serde_yaml::Value =
+        serde_yaml::from_str(&std::fs::read_to_string(&out_path).unwrap()).unwrap();
+    let load = &written["sensor"]["load"];
+    let com: Vec<f64> = load["com"]
+        .as_sequence()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(com, vec![0.05, 0.0, 0.0]);
+    assert!((load["mass"].as_f64().unwrap() - 0.5).abs() < 1e-12, "{load:?}");
+    let v = json_line(&format!(
+        "sensor-calibrate --robot {} --measurements {} --format json",
+        robot.display(),
+        log.display()
+    ));
+    assert!(v.get("residual_moment").is_none(), "{v}");
+    assert!(v.get("com_x").is_none(), "{v}");
+    assert!((field(&v, "bias_fx") - 0.3).abs() < 1e-12, "{v}");
+}

@@ -99,8 +99,9 @@ pub struct Calibration {
     pub bias_std_error: Vec<f64>,
     /// Root mean square of the force residuals (N).
     pub residual_force: f64,
-    /// Root mean square of the moment residuals (N m).
-    pub residual_moment: f64,
+    /// Root mean square of the moment residuals (N m); `None` where no reading had a
+    /// moment component.
+    pub residual_moment: Option<f64>,
 }
 
 /// One of the two least-squares fits (forces or moments) over the unknowns its rows see:
@@ -225,13 +226,8 @@ pub fn calibrate(
             com_se[j] = Some(v.max(0.0).sqrt());
         }
     }
-    let rms = |e: &[f64]| {
-        if e.is_empty() {
-            0.0
-        } else {
-            (e.iter().map(|x| x * x).sum::<f64>() / e.len() as f64).sqrt()
-        }
-    };
+    let rms = |e: &[f64]| (e.iter().map(|x| x * x).sum::<f64>() / e.len().max(1) as f64).sqrt();
+    let has_moments = rows.iter().any(|r| !r.2);
     Ok(Calibration {
         mass,
         mass_std_error: var[0].max(0.0).sqrt(),
@@ -240,6 +236,6 @@ pub fn calibrate(
         bias: full[4..].to_vec(),
         bias_std_error: var[4..].iter().map(|v| v.max(0.0).sqrt()).collect(),
         residual_force: rms(&residuals[0]),
-        residual_moment: rms(&residuals[1]),
+        residual_moment: has_moments.then(|| rms(&residuals[1])),
     })
 }

@@ -81,9 +81,60 @@ pub struct CalibrateArgs {
     output: OutputArgs,
 }
 
+/// The centre of mass to write back: the calibration's where the readings identify a
+/// component, the robot file's where they cannot (force-only readings see none of it; a
+/// planar arm's moment about z sees only x and y).
+fn kept_com(robot: &statics::Robot, c: &statics::algo::sensor::Calibration) -> [f64; 3] {
+    let file = robot.sensor.as_ref().map_or([0.0; 3], |s| s.com.into());
+    std::array::from_fn(|k| c.com[k].unwrap_or(file[k]))
+}
+
+/// What the report says of the centre-of-mass components that the readings cannot see, and
+/// which value stands for them.
+fn unseen_com_line(
+    robot: &statics::Robot,
+    c: &statics::algo::sensor::Calibration,
+    written: bool,
+) -> Option<String> {
+    let unseen: Vec<usize> = (0..3).filter(|&k| c.com[k].is_none()).collect();
+    if unseen.is_empty() {
+        return None;
+    }
+    let file = robot.sensor.as_ref().map_or([0.0; 3], |s| s.com.into());
+    let number = |v: f64| format!("{v}");
+    let (what, value) = if unseen.len() == 3 {
+        (
+            "centre of mass: not observable from force-only readings".to_string(),
+            format!(
+                "[{}]",
+                file.iter().map(|&v| number(v)).collect::<Vec<_>>().join(", ")
+            ),
+        )
+    } else {
+        let names: Vec<&str> = unseen.iter().map(|&k| ["x", "y", "z"][k]).collect();
+        (
+            format!(
+                "centre of mass {}: not observable from these readings (no moment component sees it)",
+                names.join(", ")
+            ),
+            unseen
+                .iter()
+                .map(|&k| format!("{} = {}", ["x", "y", "z"][k], number(file[k])))
+                .collect::<Vec<_>>()
+                .join(", "),
+        )
+    };
+    Some(if written {
+        format!("{what}; kept {value} from the file\n")
+    } else {
+        format!("{what}; the robot file's {value} stands\n")
+    })
+}
+
 /// The robot file's YAML with the sensor's load and bias replaced, written atomically.
 fn write_back(
     args: &CalibrateArgs,
+    robot: &statics::Robot,
     c: &statics::algo::sensor::Calibration,
     out: &std::path::Path,
 ) -> Result<()> {
@@ -119,7 +170,7 @@ fn write_back(
     }
     let mut doc: serde_yaml::Value =
         serde_yaml::from_str(&text).map_err(|e| Error::input(format!("{}: {e}", source.display())))?;
-    let com: Vec<f64> = c.com.iter().map(|v| v.unwrap_or(0.0)).collect();
+    let com = kept_com(robot, c);
     let sensor = doc
         .get_mut("sensor")
         .and_then(serde_yaml::Value::as_mapping_mut)
@@ -156,7 +207,7 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
     let mut ws = statics::Workspace::new(&robot);
     let c = statics::algo::sensor::calibrate(&robot, &mut ws, &qs, &readings)?;
     if let Some(out) = &args.write {
-        write_back(args, &c, out)?;
+        write_back(args, &robot, &c, out)?;
     }
     let mut record = Record::new();
     record.push("mass", c.mass);
@@ -176,7 +227,9 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
         );
     }
     record.push("residual_force", c.residual_force);
-    record.push("residual_moment", c.residual_moment);
+    if let Some(r) = c.residual_moment {
+        record.push("residual_moment", r);
+    }
     let p = args.output.precision();
     let fmt = |v: f64, e: f64| {
         format!(
@@ -196,6 +249,7 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
             text += &format!("centre of mass {name} (sensor axes): {} m\n", fmt(v, e));
         }
     }
+    text += &unseen_com_line(&robot, &c, args.write.is_some()).unwrap_or_default();
     for (k, comp) in comps.iter().enumerate() {
         text += &format!(
             "bias {}: {} {}\n",
@@ -205,10 +259,13 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
         );
     }
     text += &format!(
-        "residuals (root mean square): {} N, {} N m\n",
-        statics::report::table::compact(c.residual_force),
-        statics::report::table::compact(c.residual_moment)
+        "residuals (root mean square): {} N",
+        statics::report::table::compact(c.residual_force)
     );
+    if let Some(r) = c.residual_moment {
+        text += &format!(", {} N m", statics::report::table::compact(r));
+    }
+    text.push('\n');
     let report = Report {
         machine: Machine::Record(record),
         table: text,
