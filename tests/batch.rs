@@ -161,7 +161,7 @@ fn bad_rows_are_carried_through_and_counted() {
     std::fs::write(
         &path,
         format!(
-            "t,q1,q2,tau1,tau2\n1,60,-90,{a:?},{b:?}\n2,60,0,1,1\n3,sixty,-90,1,1\n4,60,-90,{a:?},{b:?}\n"
+            "t,q1,q2,tau1,tau2\n1,60,-90,{a:?},{b:?}\n2,90,0,1,1\n3,sixty,-90,1,1\n4,60,-90,{a:?},{b:?}\n"
         ),
     )
     .unwrap();
@@ -172,7 +172,7 @@ fn bad_rows_are_carried_through_and_counted() {
     let mass: f64 = lines[1].split(',').nth(5).unwrap().parse().unwrap();
     assert!((mass - 5.0).abs() < 1e-9, "{}", lines[1]);
     assert!(
-        lines[2].starts_with("2,,,,,,,,,") && lines[2].contains("line 3: the Jacobian is singular"),
+        lines[2].starts_with("2,,,,,,,,,") && lines[2].contains("line 3: the mass is not identified"),
         "{}",
         lines[2]
     );
@@ -183,7 +183,7 @@ fn bad_rows_are_carried_through_and_counted() {
     );
     assert!(lines[4].starts_with("4,"), "{}", lines[4]);
     assert!(
-        err.contains("mixed.csv:3: the Jacobian is singular") && err.contains("mixed.csv:4: q1 'sixty'"),
+        err.contains("mixed.csv:3: the mass is not identified") && err.contains("mixed.csv:4: q1 'sixty'"),
         "{err}"
     );
     assert!(

@@ -375,8 +375,10 @@ fn singular_inversion_gives_the_condition_number() {
         e.contains("singular") && e.contains("condition number") && e.contains("--pinv"),
         "{e}"
     );
-    let e = error_line(&line("estimate-mass --robot vertical-2r --q 60,180 --tau 1,1"), 1);
-    assert!(e.contains("singular"), "{e}");
+    // Weighing at a singular pose fits in torque space; where the weight loads no joint (the
+    // arm stretched straight up) the mass is not identified.
+    let e = error_line(&line("estimate-mass --robot vertical-2r --q 90,0 --tau 1,1"), 1);
+    assert!(e.contains("not identified"), "{e}");
     let out = run_line("wrench --robot vertical-2r --q 60,0 --tau 1,1 --pinv --format json");
     assert_eq!(out.code, 0);
     assert!(out.stderr.contains("minimum-norm"), "{}", out.stderr);

@@ -734,3 +734,121 @@ fn ur5_elbow_singularity_has_an_unbounded_direction() {
     assert_eq!(out.code, 1, "{}", out.stdout);
     assert!(out.stderr.contains("unbounded"), "{}", out.stderr);
 }
+
+/// A 2R arm (0.4 m and 0.3 m) at full stretch: the pose x = 0.7, y = 0 is the configuration
+/// q = (0, 0), whose Jacobian [[0, 0], [0.7, 0.3]] has no inverse. Given as a pose or as
+/// joint values, the answer is the same: the exact boundary configuration, and a refusal.
+#[test]
+fn full_stretch_as_a_pose_is_the_full_stretch_configuration() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = dir.path().join("two.yaml");
+    std::fs::write(
+        &arm,
+        "name: two\nconvention: planar\ngravity: [0, 0, -9.81]\njoints:\n  - {name: a, type: revolute, a: 0.4}\n  - {name: b, type: revolute, a: 0.3}\n",
+    )
+    .unwrap();
+    let arm = arm.to_str().unwrap();
+    let ik = json_line(&format!("ik --robot {arm} --pose x=0.7,y=0 --format json"));
+    let q = &ik[0];
+    assert_eq!(
+        (q["q1"].as_f64(), q["q2"].as_f64()),
+        (Some(0.0), Some(0.0)),
+        "{ik}"
+    );
+    let by_pose = run_line(&format!("wrench --robot {arm} --pose x=0.7,y=0 --tau 25,5"));
+    let by_q = run_line(&format!("wrench --robot {arm} --q 0,0 --tau 25,5"));
+    assert_eq!(by_pose.code, 1, "{}", by_pose.stdout);
+    assert_eq!(by_pose.stderr, by_q.stderr);
+    assert!(by_pose.stderr.contains("singular"), "{}", by_pose.stderr);
+    let pinv = run_line(&format!(
+        "wrench --robot {arm} --pose x=0.7,y=0 --tau 25,5 --pinv --format json"
+    ));
+    assert_eq!(pinv.code, 0, "{}", pinv.stderr);
+    // Minimum norm by hand: tau = J^T F with J^T = [[0, 0.7], [0, 0.3]], so only fy acts,
+    // fy = (0.7 * 25 + 0.3 * 5) / (0.7^2 + 0.3^2).
+    let v: serde_json::Value = serde_json::from_str(&pinv.stdout).unwrap();
+    let fy = (0.7 * 25.0 + 0.3 * 5.0) / (0.49 + 0.09);
+    assert!(v["fx"].as_f64().unwrap().abs() < 1e-9, "{v}");
+    assert!((v["fy"].as_f64().unwrap() - fy).abs() < 1e-9, "{v}");
+}
+
+/// Beyond a condition number of 1e8 no torque measurement determines the wrench: refused as
+/// at an exact singularity (the hand-computed condition number of the pose is checked to be
+/// past the rule), whatever --max-cond says; --pinv answers. A weighing there fits in
+/// torque space, as at an exact singularity.
+#[test]
+fn a_condition_number_past_1e8_is_refused_like_a_singularity() {
+    let q2 = 1e-6_f64;
+    let cond = cond_2x2(jacobian_2r(30f64.to_radians(), q2.to_radians()));
+    assert!(cond > 1e8 && cond < 1e10, "{cond}");
+    for cmd in [
+        format!("wrench --robot vertical-2r --q 30,{q2} --tau 100,50"),
+        format!("wrench --robot vertical-2r --q 30,{q2} --tau 100,50 --max-cond 1e12"),
+    ] {
+        let out = run_line(&cmd);
+        assert_eq!(out.code, 1, "{cmd}: {}", out.stdout);
+        assert!(
+            out.stderr
+                .starts_with("error: the Jacobian is singular at this configuration"),
+            "{cmd}: {}",
+            out.stderr
+        );
+    }
+    let pinv = run_line(&format!(
+        "wrench --robot vertical-2r --q 30,{q2} --tau 100,50 --pinv"
+    ));
+    assert_eq!(pinv.code, 0, "{}", pinv.stderr);
+}
+
+/// Weighing where J^T has no inverse: at full stretch (vertical 2R at q = 0, where the
+/// weight still loads both joints) and on a redundant arm (a PUMA 560 with the task space
+/// [x, y, z]: J^T is 6 x 3). One measurement fits the mass in torque space and says so;
+/// nothing speaks of --pinv, which was not asked for; several measurements neither.
+#[test]
+fn weighing_without_an_inverse_fits_in_torque_space_quietly() {
+    let one = run_line("estimate-mass --robot vertical-2r --q 0,0 --tau 1000,300");
+    assert_eq!(one.code, 0, "{}", one.stderr);
+    assert!(
+        one.stdout
+            .contains("fitted in torque space: J^T has no inverse here"),
+        "{}",
+        one.stdout
+    );
+    assert!(!one.stderr.contains("pinv"), "{}", one.stderr);
+    let v = json_line("estimate-mass --robot vertical-2r --q 0,0 --tau 1000,300 --format json");
+    for name in ["mass", "mass_std_error", "residual_std_error", "fx", "fy"] {
+        assert!(v[name].is_number(), "{name}: {v}");
+    }
+    let twice = json_line(
+        "estimate-mass --robot vertical-2r --q 0,0 --tau 1000,300 --q 0,0 --tau 1000,300 --format json",
+    );
+    assert!((twice["mass"].as_f64().unwrap() - v["mass"].as_f64().unwrap()).abs() < 1e-12);
+
+    let dir = tempfile::tempdir().unwrap();
+    let arm = dir.path().join("puma-xyz.yaml");
+    let base = std::fs::read_to_string("robots/puma560.yaml").unwrap();
+    std::fs::write(&arm, format!("{base}task_space: [x, y, z]\n")).unwrap();
+    let arm = arm.to_str().unwrap();
+    let poses = ["0,40,-80,10,30,0", "20,30,-60,-40,60,30", "-30,50,-100,70,-40,80"];
+    let mut args = String::new();
+    for q in poses {
+        // The efforts of a 2 kg payload: what the weighing must give back.
+        let t = json_line(&format!(
+            "torques --robot {arm} --q {q} --payload 2 --format json"
+        ));
+        let tau: Vec<String> = (1..=6).map(|i| t[format!("tau{i}")].to_string()).collect();
+        args += &format!(" --q {q} --tau {}", tau.join(","));
+        if args.matches("--q").count() == 1 {
+            let single = run_line(&format!("estimate-mass --robot {arm}{args} --format json"));
+            assert_eq!(single.code, 0, "{}", single.stderr);
+            assert!(!single.stderr.contains("pinv"), "{}", single.stderr);
+            let v: serde_json::Value = serde_json::from_str(&single.stdout).unwrap();
+            assert!((v["mass"].as_f64().unwrap() - 2.0).abs() < 1e-9, "{v}");
+        }
+    }
+    let several = run_line(&format!("estimate-mass --robot {arm}{args} --format json"));
+    assert_eq!(several.code, 0, "{}", several.stderr);
+    assert!(!several.stderr.contains("pinv"), "{}", several.stderr);
+    let v: serde_json::Value = serde_json::from_str(&several.stdout).unwrap();
+    assert!((v["mass"].as_f64().unwrap() - 2.0).abs() < 1e-9, "{v}");
+}

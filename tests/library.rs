@@ -260,7 +260,7 @@ fn batch_engine_answers_rows() {
         delimiter: b',',
         explain: |e| e.to_string(),
     };
-    let input = "id,q1,q2,tau1,tau2\na,60,-90,615.9170,203.8970\nb,60,0,1,1\n";
+    let input = "id,q1,q2,tau1,tau2\na,60,-90,615.9170,203.8970\nb,90,0,1,1\n";
     let mut out = Vec::new();
     let mut bad = Vec::new();
     let summary = batch
@@ -283,7 +283,7 @@ fn batch_engine_answers_rows() {
     let mass: f64 = lines[1].split(',').nth(5).unwrap().parse().unwrap();
     assert!((mass - 5.0).abs() < 1e-4, "{mass}");
     assert!(
-        lines[2].starts_with("b,,,,,,,,,\"line 3: the Jacobian is singular"),
+        lines[2].starts_with("b,,,,,,,,,line 3: the mass is not identified"),
         "{}",
         lines[2]
     );

@@ -35,9 +35,11 @@ pub fn manipulability(j: &DMatrix<f64>) -> f64 {
     singular_values(j).iter().product()
 }
 
-/// Conditioning above which a square system is treated as singular: past it, rounding in
-/// the inputs is amplified beyond any useful precision.
-pub const SINGULAR_CONDITION: f64 = 1e10;
+/// Conditioning above which a square system is treated as singular: past it, double
+/// precision carries no useful answer (torques known to 1e-8 relative, which is better than
+/// any measurement, leave the wrench unknown to order one). A fixed rule, apart from the
+/// warning threshold that users set.
+pub const SINGULAR_CONDITION: f64 = 1e8;
 
 /// Conditioning above which results are reported with a warning.
 pub const WARN_CONDITION: f64 = 1e6;

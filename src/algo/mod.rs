@@ -11,6 +11,7 @@ pub mod jacobian;
 pub mod linalg;
 pub(crate) mod plane;
 pub mod sensor;
+pub mod stats;
 pub mod stiffness;
 pub mod torques;
 pub mod weighing;

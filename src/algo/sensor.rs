@@ -104,6 +104,15 @@ pub struct Calibration {
     pub residual_moment: Option<f64>,
 }
 
+impl Calibration {
+    /// The centre of mass to keep: the calibration's where the readings identify a
+    /// component, `file`'s where they cannot (force-only readings see none of it; a planar
+    /// arm's moment about z sees only x and y).
+    pub fn com_or(&self, file: [f64; 3]) -> [f64; 3] {
+        std::array::from_fn(|k| self.com[k].unwrap_or(file[k]))
+    }
+}
+
 /// One of the two least-squares fits (forces or moments) over the unknowns its rows see:
 /// (column, value, variance) of each unknown solved, and the residuals.
 #[allow(clippy::type_complexity)]

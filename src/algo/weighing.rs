@@ -1,7 +1,7 @@
 //! Weighing a held object from one or several measurements (q, tau): least squares on the
 //! wrenches the tool exerts, optionally with the object's centre of mass.
 
-use super::linalg::{Inversion, Solution};
+use super::linalg::{Inversion, Solution, SolveKind, SINGULAR_CONDITION};
 use super::torques::{check_q, check_tau, wrench_from_torques, Load};
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot, Workspace};
@@ -36,6 +36,29 @@ pub struct PerMeasurement {
     pub angle_off_gravity: Option<f64>,
 }
 
+/// Where the fit was made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FitSpace {
+    /// One measurement, `F = J^-T (tau - G)` first (the textbook's estimate).
+    Wrench,
+    /// In joint-effort space, `tau - G = J^T A x`: several measurements, or one where J^T
+    /// has no inverse (singular or not square) and no pseudo-inverse was asked for.
+    Torque,
+}
+
+/// Evidence that the object's centre of mass is off the tool point: the point-mass fit
+/// leaves moments that a fit with a centre of mass explains (an F-test).
+#[derive(Debug, Clone)]
+pub struct OffsetEvidence {
+    /// The F-test's p-value (the chance of so large an improvement from noise alone).
+    pub p_value: f64,
+    /// The mass that the fit with a centre of mass gives.
+    pub mass_with_com: f64,
+}
+
+/// The F-test's level below which an off-tool centre of mass is reported.
+pub const OFFSET_TEST_LEVEL: f64 = 1e-3;
+
 /// The estimated mass, its uncertainty, and each measurement's wrench.
 #[derive(Debug, Clone)]
 pub struct Weighing {
@@ -43,14 +66,99 @@ pub struct Weighing {
     pub mass: f64,
     /// Standard error of `mass`, from the residuals; `None` without redundancy.
     pub mass_std_error: Option<f64>,
-    /// Residual standard error of the fit: of the joint efforts (N m, N) for several
-    /// measurements; of the wrench components (N, and N m with a centre of mass) for one.
+    /// Residual standard error of the fit: of the joint efforts (N m, N) in torque space;
+    /// of the wrench components (N, and N m with a centre of mass) in wrench space.
     pub residual_std_error: Option<f64>,
     /// Centre of mass offset from the tool point in tool axes (m), when asked for; `None`
     /// for a component the measurements cannot see (a planar arm's z).
     pub com: Option<[Option<f64>; 3]>,
-    /// Per measurement, in the order given.
+    /// Where the fit was made.
+    pub space: FitSpace,
+    /// Set where a point-mass fit of several measurements leaves moments that a centre of
+    /// mass off the tool point explains.
+    pub offset: Option<OffsetEvidence>,
+    /// Per measurement, in the order given. In torque space from one measurement, the
+    /// wrench is the fitted one (the object's weight); otherwise what the efforts say.
     pub measurements: Vec<PerMeasurement>,
+}
+
+/// What the fit needs of one measurement: the object's wrench per unit of the unknowns,
+/// the efforts it leaves to explain, and the wrench from the efforts.
+struct Seen {
+    per_unit: DMatrix<f64>,
+    jt_a: DMatrix<f64>,
+    effort: DVector<f64>,
+    wrench: Solution,
+    invertible: bool,
+    /// Frobenius norm of the task Jacobian.
+    jacobian_norm: f64,
+}
+
+impl Seen {
+    /// The object's wrench for the fitted unknowns `x` (of `columns`), as a solution whose
+    /// residual is that of the efforts.
+    fn fitted(&self, columns: &[usize], x: &DVector<f64>) -> Solution {
+        Solution {
+            residual: (&self.jt_a.select_columns(columns) * x - &self.effort).norm(),
+            x: self.per_unit.select_columns(columns) * x,
+            condition: self.wrench.condition,
+            kind: SolveKind::LeastSquares,
+        }
+    }
+}
+
+/// One measurement as the fit sees it. The torque-space fit needs no inverse of J^T: where
+/// there is none, the wrench from the efforts is the pseudo-inverse's.
+fn see(
+    robot: &Robot,
+    ws: &mut Workspace,
+    gx: &Matrix3<f64>,
+    m: &Measurement,
+    inversion: Inversion,
+) -> Result<Seen> {
+    let from_efforts = |ws: &mut Workspace, inversion| {
+        wrench_from_torques(robot, ws, &m.q, &m.tau, Frame::World, Load::default(), inversion)
+    };
+    let (wrench, invertible) = match from_efforts(ws, inversion) {
+        Err(Error::NotInvertible { .. }) => (from_efforts(ws, Inversion::PseudoInverse)?, false),
+        other => (other?, true),
+    };
+    // ws holds this measurement's tool pose, task Jacobian and G(q) after the call.
+    let per_unit = per_unit_wrench(robot, gx, ws);
+    let n = robot.dof();
+    Ok(Seen {
+        jt_a: ws.task_jacobian.transpose() * &per_unit,
+        per_unit,
+        effort: DVector::from_iterator(n, (0..n).map(|i| m.tau[i] - ws.gravity[i])),
+        wrench,
+        invertible,
+        jacobian_norm: ws.task_jacobian.norm(),
+    })
+}
+
+/// Refuses a torque-space fit where no joint feels the object's weight: the weight lies
+/// in the null space of every J^T (a 2R arm stretched straight up), so no effort tells the
+/// mass. "No joint" is the rule of [`SINGULAR_CONDITION`]: what the weight loads, against
+/// what a force of its size could load through these Jacobians.
+fn unloaded_check(robot: &Robot, seen: &[Seen], a: &DMatrix<f64>) -> Result<()> {
+    let could: f64 = seen
+        .iter()
+        .map(|s| (s.jacobian_norm * s.per_unit.column(0).norm()).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    if a.column(0).norm() * SINGULAR_CONDITION > could {
+        return Ok(());
+    }
+    Err(Error::NoSolution(format!(
+        "the mass is not identified: at {} no joint of {} feels the object's weight (the \
+         vertical force lies in the null space of J^T); weigh at a pose where it loads a joint",
+        if seen.len() == 1 {
+            "this pose"
+        } else {
+            "these poses"
+        },
+        robot.name
+    )))
 }
 
 /// The mass of a held object. The object's wrench on the tool is `A_k x` with
@@ -58,14 +166,17 @@ pub struct Weighing {
 /// with [`ComFit::Estimate`], the moment of that weight for an offset `r = p / m` fixed in
 /// the tool frame (`R_k` the tool orientation of measurement k, `_t` the task components).
 ///
-/// - One measurement: the textbook's estimate. `F = J^-T (tau - G)` (see
-///   [`wrench_from_torques`]), then least squares of `F = A x` over its components; without
-///   a centre of mass, `m = - F . g_t / |g_t|^2`.
-/// - Several: least squares in joint space, where the noise is:
-///   `tau_k - G_k = J_k^T A_k x` over every joint of every measurement. The standard errors
-///   are that fit's ordinary least-squares ones, and no inverse of J^T is needed (each
-///   measurement's wrench is still reported, by the pseudo-inverse where J^T has no
-///   inverse).
+/// - One measurement where J^T has an inverse (or with [`Inversion::PseudoInverse`]): the
+///   textbook's estimate. `F = J^-T (tau - G)` (see [`wrench_from_torques`]), then least
+///   squares of `F = A x` over its components; without a centre of mass,
+///   `m = - F . g_t / |g_t|^2`.
+/// - Several, or one where J^T has no inverse: least squares in joint space, where the
+///   noise is: `tau_k - G_k = J_k^T A_k x` over every joint of every measurement. The
+///   standard errors are that fit's ordinary least-squares ones, and no inverse of J^T is
+///   needed (each measurement's wrench is still reported, by the pseudo-inverse where J^T
+///   has no inverse). Without a centre of mass and with moments in the task space, the
+///   fit with one is tried too: where it lowers the residuals significantly (an F-test at
+///   [`OFFSET_TEST_LEVEL`]), [`Weighing::offset`] says so.
 ///
 /// Components of `p` that no measurement can see (all of `J^T A` zero, as for a planar
 /// arm's z) are left out and reported as `None`.
@@ -83,72 +194,110 @@ pub fn weigh(
     let several = measurements.len() > 1;
     let gx = Matrix3::new(0.0, -g.z, g.y, g.z, 0.0, -g.x, -g.y, g.x, 0.0);
     let n = robot.dof();
-    // Rows of the fit: the wrench components of one measurement (the textbook's estimate),
-    // or the joint efforts of several, where the measurement noise is.
-    let rows_per = if several {
-        n
-    } else if with_com {
-        comps.len()
+    let seen = measurements
+        .iter()
+        .map(|m| see(robot, ws, &gx, m, inversion))
+        .collect::<Result<Vec<_>>>()?;
+    let space = if several || !seen[0].invertible {
+        FitSpace::Torque
     } else {
-        comps.iter().filter(|c| c.is_linear()).count()
+        FitSpace::Wrench
     };
-    let mut a = DMatrix::zeros(rows_per * measurements.len(), 4);
-    let mut b = DVector::zeros(rows_per * measurements.len());
-    let mut per = Vec::with_capacity(measurements.len());
-    for (k, m) in measurements.iter().enumerate() {
-        let wrench =
-            match wrench_from_torques(robot, ws, &m.q, &m.tau, Frame::World, Load::default(), inversion) {
-                // The torque-space fit needs no inverse; the per-measurement wrench is shown
-                // by the pseudo-inverse where J^T has none.
-                Err(Error::NotInvertible { .. }) if several => wrench_from_torques(
-                    robot,
-                    ws,
-                    &m.q,
-                    &m.tau,
-                    Frame::World,
-                    Load::default(),
-                    Inversion::PseudoInverse,
-                )?,
-                other => other?,
-            };
-        // ws holds this measurement's tool pose, task Jacobian and G(q) after the call.
-        let per_unit = per_unit_wrench(robot, &gx, ws);
-        let row0 = k * rows_per;
-        if several {
-            let jt_a = ws.task_jacobian.transpose() * &per_unit;
-            a.rows_mut(row0, n).copy_from(&jt_a);
-            for i in 0..n {
-                b[row0 + i] = m.tau[i] - ws.gravity[i];
+    // Rows of the fit: the joint efforts in torque space, where the measurement noise is;
+    // the wrench components of the one measurement in wrench space.
+    let (a, b) = match space {
+        FitSpace::Torque => {
+            let mut a = DMatrix::zeros(n * seen.len(), 4);
+            let mut b = DVector::zeros(n * seen.len());
+            for (k, s) in seen.iter().enumerate() {
+                a.rows_mut(k * n, n).copy_from(&s.jt_a);
+                b.rows_mut(k * n, n).copy_from(&s.effort);
             }
-        } else {
-            let mut row = row0;
-            for (r, c) in comps.iter().enumerate() {
-                if c.is_linear() || with_com {
-                    a.row_mut(row).copy_from(&per_unit.row(r));
-                    b[row] = wrench.x[r];
-                    row += 1;
-                }
-            }
+            (a, b)
         }
-        per.push(PerMeasurement {
-            angle_off_gravity: angle_off_gravity(&g, comps, wrench.x.as_slice()),
-            wrench,
-        });
+        FitSpace::Wrench => {
+            let rows: Vec<usize> = (0..comps.len())
+                .filter(|&r| comps[r].is_linear() || with_com)
+                .collect();
+            let s = &seen[0];
+            (
+                s.per_unit.select_rows(&rows),
+                DVector::from_iterator(rows.len(), rows.iter().map(|&r| s.wrench.x[r])),
+            )
+        }
+    };
+    if space == FitSpace::Torque {
+        unloaded_check(robot, &seen, &a)?;
     }
     // Columns the measurements cannot see (a planar arm's com_z) are left out of the fit.
     let scale = (0..4).map(|c| a.column(c).norm()).fold(0.0, f64::max);
+    let com_columns: Vec<usize> = (1..4).filter(|c| a.column(*c).norm() > 1e-9 * scale).collect();
     let columns: Vec<usize> = std::iter::once(0)
-        .chain((1..4).filter(|c| with_com && a.column(*c).norm() > 1e-9 * scale))
+        .chain(com_columns.iter().copied().filter(|_| with_com))
         .collect();
-    let a = a.select_columns(&columns);
     if with_com && columns.len() == 1 {
         return Err(Error::NoSolution(format!(
             "the object's centre of mass is not observable by {}: its task space {} feels no moment of the weight",
             robot.name, robot.task_space
         )));
     }
-    let (x, cov_scale) = least_squares(robot, &a, &b, measurements.len())?;
-    Ok(fitted(&a, &b, &x, cov_scale, with_com.then_some(&columns), per))
+    let fitted_a = a.select_columns(&columns);
+    let (x, cov_scale) = least_squares(robot, &fitted_a, &b, measurements.len())?;
+    let offset = match (with_com, several, com_columns.is_empty()) {
+        (false, true, false) => offset_evidence(robot, &a, &b, &fitted_a, &x, &com_columns),
+        _ => None,
+    };
+    // In torque space from one measurement, the wrench the fit says the object exerts is
+    // shown, not the pseudo-inverse's guess.
+    let fitted_wrench = space == FitSpace::Torque && !several;
+    let per = seen
+        .iter()
+        .map(|s| PerMeasurement {
+            angle_off_gravity: angle_off_gravity(&g, comps, s.wrench.x.as_slice()),
+            wrench: match fitted_wrench {
+                true => s.fitted(&columns, &x),
+                false => s.wrench.clone(),
+            },
+        })
+        .collect();
+    let mut w = fitted(&fitted_a, &b, &x, cov_scale, with_com.then_some(&columns), per);
+    w.space = space;
+    w.offset = offset;
+    Ok(w)
+}
+
+/// The F-test of a centre of mass off the tool point against the point-mass fit `x0` of
+/// `a0 x = b`: `a` holds every column (mass, then mass times offset), `com_columns` those
+/// the measurements see.
+fn offset_evidence(
+    robot: &Robot,
+    a: &DMatrix<f64>,
+    b: &DVector<f64>,
+    a0: &DMatrix<f64>,
+    x0: &DVector<f64>,
+    com_columns: &[usize],
+) -> Option<OffsetEvidence> {
+    let rss0 = (a0 * x0 - b).norm_squared();
+    // A point mass that explains the efforts to 1e-9 leaves nothing to find.
+    if rss0 <= 1e-18 * b.norm_squared() {
+        return None;
+    }
+    let columns: Vec<usize> = std::iter::once(0).chain(com_columns.iter().copied()).collect();
+    let a1 = a.select_columns(&columns);
+    let (x1, _) = least_squares(robot, &a1, b, 2).ok()?;
+    let rss1 = (&a1 * &x1 - b).norm_squared();
+    let d1 = com_columns.len() as f64;
+    let d2 = a1.nrows().checked_sub(a1.ncols()).filter(|d| *d > 0)? as f64;
+    let f = ((rss0 - rss1) / d1) / (rss1 / d2);
+    let p_value = if rss1 > 0.0 {
+        super::stats::f_survival(f, d1, d2)
+    } else {
+        0.0
+    };
+    (p_value < OFFSET_TEST_LEVEL).then(|| OffsetEvidence {
+        p_value,
+        mass_with_com: x1[0],
+    })
 }
 
 /// The weighing from the fit `a x = b`: the residual standard error, the mass's standard
@@ -182,6 +331,8 @@ fn fitted(
         mass_std_error,
         residual_std_error,
         com,
+        space: FitSpace::Wrench,
+        offset: None,
         measurements: per,
     }
 }
@@ -354,6 +505,103 @@ mod tests {
         let w = weigh(&robot, &mut ws, &m, ComFit::AtTool, Inversion::Exact).unwrap();
         assert!((w.mass - 3.25).abs() < 1e-9);
         assert!(w.measurements[0].angle_off_gravity.unwrap() < 1e-9);
+    }
+
+    /// A small deterministic disturbance, for "measured" efforts.
+    fn noise(k: usize) -> f64 {
+        // A fixed sequence in [-1, 1] (Weyl's equidistribution), not random but unstructured.
+        ((k as f64 * 0.618_033_988_749_895).fract() - 0.5) * 2.0
+    }
+
+    /// Efforts of the PUMA 560 holding `mass` kg whose centre of mass sits at `r_tool` (tool
+    /// axes) from the tool point, at six orientations: the weight -m g at the offset point
+    /// is a force and its moment about the tool point. `sigma` scales the disturbance.
+    fn offset_object(mass: f64, r_tool: Vector3<f64>, sigma: f64) -> (Robot, Vec<Measurement>) {
+        let robot = builtin::load("puma560").unwrap();
+        let mut ws = Workspace::new(&robot);
+        let poses = [
+            [0.0, 40.0, -80.0, 10.0, 30.0, 0.0],
+            [20.0, 30.0, -60.0, -40.0, 60.0, 30.0],
+            [-30.0, 50.0, -100.0, 70.0, -40.0, 80.0],
+            [45.0, 20.0, -120.0, 0.0, 90.0, -60.0],
+            [-60.0, 60.0, -50.0, -90.0, 20.0, 120.0],
+            [10.0, 10.0, -140.0, 30.0, -70.0, 10.0],
+        ];
+        let mut ms = Vec::new();
+        for (k, p) in poses.iter().enumerate() {
+            let q = deg(p);
+            crate::algo::fk::forward_kinematics(&robot, &mut ws, &q).unwrap();
+            let force = -robot.gravity * mass;
+            let moment = (ws.tool.rotation * r_tool).cross(&force);
+            let f = [force.x, force.y, force.z, moment.x, moment.y, moment.z];
+            let tau = joint_torques(&robot, &mut ws, &q, &f, Frame::World, Load::default()).unwrap();
+            let tau = tau
+                .iter()
+                .enumerate()
+                .map(|(i, t)| t + sigma * noise(6 * k + i))
+                .collect();
+            ms.push(Measurement { q, tau });
+        }
+        (robot, ms)
+    }
+
+    /// A 1.7 kg object 8 cm off the tool point: the point-mass fit is biased, the test of a
+    /// centre of mass says so and its fit gives the mass back; at the tool point, with the
+    /// same disturbance, nothing is reported.
+    #[test]
+    fn an_offset_centre_of_mass_is_noticed() {
+        let r = Vector3::new(0.0, 0.08, 0.0);
+        for sigma in [0.0, 0.01] {
+            let (robot, ms) = offset_object(1.7, r, sigma);
+            let mut ws = Workspace::new(&robot);
+            let w = weigh(&robot, &mut ws, &ms, ComFit::AtTool, Inversion::Exact).unwrap();
+            let e = w.offset.as_ref().expect("an offset is reported");
+            assert!(e.p_value < OFFSET_TEST_LEVEL, "{}", e.p_value);
+            assert!(
+                (e.mass_with_com - 1.7).abs() < 10.0 * sigma + 1e-9,
+                "{}",
+                e.mass_with_com
+            );
+            let with = weigh(&robot, &mut ws, &ms, ComFit::Estimate, Inversion::Exact).unwrap();
+            assert!((with.mass - e.mass_with_com).abs() < 1e-12);
+            assert!(with.offset.is_none());
+        }
+        for sigma in [0.0, 0.01] {
+            let (robot, ms) = offset_object(1.7, Vector3::zeros(), sigma);
+            let mut ws = Workspace::new(&robot);
+            let w = weigh(&robot, &mut ws, &ms, ComFit::AtTool, Inversion::Exact).unwrap();
+            assert!(w.offset.is_none(), "sigma {sigma}: {:?}", w.offset);
+            assert!((w.mass - 1.7).abs() < 10.0 * sigma + 1e-9, "{}", w.mass);
+        }
+    }
+
+    /// Vertical 2R at full stretch (q = 0): J^T = [[0, 1.6], [0, 0.8]] has no inverse, yet
+    /// the weight loads both joints: m = (1.6 e1 + 0.8 e2) / (g (1.6^2 + 0.8^2)) with
+    /// e = tau - G, G = ((m1/2 + m2) g l1 + (m2/2) g l2, (m2/2) g l2) by hand.
+    #[test]
+    fn one_measurement_without_an_inverse_fits_in_torque_space() {
+        let robot = builtin::load("vertical-2r").unwrap();
+        let mut ws = Workspace::new(&robot);
+        let g = 9.81;
+        let gravity = [(50.0 + 50.0) * g * 0.8 + 25.0 * g * 0.8, 25.0 * g * 0.8];
+        let tau = [1000.0, 300.0];
+        let e = [tau[0] - gravity[0], tau[1] - gravity[1]];
+        let want = (1.6 * e[0] + 0.8 * e[1]) / (g * (1.6 * 1.6 + 0.8 * 0.8));
+        let once = one(&[0.0, 0.0], &tau);
+        let w = weigh(&robot, &mut ws, &once, ComFit::AtTool, Inversion::Exact).unwrap();
+        assert_eq!(w.space, FitSpace::Torque);
+        assert!((w.mass - want).abs() < 1e-12, "{} vs {want}", w.mass);
+        assert!(w.mass_std_error.is_some() && w.residual_std_error.is_some());
+        // The fitted wrench is the object's weight.
+        let f = &w.measurements[0].wrench.x;
+        assert!(f[0].abs() < 1e-12 && (f[1] - want * g).abs() < 1e-9, "{f}");
+        let twice = [once[0].clone(), once[0].clone()];
+        let w2 = weigh(&robot, &mut ws, &twice, ComFit::AtTool, Inversion::Exact).unwrap();
+        assert!((w2.mass - w.mass).abs() < 1e-12);
+        // Where J^T has an inverse, one measurement keeps the textbook's method.
+        let textbook = one(&[60.0, -90.0], &[616.0, 204.0]);
+        let w = weigh(&robot, &mut ws, &textbook, ComFit::AtTool, Inversion::Exact).unwrap();
+        assert_eq!(w.space, FitSpace::Wrench);
     }
 
     #[test]

@@ -185,9 +185,14 @@ pub fn run(args: &MassArgs) -> Result<String> {
         bands: args.drive.bands(&robot)?,
     };
     let answer = Evaluator::new(&robot).answer(&query)?;
+    // Only the textbook's one-measurement estimate inverts J^T: a torque-space fit needs no
+    // pseudo-inverse, so it has nothing to warn of.
     if let Answer::Mass(m) = &answer {
-        for w in &m.weighing.measurements {
-            report_solution(&w.wrench);
+        if args.pinv && m.weighing.space == statics::algo::weighing::FitSpace::Wrench {
+            m.weighing
+                .measurements
+                .iter()
+                .for_each(|w| report_solution(&w.wrench));
         }
     }
     let mut style = args.output.style(unit(args.rad));

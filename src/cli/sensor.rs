@@ -4,7 +4,6 @@ use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::input::values;
 use statics::model::Frame;
-use statics::report::{Machine, Record, Report};
 use statics::{Error, Query};
 use std::path::PathBuf;
 
@@ -81,56 +80,6 @@ pub struct CalibrateArgs {
     output: OutputArgs,
 }
 
-/// The centre of mass to write back: the calibration's where the readings identify a
-/// component, the robot file's where they cannot (force-only readings see none of it; a
-/// planar arm's moment about z sees only x and y).
-fn kept_com(robot: &statics::Robot, c: &statics::algo::sensor::Calibration) -> [f64; 3] {
-    let file = robot.sensor.as_ref().map_or([0.0; 3], |s| s.com.into());
-    std::array::from_fn(|k| c.com[k].unwrap_or(file[k]))
-}
-
-/// What the report says of the centre-of-mass components that the readings cannot see, and
-/// which value stands for them.
-fn unseen_com_line(
-    robot: &statics::Robot,
-    c: &statics::algo::sensor::Calibration,
-    written: bool,
-) -> Option<String> {
-    let unseen: Vec<usize> = (0..3).filter(|&k| c.com[k].is_none()).collect();
-    if unseen.is_empty() {
-        return None;
-    }
-    let file = robot.sensor.as_ref().map_or([0.0; 3], |s| s.com.into());
-    let number = |v: f64| format!("{v}");
-    let (what, value) = if unseen.len() == 3 {
-        (
-            "centre of mass: not observable from force-only readings".to_string(),
-            format!(
-                "[{}]",
-                file.iter().map(|&v| number(v)).collect::<Vec<_>>().join(", ")
-            ),
-        )
-    } else {
-        let names: Vec<&str> = unseen.iter().map(|&k| ["x", "y", "z"][k]).collect();
-        (
-            format!(
-                "centre of mass {}: not observable from these readings (no moment component sees it)",
-                names.join(", ")
-            ),
-            unseen
-                .iter()
-                .map(|&k| format!("{} = {}", ["x", "y", "z"][k], number(file[k])))
-                .collect::<Vec<_>>()
-                .join(", "),
-        )
-    };
-    Some(if written {
-        format!("{what}; kept {value} from the file\n")
-    } else {
-        format!("{what}; the robot file's {value} stands\n")
-    })
-}
-
 /// The robot file's YAML with the sensor's load and bias replaced, written atomically.
 fn write_back(
     args: &CalibrateArgs,
@@ -170,14 +119,14 @@ fn write_back(
     }
     let mut doc: serde_yaml::Value =
         serde_yaml::from_str(&text).map_err(|e| Error::input(format!("{}: {e}", source.display())))?;
-    let com = kept_com(robot, c);
+    let com = c.com_or(robot.sensor.as_ref().map_or([0.0; 3], |s| s.com.into()));
     let sensor = doc
         .get_mut("sensor")
         .and_then(serde_yaml::Value::as_mapping_mut)
         .ok_or_else(|| Error::input(format!("{}: has no `sensor` mapping to update", source.display())))?;
     let load = serde_yaml::to_value(serde_yaml::Mapping::from_iter([
         ("mass".into(), c.mass.into()),
-        ("com".into(), serde_yaml::to_value(&com).unwrap_or_default()),
+        ("com".into(), serde_yaml::to_value(com).unwrap_or_default()),
     ]))
     .unwrap_or_default();
     sensor.insert("load".into(), load);
@@ -209,67 +158,12 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
     if let Some(out) = &args.write {
         write_back(args, &robot, &c, out)?;
     }
-    let mut record = Record::new();
-    record.push("mass", c.mass);
-    record.push("mass_std_error", c.mass_std_error);
-    for (k, name) in ["com_x", "com_y", "com_z"].iter().enumerate() {
-        if let (Some(v), Some(e)) = (c.com[k], c.com_std_error[k]) {
-            record.push(*name, v);
-            record.push(format!("{name}_std_error"), e);
-        }
-    }
-    let comps = robot.task_space.components();
-    for (k, comp) in comps.iter().enumerate() {
-        record.push(format!("bias_{}", comp.wrench_name()), c.bias[k]);
-        record.push(
-            format!("bias_{}_std_error", comp.wrench_name()),
-            c.bias_std_error[k],
-        );
-    }
-    record.push("residual_force", c.residual_force);
-    if let Some(r) = c.residual_moment {
-        record.push("residual_moment", r);
-    }
-    let p = args.output.precision();
-    let fmt = |v: f64, e: f64| {
-        format!(
-            "{} +/- {}",
-            statics::report::table::fixed(v, p),
-            statics::report::table::fixed(e, p)
-        )
-    };
-    let mut text = format!(
-        "Sensor calibration of {} from {} poses in free air (least squares; +/- one standard error)\n\nend-effector mass: {} kg\n",
-        robot.name,
+    let report = statics::report::calibration::report(
+        &robot,
+        &c,
         qs.len(),
-        fmt(c.mass, c.mass_std_error)
+        args.write.is_some(),
+        args.output.precision(),
     );
-    for (k, name) in ["x", "y", "z"].iter().enumerate() {
-        if let (Some(v), Some(e)) = (c.com[k], c.com_std_error[k]) {
-            text += &format!("centre of mass {name} (sensor axes): {} m\n", fmt(v, e));
-        }
-    }
-    text += &unseen_com_line(&robot, &c, args.write.is_some()).unwrap_or_default();
-    for (k, comp) in comps.iter().enumerate() {
-        text += &format!(
-            "bias {}: {} {}\n",
-            comp.wrench_name(),
-            fmt(c.bias[k], c.bias_std_error[k]),
-            comp.wrench_unit()
-        );
-    }
-    text += &format!(
-        "residuals (root mean square): {} N",
-        statics::report::table::compact(c.residual_force)
-    );
-    if let Some(r) = c.residual_moment {
-        text += &format!(", {} N m", statics::report::table::compact(r));
-    }
-    text.push('\n');
-    let report = Report {
-        machine: Machine::Record(record),
-        table: text,
-        warnings: Vec::new(),
-    };
     super::emit(&report, args.output.format)
 }

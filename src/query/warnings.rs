@@ -74,6 +74,14 @@ pub fn weighing_warnings(w: &crate::algo::weighing::Weighing) -> Vec<String> {
             w.mass
         ));
     }
+    if let Some(e) = &w.offset {
+        out.push(format!(
+            "the object's centre of mass seems to be off the tool point: the point-mass fit leaves \
+             moments that a centre of mass explains (F-test, p = {:.1e}); fitted with one (--com), \
+             the mass is {:.4} kg",
+            e.p_value, e.mass_with_com
+        ));
+    }
     for (k, m) in w.measurements.iter().enumerate() {
         if let Some(a) = m
             .angle_off_gravity

@@ -8,6 +8,7 @@
 
 pub mod answers;
 pub mod atomic;
+pub mod calibration;
 pub mod plot;
 pub mod rows;
 mod solutions;

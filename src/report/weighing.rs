@@ -4,7 +4,7 @@
 use super::answers::{tuple, wrench_rows, Style};
 use super::table::{self, compact, fixed};
 use super::{json_number, Cell, Machine, Record, Report, Rows};
-use crate::algo::weighing::PerMeasurement;
+use crate::algo::weighing::{FitSpace, PerMeasurement};
 use crate::error::{Error, Result};
 use crate::model::Robot;
 use crate::query::warnings::{conditioning_warning, weighing_warnings};
@@ -17,7 +17,9 @@ pub(crate) fn report(robot: &Robot, a: &MassAnswer, style: &Style) -> Result<Rep
     let w = &a.weighing;
     let mut warnings = weighing_warnings(w);
     let several = w.measurements.len() > 1;
-    for (k, m) in w.measurements.iter().enumerate() {
+    // A torque-space fit of one measurement inverts nothing: its conditioning is no warning.
+    let inverted = several || w.space == FitSpace::Wrench;
+    for (k, m) in w.measurements.iter().enumerate().filter(|_| inverted) {
         let at = if several {
             format!("at measurement {}", k + 1)
         } else {
@@ -31,16 +33,38 @@ pub(crate) fn report(robot: &Robot, a: &MassAnswer, style: &Style) -> Result<Rep
         if let Some(e) = a.mass_err {
             record.push("mass_err", e);
         }
+        let torque_space = w.space == FitSpace::Torque;
+        let mut fit = String::new();
+        if torque_space {
+            // Both exist: one unknown against every joint's effort.
+            for (name, v) in [
+                ("mass_std_error", w.mass_std_error),
+                ("residual_std_error", w.residual_std_error),
+            ] {
+                record.push(name, v.unwrap_or(f64::NAN));
+            }
+            fit = format!(
+                "\nfitted in torque space: J^T has no inverse here (least squares of tau - G = J^T F(m) over the {} joints)\nstandard error of the mass: {} kg; residual standard error of the efforts: {} N m or N",
+                robot.dof(),
+                w.mass_std_error.map_or("-".into(), |v| fixed(v, p)),
+                w.residual_std_error.map_or("-".into(), compact),
+            );
+        }
         let wrench = &w.measurements[0].wrench;
         let t = wrench_rows(robot, wrench.x.as_slice(), None, &mut record, p);
         record.push_unbounded("cond", wrench.condition);
         let table = format!(
-            "Object held by {} at q = {}, from tau = {}\nmass: {} kg{}\n\nWrench the tool exerts to hold it (world frame):\n\n{t}\n\ncondition number of J: {}\n",
+            "Object held by {} at q = {}, from tau = {}\nmass: {} kg{}{fit}\n\n{} (world frame):\n\n{t}\n\ncondition number of J: {}\n",
             robot.name,
             tuple(&a.at[0].shown, p),
             tuple(&a.tau[0], p),
             fixed(w.mass, p),
             a.mass_err.map_or(String::new(), |e| format!(" +/- {} kg (worst case over the effort bands)", fixed(e, p))),
+            if torque_space {
+                "Fitted wrench the tool exerts to hold it"
+            } else {
+                "Wrench the tool exerts to hold it"
+            },
             compact(wrench.condition)
         );
         return Ok(Report {

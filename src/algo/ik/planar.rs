@@ -175,12 +175,17 @@ impl PlanarArm {
         let Reach { u, lu, lt, .. } = self.reach;
         let d2 = p.norm_squared();
         let mut c = (d2 - lu * lu - lt * lt) * self.law.inv_2ab;
-        let clamped = c.abs() > 1.0;
+        // At full stretch or fold, rounding in d2 leaves c a few ulps off +-1 on either
+        // side, and acos turns an ulp into 1e-8 rad: a pose that is the boundary becomes a
+        // configuration next to it, as well conditioned as rounding lets it be (and a
+        // wrench from it meaningless). Within the rounding of c it is the boundary.
+        let slack = 8.0 * f64::EPSILON * (d2 + lu * lu + lt * lt) * self.law.inv_2ab;
+        let clamped = c.abs() > 1.0 - slack;
         if clamped {
             let d = d2.sqrt();
             // Exactly at full stretch or full fold, rounding may step just outside [-1, 1].
             if c.abs() - 1.0 < 1e-9 {
-                c = c.clamp(-1.0, 1.0);
+                c = c.signum();
             } else if c > 0.0 {
                 return Err(Error::NoSolution(format!(
                     "the pose is out of reach by {:.6} m: the target is {d:.6} m from joint 1, \
