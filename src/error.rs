@@ -54,25 +54,38 @@ pub enum Error {
     },
 
     /// A chain end named by the caller that the link tree does not have.
-    #[error("{source_name}: no link named '{name}' for the chain's {role}")]
+    #[error(
+        "{source_name}: no {what} named '{name}' for the chain's {role}{}",
+        did_you_mean(nearest)
+    )]
     NoSuchLink {
         /// The description.
         source_name: String,
         /// `root` or `tip`.
         role: &'static str,
+        /// What the format calls its frames: `link`, or `body or site`.
+        what: &'static str,
         /// The name asked for.
         name: String,
+        /// The nearest names the description has, nearest first (possibly none).
+        nearest: Vec<String>,
     },
 
-    /// A link tree whose tool link no rule settles: several leaves tie.
-    #[error("{source_name}: no single tool link: {} leaves tie with {movable} movable joints above each ({}): choose the tool link (the chain's tip)", leaves.len(), name_list(leaves))]
+    /// A link tree whose tool link no rule settles: several leaves tie, or several links
+    /// carry the same conventional end-effector name.
+    #[error("{source_name}: no single tool link: {why} ({}): {}", name_list(leaves), match common {
+        Some(c) => format!("the link they all hang from, '{c}', is the likely tool link; choose it or one of them as the chain's tip"),
+        None => "choose the tool link (the chain's tip)".to_string(),
+    })]
     AmbiguousTip {
         /// The description.
         source_name: String,
-        /// The tied leaves, sorted.
+        /// The tied leaves or links, sorted.
         leaves: Vec<String>,
-        /// How many movable joints each has above it.
-        movable: usize,
+        /// Why they tie, e.g. `2 leaves tie with 8 movable joints above each`.
+        why: String,
+        /// The deepest link they all hang from, where it has joints above it.
+        common: Option<String>,
     },
 
     /// A root or tip link chosen for a description that is not a tree of links.
@@ -173,6 +186,21 @@ impl Error {
             reason: e.to_string(),
             source: Some(e),
         }
+    }
+}
+
+/// `: did you mean 'a' or 'b'?`, or nothing without suggestions.
+pub fn did_you_mean(nearest: &[String]) -> String {
+    match nearest {
+        [] => String::new(),
+        [one] => format!("; did you mean '{one}'?"),
+        [init @ .., last] => format!(
+            "; did you mean {} or '{last}'?",
+            init.iter()
+                .map(|n| format!("'{n}'"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
     }
 }
 

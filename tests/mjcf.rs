@@ -334,7 +334,7 @@ fn the_chain_refuses_what_is_not_a_serial_arm() {
         "{e}"
     );
     let e = error(&["check", "--robot", p.to_str().unwrap(), "--tip", "nowhere"]);
-    assert!(e.contains("--tip: no link named 'nowhere'"), "{e}");
+    assert!(e.contains("--tip: no body or site named 'nowhere'"), "{e}");
     // A ball joint off the chain is held at qpos0; a free body does not hang from the arm.
     let p = model(
         dir.path(),
@@ -366,4 +366,52 @@ fn a_wide_model_is_read_in_linear_time() {
         "{:?}",
         start.elapsed()
     );
+}
+
+/// The MJCF tip: a site or body with a conventional end-effector name before the deepest
+/// leaf; moving fingers propose their hand; a wrong --tip speaks of bodies and sites and
+/// suggests the nearest.
+#[test]
+fn the_mjcf_tip_follows_the_end_effector_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let inertial = r#"<inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>"#;
+    let p = model(
+        dir.path(),
+        "flange.xml",
+        &format!(
+            r#"<worldbody><body name="a"><joint name="j1" axis="0 0 1"/>{inertial}<body name="b" pos="1 0 0"><joint name="j2" axis="0 0 1"/>{inertial}<site name="attachment_site" pos="0.1 0 0"/><body name="c" pos="0.5 0 0"><joint name="j3" axis="0 0 1"/>{inertial}</body></body></body></worldbody>"#
+        ),
+    );
+    let v = json(&["check", "--robot", p.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(v["tip"], "attachment_site", "{v}");
+    assert!(
+        v["tip_rule"]
+            .as_str()
+            .unwrap()
+            .contains("site named as an end effector"),
+        "{v}"
+    );
+    // tau = J^T F at the site: a push of 10 N along y at q = 0, 1.1 m from joint 1 and 0.1 m
+    // from joint 2, needs (11, 1) N m; joint 3, beyond the site, is not on the chain.
+    let t = torques(&p, "--q 0,0 --force fy=10 --no-gravity");
+    for (k, want) in [(1, 11.0), (2, 1.0)] {
+        assert!(
+            (t[format!("tau{k}")].as_f64().unwrap() - want).abs() < 1e-12,
+            "{t}"
+        );
+    }
+    let e = error(&["check", "--robot", p.to_str().unwrap(), "--tip", "atachment_site"]);
+    assert!(
+        e.contains("--tip: no body or site named 'atachment_site'; did you mean 'attachment_site'?"),
+        "{e}"
+    );
+    let p = model(
+        dir.path(),
+        "fingers.xml",
+        &format!(
+            r#"<worldbody><body name="a"><joint name="j1" axis="0 0 1"/>{inertial}<body name="hand" pos="1 0 0">{inertial}<body name="left"><joint name="l" type="slide" axis="0 1 0"/>{inertial}</body><body name="right"><joint name="r" type="slide" axis="0 1 0"/>{inertial}</body></body></body></worldbody>"#
+        ),
+    );
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(e.contains("--tip hand, the link they all hang from"), "{e}");
 }

@@ -148,3 +148,38 @@ fn only_runs_one_entry() {
     assert_eq!(code, 1);
     assert!(err.contains("no entry named 'nope'"));
 }
+
+/// `tip:` and `root:` at the top of a spec and per entry end the chain as --tip and --root
+/// do: each entry equals its command-line twin, and the two tips give two tool points.
+#[test]
+fn specs_choose_the_chain_ends() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/ur5.urdf")).unwrap();
+    std::fs::write(dir.path().join("ur5.urdf"), urdf).unwrap();
+    std::fs::write(
+        dir.path().join("s.yaml"),
+        "robot: ur5.urdf\ntip: wrist_3_link\nroot: base_link\nqueries:\n  - name: wrist\n    fk: {q: [10, -60, 80, -20, 30, 40]}\n  - name: flange\n    tip: tool0\n    fk: {q: [10, -60, 80, -20, 30, 40]}\n",
+    )
+    .unwrap();
+    let (code, json, err) = statics(&["run", "s.yaml", "--format", "json"], dir.path());
+    assert_eq!(code, 0, "{err}");
+    let results: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let (_, commands, _) = statics(&["run", "s.yaml", "--commands"], dir.path());
+    let lines: Vec<&str> = commands.lines().collect();
+    assert!(
+        lines[0].contains("--tip wrist_3_link --root base_link"),
+        "{}",
+        lines[0]
+    );
+    assert!(lines[1].contains("--tip tool0 --root base_link"), "{}", lines[1]);
+    for (line, entry) in lines.iter().zip(results.as_array().unwrap()) {
+        let mut args: Vec<&str> = line.split_whitespace().skip(1).collect();
+        args.extend(["--format", "json"]);
+        let (code, out, err) = statics(&args, dir.path());
+        assert_eq!(code, 0, "{line}: {err}");
+        let direct: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(direct, entry["result"], "{line}");
+    }
+    assert_ne!(results[0]["result"], results[1]["result"]);
+}

@@ -209,7 +209,96 @@ fn the_tool_link_is_chosen_by_stated_rules() {
         &tree(&[("left", "b", "prismatic"), ("right", "b", "prismatic")]),
     );
     let e = error(&["check", "--robot", p.to_str().unwrap()]);
-    assert!(e.contains("no single tool link: 2 leaves tie with 3 movable joints above each (left, right): choose one with --tip"), "{e}");
+    assert!(
+        e.contains("no single tool link: 2 leaves tie with 3 movable joints above each (left, right): choose the tool link with --tip (or `tip:` in a YAML wrapper): --tip b, the link they all hang from, or one of them"),
+        "{e}"
+    );
+    // Fingers on a hand fixed to the flange: the hand is proposed.
+    let p = write(
+        dir.path(),
+        "hand.urdf",
+        &tree(&[
+            ("hand", "b", "fixed"),
+            ("left", "hand", "prismatic"),
+            ("right", "hand", "prismatic"),
+        ]),
+    );
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(e.contains("--tip hand, the link they all hang from"), "{e}");
+    // Leaves fixed below a plate and a gripper: the deepest link they share, not the topmost.
+    let p = write(
+        dir.path(),
+        "deep-tie.urdf",
+        &tree(&[
+            ("plate", "b", "fixed"),
+            ("grip", "plate", "fixed"),
+            ("l", "grip", "fixed"),
+            ("r", "grip", "fixed"),
+        ]),
+    );
+    let (tip, rule) = tip_of(&p);
+    assert_eq!(tip, "grip", "{rule}");
+    assert!(rule.contains("the deepest they share"), "{rule}");
+}
+
+/// Conventional end-effector names come after tool0 and before the leaf rules, in their
+/// order, matched whole or as an `_`-suffix, ignoring case; two links with the same name tie.
+#[test]
+fn conventional_end_effector_names_choose_the_tip() {
+    let dir = tempfile::tempdir().unwrap();
+    // A camera leaf ties with the end-effector leaf by the leaf rule (both fixed to b).
+    let p = write(
+        dir.path(),
+        "gen3-like.urdf",
+        &tree(&[
+            ("bracelet", "b", "fixed"),
+            ("end_effector_link", "bracelet", "fixed"),
+            ("camera", "b", "fixed"),
+        ]),
+    );
+    let (tip, rule) = tip_of(&p);
+    assert_eq!(tip, "end_effector_link");
+    assert!(rule.contains("'end_effector_link'"), "{rule}");
+    // A moving leaf has more joints above it, but the TCP is named.
+    let p = write(
+        dir.path(),
+        "tcp.urdf",
+        &tree(&[("Link_TCP", "b", "fixed"), ("finger", "b", "revolute")]),
+    );
+    assert_eq!(tip_of(&p).0, "Link_TCP");
+    // The order of the names decides, not the depth.
+    let p = write(
+        dir.path(),
+        "order.urdf",
+        &tree(&[("ee_link", "b", "fixed"), ("x_end_effector_link", "a", "fixed")]),
+    );
+    assert_eq!(tip_of(&p).0, "x_end_effector_link");
+    // A name inside a word is no match: `mytcp` is an ordinary leaf.
+    let p = write(dir.path(), "word.urdf", &tree(&[("mytcp", "b", "fixed")]));
+    assert!(tip_of(&p).1.contains("only leaf"));
+    // Two grippers' tool frames tie.
+    let p = write(
+        dir.path(),
+        "pr2-like.urdf",
+        &tree(&[("l_tool_frame", "b", "fixed"), ("r_tool_frame", "a", "fixed")]),
+    );
+    let e = error(&["check", "--robot", p.to_str().unwrap()]);
+    assert!(
+        e.contains("no single tool link: 2 links carry the end-effector name 'tool_frame' (l_tool_frame, r_tool_frame): choose one with --tip"),
+        "{e}"
+    );
+    // tool0 still comes first; a wrong --tip suggests the nearest links.
+    let p = write(
+        dir.path(),
+        "both.urdf",
+        &tree(&[("tool0", "b", "fixed"), ("tcp", "b", "fixed")]),
+    );
+    assert_eq!(tip_of(&p).0, "tool0");
+    let e = error(&["check", "--robot", p.to_str().unwrap(), "--tip", "TCP_"]);
+    assert!(
+        e.contains("--tip: no link named 'TCP_'; did you mean 'tcp'?"),
+        "{e}"
+    );
 }
 
 /// Files built to exhaust a parser are refused within a second, with one short line (the

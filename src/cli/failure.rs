@@ -77,18 +77,34 @@ pub fn explain(e: &statics::Error) -> String {
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Failure::Lib(e @ (statics::Error::NotInvertible { .. } | statics::Error::MissingColumns { .. })) => {
-                f.write_str(&explain(e))
+            Failure::Lib(
+                e @ (statics::Error::NotInvertible { .. } | statics::Error::MissingColumns { .. }),
+            ) => f.write_str(&explain(e)),
+            Failure::Lib(statics::Error::NoSuchLink {
+                source_name,
+                role,
+                what,
+                name,
+                nearest,
+            }) => {
+                write!(
+                    f,
+                    "{source_name}: --{role}: no {what} named '{name}'{}",
+                    statics::error::did_you_mean(nearest)
+                )
             }
-            Failure::Lib(statics::Error::NoSuchLink { source_name, role, name }) => {
-                write!(f, "{source_name}: --{role}: no link named '{name}'")
+            Failure::Lib(statics::Error::AmbiguousTip {
+                source_name,
+                leaves,
+                why,
+                common,
+            }) => {
+                let list = statics::error::name_list(leaves);
+                match common {
+                    Some(c) => write!(f, "{source_name}: no single tool link: {why} ({list}): choose the tool link with --tip (or `tip:` in a YAML wrapper): --tip {c}, the link they all hang from, or one of them"),
+                    None => write!(f, "{source_name}: no single tool link: {why} ({list}): choose one with --tip (or `tip:` in a YAML wrapper)"),
+                }
             }
-            Failure::Lib(statics::Error::AmbiguousTip { source_name, leaves, movable }) => write!(
-                f,
-                "{source_name}: no single tool link: {} leaves tie with {movable} movable joints above each ({}): choose one with --tip (or `tip:` in a YAML wrapper)",
-                leaves.len(),
-                statics::error::name_list(leaves)
-            ),
             Failure::Lib(statics::Error::NotATree { source_name }) => {
                 write!(f, "--tip and --root choose links or bodies of a URDF or MJCF model; {source_name} is neither")
             }

@@ -111,13 +111,16 @@ pub fn robot(spec: &Spec, entry: &Entry, dir: &Path, at: &str, cache: &RobotCach
     } else {
         beside(dir, name)
     };
-    if let Some(robot) = cache.borrow().get(&name) {
+    let choice = statics::load::spec::chain_choice(spec, entry);
+    // One robot file is several robots when entries end its chain at different links.
+    let key = format!("{name}\n{:?}\n{:?}", choice.tip, choice.root);
+    if let Some(robot) = cache.borrow().get(&key) {
         return Ok(robot.clone());
     }
-    let loaded = statics::load::resolve(&name, &Default::default())?;
+    let loaded = statics::load::resolve(&name, &choice)?;
     for w in &loaded.warnings {
         warn(w);
     }
-    cache.borrow_mut().insert(name, loaded.robot.clone());
+    cache.borrow_mut().insert(key, loaded.robot.clone());
     Ok(loaded.robot)
 }

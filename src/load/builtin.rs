@@ -70,25 +70,10 @@ pub fn nearest(name: &str) -> Option<&'static str> {
     let asked = fold(name);
     NAMES
         .iter()
-        .map(|n| (edit_distance(&asked, &fold(n)), *n))
+        .map(|n| (super::tip_names::edit_distance(&asked, &fold(n)), *n))
         .filter(|(d, n)| *d <= 2.max(n.len() / 4))
         .min()
         .map(|(_, n)| n)
-}
-
-/// Levenshtein distance.
-fn edit_distance(a: &[char], b: &[char]) -> usize {
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.iter().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let here = (prev + usize::from(ca != cb)).min(row[j] + 1).min(row[j + 1] + 1);
-            prev = row[j + 1];
-            row[j + 1] = here;
-        }
-    }
-    row[b.len()]
 }
 
 #[cfg(test)]

@@ -5,6 +5,7 @@ pub mod builtin;
 mod coupling;
 pub mod mjcf;
 pub mod spec;
+pub mod tip_names;
 pub mod urdf;
 pub mod xml;
 pub mod yaml;

@@ -14,6 +14,12 @@ pub struct Spec {
     /// Default robot for every entry: a built-in name or a path relative to the spec.
     #[serde(default)]
     pub robot: Option<String>,
+    /// Default tool link (URDF) or body or site (MJCF) ending the chain, as `--tip`.
+    #[serde(default)]
+    pub tip: Option<String>,
+    /// Default root link or body of the chain, as `--root`.
+    #[serde(default)]
+    pub root: Option<String>,
     /// Default `frame` for the entries whose command takes one.
     #[serde(default)]
     pub frame: Option<String>,
@@ -36,6 +42,12 @@ pub struct Entry {
     /// This entry's robot, instead of the spec's.
     #[serde(default)]
     pub robot: Option<String>,
+    /// This entry's tip, instead of the spec's.
+    #[serde(default)]
+    pub tip: Option<String>,
+    /// This entry's root, instead of the spec's.
+    #[serde(default)]
+    pub root: Option<String>,
     /// Default `frame` for this entry.
     #[serde(default)]
     pub frame: Option<String>,
@@ -368,6 +380,14 @@ pub fn beside(dir: &Path, p: &str) -> String {
     dir.join(p).display().to_string()
 }
 
+/// The chain an entry asks for: its own `tip` and `root`, else the spec's.
+pub fn chain_choice(spec: &Spec, entry: &Entry) -> super::ChainChoice {
+    super::ChainChoice {
+        tip: entry.tip.clone().or_else(|| spec.tip.clone()),
+        root: entry.root.clone().or_else(|| spec.root.clone()),
+    }
+}
+
 /// The command line an entry stands for (without the program name and --format), for
 /// `statics run --commands`.
 pub fn command_line(
@@ -396,6 +416,9 @@ pub fn command_line(
             a.push(v);
         }
     };
+    let choice = chain_choice(spec, entry);
+    flag("tip", choice.tip);
+    flag("root", choice.root);
     if let Some(vary) = &p.vary {
         if let Some((name, r)) = vary.iter().next() {
             let parts: Vec<String> = r.iter().map(|x| crate::report::number(*x)).collect();

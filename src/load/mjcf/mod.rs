@@ -7,6 +7,7 @@
 mod attrs;
 mod equality;
 mod inertia;
+mod tip;
 mod tree;
 
 use crate::error::{Error, Result};
@@ -235,110 +236,6 @@ fn stem(source: &str) -> String {
         .map_or("mjcf".into(), |s| s.to_string_lossy().into_owned())
 }
 
-/// The tip: a body or a site, and the body that carries it.
-struct Tip {
-    name: String,
-    body: usize,
-    /// The site's frame in its body, for a site.
-    offset: Isometry3<f64>,
-    rule: String,
-}
-
-/// Hinge and slide joints from `root` (exclusive) down to `body`, or None if `body` does not
-/// hang from `root`.
-fn movable_between(bodies: &[Body], root: usize, mut body: usize) -> Option<usize> {
-    let mut n = 0;
-    while body != root {
-        n += bodies[body]
-            .joints
-            .iter()
-            .filter(|j| matches!(j.kind, Kind::Hinge | Kind::Slide))
-            .count();
-        body = bodies[body].parent?;
-    }
-    Some(n)
-}
-
-fn choose_tip(bodies: &[Body], root: usize, choice: &ChainChoice, source: &str) -> Result<Tip> {
-    if let Some(t) = &choice.tip {
-        if let Some(b) = bodies.iter().position(|b| &b.name == t) {
-            return Ok(Tip {
-                name: t.clone(),
-                body: b,
-                offset: Isometry3::identity(),
-                rule: "chosen".into(),
-            });
-        }
-        for (b, body) in bodies.iter().enumerate() {
-            if let Some((_, f)) = body.sites.iter().find(|(n, _)| n == t) {
-                return Ok(Tip {
-                    name: t.clone(),
-                    body: b,
-                    offset: *f,
-                    rule: "chosen (a site)".into(),
-                });
-            }
-        }
-        return Err(Error::NoSuchLink {
-            source_name: source.into(),
-            role: "tip",
-            name: t.clone(),
-        });
-    }
-    let leaves: Vec<(usize, usize)> = (0..bodies.len())
-        .filter(|&b| bodies[b].children.is_empty() && b != root)
-        .filter_map(|b| movable_between(bodies, root, b).map(|n| (n, b)))
-        .collect();
-    let most = leaves.iter().map(|l| l.0).max().unwrap_or(0);
-    let tied: Vec<usize> = leaves.iter().filter(|l| l.0 == most).map(|l| l.1).collect();
-    // The body a leaf is fixed to: itself where it has joints, else the nearest one up
-    // that has (or the root).
-    let fixed_to = |mut b: usize| {
-        while b != root && bodies[b].joints.is_empty() {
-            b = bodies[b].parent.unwrap_or(root);
-        }
-        b
-    };
-    if tied.len() > 1 && tied.iter().all(|&l| fixed_to(l) == fixed_to(tied[0])) {
-        let anchor = fixed_to(tied[0]);
-        let names: Vec<&str> = tied.iter().map(|&l| bodies[l].name.as_str()).collect();
-        return Ok(Tip {
-            name: bodies[anchor].name.clone(),
-            body: anchor,
-            offset: Isometry3::identity(),
-            rule: format!(
-                "the body that the {} leaf bodies with the most hinge and slide joints ({most}) are fixed to ({})",
-                tied.len(),
-                crate::error::name_list(&names)
-            ),
-        });
-    }
-    match tied.as_slice() {
-        [one] => Ok(Tip {
-            name: bodies[*one].name.clone(),
-            body: *one,
-            offset: Isometry3::identity(),
-            rule: if leaves.len() == 1 {
-                "the only leaf body".into()
-            } else {
-                format!(
-                    "of {} leaf bodies, the one with the most hinge and slide joints ({most}) above it",
-                    leaves.len()
-                )
-            },
-        }),
-        [] => Err(Error::Model {
-            source_name: source.into(),
-            message: format!("no body hangs from '{}'", bodies[root].name),
-        }),
-        _ => Err(Error::AmbiguousTip {
-            source_name: source.into(),
-            leaves: tied.iter().map(|b| bodies[*b].name.clone()).collect(),
-            movable: most,
-        }),
-    }
-}
-
 /// The motion of a joint at its reference value undone: the file places the body at
 /// q = ref, and statics counts q from the joint's zero (MuJoCo's qpos).
 fn unreferenced(j: &MjJoint) -> Isometry3<f64> {
@@ -414,14 +311,10 @@ fn build(
         Some(r) => bodies
             .iter()
             .position(|b| &b.name == r)
-            .ok_or_else(|| Error::NoSuchLink {
-                source_name: source.into(),
-                role: "root",
-                name: r.clone(),
-            })?,
+            .ok_or_else(|| tip::no_such(&bodies, source, "root", r))?,
         None => 0,
     };
-    let tip = choose_tip(&bodies, root, choice, source)?;
+    let tip = tip::choose(&bodies, root, choice, source)?;
     let path = chain_path(&bodies, root, tip.body, &tip.name, source)?;
     // The root's pose in the world at qpos0: the chain is placed there.
     let mut base = Isometry3::identity();

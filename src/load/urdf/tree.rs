@@ -3,6 +3,7 @@
 use super::read::{Description, Link, UrdfJoint};
 use super::ChainChoice;
 use crate::error::{Error, Result};
+use crate::load::tip_names;
 use std::collections::{HashMap, HashSet};
 
 /// The link every ROS-Industrial description (KUKA, ABB, Fanuc, UR, ...) names for the
@@ -131,17 +132,50 @@ impl<'u, 'a> Tree<'u, 'a> {
         link
     }
 
+    /// `link` and the links above it, up to and including `root`.
+    fn ancestors(&self, root: &str, mut link: &'a str) -> Vec<&'a str> {
+        let mut up = vec![link];
+        while link != root {
+            let Some(j) = self.parent_of.get(link) else { break };
+            link = j.parent;
+            up.push(link);
+        }
+        up
+    }
+
+    /// The deepest link that every one of `links` hangs from (or is).
+    fn deepest_common(&self, root: &'a str, links: &[&'a str]) -> &'a str {
+        let Some((first, rest)) = links.split_first() else {
+            return root;
+        };
+        let others: Vec<HashSet<&str>> = rest
+            .iter()
+            .map(|l| self.ancestors(root, l).into_iter().collect())
+            .collect();
+        self.ancestors(root, first)
+            .into_iter()
+            .find(|a| others.iter().all(|o| o.contains(a)))
+            .unwrap_or(root)
+    }
+
     /// The chain's root and tip links, and the rule that chose the tip.
     ///
     /// The tip, unless chosen: the `tool0` link where there is one below the root; else the
-    /// leaf whose path from the root has the most movable joints; where several leaves tie
-    /// and all hang by fixed joints from one link, that link. Any other tie is an error
-    /// listing the tied leaves.
+    /// one link with the first conventional end-effector name of
+    /// [`tip_names::URDF_NAMES`] (several with that name are an error); else the leaf
+    /// whose path from the root has the most movable joints; where several leaves tie and
+    /// all hang by fixed joints from one link, the deepest link they share. Any other tie
+    /// is an error listing the tied leaves, proposing the link they all hang from.
     pub fn ends(&self, choice: &ChainChoice, source: &str) -> Result<(&'a str, String, String)> {
         let no_link = |role: &'static str, name: &str| Error::NoSuchLink {
             source_name: source.to_string(),
             role,
+            what: "link",
             name: name.to_string(),
+            nearest: tip_names::nearest(name, self.links.keys().copied())
+                .into_iter()
+                .map(str::to_string)
+                .collect(),
         };
         let root = match &choice.root {
             Some(r) => {
@@ -164,11 +198,24 @@ impl<'u, 'a> Tree<'u, 'a> {
             let rule = format!("the {FLANGE} link: the ROS-Industrial name for the tool flange");
             return Ok((root, FLANGE.into(), rule));
         }
-        let mut leaves: Vec<&str> = below
+        let mut names: Vec<&str> = below.iter().copied().filter(|l| *l != root).collect();
+        names.sort_unstable();
+        if let Some((wanted, hits)) = tip_names::first_conventional(&names, &tip_names::URDF_NAMES) {
+            if let [one] = hits.as_slice() {
+                let rule = format!("the link named as an end effector ('{wanted}')");
+                return Ok((root, one.to_string(), rule));
+            }
+            return Err(Error::AmbiguousTip {
+                source_name: source.to_string(),
+                why: format!("{} links carry the end-effector name '{wanted}'", hits.len()),
+                leaves: hits.iter().map(|l| l.to_string()).collect(),
+                common: None,
+            });
+        }
+        let leaves: Vec<&str> = names
             .into_iter()
             .filter(|l| !self.children.contains_key(l))
             .collect();
-        leaves.sort_unstable();
         if let [one] = leaves.as_slice() {
             return Ok((root, one.to_string(), "the only leaf of the tree".into()));
         }
@@ -182,19 +229,21 @@ impl<'u, 'a> Tree<'u, 'a> {
             );
             return Ok((root, one.to_string(), rule));
         }
+        let common = self.deepest_common(root, &tied);
         let anchor = self.fixed_to(root, tied[0]);
         if tied.iter().all(|l| self.fixed_to(root, l) == anchor) {
             let rule = format!(
-                "the link that the {} leaves with the most movable joints ({most}) hang from by fixed joints ({})",
+                "the link that the {} leaves with the most movable joints ({most}) hang from by fixed joints ({}), the deepest they share",
                 tied.len(),
                 crate::error::name_list(&tied)
             );
-            return Ok((root, anchor.to_string(), rule));
+            return Ok((root, common.to_string(), rule));
         }
         Err(Error::AmbiguousTip {
             source_name: source.to_string(),
+            why: format!("{} leaves tie with {most} movable joints above each", tied.len()),
             leaves: tied.iter().map(|l| l.to_string()).collect(),
-            movable: most,
+            common: tip_names::is_hand(self.movable_above(root, common), most).then(|| common.to_string()),
         })
     }
 
