@@ -4,9 +4,10 @@
 Not part of `cargo test`: needs Pinocchio (`pip install pin numpy` in a scratch venv) and a
 release build. For random coordinates within the limits and random wrenches it compares
 `statics torques --no-gravity` with J^T F from Pinocchio (buildModelFromUrdf(mimic=True),
-frame Jacobian in world-aligned axes at the tip), and, when the chain's links are named,
-`statics torques` with gravity against J^T F + G on a copy of the file whose links off the
-chain are massless (statics holds links off the chain still; Pinocchio moves them).
+frame Jacobian in world-aligned axes at the tip), and `statics torques` with gravity against
+J^T F + G on the file itself (links off the chain that coupled joints move, such as a
+gripper's second finger, move in both; other joints off the chain stay at zero in both).
+When the chain's links are named, also on a copy whose links off the chain are massless.
 
     python3 scripts/pinocchio_mimic.py robots/gripper-arm.urdf pad_b \
         base,upper,arm,forearm,finger_b,pad_b
@@ -67,11 +68,12 @@ def worst_difference(path, tip, seed, gravity):
 def main():
     path, tip = sys.argv[1], sys.argv[2]
     print(f"J^T F: largest difference {worst_difference(path, tip, 1, False):.3g}")
+    print(f"J^T F + G: largest difference {worst_difference(path, tip, 3, True):.3g}")
     if len(sys.argv) > 3:
         with tempfile.TemporaryDirectory() as d:
             copy = f"{d}/chain-masses-only.urdf"
             without_masses_off(path, copy, set(sys.argv[3].split(",")))
-            print(f"J^T F + G: largest difference {worst_difference(copy, tip, 2, True):.3g}")
+            print(f"J^T F + G, chain masses only: largest difference {worst_difference(copy, tip, 2, True):.3g}")
 
 
 if __name__ == "__main__":

@@ -211,7 +211,7 @@ fn a_wrist_that_follows_the_elbow_matches_the_hand_derivation() {
 }
 
 /// The same chain with every joint free, at the joint values the coordinates give.
-fn compare_with_free_joints(coupled: &Robot, free: &Robot, a: &[Vec<f64>], b: &[f64], seed: u64) {
+fn compare_with_free_joints(coupled: &Robot, free: &Robot, a: &[Vec<f64>], b: &[f64], seed: u64, load: Load) {
     let mut wc = Workspace::new(coupled);
     let mut wf = Workspace::new(free);
     let mut rng = Rng(seed);
@@ -238,26 +238,12 @@ fn compare_with_free_joints(coupled: &Robot, free: &Robot, a: &[Vec<f64>], b: &[
             }
         }
         let wrench: Vec<f64> = (0..6).map(|_| rng.range(-10.0, 10.0)).collect();
-        let tc = joint_torques(
-            coupled,
-            &mut wc,
-            &q,
-            &wrench,
-            Frame::World,
-            Load::with_payload(0.7),
-        )
-        .unwrap()
-        .clone();
-        let tf = joint_torques(
-            free,
-            &mut wf,
-            &joints,
-            &wrench,
-            Frame::World,
-            Load::with_payload(0.7),
-        )
-        .unwrap()
-        .clone();
+        let tc = joint_torques(coupled, &mut wc, &q, &wrench, Frame::World, load)
+            .unwrap()
+            .clone();
+        let tf = joint_torques(free, &mut wf, &joints, &wrench, Frame::World, load)
+            .unwrap()
+            .clone();
         for i in 0..coupled.dof() {
             let folded: f64 = (0..free.dof()).map(|j| a[j][i] * tf[j]).sum();
             assert!(
@@ -276,7 +262,7 @@ fn coupled_efforts_fold_by_virtual_work() {
     let (coupled, _) = load(dir.path(), "lift.urdf", &lift(true), None);
     let (free, _) = load(dir.path(), "lift-free.urdf", &lift(false), None);
     let a = vec![vec![1.0, 0.0], vec![0.0, 1.0], vec![0.0, K]];
-    compare_with_free_joints(&coupled, &free, &a, &[0.0, 0.0, B], 11);
+    compare_with_free_joints(&coupled, &free, &a, &[0.0, 0.0, B], 11, Load::with_payload(0.7));
 }
 
 #[test]
@@ -288,13 +274,25 @@ fn a_master_off_the_chain_is_the_coordinate_in_its_followers_place() {
     assert_eq!(names, ["yaw", "pitch1", "pitch2", "drive"]);
     // drive in [0, 1]; the follower (-drive) in [-0.5, 0.2]: drive in [-0.2, 0.5].
     assert_eq!(coupled.joints[3].limits, Some((0.0, 0.5)));
-    // finger a moves with drive but sits off the chain: held at zero, and said so.
-    assert!(warnings.iter().any(|w| w.contains("joint drive off the chain moves with its coordinates (<mimic>), but the links it moves are held at their zero position in G")), "{warnings:?}");
+    // finger a moves with drive off the chain: a branch of the coordinate, not held still.
+    assert!(
+        warnings.iter().all(|w| !w.contains("held at their zero")),
+        "{warnings:?}"
+    );
+    let branches = &coupled.coupling.as_ref().unwrap().branches;
+    assert_eq!(branches.len(), 1);
+    assert_eq!(
+        (branches[0].joint.name.as_str(), branches[0].follow.coordinate),
+        ("drive", 3)
+    );
     let mut a = vec![vec![0.0; 4]; 4];
     for (i, row) in a.iter_mut().enumerate() {
         row[i] = if i == 3 { -1.0 } else { 1.0 };
     }
-    compare_with_free_joints(&coupled, &free, &a, &[0.0; 4], 12);
+    // Without the mimic, finger a is held at zero; with it, it moves: their G differ by
+    // finger a's weight (links_off_the_chain_move_with_their_coordinate_in_gravity checks
+    // that G), so only J^T F is compared here.
+    compare_with_free_joints(&coupled, &free, &a, &[0.0; 4], 12, Load::none());
 }
 
 #[test]
@@ -435,4 +433,98 @@ fn mjcf_equality_offsets_count_from_each_joints_ref() {
     let want = 10.0 + 0.05_f64.to_degrees() - 2.0 * 20.0;
     assert!((offset - want).abs() < 1e-9, "{offset} vs {want}");
     assert_eq!(v["chain"][1]["multiplier"], 2.0);
+}
+
+/// A gripper on a one-joint arm in the x-z plane: `lift` turns about y at the origin and
+/// carries a 1 m link; finger a slides along the hand's z on the chain, finger b, off the
+/// chain, follows it along -z (`<mimic>` with multiplier `k`). Potential energy by hand,
+/// V = g (ma (-s + d c) + mb (-s - k d c)) with s, c of the lift angle and d finger a's
+/// travel, gives G = dV/dq: G_lift = g (ma (-c - d s) + mb (-c + k d s)), G_d = g c (ma -
+/// k mb). With the fingers alike (k = 1) the weight loads the finger coordinate not at all.
+fn two_fingers(k: f64) -> String {
+    format!(
+        r#"<robot name="grip"><link name="base"/>
+<link name="arm"/><link name="hand"/>
+<link name="finger_a"><inertial><origin xyz="0 0 0"/><mass value="0.3"/></inertial></link>
+<link name="finger_b"><inertial><origin xyz="0 0 0"/><mass value="0.2"/></inertial></link>
+<link name="pad_b"><inertial><origin xyz="0 0 0.1"/><mass value="0.1"/></inertial></link>
+<joint name="lift" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+<joint name="wrist" type="fixed"><parent link="arm"/><child link="hand"/><origin xyz="1 0 0"/></joint>
+<joint name="a" type="prismatic"><parent link="hand"/><child link="finger_a"/><axis xyz="0 0 1"/><limit lower="0" upper="0.05" effort="10" velocity="1"/></joint>
+<joint name="b" type="prismatic"><parent link="hand"/><child link="finger_b"/><axis xyz="0 0 -1"/><limit lower="-1" upper="1" effort="10" velocity="1"/><mimic joint="a" multiplier="{k}"/></joint>
+<joint name="pad" type="fixed"><parent link="finger_b"/><child link="pad_b"/></joint>
+</robot>
+"#
+    )
+}
+
+#[test]
+fn links_off_the_chain_move_with_their_coordinate_in_gravity() {
+    let dir = tempfile::tempdir().unwrap();
+    // Finger b carries its pad 0.1 m along the hand's z: it adds mp (-s + 0.1 c - k d c).
+    let (ma, mb, mp) = (0.3, 0.2, 0.1);
+    for k in [1.0, 0.5] {
+        let (robot, warnings) = load(dir.path(), "grip.urdf", &two_fingers(k), Some("finger_a"));
+        assert!(
+            warnings.iter().all(|w| !w.contains("held at their zero")),
+            "{warnings:?}"
+        );
+        let mut ws = Workspace::new(&robot);
+        for (t, d) in [(0.3, 0.02), (-1.1, 0.045), (2.0, 0.0)] {
+            let tau = joint_torques(&robot, &mut ws, &[t, d], &[0.0; 6], Frame::World, Load::default())
+                .unwrap()
+                .clone();
+            let (s, c) = (f64::sin(t), f64::cos(t));
+            let lift = G * (ma * (-c - d * s) + mb * (-c + k * d * s) + mp * (-c - 0.1 * s + k * d * s));
+            let finger = G * c * (ma - k * (mb + mp));
+            assert!(
+                (tau[0] - lift).abs() < 1e-12,
+                "k {k} q ({t}, {d}): {} vs {lift}",
+                tau[0]
+            );
+            assert!(
+                (tau[1] - finger).abs() < 1e-12,
+                "k {k} q ({t}, {d}): {} vs {finger}",
+                tau[1]
+            );
+        }
+    }
+}
+
+/// The same gripper in MJCF, finger b coupled by `<equality><joint>`, and a 2 kg arm whose
+/// centre of mass is 0.5 m out (adding 2 g (-0.5 c) to G_lift): the same hand derivation.
+#[test]
+fn mjcf_fingers_off_the_chain_move_with_their_coordinate_in_gravity() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ma, mb, mp, arm) = (0.3, 0.2, 0.1, 2.0);
+    let inertia = r#"diaginertia="1e-4 1e-4 1e-4""#;
+    for k in [1.0, 0.5] {
+        let text = format!(
+            r#"<mujoco model="grip"><compiler angle="radian"/><worldbody><body name="arm"><joint name="lift" axis="0 1 0"/><inertial pos="0.5 0 0" mass="{arm}" {inertia}/>
+<body name="hand" pos="1 0 0"><body name="finger_a"><joint name="a" type="slide" axis="0 0 1" range="0 0.05"/><inertial pos="0 0 0" mass="{ma}" {inertia}/></body>
+<body name="finger_b"><joint name="b" type="slide" axis="0 0 -1"/><inertial pos="0 0 0" mass="{mb}" {inertia}/><body name="pad_b" pos="0 0 0.1"><inertial pos="0 0 0" mass="{mp}" {inertia}/></body></body></body></body></worldbody>
+<equality><joint joint1="b" joint2="a" polycoef="0 {k} 0 0 0"/></equality></mujoco>
+"#
+        );
+        let (robot, warnings) = load(dir.path(), "grip.xml", &text, Some("finger_a"));
+        assert!(
+            warnings.iter().all(|w| !w.contains("held at their zero")),
+            "{warnings:?}"
+        );
+        let mut ws = Workspace::new(&robot);
+        for (t, d) in [(0.3, 0.02), (-1.1, 0.045)] {
+            let tau = joint_torques(&robot, &mut ws, &[t, d], &[0.0; 6], Frame::World, Load::default())
+                .unwrap()
+                .clone();
+            let (s, c) = (f64::sin(t), f64::cos(t));
+            let lift = G
+                * (arm * -0.5 * c
+                    + ma * (-c - d * s)
+                    + mb * (-c + k * d * s)
+                    + mp * (-c - 0.1 * s + k * d * s));
+            let finger = G * c * (ma - k * (mb + mp));
+            assert!((tau[0] - lift).abs() < 1e-12, "k {k}: {} vs {lift}", tau[0]);
+            assert!((tau[1] - finger).abs() < 1e-12, "k {k}: {} vs {finger}", tau[1]);
+        }
+    }
 }

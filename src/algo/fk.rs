@@ -36,8 +36,29 @@ pub(crate) fn fk_unchecked<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) 
                 .follows
                 .iter()
                 .map(|f| f.multiplier * q[f.coordinate] + f.offset);
-            walk(robot, &c.chain, values, ws)
+            walk(robot, &c.chain, values, ws);
+            place_branches(robot, c, ws, q);
+            &ws.tool
         }
+    }
+}
+
+/// The world frame of each branch joint ([`crate::model::Coupling::branches`]) after its
+/// motion, from the chain's frames in `ws`.
+fn place_branches(robot: &Robot, c: &crate::model::Coupling, ws: &mut Workspace, q: &[f64]) {
+    use crate::model::Mount;
+    for (k, b) in c.branches.iter().enumerate() {
+        let parent = match b.mount {
+            Mount::Base => robot.base,
+            Mount::Chain(i) => ws.frames[i],
+            Mount::Branch(j) => ws.branch_frames[j],
+        };
+        let before = parent * b.joint.placement;
+        let value = b.follow.multiplier * q[b.follow.coordinate] + b.follow.offset;
+        ws.branch_frames[k] = match b.joint.kind {
+            JointKind::Revolute => before * UnitQuaternion::from_axis_angle(&b.joint.axis, value),
+            JointKind::Prismatic => before * Translation3::from(b.joint.axis.into_inner() * value),
+        };
     }
 }
 

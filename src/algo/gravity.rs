@@ -1,6 +1,6 @@
 //! Gravity torques G(q): the joint efforts that hold the arm (and a payload) still.
 
-use crate::model::{Joint, JointKind, Robot, Workspace};
+use crate::model::{Coupling, Joint, JointKind, Mount, Robot, Workspace};
 use nalgebra::Vector3;
 
 /// `G(q) = - sum_k J_ck(q)^T m_k g`, plus `- J_v(q)^T m_p g` for a point payload `m_p` at
@@ -27,11 +27,57 @@ pub fn gravity_torques(robot: &Robot, ws: &mut Workspace, payload: f64) {
         }),
         Some(c) => {
             ws.gravity.fill(0.0);
+            if !c.branches.is_empty() {
+                branch_efforts(c, robot.gravity, ws);
+            }
             // By virtual work a coordinate bears its joints' efforts times their multipliers.
             suffix_sums(&c.chain, robot.gravity, ws, payload, |gravity, i, effort| {
                 gravity[c.follows[i].coordinate] += c.follows[i].multiplier * effort;
             });
         }
+    }
+}
+
+/// The effort that gravity asks of a joint with world axis `z` through `o` that carries
+/// `mass` with first moment `moment` (world).
+fn joint_effort(
+    kind: JointKind,
+    z: &Vector3<f64>,
+    o: &Vector3<f64>,
+    mass: f64,
+    moment: &Vector3<f64>,
+    g: &Vector3<f64>,
+) -> f64 {
+    match kind {
+        JointKind::Revolute => -z.dot(&(moment - o * mass).cross(g)),
+        JointKind::Prismatic => -mass * z.dot(g),
+    }
+}
+
+/// The branches' share of G: each branch joint's own effort (from the links it moves,
+/// children included) goes to its coordinate times its multiplier; what hangs from each
+/// chain link is left in `ws.branch_loads` for the chain's suffix sums.
+fn branch_efforts(c: &Coupling, g: Vector3<f64>, ws: &mut Workspace) {
+    ws.branch_loads.fill((0.0, Vector3::zeros()));
+    for (k, b) in c.branches.iter().enumerate() {
+        let f = &ws.branch_frames[k];
+        let com = f.transform_point(&b.joint.com.into()).coords;
+        ws.branch_subtree[k] = (b.joint.mass, com * b.joint.mass);
+    }
+    // Children come after their parents: from the last, each hands its load up.
+    for (k, b) in c.branches.iter().enumerate().rev() {
+        let (mass, moment) = ws.branch_subtree[k];
+        let f = &ws.branch_frames[k];
+        let z = f.rotation * b.joint.axis.into_inner();
+        let effort = joint_effort(b.joint.kind, &z, &f.translation.vector, mass, &moment, &g);
+        ws.gravity[b.follow.coordinate] += b.follow.multiplier * effort;
+        let into = match b.mount {
+            Mount::Base => continue,
+            Mount::Chain(i) => &mut ws.branch_loads[i],
+            Mount::Branch(j) => &mut ws.branch_subtree[j],
+        };
+        into.0 += mass;
+        into.1 += moment;
     }
 }
 
@@ -50,14 +96,13 @@ fn suffix_sums(
         let joint = &chain[i];
         mass += joint.mass;
         moment += ws.coms[i] * joint.mass;
+        // Empty unless coupled joints move links off the chain.
+        if let Some((m, s)) = ws.branch_loads.get(i) {
+            mass += m;
+            moment += s;
+        }
         let z = &ws.axes[i];
-        let effort = match joint.kind {
-            JointKind::Revolute => {
-                let o = ws.frames[i].translation.vector;
-                -z.dot(&(moment - o * mass).cross(&g))
-            }
-            JointKind::Prismatic => -mass * z.dot(&g),
-        };
+        let effort = joint_effort(joint.kind, z, &ws.frames[i].translation.vector, mass, &moment, &g);
         deposit(ws.gravity.as_mut_slice(), i, effort);
     }
 }

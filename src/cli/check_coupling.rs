@@ -47,5 +47,15 @@ pub fn text(robot: &Robot, p: usize) -> String {
             text += &format!("q{} {}: range {range}\n", i + 1, j.name);
         }
     }
+    for b in &c.branches {
+        text += &format!(
+            "off the chain: joint {} ({}) moves {} kg of links with q{} (x {}), in G\n",
+            b.joint.name,
+            b.joint.kind.name(),
+            table::fixed(b.joint.mass, p),
+            b.follow.coordinate + 1,
+            b.follow.multiplier
+        );
+    }
     text
 }

@@ -5,7 +5,7 @@
 //! follower's limits narrow its coordinate's range.
 
 use crate::error::{Error, Result};
-use crate::model::{Coupling, Follow, Joint, JointKind};
+use crate::model::{Branch, Coupling, Follow, Joint, JointKind};
 use std::collections::HashMap;
 
 /// One joint's link to the joint it follows.
@@ -110,6 +110,47 @@ impl Leads<'_, '_> {
     }
 }
 
+impl Leads<'_, '_> {
+    /// How the off-chain joint `name` moves with the chain's `coordinates`, if it does: it
+    /// is one of them (a master off the chain) or follows one, directly or through others.
+    pub fn follow(&self, name: &str, coordinates: &[Joint]) -> Option<Follow> {
+        let (root, multiplier, offset) = self.resolve(name).ok()?;
+        let coordinate = coordinates.iter().position(|c| c.name == root)?;
+        Some(Follow {
+            coordinate,
+            multiplier,
+            offset,
+        })
+    }
+}
+
+/// The coupling with `branches` added: where no chain joint follows another, one in which
+/// each chain joint is its own coordinate.
+pub(crate) fn with_branches(
+    coordinates: &[Joint],
+    coupling: Option<Coupling>,
+    branches: Vec<Branch>,
+    tag: &'static str,
+) -> Option<Coupling> {
+    if branches.is_empty() {
+        return coupling;
+    }
+    let mut c = coupling.unwrap_or_else(|| Coupling {
+        chain: coordinates.to_vec(),
+        follows: (0..coordinates.len())
+            .map(|coordinate| Follow {
+                coordinate,
+                multiplier: 1.0,
+                offset: 0.0,
+            })
+            .collect(),
+        branches: Vec::new(),
+        written_as: tag,
+    });
+    c.branches = branches;
+    Some(c)
+}
+
 /// A joint value's unit, for messages.
 fn unit(kind: JointKind) -> &'static str {
     match kind {
@@ -191,6 +232,7 @@ pub(crate) fn couple(chain: Vec<Joint>, leads: &Leads) -> Result<(Vec<Joint>, Op
         Some(Coupling {
             chain,
             follows,
+            branches: Vec::new(),
             written_as: leads.tag,
         }),
     ))

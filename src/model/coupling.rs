@@ -26,8 +26,36 @@ pub struct Coupling {
     pub chain: Vec<Joint>,
     /// One entry per chain joint.
     pub follows: Vec<Follow>,
+    /// Links off the chain that coupled joints move (a gripper's second finger), parents
+    /// before children; their weight loads the chain and, by virtual work, the coordinates
+    /// that move them.
+    pub branches: Vec<Branch>,
     /// What wrote the coupling, for messages: `<mimic>` (URDF), `<equality><joint>` (MJCF).
     pub written_as: &'static str,
+}
+
+/// What a branch hangs from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mount {
+    /// The chain's root (the robot's base frame).
+    Base,
+    /// The moving frame of chain joint `i`.
+    Chain(usize),
+    /// The moving frame of branch `k` (an earlier entry).
+    Branch(usize),
+}
+
+/// A joint off the chain that follows a coordinate, and the links it moves (every link
+/// below it up to the next such joint, at zero values of the joints it does not model).
+#[derive(Debug, Clone)]
+pub struct Branch {
+    /// What it hangs from.
+    pub mount: Mount,
+    /// The joint: its placement from the mount's frame, axis, kind, and the mass and
+    /// centre of mass (in its moving frame) of the links it moves.
+    pub joint: Joint,
+    /// How it moves with the coordinates.
+    pub follow: Follow,
 }
 
 impl Coupling {

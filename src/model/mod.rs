@@ -10,7 +10,7 @@ pub mod task;
 pub mod transform;
 mod workspace;
 
-pub use coupling::{Coupling, Follow};
+pub use coupling::{Branch, Coupling, Follow, Mount};
 pub use drive::Drive;
 pub use task::{Component, Frame, TaskSpace};
 pub use workspace::Workspace;
@@ -183,7 +183,8 @@ impl Robot {
 
     /// Mass of every link the joints carry, kg.
     pub fn total_mass(&self) -> f64 {
-        self.chain().iter().map(|j| j.mass).sum()
+        let branches = self.coupling.iter().flat_map(|c| &c.branches);
+        self.chain().iter().map(|j| j.mass).sum::<f64>() + branches.map(|b| b.joint.mass).sum::<f64>()
     }
 
     /// True when every joint moves the tool within planes parallel to the base's x-y plane:

@@ -14,6 +14,13 @@ pub struct Workspace {
     pub axes: Vec<Vector3<f64>>,
     /// World position of each link's centre of mass.
     pub coms: Vec<Vector3<f64>>,
+    /// World pose of each branch joint's moving frame ([`crate::model::Coupling::branches`]).
+    pub branch_frames: Vec<Isometry3<f64>>,
+    /// Mass and first moment (world) that each chain joint's link carries through
+    /// branches, for G.
+    pub branch_loads: Vec<(f64, Vector3<f64>)>,
+    /// The same for each branch: what its joint carries.
+    pub branch_subtree: Vec<(f64, Vector3<f64>)>,
     /// World pose of the tool frame.
     pub tool: Isometry3<f64>,
     /// Geometric Jacobian of the tool point, rows vx vy vz wx wy wz, in world or tool axes
@@ -32,10 +39,14 @@ impl Workspace {
     pub fn new(robot: &Robot) -> Workspace {
         let n = robot.dof();
         let links = robot.chain().len();
+        let branches = robot.coupling.as_ref().map_or(0, |c| c.branches.len());
         Workspace {
             frames: vec![Isometry3::identity(); links],
             axes: vec![Vector3::zeros(); links],
             coms: vec![Vector3::zeros(); links],
+            branch_frames: vec![Isometry3::identity(); branches],
+            branch_loads: vec![(0.0, Vector3::zeros()); if branches > 0 { links } else { 0 }],
+            branch_subtree: vec![(0.0, Vector3::zeros()); branches],
             tool: Isometry3::identity(),
             jacobian: Matrix6xX::zeros(n),
             task_jacobian: DMatrix::zeros(robot.task_space.len(), n),

@@ -5,6 +5,7 @@
 //! in G, including bodies off the path (held at qpos0) and beyond the tip.
 
 mod attrs;
+mod carry;
 mod equality;
 mod inertia;
 mod tip;
@@ -14,8 +15,7 @@ use crate::error::{Error, Result};
 use crate::load::urdf::{ChainChoice, Loaded};
 use crate::model::{unit_axis, ChainEnds, Joint, JointKind, Robot, TaskSpace};
 use attrs::{Compiler, Defaults};
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-use std::collections::HashMap;
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use std::path::Path;
 use tree::El;
 
@@ -338,11 +338,6 @@ fn build(
     }
     let tool = pending * tip.offset;
     let on_path: std::collections::HashSet<usize> = path.iter().copied().collect();
-    let (bodies_mass, gravcomp) = carry(&bodies, &carried, &on_path, joints.len())?;
-    for (joint, (m, moment)) in joints.iter_mut().zip(&bodies_mass) {
-        joint.mass = *m;
-        joint.com = if *m > 0.0 { moment / *m } else { Vector3::zeros() };
-    }
     if joints.is_empty() {
         return Err(Error::Model {
             source_name: source.into(),
@@ -353,14 +348,12 @@ fn build(
         });
     }
     let mut warnings = Vec::new();
-    if !gravcomp.is_empty() {
-        warnings.push(format!(
-            "{source}: gravcomp on bod{} {} is ignored: G is the torque that holds the arm against gravity",
-            if gravcomp.len() == 1 { "y" } else { "ies" },
-            crate::error::name_list(&gravcomp)
-        ));
-    }
-    let (joints, coupling) = couple_joints(&bodies, &on_path, joints, equalities, &mut warnings, source)?;
+    let chain = carry::Chain {
+        bodies: &bodies,
+        carried: &carried,
+        on_path: &on_path,
+    };
+    let (joints, coupling) = carry::couple_and_carry(&chain, joints, equalities, &mut warnings, source)?;
     let mut robot = Robot {
         name,
         convention: "mjcf".into(),
@@ -386,110 +379,4 @@ fn build(
     robot.planar = robot.is_planar();
     robot.validate(source)?;
     Ok(Loaded { robot, warnings })
-}
-
-/// The chain's coordinates where `<equality><joint>` couples its joints, with a warning
-/// for joints off the chain that move with it and for loops closed on the chain.
-fn couple_joints(
-    bodies: &[Body],
-    on_path: &std::collections::HashSet<usize>,
-    joints: Vec<Joint>,
-    equalities: &equality::Equalities,
-    warnings: &mut Vec<String>,
-    source: &str,
-) -> Result<(Vec<Joint>, Option<crate::model::Coupling>)> {
-    use crate::load::coupling::{couple, Known, Lead, Leads};
-    let all: HashMap<&str, &MjJoint> = bodies
-        .iter()
-        .flat_map(|b| &b.joints)
-        .map(|j| (j.name.as_str(), j))
-        .collect();
-    let refs = |n: &str| all.get(n).map_or(0.0, |j| j.reference);
-    let mut of = HashMap::new();
-    for (k, e) in equalities.joints.iter().enumerate() {
-        let on_chain = joints.iter().any(|j| j.name == e.joint1);
-        let Some((master, multiplier, offset)) = e.linear(refs, on_chain)? else {
-            continue;
-        };
-        let lead = Lead {
-            master,
-            multiplier,
-            offset,
-            at: k,
-        };
-        if of.insert(e.joint1.as_str(), lead).is_some() && on_chain {
-            return Err(Error::Parse {
-                location: e.at.clone(),
-                message: format!(
-                    "joint '{}' is coupled twice by <equality><joint>: keep one",
-                    e.joint1
-                ),
-            });
-        }
-    }
-    let known = |n: &str| {
-        all.get(n).map(|j| match j.kind {
-            Kind::Hinge => Known::Moves(JointKind::Revolute, j.range, None),
-            Kind::Slide => Known::Moves(JointKind::Prismatic, j.range, None),
-            _ => Known::Still,
-        })
-    };
-    let locate = |k: usize| equalities.joints[k].at.clone();
-    let leads = Leads {
-        tag: "<equality><joint>",
-        of,
-        known: &known,
-        locate: &locate,
-    };
-    let (joints, coupling) = couple(joints, &leads)?;
-    let off_chain = (0..bodies.len())
-        .filter(|b| !on_path.contains(b))
-        .flat_map(|b| &bodies[b].joints)
-        .map(|j| j.name.as_str());
-    warnings.extend(leads.held_still(source, &joints, off_chain));
-    for (tag, [a, b]) in &equalities.ties {
-        if on_path
-            .iter()
-            .any(|&k| bodies[k].name == *a || bodies[k].name == *b)
-        {
-            warnings.push(format!(
-                "{source}: <equality><{tag}> ties bodies '{a}' and '{b}' into a loop with the chain; statics models an open \
-                 chain and ignores it, so the force the loop carries is not in the answers"
-            ));
-        }
-    }
-    Ok((joints, coupling))
-}
-
-/// The mass each model joint carries, and the bodies with gravcomp: the path bodies and
-/// every body hanging off them at qpos0, except below a free joint (which does not hang).
-#[allow(clippy::type_complexity)]
-fn carry(
-    bodies: &[Body],
-    carried: &[(usize, Option<usize>, Isometry3<f64>)],
-    on_path: &std::collections::HashSet<usize>,
-    n: usize,
-) -> Result<(Vec<(f64, Vector3<f64>)>, Vec<String>)> {
-    let mut out = vec![(0.0, Vector3::zeros()); n];
-    let mut gravcomp = Vec::new();
-    let mut stack: Vec<(usize, Option<usize>, Isometry3<f64>)> = carried.to_vec();
-    while let Some((b, joint, frame)) = stack.pop() {
-        let body = &bodies[b];
-        let Some(joint) = joint else { continue };
-        if body.gravcomp {
-            gravcomp.push(body.name.clone());
-        }
-        if let Some((m, com)) = body.mass.clone().map_err(Error::input)? {
-            out[joint].0 += m;
-            out[joint].1 += frame.transform_point(&Point3::from(com)).coords * m;
-        }
-        for &c in &body.children {
-            let free = bodies[c].joints.iter().any(|j| j.kind == Kind::Free);
-            if !on_path.contains(&c) && !free {
-                stack.push((c, Some(joint), frame * bodies[c].frame));
-            }
-        }
-    }
-    gravcomp.sort_unstable();
-    Ok((out, gravcomp))
 }

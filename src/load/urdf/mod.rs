@@ -8,8 +8,8 @@ mod read;
 mod tree;
 
 use crate::error::{Error, Result};
-use crate::load::coupling::{couple, Known, Lead, Leads};
-use crate::model::{unit_axis, ChainEnds, Joint, JointKind, Robot, TaskSpace};
+use crate::load::coupling::{couple, with_branches, Known, Lead, Leads};
+use crate::model::{unit_axis, Branch, ChainEnds, Follow, Joint, JointKind, Mount, Robot, TaskSpace};
 use nalgebra::{Isometry3, Point3, Vector3};
 use read::{Kind, UrdfJoint};
 use std::collections::{HashMap, HashSet};
@@ -106,41 +106,98 @@ fn motion_of(j: &UrdfJoint) -> (JointKind, Option<(f64, f64)>, Option<f64>) {
 
 /// Gives each joint the mass and centre of mass of every link it carries: the path links,
 /// and everything hanging off them that is not on the path (branches, and the links beyond
-/// the tip), at zero joint values. Returns the carried links that have no `<inertial>`.
+/// the tip), at zero joint values, except below a joint that `follow_of` says moves with
+/// the coordinates: that joint is a [`Branch`] and carries its own links. Returns the
+/// carried links that have no `<inertial>`, and the branches (parents first).
 fn carry_masses(
     tree: &Tree,
     link_body: &[LinkBody],
     on_path: &HashSet<&str>,
     joints: &mut [Joint],
-) -> Vec<String> {
+    follow_of: &dyn Fn(&str) -> Option<Follow>,
+) -> (Vec<String>, Vec<Branch>) {
     let mut bodies: Vec<(f64, Vector3<f64>)> = vec![(0.0, Vector3::zeros()); joints.len()];
+    let mut branches: Vec<Branch> = Vec::new();
+    let mut branch_bodies: Vec<(f64, Vector3<f64>)> = Vec::new();
     let mut massless = Vec::new();
-    let mut stack: Vec<LinkBody> = link_body.to_vec();
-    while let Some((name, body, frame)) = stack.pop() {
+    let mut stack: Vec<(&str, Mount, Isometry3<f64>)> = link_body
+        .iter()
+        .map(|(name, body, frame)| (*name, body.map_or(Mount::Base, Mount::Chain), *frame))
+        .collect();
+    while let Some((name, mount, frame)) = stack.pop() {
         if let Some(link) = tree.links.get(name) {
-            match (link.inertial, body) {
-                (None, Some(_)) => massless.push(name.to_string()),
+            let into = match mount {
                 // Links fixed to the root move no joint.
-                (Some((m, com)), Some(b)) if m > 0.0 => {
+                Mount::Base => None,
+                Mount::Chain(b) => Some(&mut bodies[b]),
+                Mount::Branch(k) => Some(&mut branch_bodies[k]),
+            };
+            match (link.inertial, into) {
+                (None, Some(_)) => massless.push(name.to_string()),
+                (Some((m, com)), Some(into)) if m > 0.0 => {
                     let c = frame.transform_point(&Point3::from(com)).coords;
-                    bodies[b].0 += m;
-                    bodies[b].1 += c * m;
+                    into.0 += m;
+                    into.1 += c * m;
                 }
                 _ => {}
             }
         }
         for child in tree.children.get(name).into_iter().flatten() {
-            if !on_path.contains(child.child) {
-                stack.push((child.child, body, frame * child.origin));
+            if on_path.contains(child.child) {
+                continue;
+            }
+            let axis = unit_axis(Vector3::from(child.axis));
+            match (child.kind.is_movable(), follow_of(child.name), axis) {
+                (true, Some(follow), Some(axis)) => {
+                    let (kind, ..) = motion_of(child);
+                    branches.push(Branch {
+                        mount,
+                        joint: Joint {
+                            name: child.name.to_string(),
+                            kind,
+                            placement: frame * child.origin,
+                            axis,
+                            mass: 0.0,
+                            com: Vector3::zeros(),
+                            limits: None,
+                            tau_max: None,
+                            drive: Default::default(),
+                        },
+                        follow,
+                    });
+                    branch_bodies.push((0.0, Vector3::zeros()));
+                    stack.push((
+                        child.child,
+                        Mount::Branch(branches.len() - 1),
+                        Isometry3::identity(),
+                    ));
+                }
+                _ => stack.push((child.child, mount, frame * child.origin)),
             }
         }
     }
-    for (joint, (m, moment)) in joints.iter_mut().zip(&bodies) {
+    let branch_joints = branches.iter_mut().map(|b| &mut b.joint);
+    for (joint, (m, moment)) in joints
+        .iter_mut()
+        .chain(branch_joints)
+        .zip(bodies.iter().chain(&branch_bodies))
+    {
         joint.mass = *m;
         joint.com = if *m > 0.0 { moment / *m } else { Vector3::zeros() };
     }
     massless.sort_unstable();
-    massless
+    (massless, branches)
+}
+
+/// The warning for links without `<inertial>` that the chain carries.
+fn massless_warning(source: &str, massless: &[String]) -> Option<String> {
+    (!massless.is_empty()).then(|| {
+        format!(
+            "{source}: no <inertial> on link{} {}: taken as massless",
+            if massless.len() == 1 { "" } else { "s" },
+            crate::error::name_list(massless)
+        )
+    })
 }
 
 /// The elements [`read`] looks at: links with their `<inertial>`, and joints. Visual and
@@ -178,21 +235,13 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
     let on_path: HashSet<&str> = std::iter::once(root)
         .chain(path.iter().map(|j| j.child))
         .collect();
-    let (mut joints, link_body, tool) = chain(&path, root, (&skimmed, source), &model_err)?;
-    let massless = carry_masses(&tree, &link_body, &on_path, &mut joints);
+    let (joints, link_body, tool) = chain(&path, root, (&skimmed, source), &model_err)?;
     if joints.is_empty() {
         return Err(model_err(format!(
             "no revolute, continuous or prismatic joint between '{root}' and '{tip}'"
         )));
     }
     let mut warnings = Vec::new();
-    if !massless.is_empty() {
-        warnings.push(format!(
-            "{source}: no <inertial> on link{} {}: taken as massless",
-            if massless.len() == 1 { "" } else { "s" },
-            crate::error::name_list(&massless)
-        ));
-    }
     let (joints, coupling) = {
         let by_name: HashMap<&str, &UrdfJoint> = urdf.joints.iter().map(|j| (j.name, j)).collect();
         let known = |name: &str| {
@@ -225,11 +274,18 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
             known: &known,
             locate: &locate,
         };
-        let (joints, coupling) = couple(joints, &leads)?;
+        let (mut joints, mut coupling) = couple(joints, &leads)?;
+        let coordinates = joints.clone();
+        let follow_of = |name: &str| leads.follow(name, &coordinates);
+        let chain = coupling.as_mut().map_or(&mut joints[..], |c| &mut c.chain[..]);
+        let (massless, branches) = carry_masses(&tree, &link_body, &on_path, chain, &follow_of);
+        warnings.extend(massless_warning(source, &massless));
         let off_chain = (urdf.joints.iter())
             .filter(|j| j.kind.is_movable() && !on_path.contains(j.child))
+            .filter(|j| branches.iter().all(|b| b.joint.name != j.name))
             .map(|j| j.name);
         warnings.extend(leads.held_still(source, &joints, off_chain));
+        let coupling = with_branches(&joints, coupling, branches, leads.tag);
         (joints, coupling)
     };
     let mut robot = Robot {
