@@ -107,10 +107,12 @@ pub enum Error {
     },
 
     /// A robot name that is neither built in nor a file.
-    #[error("no built-in robot or file named '{name}'{} (built-in robots: {builtins})", crate::load::builtin::nearest(name).map_or(String::new(), |n| format!(": did you mean '{n}'?")))]
+    #[error("no built-in robot or file named '{name}'{} (built-in robots: {builtins})", nearest.as_ref().map_or(String::new(), |n| format!(": did you mean '{n}'?")))]
     UnknownRobot {
         /// The name asked for.
         name: String,
+        /// The built-in name nearest to it, if one is close.
+        nearest: Option<String>,
         /// The built-in names, comma-separated.
         builtins: String,
     },
@@ -174,7 +176,7 @@ impl Error {
     pub fn read(path: impl Into<String>, e: std::io::Error) -> Error {
         Error::Io {
             path: path.into(),
-            reason: crate::load::describe_io(&e),
+            reason: describe_io(&e),
             source: Some(e),
         }
     }
@@ -234,26 +236,6 @@ pub fn not_invertible_message(
     }
 }
 
-/// Checks that `values` holds `expected` entries.
-pub(crate) fn check_len(
-    robot: &crate::model::Robot,
-    values: &[f64],
-    expected: usize,
-    what: &'static str,
-    per: &'static str,
-) -> Result<()> {
-    if values.len() != expected {
-        return Err(Error::Dimension {
-            robot: robot.name.clone(),
-            what,
-            per,
-            expected,
-            got: values.len(),
-        });
-    }
-    Ok(())
-}
-
 /// Names for a message: all of them when few, else the first eight and how many more, so
 /// that a file with thousands of links still gives a short line.
 pub fn name_list<S: AsRef<str>>(names: &[S]) -> String {
@@ -265,4 +247,13 @@ pub fn name_list<S: AsRef<str>>(names: &[S]) -> String {
         out.push(&tail);
     }
     out.join(", ")
+}
+
+/// A short, stable description of an I/O failure (no paths, no OS error numbers).
+pub fn describe_io(e: &std::io::Error) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound => "no such file".into(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".into(),
+        _ => e.to_string(),
+    }
 }

@@ -42,9 +42,11 @@ pub mod error;
 pub mod input;
 pub mod load;
 pub mod model;
+pub mod output;
 mod pool;
 pub mod query;
 pub mod report;
+pub mod spec;
 pub mod sweep;
 
 pub use algo::fk::forward_kinematics;

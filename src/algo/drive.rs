@@ -34,7 +34,7 @@ pub fn currents(robot: &Robot, tau: &[f64]) -> Result<Vec<f64>> {
 
 /// The joint efforts that motor currents `i` (A) produce: `tau = N eta kt i`.
 pub fn efforts(robot: &Robot, currents: &[f64]) -> Result<Vec<f64>> {
-    crate::error::check_len(robot, currents, robot.dof(), "motor currents", "joints")?;
+    crate::model::check_len(robot, currents, robot.dof(), "motor currents", "joints")?;
     Ok(per_ampere(robot)?
         .iter()
         .zip(currents)
@@ -47,7 +47,7 @@ pub fn efforts(robot: &Robot, currents: &[f64]) -> Result<Vec<f64>> {
 /// gearbox, so its reading has no such band), plus `measurement` (per joint) where given.
 pub fn effort_bands(robot: &Robot, from_currents: bool, measurement: Option<&[f64]>) -> Result<Vec<f64>> {
     if let Some(m) = measurement {
-        crate::error::check_len(robot, m, robot.dof(), "effort errors", "joints")?;
+        crate::model::check_len(robot, m, robot.dof(), "effort errors", "joints")?;
         if let Some((k, e)) = m.iter().enumerate().find(|(_, e)| !(e.is_finite() && **e >= 0.0)) {
             return Err(Error::input(format!(
                 "the effort error of joint {} is {e}: it must be zero or positive",

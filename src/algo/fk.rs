@@ -22,7 +22,7 @@ use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 /// # Ok::<(), statics::Error>(())
 /// ```
 pub fn forward_kinematics<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> Result<&'w Isometry3<f64>> {
-    crate::algo::torques::check_q(robot, q)?;
+    crate::model::check_q(robot, q)?;
     Ok(fk_unchecked(robot, ws, q))
 }
 

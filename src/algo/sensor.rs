@@ -10,7 +10,8 @@
 
 use crate::algo::fk::fk_unchecked;
 use crate::algo::torques::check_q;
-use crate::error::{check_len, Error, Result};
+use crate::error::{Error, Result};
+use crate::model::check_len;
 use crate::model::{Frame, Robot, Sensor, Workspace};
 use nalgebra::{DMatrix, DVector, Isometry3, Vector3, Vector6};
 

@@ -5,7 +5,7 @@ use super::fk::fk_unchecked;
 use super::gravity::gravity_torques;
 use super::jacobian::{column, tool_jacobian};
 use super::linalg::{self, Inversion, Solution};
-use crate::error::{check_len, Error, Result};
+use crate::error::{Error, Result};
 use crate::model::{Frame, Robot, Workspace};
 use nalgebra::DVector;
 
@@ -52,27 +52,7 @@ impl Load {
     }
 }
 
-/// Checks a joint vector's length: every public entry point does, so that a short slice is
-/// an error rather than a panic or a silently shorter chain.
-pub(crate) fn check_q(robot: &Robot, q: &[f64]) -> Result<()> {
-    check_len(robot, q, robot.dof(), "joint values", "joints")
-}
-
-/// Checks a task-space wrench's length.
-pub(crate) fn check_wrench(robot: &Robot, f: &[f64]) -> Result<()> {
-    check_len(
-        robot,
-        f,
-        robot.task_space.len(),
-        "wrench components",
-        "task components",
-    )
-}
-
-/// Checks a joint-effort vector's length.
-pub(crate) fn check_tau(robot: &Robot, tau: &[f64]) -> Result<()> {
-    check_len(robot, tau, robot.dof(), "joint efforts", "joints")
-}
+pub(crate) use crate::model::{check_q, check_tau, check_wrench};
 
 /// Runs FK, the tool Jacobian in `frame`, and G(q) (zero when gravity is off).
 fn evaluate(robot: &Robot, ws: &mut Workspace, q: &[f64], frame: Frame, load: Load) {

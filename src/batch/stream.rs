@@ -6,10 +6,11 @@
 //! buffers going back to the reader for reuse, so memory stays flat however long the input.
 
 use super::capped::{record_line, Capped};
-use super::{unreadable, Batch, OnRowError, Summary};
+use super::rows::unreadable;
+use super::{Batch, OnRowError, Summary};
 use crate::error::Error;
+use crate::output::{Cell, RowFormat, RowWriter};
 use crate::query::Evaluator;
-use crate::report::{Cell, RowFormat, RowWriter};
 use std::collections::BTreeMap;
 use std::io::{Read, Write};
 use std::sync::mpsc;
@@ -26,7 +27,7 @@ const IN_FLIGHT_PER_THREAD: usize = 4;
 
 /// What the pipeline needs to know of the table.
 pub(super) struct Shape<'l> {
-    pub(super) layout: &'l super::Layout,
+    pub(super) layout: &'l super::columns::Layout,
     /// Fields in the header.
     pub(super) fields: usize,
     /// Result columns.

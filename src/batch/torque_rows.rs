@@ -3,14 +3,16 @@
 //! the evaluator's allocation-free torques. The cells and messages are those of the
 //! general path ([`Batch::compute`](super::Batch)), which the tests compare.
 
-use super::{cell, numbered, Batch, Job, JointSource, Layout};
+use super::columns::{JointSource, Layout};
+use super::rows::{cell, numbered};
+use super::{Batch, Job};
 use crate::query::Evaluator;
 
 /// Buffers for one thread's rows.
 #[derive(Debug, Default)]
 pub(super) struct Scratch {
     /// The row's cells, written out once complete.
-    pub(super) cells: Vec<crate::report::Cell>,
+    pub(super) cells: Vec<crate::output::Cell>,
     /// The row's result values (in output order).
     pub(super) values: Vec<f64>,
     shown: Vec<f64>,

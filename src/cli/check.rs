@@ -2,8 +2,9 @@
 
 use super::{OutputArgs, Result, RobotArg};
 use crate::cli::check_coupling as coupling;
+use crate::cli::joint_text::{limits_text, shown_limits};
 use clap::Args;
-use statics::model::{Joint, Robot};
+use statics::model::Robot;
 use statics::report::{json_number, number, table, Cell, Format, Machine, Report, Rows};
 
 #[derive(Debug, Args)]
@@ -12,20 +13,6 @@ pub struct CheckArgs {
     robot: RobotArg,
     #[command(flatten)]
     output: OutputArgs,
-}
-
-/// Limits in degrees (revolute) or metres.
-fn shown_limits(j: &Joint) -> Option<(f64, f64)> {
-    let unit = statics::AngleUnit::Degrees;
-    j.limits
-        .map(|(lo, hi)| (unit.joint_to_user(j.kind, lo), unit.joint_to_user(j.kind, hi)))
-}
-
-pub(super) fn limits_text(j: &Joint, p: usize) -> String {
-    let unit = statics::AngleUnit::Degrees.joint_symbol(j.kind);
-    shown_limits(j).map_or("-".into(), |(lo, hi)| {
-        format!("[{}, {}] {unit}", table::fixed(lo, p), table::fixed(hi, p))
-    })
 }
 
 /// An axis as `x`, `-z` or `[0.6, 0.8, 0]`, in the joint's own frame.

@@ -40,7 +40,7 @@ pub fn text(robot: &Robot, p: usize) -> String {
         // A coordinate is coupled when some other joint of the chain follows it.
         if c.followers(i).any(|(f, _)| f.name != j.name) {
             let range = if j.limits.is_some() {
-                super::check::limits_text(j, p)
+                super::joint_text::limits_text(j, p)
             } else {
                 "unlimited".into()
             };

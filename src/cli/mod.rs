@@ -11,6 +11,7 @@ mod estimate_mass;
 mod fk;
 mod ik;
 mod jacobian;
+mod joint_text;
 mod robots;
 mod run_spec;
 mod sensor;

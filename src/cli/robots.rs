@@ -22,6 +22,7 @@ pub fn run(args: &RobotsArgs) -> Result<String> {
             .map(str::to_string)
             .ok_or_else(|| Error::UnknownRobot {
                 name: name.clone(),
+                nearest: builtin::nearest(name).map(str::to_string),
                 builtins: builtin::NAMES.join(", "),
             })?);
     }

@@ -2,7 +2,7 @@
 //! may go to (its own, and those the user allows), never over its own inputs.
 
 use super::warn;
-use statics::load::spec::{beside, Entry, Spec};
+use statics::spec::{beside, Entry, Spec};
 use statics::{Error, Robot};
 use std::path::{Path, PathBuf};
 
@@ -79,7 +79,7 @@ pub fn command_lines(spec: &Spec, entries: &[&Entry], dir: &Path, source: &str) 
     for e in entries {
         let at = format!("{source}: entry '{}'", e.name);
         let (command, params) = e.command(&at)?;
-        let line = statics::load::spec::command_line(spec, e, command, params, dir, &at)?;
+        let line = statics::spec::command_line(spec, e, command, params, dir, &at)?;
         let quoted: Vec<String> = line
             .iter()
             .map(|w| {
@@ -111,7 +111,7 @@ pub fn robot(spec: &Spec, entry: &Entry, dir: &Path, at: &str, cache: &RobotCach
     } else {
         beside(dir, name)
     };
-    let choice = statics::load::spec::chain_choice(spec, entry);
+    let choice = statics::spec::chain_choice(spec, entry);
     // One robot file is several robots when entries end its chain at different links.
     let key = format!("{name}\n{:?}\n{:?}", choice.tip, choice.root);
     if let Some(robot) = cache.borrow().get(&key) {

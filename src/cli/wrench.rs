@@ -36,7 +36,7 @@ pub struct WrenchArgs {
 pub struct ConditioningArgs {
     /// Warn (with --strict: exit 1) where the task Jacobian's condition number is above
     /// COND: a 1 % error in the torques can then change F by up to COND %
-    #[arg(long, value_name = "COND", default_value_t = statics::report::answers::MAX_COND)]
+    #[arg(long, value_name = "COND", default_value_t = statics::query::warnings::MAX_COND)]
     pub max_cond: f64,
 }
 

@@ -3,8 +3,8 @@
 
 use super::values;
 use crate::model::transform::rotation_from_rpy;
+use crate::model::AngleUnit;
 use crate::model::{Component, Robot};
-use crate::query::AngleUnit;
 use crate::{Error, Result};
 use nalgebra::{Isometry3, Translation3};
 

@@ -1,8 +1,8 @@
 //! Parsers for command-line values (`--q`, `--tau`, `--force`) and their checks against a
 //! robot, producing internal units. No maths here.
 
+use crate::model::AngleUnit;
 use crate::model::{JointKind, Robot};
-use crate::query::AngleUnit;
 use crate::{Error, Result};
 
 /// A comma-separated list of finite numbers: `-10,20,30` or `1.5, 2`.

@@ -38,6 +38,7 @@ pub fn load(name: &str) -> Result<Robot> {
     try_load(name).unwrap_or_else(|| {
         Err(crate::error::Error::UnknownRobot {
             name: name.to_string(),
+            nearest: nearest(name).map(str::to_string),
             builtins: NAMES.join(", "),
         })
     })

@@ -4,7 +4,6 @@
 pub mod builtin;
 mod coupling;
 pub mod mjcf;
-pub mod spec;
 pub mod tip_names;
 pub mod urdf;
 pub mod xml;
@@ -38,6 +37,7 @@ pub fn resolve(spec: &str, choice: &ChainChoice) -> Result<Loaded> {
         if !path.exists() {
             return Err(Error::UnknownRobot {
                 name: spec.to_string(),
+                nearest: builtin::nearest(spec).map(str::to_string),
                 builtins: builtin::NAMES.join(", "),
             });
         }
@@ -178,14 +178,7 @@ pub fn read_text(path: &Path) -> Result<String> {
     })
 }
 
-/// A short, stable description of an I/O failure (no paths, no OS error numbers).
-pub fn describe_io(e: &std::io::Error) -> String {
-    match e.kind() {
-        std::io::ErrorKind::NotFound => "no such file".into(),
-        std::io::ErrorKind::PermissionDenied => "permission denied".into(),
-        _ => e.to_string(),
-    }
-}
+pub use crate::error::describe_io;
 
 #[cfg(test)]
 mod tests {

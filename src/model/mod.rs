@@ -8,11 +8,13 @@ pub mod coupling;
 pub mod drive;
 pub mod task;
 pub mod transform;
+mod unit;
 mod workspace;
 
 pub use coupling::{Branch, Coupling, Follow, Mount};
 pub use drive::Drive;
 pub use task::{Component, Frame, TaskSpace};
+pub use unit::AngleUnit;
 pub use workspace::Workspace;
 
 use crate::error::{Error, Result};
@@ -121,6 +123,48 @@ pub struct Sensor {
     pub com: Vector3<f64>,
     /// What the sensor reads with nothing on it: task components, sensor axes.
     pub bias: Vec<f64>,
+}
+
+/// Checks that `values` holds `expected` entries.
+pub(crate) fn check_len(
+    robot: &Robot,
+    values: &[f64],
+    expected: usize,
+    what: &'static str,
+    per: &'static str,
+) -> Result<()> {
+    if values.len() != expected {
+        return Err(Error::Dimension {
+            robot: robot.name.clone(),
+            what,
+            per,
+            expected,
+            got: values.len(),
+        });
+    }
+    Ok(())
+}
+
+/// Checks a joint vector's length: every public entry point does, so that a short slice is
+/// an error rather than a panic or a silently shorter chain.
+pub(crate) fn check_q(robot: &Robot, q: &[f64]) -> Result<()> {
+    check_len(robot, q, robot.dof(), "joint values", "joints")
+}
+
+/// Checks a task-space wrench's length.
+pub(crate) fn check_wrench(robot: &Robot, f: &[f64]) -> Result<()> {
+    check_len(
+        robot,
+        f,
+        robot.task_space.len(),
+        "wrench components",
+        "task components",
+    )
+}
+
+/// Checks a joint-effort vector's length.
+pub(crate) fn check_tau(robot: &Robot, tau: &[f64]) -> Result<()> {
+    check_len(robot, tau, robot.dof(), "joint efforts", "joints")
 }
 
 /// First and last link of a chain taken from a tree of links.

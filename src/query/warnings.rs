@@ -24,7 +24,7 @@ pub fn conditioning_warning(cond: f64, max: f64, what: &str) -> Option<String> {
         format!(
             "the Jacobian is near-singular {what} (condition number {shown}, above {}): small torque errors give \
              large wrench errors; {bound}",
-            crate::sweep::tidy(max)
+            crate::output::tidy(max)
         )
     })
 }
@@ -50,7 +50,7 @@ pub fn limit_warnings(robot: &Robot, q: &[f64], unit: AngleUnit) -> Vec<String> 
         .into_iter()
         .map(|(i, v, (lo, hi))| {
             let j = &robot.joints[i];
-            let shown = |x: f64| crate::sweep::tidy(unit.joint_to_user(j.kind, x));
+            let shown = |x: f64| crate::output::tidy(unit.joint_to_user(j.kind, x));
             let sym = unit.joint_symbol(j.kind);
             format!(
                 "joint {} ({}) is at {} {sym}, outside its limits [{}, {}] {sym}",

@@ -1,70 +1,25 @@
 //! The output model. Every answer becomes a [`Report`]: its machine-readable part (one flat
 //! [`Record`], a list of rows, or a nested JSON document with a CSV table beside it), the
 //! people's view as text, and the warnings that go with it. One renderer per format draws
-//! it; the rules for `-0.0`, non-finite values and precision live in [`rows`].
+//! it; the rules for `-0.0`, non-finite values and precision live in [`crate::output::rows`].
 //!
-//! Sweeps and batch runs stream their rows through [`rows::RowWriter`] instead of building a
-//! report. Nothing here depends on the command line.
+//! Sweeps and batch runs stream their rows through [`crate::output::RowWriter`] instead of
+//! building a report. Nothing here depends on the command line.
 
 pub mod answers;
-pub mod atomic;
 pub mod calibration;
-pub mod plot;
-pub mod rows;
 mod solutions;
 mod stiffness;
-pub mod table;
+pub mod text;
 mod weighing;
 
-pub use answers::{report, Style};
-pub use rows::{Cell, RowFormat, RowWriter};
+// The output primitives live a layer down, where the engines can stream through them; they
+// are reached from here too, where a reader of answers looks for them.
+pub use crate::output::{atomic, json_number, number, plot, rows, table, Cell, Format, RowFormat, RowWriter};
+pub use answers::report;
+pub use text::Style;
 
 use crate::error::{Error, Result};
-
-/// How a result is written out.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Format {
-    /// Aligned tables and sentences for people.
-    #[default]
-    Table,
-    /// One header row and full-precision values.
-    Csv,
-    /// JSON with the same field names as the CSV header.
-    Json,
-}
-
-impl Format {
-    /// The format a file name's extension names (`.csv`, `.json`, any case), if any.
-    ///
-    /// ```
-    /// use statics::report::Format;
-    /// assert_eq!(Format::from_extension("out.CSV".as_ref()), Some(Format::Csv));
-    /// assert_eq!(Format::from_extension("out.txt".as_ref()), None);
-    /// ```
-    pub fn from_extension(path: &std::path::Path) -> Option<Format> {
-        match path.extension().and_then(|e| e.to_str()) {
-            Some(e) if e.eq_ignore_ascii_case("csv") => Some(Format::Csv),
-            Some(e) if e.eq_ignore_ascii_case("json") => Some(Format::Json),
-            _ => None,
-        }
-    }
-}
-
-/// Shortest representation that reads back as the same f64, with an exponent only for very
-/// large or small magnitudes (`-6.0`, `0.1`, `1e-17`), and `0.0` for `-0.0`.
-///
-/// ```
-/// assert_eq!(statics::report::number(0.1 + 0.2), "0.30000000000000004");
-/// assert_eq!(statics::report::number(-0.0), "0.0");
-/// ```
-pub fn number(v: f64) -> String {
-    ryu::Buffer::new().format(v + 0.0).to_string()
-}
-
-/// A JSON number; non-finite values become `null` (JSON has no infinity).
-pub fn json_number(v: f64) -> serde_json::Value {
-    serde_json::Number::from_f64(v + 0.0).map_or(serde_json::Value::Null, serde_json::Value::Number)
-}
 
 /// One flat result: named numbers in output order.
 #[derive(Debug, Default, Clone)]

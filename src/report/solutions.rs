@@ -1,8 +1,8 @@
 //! Reports of the answers that are lists or shapes rather than one record's worth of
 //! numbers: inverse kinematics solutions, force capacity, the force ellipsoid.
 
-use super::answers::{percent, tuple, Style};
 use super::table::{self, compact, fixed};
+use super::text::{percent, tuple, Style};
 use super::{json_number, number, Cell, Machine, Record, Report, Rows};
 use crate::model::{Frame, Robot};
 use crate::query::{CapacityAnswer, EllipsoidAnswer, IkAnswer};

@@ -1,8 +1,8 @@
 //! The report of a stiffness query: the tool's compliance and stiffness matrices, its
 //! principal stiffnesses and, under a wrench, the joints' and the tool's deflection.
 
-use super::answers::{tuple, Style};
 use super::table::{self, fixed};
+use super::text::{tuple, Style};
 use super::{json_number, Cell, Machine, Report, Rows};
 use crate::algo::stiffness::Deflection;
 use crate::model::{Frame, JointKind, Robot};

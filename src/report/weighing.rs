@@ -1,8 +1,8 @@
 //! The report of a weighing: one measurement as a flat record (the textbook's estimate), or
 //! several as a least-squares fit with its standard errors.
 
-use super::answers::{tuple, wrench_rows, Style};
 use super::table::{self, compact, fixed};
+use super::text::{tuple, wrench_rows, Style};
 use super::{json_number, Cell, Machine, Record, Report, Rows};
 use crate::algo::weighing::{FitSpace, PerMeasurement};
 use crate::error::{Error, Result};

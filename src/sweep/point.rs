@@ -2,8 +2,8 @@
 
 use super::closed_form::ClosedForm;
 use super::{Block, OnFailure, Sample, Sweep, Swept, Tally};
+use crate::output::RowFormat;
 use crate::query::{Evaluator, PoseGoal};
-use crate::report::RowFormat;
 use nalgebra::Vector6;
 use std::sync::atomic::{AtomicBool, Ordering};
 

@@ -53,17 +53,7 @@ impl Tally {
     }
 }
 
-/// A swept value for messages: at most 12 decimals, no trailing zeros (1.2, not
-/// 1.2000000000000002).
-pub fn tidy(v: f64) -> String {
-    let s = format!("{v:.12}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s.to_string()
-    }
-}
+pub use crate::output::tidy;
 
 #[cfg(test)]
 mod tests {

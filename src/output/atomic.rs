@@ -6,7 +6,7 @@
 //! (`-o /dev/null`, `-o /dev/stdout` into a pipe) is written through, never replaced; a
 //! symbolic link is followed, and the file it points to is replaced atomically.
 
-use crate::load::describe_io;
+use crate::error::describe_io;
 use crate::{Error, Result};
 use std::fs::File;
 use std::io::BufWriter;

@@ -1,7 +1,7 @@
 //! Spec entries (`statics run SPEC.yaml`) as typed queries and sweeps: the same checks and
 //! defaults as the command line, without going through command-line text.
 
-use super::{AngleUnit, Joints, Measured, Query};
+use super::{Entry, Params, Spec};
 use crate::algo::ik::{Elbow, IkOptions};
 use crate::algo::linalg::Inversion;
 use crate::algo::torques::{check_q, Gravity, Load};
@@ -10,8 +10,9 @@ use crate::error::{Error, Result};
 use crate::input::pose::{self, PoseTemplate};
 use crate::input::range::SweepRange;
 use crate::input::values;
-use crate::load::spec::{Entry, Params, Spec};
+use crate::model::AngleUnit;
 use crate::model::{Frame, Robot};
+use crate::query::{Joints, Measured, Query};
 use crate::sweep::{OnFailure, Sweep, Swept};
 use std::collections::BTreeMap;
 
@@ -268,7 +269,7 @@ impl<'a> Resolved<'a> {
         let Some((name, r)) = self.params.vary.as_ref().and_then(|v| v.iter().next()) else {
             return Err(Error::input("a sweep needs `vary`"));
         };
-        let parts: Vec<String> = r.iter().map(|x| crate::report::number(*x)).collect();
+        let parts: Vec<String> = r.iter().map(|x| crate::output::number(*x)).collect();
         let range = SweepRange::parse(&format!("{name}={}", parts.join(":")), self.params.points)?;
         let unit = self.unit();
         let swept = match name.strip_prefix('q').and_then(|k| k.parse::<usize>().ok()) {

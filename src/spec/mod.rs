@@ -2,6 +2,8 @@
 //! entries. Each entry names one command and its parameters with the same names as the
 //! command's flags; the CLI turns an entry into exactly those flags.
 
+pub mod resolve;
+
 use crate::error::{Error, Result};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -325,7 +327,7 @@ impl Entry {
 
 /// Parses a spec; `source` names the file in messages.
 pub fn parse(text: &str, source: &str) -> Result<Spec> {
-    let spec: Spec = super::yaml::deserialize(text, source)?;
+    let spec: Spec = crate::load::yaml::deserialize(text, source)?;
     if spec.queries.is_empty() {
         return Err(Error::input(format!("{source}: `queries` is empty")));
     }
@@ -363,14 +365,14 @@ pub fn entry_lines(text: &str) -> std::collections::HashMap<String, usize> {
 
 fn list(v: &[f64]) -> String {
     v.iter()
-        .map(|x| crate::report::number(*x))
+        .map(|x| crate::output::number(*x))
         .collect::<Vec<_>>()
         .join(",")
 }
 
 fn pairs(m: &BTreeMap<String, f64>) -> String {
     m.iter()
-        .map(|(k, v)| format!("{k}={}", crate::report::number(*v)))
+        .map(|(k, v)| format!("{k}={}", crate::output::number(*v)))
         .collect::<Vec<_>>()
         .join(",")
 }
@@ -381,8 +383,8 @@ pub fn beside(dir: &Path, p: &str) -> String {
 }
 
 /// The chain an entry asks for: its own `tip` and `root`, else the spec's.
-pub fn chain_choice(spec: &Spec, entry: &Entry) -> super::ChainChoice {
-    super::ChainChoice {
+pub fn chain_choice(spec: &Spec, entry: &Entry) -> crate::load::ChainChoice {
+    crate::load::ChainChoice {
         tip: entry.tip.clone().or_else(|| spec.tip.clone()),
         root: entry.root.clone().or_else(|| spec.root.clone()),
     }
@@ -404,7 +406,7 @@ pub fn command_line(
             "{at}: no robot: give `robot:` at the top of the spec or in the entry"
         ))
     })?;
-    let robot = if super::builtin::source(robot).is_some() {
+    let robot = if crate::load::builtin::source(robot).is_some() {
         robot.clone()
     } else {
         beside(dir, robot)
@@ -421,7 +423,7 @@ pub fn command_line(
     flag("root", choice.root);
     if let Some(vary) = &p.vary {
         if let Some((name, r)) = vary.iter().next() {
-            let parts: Vec<String> = r.iter().map(|x| crate::report::number(*x)).collect();
+            let parts: Vec<String> = r.iter().map(|x| crate::output::number(*x)).collect();
             flag("vary", Some(format!("{name}={}", parts.join(":"))));
         }
     }
@@ -435,7 +437,7 @@ pub fn command_line(
     flag("direction", p.direction.as_ref().map(pairs));
     flag("reading", p.reading.as_ref().map(pairs));
     flag("capacity", p.capacity.as_ref().map(pairs));
-    flag("payload", p.payload.map(crate::report::number));
+    flag("payload", p.payload.map(crate::output::number));
     flag("seed-q", p.seed_q.as_deref().map(list));
     let frame = p.frame.clone().or(entry.frame.clone()).or(spec.frame.clone());
     // The spec's default frame goes to the commands that take one.

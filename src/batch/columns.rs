@@ -1,0 +1,255 @@
+//! A batch file's column layout: where each row's joint values, efforts, currents and
+//! wrench come from, what passes through, and the output's column names.
+
+#[allow(clippy::wildcard_imports)]
+use super::*;
+
+/// Where a row's joint values come from.
+pub(super) enum JointSource {
+    /// Columns q1..qn.
+    Columns(Vec<usize>),
+    /// Pose columns (all of the robot's pose components), solved by inverse kinematics.
+    Pose(Vec<(usize, String)>),
+    /// The same values for every row.
+    Fixed(Vec<f64>),
+}
+
+pub(super) struct Layout {
+    pub(super) joints: JointSource,
+    /// Columns tau1..taun, if present.
+    pub(super) tau: Option<Vec<usize>>,
+    /// Columns i1..in (motor currents), where there are no tau columns.
+    pub(super) currents: Option<Vec<usize>>,
+    /// Wrench columns present: (column, index in the task space).
+    pub(super) force: Vec<(usize, usize)>,
+    /// Columns passed through, in input order.
+    pub(super) passthrough: Vec<usize>,
+}
+
+pub(super) fn columns(header: &csv::StringRecord, prefix: &str, n: usize) -> Option<Vec<usize>> {
+    let found: Vec<Option<usize>> = (1..=n)
+        .map(|i| header.iter().position(|h| h == format!("{prefix}{i}")))
+        .collect();
+    found
+        .iter()
+        .all(Option::is_some)
+        .then(|| found.into_iter().flatten().collect())
+}
+
+/// Refuses a one-column header that holds another separator: the file is not comma-separated.
+pub(super) fn check_separator(header: &csv::StringRecord, source: &str) -> Result<()> {
+    if header.len() != 1 {
+        return Ok(());
+    }
+    let only = &header[0];
+    match [';', '\t', '|'].into_iter().find(|d| only.contains(*d)) {
+        Some(d) => {
+            let shown = if d == '\t' {
+                "a tab".to_string()
+            } else {
+                format!("'{d}'")
+            };
+            Err(Error::input(format!(
+                "{source}: the header is one column named `{only}`: the values seem to be separated by {shown}, not ','; \
+                 give the separator (the command line's --delimiter) or convert the file"
+            )))
+        }
+        None => Ok(()),
+    }
+}
+
+impl Batch<'_> {
+    pub(super) fn layout(&self, header: &csv::StringRecord, source: &str) -> Result<Layout> {
+        let robot = self.robot;
+        let n = robot.dof();
+        let mut used = vec![false; header.len()];
+        let pose_names: Vec<String> = pose::components(robot)
+            .map(|c| c.iter().map(|p| p.name().to_string()).collect())
+            .unwrap_or_default();
+        let pose_cols: Vec<(usize, String)> = pose_names
+            .iter()
+            .filter_map(|p| header.iter().position(|h| h == p).map(|i| (i, p.clone())))
+            .collect();
+        check_separator(header, source)?;
+        let joints = if let Some(cols) = columns(header, "q", n) {
+            JointSource::Columns(cols)
+        } else if !pose_cols.is_empty() {
+            if pose_cols.len() != pose_names.len() {
+                return Err(Error::input(format!(
+                    "{source}: the header has some pose columns but not all of {}",
+                    pose_names.join(", ")
+                )));
+            }
+            JointSource::Pose(pose_cols)
+        } else if let Some(q) = &self.fixed {
+            JointSource::Fixed(q.clone())
+        } else {
+            return Err(Error::MissingColumns {
+                source_name: source.to_string(),
+                columns: format!("q1..q{n} (or the pose columns {})", pose_names.join(", ")),
+                instead: "joint values or a pose",
+            });
+        };
+        match &joints {
+            JointSource::Columns(c) => c.iter().for_each(|i| used[*i] = true),
+            JointSource::Pose(c) => c.iter().for_each(|(i, _)| used[*i] = true),
+            JointSource::Fixed(_) => {}
+        }
+        let tau = match &self.job {
+            Job::Wrench { tau: default, .. } | Job::Mass { tau: default, .. } => {
+                let cols = columns(header, "tau", n);
+                if cols.is_none() && default.is_none() && columns(header, "i", n).is_none() {
+                    return Err(Error::MissingColumns {
+                        source_name: source.to_string(),
+                        columns: format!("tau1..tau{n} (or motor currents i1..i{n})"),
+                        instead: "joint efforts",
+                    });
+                }
+                cols
+            }
+            _ => None,
+        };
+        if let Some(c) = &tau {
+            c.iter().for_each(|i| used[*i] = true);
+        }
+        let currents = match (&self.job, &tau) {
+            (Job::Wrench { .. } | Job::Mass { .. }, None) => columns(header, "i", n),
+            _ => None,
+        };
+        if let Some(c) = &currents {
+            c.iter().for_each(|i| used[*i] = true);
+        }
+        let force = self.force_columns(header, source, &mut used)?;
+        let passthrough = (0..header.len()).filter(|i| !used[*i]).collect();
+        Ok(Layout {
+            joints,
+            tau,
+            currents,
+            force,
+            passthrough,
+        })
+    }
+
+    /// Where a row's wrench is: the sensor's reading (required, and left in the
+    /// passthrough so that the rows keep it beside the answer) or a torque row's own
+    /// wrench (optional, in place of the command line's).
+    pub(super) fn force_columns(
+        &self,
+        header: &csv::StringRecord,
+        source: &str,
+        used: &mut [bool],
+    ) -> Result<Vec<(usize, usize)>> {
+        let robot = self.robot;
+        let mut force = Vec::new();
+        for (k, c) in robot.task_space.components().iter().enumerate() {
+            let at = header.iter().position(|h| h == c.wrench_name());
+            match (&self.job, at) {
+                (Job::Sensor { .. }, Some(i)) => force.push((i, k)),
+                (Job::Sensor { .. }, None) => {
+                    return Err(Error::MissingColumns {
+                        source_name: source.to_string(),
+                        columns: robot.task_space.wrench_names(),
+                        instead: "a sensor reading",
+                    })
+                }
+                (Job::Torques { .. }, Some(i)) => {
+                    used[i] = true;
+                    force.push((i, k));
+                }
+                _ => {}
+            }
+        }
+        Ok(force)
+    }
+
+    /// The names of the result columns, after the passed-through ones.
+    pub fn result_names(&self) -> Vec<String> {
+        self.names(false)
+    }
+
+    /// The result columns; `errors`: rows carry worst-case errors (efforts from currents).
+    pub(super) fn names(&self, errors: bool) -> Vec<String> {
+        let names = self.plain_names();
+        if !errors {
+            return names;
+        }
+        // Each error right after its value, as in a single query's record.
+        let erred: Vec<String> = match self.job {
+            Job::Mass { .. } => vec!["mass".into()],
+            _ => self
+                .robot
+                .task_space
+                .components()
+                .iter()
+                .map(|c| c.wrench_name().to_string())
+                .collect(),
+        };
+        names
+            .into_iter()
+            .flat_map(|n| {
+                let err = erred.contains(&n).then(|| format!("{n}_err"));
+                std::iter::once(n).chain(err)
+            })
+            .collect()
+    }
+
+    pub(super) fn plain_names(&self) -> Vec<String> {
+        let robot = self.robot;
+        let n = robot.dof();
+        let comps = robot.task_space.components();
+        let wrench = || comps.iter().map(|c| c.wrench_name().to_string());
+        let joint_and_tau = || {
+            (1..=n)
+                .map(|i| format!("q{i}"))
+                .chain((1..=n).map(|i| format!("tau{i}")))
+        };
+        match &self.job {
+            Job::Torques { .. } => (1..=n)
+                .map(|i| format!("q{i}"))
+                .chain((1..=n).map(|i| format!("tau{i}")))
+                .chain((1..=n).map(|i| format!("g{i}")))
+                .chain(
+                    (0..n)
+                        .filter(|i| robot.joints[*i].tau_max.is_some())
+                        .map(|i| format!("util{}", i + 1)),
+                )
+                .collect(),
+            // Each row repeats its joint values and efforts, so that results join back.
+            Job::Wrench { .. } => joint_and_tau()
+                .chain(wrench())
+                .chain(["cond".to_string()])
+                .collect(),
+            Job::Mass { .. } => joint_and_tau()
+                .chain(std::iter::once("mass".to_string()))
+                .chain(wrench())
+                .chain(["cond".to_string()])
+                .collect(),
+            Job::Sensor { .. } => (1..=n).map(|i| format!("q{i}")).chain(wrench()).collect(),
+            Job::Jacobian { .. } => comps
+                .iter()
+                .flat_map(|c| (1..=n).map(move |j| format!("{}_q{j}", c.name())))
+                .chain(["condition_number".to_string(), "manipulability".to_string()])
+                .collect(),
+        }
+    }
+}
+
+/// The output's column names: the passed-through columns (renamed `input_NAME` where a
+/// result has that name, as tau1 in a torques log), the results, and `error`.
+pub(super) fn output_names(header: &csv::StringRecord, layout: &Layout, results: &[String]) -> Vec<String> {
+    let mut names: Vec<String> = layout
+        .passthrough
+        .iter()
+        .map(|i| {
+            let h = &header[*i];
+            if results.iter().any(|r| r == h) || h == "error" {
+                format!("input_{h}")
+            } else {
+                h.to_string()
+            }
+        })
+        .collect();
+    names.extend(results.iter().cloned());
+    names.push("error".into());
+    names
+}

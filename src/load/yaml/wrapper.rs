@@ -1,0 +1,90 @@
+//! A YAML file that wraps a URDF: the chain from the URDF, the rest (gravity, task space,
+//! tool, base, sensor, joint properties) from the YAML.
+
+use super::build::{attach_sensor, home, parse_task_space};
+use super::schema::*;
+use crate::error::{Error, Result};
+use crate::load::{read_text, urdf, ChainChoice, Format, Loaded};
+use crate::model::transform::placement;
+use nalgebra::{Isometry3, Vector3};
+use std::path::Path;
+
+/// A URDF wrapped in YAML: the URDF's chain, with the wrapper's name, gravity, task space,
+/// base pose and tool offset.
+pub(super) fn wrap_urdf(
+    file: RobotFile,
+    source_name: &str,
+    dir: Option<&Path>,
+    choice: &ChainChoice,
+) -> Result<Loaded> {
+    let model_err = |message: String| Error::Model {
+        source_name: source_name.to_string(),
+        message,
+    };
+    if file.convention.is_some() || file.joints.is_some() {
+        return Err(model_err(
+            "a URDF wrapper takes no `convention` or `joints`: the URDF holds the chain".into(),
+        ));
+    }
+    let Some(dir) = dir else {
+        return Err(model_err("a built-in robot cannot wrap a URDF file".into()));
+    };
+    let rel = file.urdf.as_deref().unwrap_or_default();
+    let path = dir.join(rel);
+    let text = read_text(&path)?;
+    let format = Format::of(&text);
+    if format != Format::Urdf {
+        return Err(format.refusal(&path.display().to_string()));
+    }
+    let merged = ChainChoice {
+        tip: choice.tip.clone().or(file.tip.clone()),
+        root: choice.root.clone().or(file.root.clone()),
+    };
+    let mut loaded = urdf::parse(&text, &path.display().to_string(), &merged)?;
+    let robot = &mut loaded.robot;
+    robot.name = file.name;
+    robot.description = file.description;
+    if let Some(g) = file.gravity {
+        robot.gravity = Vector3::from(g);
+    }
+    if let Some(names) = &file.task_space {
+        robot.task_space = parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?;
+    }
+    robot.home = home(robot, file.home.as_deref()).map_err(model_err)?;
+    if let Some(sensor) = &file.sensor {
+        // The flange of a URDF chain is the last movable joint's child link frame.
+        attach_sensor(robot, sensor, Isometry3::identity()).map_err(model_err)?;
+    }
+    for (name, p) in file.joint_properties.iter().flatten() {
+        let Some(joint) = robot.joints.iter_mut().find(|j| &j.name == name) else {
+            let names: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
+            return Err(model_err(format!(
+                "joint_properties: no joint '{name}' on the chain (its joints: {})",
+                crate::error::name_list(&names)
+            )));
+        };
+        let at = format!("joint_properties.{name}");
+        joint.drive = p.drive(&at).map_err(model_err)?;
+    }
+    for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
+        if let Some(p) = p {
+            if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) {
+                return Err(model_err(format!(
+                    "{key}: xyz {:?} and rpy {:?} must be finite",
+                    p.xyz, p.rpy
+                )));
+            }
+        }
+    }
+    let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
+    if let Some(b) = &file.base {
+        robot.base = deg(b);
+    }
+    if let Some(t) = &file.tool {
+        robot.tool *= deg(t);
+    }
+    // A chain in a plane with a planar task space is a planar arm: poses take phi.
+    robot.planar = robot.is_planar();
+    robot.validate(source_name)?;
+    Ok(loaded)
+}
