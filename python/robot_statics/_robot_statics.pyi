@@ -1,0 +1,86 @@
+"""Type stubs of the compiled module (see robot_statics/__init__.py for the conventions)."""
+
+from typing import Literal, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = Union[npt.ArrayLike, Sequence[float], Sequence[Sequence[float]]]
+Frame = Literal["world", "tool"]
+Errors = Literal["raise", "nan"]
+
+__version__: str
+
+class StaticsError(ValueError):
+    """A question statics cannot answer: the library's message, as the CLI's `error:` line."""
+
+class StaticsWarning(UserWarning):
+    """Something an answer rests on that the caller should know."""
+
+def builtin_names() -> list[str]:
+    """The names of the built-in robots."""
+
+class MassEstimate:
+    """A weighing's result: the same numbers as `statics estimate-mass`."""
+
+    mass: float
+    mass_std_error: Optional[float]
+    residual_std_error: Optional[float]
+    com: Optional[list[float]]
+    wrenches: npt.NDArray[np.float64]
+
+class Robot:
+    """A serial arm with the library's engine behind it."""
+
+    @staticmethod
+    def builtin(name: str) -> Robot:
+        """A built-in robot by name (see builtin_names())."""
+    @staticmethod
+    def load(path: str, tip: Optional[str] = None, root: Optional[str] = None) -> Robot:
+        """A robot from a YAML, URDF or MJCF file (told from its content) or a built-in name."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def dof(self) -> int: ...
+    @property
+    def joint_names(self) -> list[str]: ...
+    @property
+    def components(self) -> list[str]: ...
+    @property
+    def tau_max(self) -> npt.NDArray[np.float64]: ...
+    def torques(
+        self,
+        q: ArrayLike,
+        wrench: Optional[ArrayLike] = None,
+        *,
+        frame: Frame = "world",
+        gravity: bool = True,
+        payload: float = 0.0,
+        errors: Errors = "raise",
+    ) -> npt.NDArray[np.float64]:
+        """tau = J(q)^T F + G(q), N m or N: (dof,) or (N, dof)."""
+    def gravity_torques(
+        self, q: ArrayLike, *, payload: float = 0.0, errors: Errors = "raise"
+    ) -> npt.NDArray[np.float64]:
+        """G(q), N m or N: (dof,) or (N, dof)."""
+    def jacobian(
+        self, q: ArrayLike, *, frame: Frame = "world", errors: Errors = "raise"
+    ) -> npt.NDArray[np.float64]:
+        """The task Jacobian, rows in `components` order: (m, dof) or (N, m, dof)."""
+    def fk(self, q: ArrayLike, *, errors: Errors = "raise") -> npt.NDArray[np.float64]:
+        """The tool pose, 4x4 homogeneous: (4, 4) or (N, 4, 4)."""
+    def wrench(
+        self,
+        q: ArrayLike,
+        tau: ArrayLike,
+        *,
+        frame: Frame = "world",
+        gravity: bool = True,
+        pinv: bool = False,
+        errors: Errors = "raise",
+    ) -> npt.NDArray[np.float64]:
+        """F = J^-T (tau - G): (m,) or (N, m)."""
+    def estimate_mass(
+        self, q: ArrayLike, tau: ArrayLike, *, com: bool = False, pinv: bool = False
+    ) -> MassEstimate:
+        """The mass of a held object from K measurements of q and tau, (K, dof) each."""

@@ -1,0 +1,161 @@
+//! One configuration or many: rows of q checked, answered on every core, and the answers
+//! laid out with a leading N axis, or without for a single configuration.
+
+use super::{array, error};
+use pyo3::prelude::*;
+use rayon::prelude::*;
+use statics::{Robot, Workspace};
+
+/// What a bad row does to a batch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OnError {
+    /// Raise at the first bad row, naming it.
+    Raise,
+    /// Fill the row with NaN and go on.
+    Nan,
+}
+
+impl OnError {
+    pub fn parse(text: &str) -> PyResult<OnError> {
+        match text {
+            "raise" => Ok(OnError::Raise),
+            "nan" => Ok(OnError::Nan),
+            other => Err(error(format!("errors: '{other}' is neither 'raise' nor 'nan'"))),
+        }
+    }
+}
+
+/// Configurations to answer: one (`single`) or rows of `robot.dof()` values.
+pub struct Batch<'r> {
+    robot: &'r Robot,
+    values: Vec<f64>,
+    rows: usize,
+    single: bool,
+}
+
+impl<'r> Batch<'r> {
+    pub fn new(robot: &'r Robot, values: Vec<f64>, shape: &[usize]) -> PyResult<Batch<'r>> {
+        let n = robot.dof();
+        let (rows, single) = match shape {
+            [k] if *k == n => (1, true),
+            [rows, k] if *k == n => (*rows, false),
+            _ => {
+                return Err(error(format!(
+                    "q: {} has {n} joints, so q is ({n},) or (N, {n}); the array's shape is {shape:?}",
+                    robot.name
+                )))
+            }
+        };
+        Ok(Batch {
+            robot,
+            values,
+            rows,
+            single,
+        })
+    }
+
+    /// The joint values, row after row.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// Each row's answer of `width` numbers from `f(ws, q, extra_row, out)`, in parallel;
+    /// `extra` holds one row of `extra_width` numbers for all, or one per configuration.
+    /// Returns the answers and each failed row's message.
+    pub fn run<F>(
+        &self,
+        width: usize,
+        extra: &[f64],
+        extra_width: usize,
+        f: F,
+    ) -> (Vec<f64>, Vec<(usize, String)>)
+    where
+        F: Fn(&mut Workspace, &[f64], &[f64], &mut [f64]) -> statics::Result<()> + Sync,
+    {
+        let n = self.robot.dof();
+        let per_row = extra_width > 0 && extra.len() > extra_width;
+        let mut out = vec![0.0; self.rows * width];
+        let mut failed: Vec<(usize, String)> = Vec::new();
+        if self.rows == 0 || width == 0 {
+            return (out, failed);
+        }
+        if per_row && extra.len() != self.rows * extra_width {
+            failed.push((
+                0,
+                format!(
+                    "{} rows of q but {} rows of the second input",
+                    self.rows,
+                    extra.len() / extra_width
+                ),
+            ));
+            // No answers: the caller raises whatever `errors` says.
+            return (Vec::new(), failed);
+        }
+        let results: Vec<Option<(usize, String)>> = out
+            .par_chunks_mut(width)
+            .enumerate()
+            .map_init(
+                || Workspace::new(self.robot),
+                |ws, (k, row)| {
+                    let q = &self.values[k * n..(k + 1) * n];
+                    let e = match (per_row, extra_width) {
+                        (_, 0) => &[][..],
+                        (true, w) => &extra[k * w..(k + 1) * w],
+                        (false, _) => extra,
+                    };
+                    let answer = f(ws, q, e, row).and_then(|()| {
+                        row.iter().all(|v| v.is_finite()).then_some(()).ok_or_else(|| {
+                            statics::Error::input("the answer is not finite (a NaN or infinite input?)")
+                        })
+                    });
+                    answer.err().map(|e| {
+                        row.fill(f64::NAN);
+                        (k, super::message(&e))
+                    })
+                },
+            )
+            .collect();
+        failed.extend(results.into_iter().flatten());
+        (out, failed)
+    }
+
+    /// The answers as an array of `shape` per row (with the leading N axis for a batch),
+    /// or the error of the first failed row.
+    pub fn finish<'py>(
+        &self,
+        py: Python<'py>,
+        values: Vec<f64>,
+        failed: Vec<(usize, String)>,
+        on_error: OnError,
+        shape: &[usize],
+    ) -> PyResult<Bound<'py, PyAny>> {
+        if let Some((k, message)) = failed.first() {
+            if values.is_empty() {
+                return Err(error(message));
+            }
+            if self.single {
+                return Err(error(message));
+            }
+            if on_error == OnError::Raise {
+                return Err(error(format!("row {k}: {message}")));
+            }
+            let rows: Vec<String> = failed.iter().take(5).map(|(k, _)| k.to_string()).collect();
+            super::warn(
+                py,
+                &format!(
+                    "{} of {} rows could not be computed and are NaN (rows {}{}); the first: {message}",
+                    failed.len(),
+                    self.rows,
+                    rows.join(", "),
+                    if failed.len() > 5 { ", ..." } else { "" }
+                ),
+            )?;
+        }
+        let mut full = Vec::with_capacity(shape.len() + 1);
+        if !self.single {
+            full.push(self.rows);
+        }
+        full.extend_from_slice(shape);
+        array(py, values, &full)
+    }
+}

@@ -1,0 +1,443 @@
+//! `robot_statics`: the `statics` library from Python. Arrays in, arrays out; batches of
+//! configurations run on every core with the GIL released. All physics is the library's;
+//! this crate only converts arrays and errors.
+
+mod batch;
+
+use batch::{Batch, OnError};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::create_exception;
+use pyo3::exceptions::{PyUserWarning, PyValueError};
+use pyo3::prelude::*;
+use statics::algo::jacobian::tool_jacobian;
+use statics::algo::weighing::{weigh, Measurement};
+use statics::load::ChainChoice;
+use statics::{ComFit, Frame, Gravity, Inversion, Load, Robot, Workspace};
+
+create_exception!(
+    _robot_statics,
+    StaticsError,
+    PyValueError,
+    "A question statics cannot answer: the library's message, as the command line's `error:` line."
+);
+create_exception!(
+    _robot_statics,
+    StaticsWarning,
+    PyUserWarning,
+    "Something an answer rests on that the caller should know: the library's warning."
+);
+
+fn error(message: impl std::fmt::Display) -> PyErr {
+    StaticsError::new_err(message.to_string())
+}
+
+/// The library's message for `e`, naming this module's way to ask for the pseudo-inverse.
+fn message(e: &statics::Error) -> String {
+    match e {
+        statics::Error::NotInvertible {
+            joints,
+            task,
+            components,
+            condition,
+        } => statics::error::not_invertible_message(*joints, task, *components, *condition, "pass pinv=True"),
+        other => other.to_string(),
+    }
+}
+
+fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
+    let text = std::ffi::CString::new(message.replace('\0', " ")).map_err(error)?;
+    PyErr::warn(py, &py.get_type::<StaticsWarning>(), &text, 2)
+}
+
+/// An array-like of numbers as a contiguous float64 array: its values and shape.
+fn numbers(py: Python<'_>, value: &Bound<'_, PyAny>, what: &str) -> PyResult<(Vec<f64>, Vec<usize>)> {
+    let np = py.import("numpy")?;
+    let array = np
+        .call_method1("ascontiguousarray", (value, "float64"))
+        .map_err(|e| error(format!("{what}: not an array of numbers ({e})")))?;
+    let array: PyReadonlyArrayDyn<f64> = array.extract().map_err(|e| error(format!("{what}: {e}")))?;
+    let values = array.as_slice().map_err(error)?.to_vec();
+    Ok((values, array.shape().to_vec()))
+}
+
+/// `values` (row-major) as a float64 array of `shape`.
+fn array<'py>(py: Python<'py>, values: Vec<f64>, shape: &[usize]) -> PyResult<Bound<'py, PyAny>> {
+    Ok(PyArray1::from_vec(py, values).reshape(shape.to_vec())?.into_any())
+}
+
+fn frame_of(frame: &str) -> PyResult<Frame> {
+    match frame {
+        "world" => Ok(Frame::World),
+        "tool" => Ok(Frame::Tool),
+        other => Err(error(format!("frame: '{other}' is neither 'world' nor 'tool'"))),
+    }
+}
+
+/// The names of the built-in robots.
+#[pyfunction]
+fn builtin_names() -> Vec<&'static str> {
+    statics::builtin::NAMES.to_vec()
+}
+
+/// A serial arm: a built-in one or a description file, with the library's engine behind it.
+/// Radians and SI units everywhere; a wrench is the one the tool exerts on its environment
+/// (forces, then moments about the tool point), and `tau = J^T F + G(q)`.
+#[pyclass(frozen, name = "Robot", module = "robot_statics")]
+struct PyRobot {
+    robot: Robot,
+}
+
+/// A weighing's result: the same numbers as `statics estimate-mass`.
+#[pyclass(frozen, name = "MassEstimate", module = "robot_statics", get_all)]
+struct MassEstimate {
+    /// The object's mass, kg.
+    mass: f64,
+    /// Its standard error, kg (None without redundancy).
+    mass_std_error: Option<f64>,
+    /// The fit's residual standard error (N m or N in torque space).
+    residual_std_error: Option<f64>,
+    /// The centre of mass from the tool point in tool axes (m), with `com=True`; a component
+    /// the measurements cannot see is NaN.
+    com: Option<Vec<f64>>,
+    /// The wrench the tool exerts in each measurement, (K, m), world axes.
+    wrenches: Py<PyAny>,
+}
+
+impl PyRobot {
+    fn batch<'a>(&'a self, py: Python<'_>, q: &Bound<'_, PyAny>) -> PyResult<Batch<'a>> {
+        let (values, shape) = numbers(py, q, "q")?;
+        Batch::new(&self.robot, values, &shape)
+    }
+
+    /// One row per configuration, or one for all, of a per-row input of `width` numbers.
+    fn per_row(
+        &self,
+        py: Python<'_>,
+        value: &Bound<'_, PyAny>,
+        what: &str,
+        width: usize,
+    ) -> PyResult<Vec<f64>> {
+        let (values, shape) = numbers(py, value, what)?;
+        match shape.last() {
+            Some(&w) if w == width && shape.len() <= 2 => Ok(values),
+            _ => Err(error(format!(
+                "{what}: {} has {width} per row ({}), the array's shape is {shape:?}",
+                self.robot.name,
+                if what == "wrench" {
+                    self.robot.task_space.wrench_names()
+                } else {
+                    "one per joint".into()
+                }
+            ))),
+        }
+    }
+}
+
+#[pymethods]
+impl PyRobot {
+    /// A built-in robot by name (see `builtin_names()`).
+    #[staticmethod]
+    fn builtin(name: &str) -> PyResult<PyRobot> {
+        let robot = match statics::builtin::try_load(name) {
+            Some(r) => r.map_err(error)?,
+            None => {
+                return Err(error(
+                    statics::builtin::load(name)
+                        .err()
+                        .map_or_else(String::new, |e| e.to_string()),
+                ))
+            }
+        };
+        Ok(PyRobot { robot })
+    }
+
+    /// A robot from a file (YAML, URDF or MJCF, told from its content), or a built-in name;
+    /// `tip` and `root` choose the chain of a URDF or MJCF model.
+    #[staticmethod]
+    #[pyo3(signature = (path, tip=None, root=None))]
+    fn load(py: Python<'_>, path: &str, tip: Option<String>, root: Option<String>) -> PyResult<PyRobot> {
+        let loaded = statics::load::resolve(path, &ChainChoice { tip, root }).map_err(error)?;
+        for w in &loaded.warnings {
+            warn(py, w)?;
+        }
+        Ok(PyRobot { robot: loaded.robot })
+    }
+
+    /// The robot's name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.robot.name
+    }
+
+    /// Number of joints (entries of q).
+    #[getter]
+    fn dof(&self) -> usize {
+        self.robot.dof()
+    }
+
+    /// The joints' names, in q's order.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.robot.joints.iter().map(|j| j.name.clone()).collect()
+    }
+
+    /// The task space's wrench components, e.g. ["fx", "fy", "mz"]: the order of every
+    /// wrench and of the Jacobian's rows.
+    #[getter]
+    fn components(&self) -> Vec<&'static str> {
+        self.robot
+            .task_space
+            .components()
+            .iter()
+            .map(|c| c.wrench_name())
+            .collect()
+    }
+
+    /// Each joint's effort limit (N m or N), NaN where a joint has none.
+    #[getter]
+    fn tau_max<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let v = self
+            .robot
+            .joints
+            .iter()
+            .map(|j| j.tau_max.unwrap_or(f64::NAN))
+            .collect();
+        PyArray1::from_vec(py, v)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Robot('{}', dof={}, components={:?})",
+            self.robot.name,
+            self.robot.dof(),
+            self.components()
+        )
+    }
+
+    /// Joint efforts tau = J(q)^T F + G(q) (N m, N): q (dof,) or (N, dof) radians and metres;
+    /// wrench (m,) or (N, m) in `frame` axes ("world" or "tool"), zero when None.
+    #[pyo3(signature = (q, wrench=None, *, frame="world", gravity=true, payload=0.0, errors="raise"))]
+    #[allow(clippy::too_many_arguments)]
+    fn torques<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        wrench: Option<&Bound<'py, PyAny>>,
+        frame: &str,
+        gravity: bool,
+        payload: f64,
+        errors: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let frame = frame_of(frame)?;
+        let on_error = OnError::parse(errors)?;
+        let m = self.robot.task_space.len();
+        let w = match wrench {
+            Some(w) => self.per_row(py, w, "wrench", m)?,
+            None => vec![0.0; m],
+        };
+        let load = load_of(gravity, payload)?;
+        let batch = self.batch(py, q)?;
+        let n = self.robot.dof();
+        let robot = &self.robot;
+        let (values, failures) = py.detach(|| {
+            batch.run(n, &w, m, |ws, q, f, out| {
+                let tau = statics::joint_torques(robot, ws, q, f, frame, load)?;
+                out.copy_from_slice(tau.as_slice());
+                Ok(())
+            })
+        });
+        batch.finish(py, values, failures, on_error, &[n])
+    }
+
+    /// Gravity torques G(q) (N m, N), with a point payload (kg) at the tool point.
+    #[pyo3(signature = (q, *, payload=0.0, errors="raise"))]
+    fn gravity_torques<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        payload: f64,
+        errors: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.torques(py, q, None, "world", true, payload, errors)
+    }
+
+    /// The task Jacobian, rows in `components` order: (m, dof), or (N, m, dof).
+    #[pyo3(signature = (q, *, frame="world", errors="raise"))]
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+        errors: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let frame = frame_of(frame)?;
+        let on_error = OnError::parse(errors)?;
+        let batch = self.batch(py, q)?;
+        let (n, m) = (self.robot.dof(), self.robot.task_space.len());
+        let robot = &self.robot;
+        let (values, failures) = py.detach(|| {
+            batch.run(n * m, &[], 0, |ws, q, _, out| {
+                statics::forward_kinematics(robot, ws, q)?;
+                tool_jacobian(robot, ws, frame);
+                for (r, c) in robot.task_space.components().iter().enumerate() {
+                    for j in 0..n {
+                        out[r * n + j] = ws.jacobian[(c.row(), j)];
+                    }
+                }
+                Ok(())
+            })
+        });
+        batch.finish(py, values, failures, on_error, &[m, n])
+    }
+
+    /// The tool pose as a 4x4 homogeneous transform (world frame): (4, 4) or (N, 4, 4).
+    #[pyo3(signature = (q, *, errors="raise"))]
+    fn fk<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>, errors: &str) -> PyResult<Bound<'py, PyAny>> {
+        let on_error = OnError::parse(errors)?;
+        let batch = self.batch(py, q)?;
+        let robot = &self.robot;
+        let (values, failures) = py.detach(|| {
+            batch.run(16, &[], 0, |ws, q, _, out| {
+                let t = statics::forward_kinematics(robot, ws, q)?.to_homogeneous();
+                for r in 0..4 {
+                    for c in 0..4 {
+                        out[4 * r + c] = t[(r, c)];
+                    }
+                }
+                Ok(())
+            })
+        });
+        batch.finish(py, values, failures, on_error, &[4, 4])
+    }
+
+    /// The wrench the tool exerts, F = J^-T (tau - G(q)), in `frame` axes: (m,) or (N, m).
+    /// Needs a square, well-conditioned J unless `pinv` (least squares or minimum norm).
+    #[pyo3(signature = (q, tau, *, frame="world", gravity=true, pinv=false, errors="raise"))]
+    #[allow(clippy::too_many_arguments)]
+    fn wrench<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        frame: &str,
+        gravity: bool,
+        pinv: bool,
+        errors: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let frame = frame_of(frame)?;
+        let on_error = OnError::parse(errors)?;
+        let n = self.robot.dof();
+        let m = self.robot.task_space.len();
+        let t = self.per_row(py, tau, "tau", n)?;
+        let load = load_of(gravity, 0.0)?;
+        let inversion = if pinv {
+            Inversion::PseudoInverse
+        } else {
+            Inversion::Exact
+        };
+        let batch = self.batch(py, q)?;
+        let robot = &self.robot;
+        let (values, failures) = py.detach(|| {
+            batch.run(m, &t, n, |ws, q, tau, out| {
+                let s = statics::wrench_from_torques(robot, ws, q, tau, frame, load, inversion)?;
+                out.copy_from_slice(s.x.as_slice());
+                Ok(())
+            })
+        });
+        batch.finish(py, values, failures, on_error, &[m])
+    }
+
+    /// The mass of a held object from K measurements: q and tau of shape (K, dof) (or one
+    /// (dof,) each), least squares in torque space where J^T has no inverse or K > 1; with
+    /// `com`, also its centre of mass off the tool point.
+    #[pyo3(signature = (q, tau, *, com=false, pinv=false))]
+    fn estimate_mass(
+        &self,
+        py: Python<'_>,
+        q: &Bound<'_, PyAny>,
+        tau: &Bound<'_, PyAny>,
+        com: bool,
+        pinv: bool,
+    ) -> PyResult<MassEstimate> {
+        let n = self.robot.dof();
+        let qs = self.batch(py, q)?;
+        let taus = self.per_row(py, tau, "tau", n)?;
+        if taus.len() != qs.values().len() {
+            return Err(error(format!(
+                "q and tau: {} configurations but {} rows of efforts",
+                qs.values().len() / n.max(1),
+                taus.len() / n.max(1)
+            )));
+        }
+        let measurements: Vec<Measurement> = qs
+            .values()
+            .chunks(n)
+            .zip(taus.chunks(n))
+            .map(|(q, t)| Measurement {
+                q: q.to_vec(),
+                tau: t.to_vec(),
+            })
+            .collect();
+        let fit = if com { ComFit::Estimate } else { ComFit::AtTool };
+        let inversion = if pinv {
+            Inversion::PseudoInverse
+        } else {
+            Inversion::Exact
+        };
+        let mut ws = Workspace::new(&self.robot);
+        let w = py
+            .detach(|| weigh(&self.robot, &mut ws, &measurements, fit, inversion))
+            .map_err(|e| error(message(&e)))?;
+        for message in statics::query::warnings::weighing_warnings(&w) {
+            warn(py, &message)?;
+        }
+        let m = self.robot.task_space.len();
+        let wrenches: Vec<f64> = w
+            .measurements
+            .iter()
+            .flat_map(|p| p.wrench.x.iter().copied())
+            .collect();
+        Ok(MassEstimate {
+            mass: w.mass,
+            mass_std_error: w.mass_std_error,
+            residual_std_error: w.residual_std_error,
+            com: w.com.map(|c| c.iter().map(|v| v.unwrap_or(f64::NAN)).collect()),
+            wrenches: array(py, wrenches, &[w.measurements.len(), m])?.unbind(),
+        })
+    }
+}
+
+#[pymethods]
+impl MassEstimate {
+    fn __repr__(&self) -> String {
+        format!(
+            "MassEstimate(mass={}, mass_std_error={:?})",
+            self.mass, self.mass_std_error
+        )
+    }
+}
+
+fn load_of(gravity: bool, payload: f64) -> PyResult<Load> {
+    if !payload.is_finite() || payload < 0.0 {
+        return Err(error(format!(
+            "payload: {payload} kg is not a mass (finite and >= 0)"
+        )));
+    }
+    Ok(Load {
+        gravity: if gravity { Gravity::On } else { Gravity::Off },
+        payload,
+    })
+}
+
+/// The module: `robot_statics._robot_statics`, re-exported by `robot_statics`.
+#[pymodule]
+fn _robot_statics(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("StaticsError", py.get_type::<StaticsError>())?;
+    m.add("StaticsWarning", py.get_type::<StaticsWarning>())?;
+    m.add_class::<PyRobot>()?;
+    m.add_class::<MassEstimate>()?;
+    m.add_function(wrap_pyfunction!(builtin_names, m)?)?;
+    Ok(())
+}

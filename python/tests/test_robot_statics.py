@@ -1,0 +1,256 @@
+"""robot_statics against the command line: every function gives the numbers that `statics`
+prints as JSON for the same question (the CLI is a separate program reading the same
+files), batches give the single answers bit for bit, and bad input raises StaticsError."""
+
+import csv
+import io
+import json
+import os
+import pathlib
+import re
+import subprocess
+import warnings
+
+import numpy as np
+import pytest
+
+import robot_statics as rs
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def statics_binary():
+    given = os.environ.get("STATICS_BIN")
+    if given:
+        return given
+    for build in ("debug", "release"):
+        path = ROOT / "target" / build / "statics"
+        if path.exists():
+            return str(path)
+    pytest.skip("no statics binary: run `cargo build` first or set STATICS_BIN")
+
+
+def cli(*args, stdin=None):
+    out = subprocess.run(
+        [statics_binary(), *args], capture_output=True, text=True, cwd=ROOT, input=stdin
+    )
+    assert out.returncode == 0, out.stderr
+    return out.stdout
+
+
+def cli_json(*args):
+    return json.loads(cli(*args, "--format", "json"))
+
+
+def joined(values):
+    return ",".join(repr(float(v)) for v in values)
+
+
+ROBOTS = [
+    ("planar-3r", {}),
+    ("vertical-2r", {}),
+    ("puma560", {}),
+    ("robots/planar-pr.yaml", {}),
+    ("robots/ur5.urdf", {}),
+    ("robots/ur5.xml", {"tip": "tool0"}),
+]
+
+
+def load(spec, choice):
+    if not choice and "/" not in spec:
+        return rs.Robot.builtin(spec)
+    return rs.Robot.load(str(ROOT / spec) if "/" in spec else spec, **choice)
+
+
+def random_q(arm, rng, n=None):
+    shape = (arm.dof,) if n is None else (n, arm.dof)
+    return rng.uniform(-1.2, 1.2, size=shape) * 0.5 + 0.1
+
+
+def chain_args(choice):
+    return [a for k, v in choice.items() for a in (f"--{k}", v)]
+
+
+@pytest.mark.parametrize("spec,choice", ROBOTS)
+@pytest.mark.parametrize("frame", ["world", "tool"])
+def test_torques_match_the_command_line(spec, choice, frame):
+    arm = load(spec, choice)
+    rng = np.random.default_rng(7)
+    for payload, gravity in [(0.0, True), (1.5, True), (0.0, False)]:
+        q = random_q(arm, rng)
+        f = rng.uniform(-10, 10, size=len(arm.components))
+        got = arm.torques(q, f, frame=frame, gravity=gravity, payload=payload)
+        args = ["torques", "--robot", spec, *chain_args(choice), "--rad", "--q", joined(q), "--frame", frame]
+        args += ["--force", ",".join(f"{c}={float(v)!r}" for c, v in zip(arm.components, f))]
+        if payload:
+            args += ["--payload", repr(payload)]
+        if not gravity:
+            args.append("--no-gravity")
+        want = cli_json(*args)
+        assert got.dtype == np.float64 and got.shape == (arm.dof,)
+        for i in range(arm.dof):
+            assert got[i] == pytest.approx(want[f"tau{i + 1}"], abs=1e-12)
+
+
+def test_gravity_jacobian_fk_and_wrench_match_the_command_line():
+    arm = rs.Robot.builtin("puma560")
+    q = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    g = arm.gravity_torques(q, payload=2.0)
+    want = cli_json("torques", "--robot", "puma560", "--rad", "--q", joined(q), "--payload", "2")
+    assert np.allclose(g, [want[f"g{i + 1}"] for i in range(6)], atol=1e-12)
+    for frame in ["world", "tool"]:
+        j = arm.jacobian(q, frame=frame)
+        want = cli_json("jacobian", "--robot", "puma560", "--rad", "--q", joined(q), "--frame", frame)
+        assert np.allclose(j, np.array(want["jacobian"]), atol=1e-14)
+    t = arm.fk(q)
+    want = cli_json("fk", "--robot", "puma560", "--rad", "--q", joined(q))
+    assert np.allclose(t[:3, 3], [want["x"], want["y"], want["z"]], atol=1e-14)
+    assert np.allclose(t[3], [0, 0, 0, 1])
+    assert np.allclose(t[:3, :3] @ t[:3, :3].T, np.eye(3), atol=1e-14)
+    tau = np.array([5.0, -20.0, 3.0, 0.5, -0.2, 0.1])
+    f = arm.wrench(q, tau)
+    want = cli_json("wrench", "--robot", "puma560", "--rad", "--q", joined(q), "--tau", joined(tau))
+    assert np.allclose(f, [want[c] for c in arm.components], atol=1e-9)
+
+
+def test_the_textbook_weighing():
+    arm = rs.Robot.builtin("vertical-2r")
+    m = arm.estimate_mass(np.radians([60, -90]), [616, 204])
+    assert m.mass == pytest.approx(5.0101, abs=1e-4)
+    assert m.wrenches.shape == (1, 2)
+    assert m.wrenches[0] == pytest.approx([0.0860, 49.1490], abs=1e-4)
+    assert m.com is None
+    # Several measurements: the CLI's fit, standard errors included.
+    qs = np.radians([[60, -90], [30, 20], [-10, 45]])
+    taus = np.array([[616, 204], [900, 250], [1050, 330]], dtype=float)
+    m = arm.estimate_mass(qs, taus)
+    args = ["estimate-mass", "--robot", "vertical-2r", "--rad"]
+    for q, t in zip(qs, taus):
+        args += ["--q", joined(q), "--tau", joined(t)]
+    want = cli_json(*args)
+    assert m.mass == pytest.approx(want["mass"], abs=1e-12)
+    assert m.mass_std_error == pytest.approx(want["mass_std_error"], abs=1e-12)
+    assert m.residual_std_error == pytest.approx(want["residual_std_error"], abs=1e-12)
+
+
+def test_batches_equal_single_calls_and_batch_mode():
+    arm = rs.Robot.builtin("ur5")
+    rng = np.random.default_rng(3)
+    q = random_q(arm, rng, 200)
+    w = rng.uniform(-5, 5, size=(200, 6))
+    batch = arm.torques(q, w)
+    assert batch.shape == (200, 6)
+    for k in (0, 57, 199):
+        assert np.array_equal(batch[k], arm.torques(q[k], w[k]))
+    # One wrench for every row broadcasts.
+    assert np.array_equal(arm.torques(q, w[0])[5], arm.torques(q[5], w[0]))
+    # The CLI's batch mode on the same rows: the same numbers to the last bit.
+    rows = io.StringIO()
+    writer = csv.writer(rows)
+    writer.writerow([f"q{i + 1}" for i in range(6)] + ["fx", "fy", "fz", "mx", "my", "mz"])
+    for qk, wk in zip(q[:20], w[:20]):
+        writer.writerow([repr(float(v)) for v in (*qk, *wk)])
+    out = cli("torques", "--robot", "ur5", "--rad", "--input", "-", "--format", "csv", stdin=rows.getvalue())
+    table = list(csv.DictReader(io.StringIO(out)))
+    for k, row in enumerate(table):
+        assert [float(row[f"tau{i + 1}"]) for i in range(6)] == list(batch[k])
+    assert arm.jacobian(q).shape == (200, 6, 6)
+    assert arm.fk(q).shape == (200, 4, 4)
+    assert arm.wrench(q[:3], batch[:3], gravity=True).shape == (3, 6)
+
+
+def test_inputs_may_be_any_array_like():
+    arm = rs.Robot.builtin("planar-3r")
+    q = [1.082, -1.834, -0.819]
+    want = arm.torques(np.array(q), [0, -10, 0])
+    assert np.array_equal(arm.torques(tuple(q), (0, -10, 0)), want)
+    assert np.allclose(arm.torques(np.array(q, dtype=np.float32), [0, -10, 0]), want, atol=1e-5)
+    wide = np.zeros((4, 6))
+    wide[:, ::2] = q
+    view = wide[:, ::2]
+    assert not view.flags["C_CONTIGUOUS"]
+    assert np.array_equal(arm.torques(view, [0, -10, 0])[2], want)
+
+
+def test_example_a_of_the_textbook():
+    arm = rs.Robot.builtin("planar-3r")
+    tau = arm.torques(np.radians([61.9974, -105.0701, -46.9273]), [0, -10, 0])
+    assert tau == pytest.approx([-6.0, -3.6524, 0.0], abs=1e-4)
+    same = arm.torques(np.radians([61.9974, -105.0701, -46.9273]), [10, 0, 0], frame="tool")
+    assert same == pytest.approx(tau, abs=1e-12)
+
+
+def error_of(f, *args, **kwargs):
+    with pytest.raises(rs.StaticsError) as e:
+        f(*args, **kwargs)
+    assert isinstance(e.value, ValueError)
+    return str(e.value)
+
+
+def test_bad_input_raises_statics_error_with_the_library_words():
+    arm = rs.Robot.builtin("planar-3r")
+    assert "did you mean 'planar-3r'?" in error_of(rs.Robot.builtin, "Planar3R")
+    assert "no such file" in error_of(rs.Robot.load, "/nonexistent/arm.urdf")
+    assert "(3,) or (N, 3)" in error_of(arm.torques, [1, 2])
+    assert "3 per row" in error_of(arm.torques, [0, 0, 0], [1, 2])
+    assert "neither 'world' nor 'tool'" in error_of(arm.torques, [0, 0, 0], frame="base")
+    assert "neither 'raise' nor 'nan'" in error_of(arm.torques, [0, 0, 0], errors="skip")
+    assert "not a mass" in error_of(arm.torques, [0, 0, 0], payload=-1)
+    assert "not an array of numbers" in error_of(arm.torques, ["a", "b", "c"])
+    assert "not finite" in error_of(arm.torques, [0, float("nan"), 0])
+    v = rs.Robot.builtin("vertical-2r")
+    assert "pass pinv=True" in error_of(v.wrench, [0, 0], [1, 1])
+    assert "not identified" in error_of(v.estimate_mass, [np.pi / 2, 0], [1, 1])
+
+
+def test_a_bad_row_raises_or_becomes_nan():
+    v = rs.Robot.builtin("vertical-2r")
+    q = np.array([[0.3, 0.4], [0.0, 0.0], [0.5, -0.2]])
+    message = error_of(v.wrench, q, [10, 5])
+    assert message.startswith("row 1: the Jacobian is singular")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        f = v.wrench(q, [10, 5], errors="nan")
+    assert np.isnan(f[1]).all() and np.isfinite(f[[0, 2]]).all()
+    assert np.array_equal(f[0], v.wrench(q[0], [10, 5]))
+    assert len(caught) == 1 and issubclass(caught[0].category, rs.StaticsWarning)
+    assert "1 of 3 rows" in str(caught[0].message)
+    assert "rows of the second input" in error_of(v.wrench, q, [[1, 2], [3, 4]], errors="nan")
+
+
+def test_warnings_go_through_the_warnings_module():
+    with pytest.warns(rs.StaticsWarning, match="no <inertial> on link pad_b"):
+        rs.Robot.load(str(ROOT / "robots/gripper-arm.urdf"), tip="pad_b")
+    v = rs.Robot.builtin("vertical-2r")
+    with pytest.warns(rs.StaticsWarning, match="negative"):
+        v.estimate_mass(np.radians([60, -90]), [400, 100])
+
+
+def test_properties():
+    arm = rs.Robot.load(str(ROOT / "robots/ur5.urdf"))
+    assert arm.dof == 6 and len(arm.joint_names) == 6
+    assert arm.components == ["fx", "fy", "fz", "mx", "my", "mz"]
+    assert arm.tau_max.shape == (6,) and arm.tau_max.dtype == np.float64
+    pr = rs.Robot.builtin("planar-pr")
+    assert pr.components == ["fx", "fy"]
+    assert rs.__version__ == re.search(r'^version = "(.*)"', (ROOT / "python/Cargo.toml").read_text(), re.M).group(1)
+    assert "planar-3r" in rs.builtin_names()
+
+
+def test_the_stubs_name_what_the_module_has():
+    stub = (pathlib.Path(rs.__file__).parent / "_robot_statics.pyi").read_text()
+    for name in rs.__all__:
+        assert re.search(rf"\b{name}\b", stub), name
+    for method in ["builtin", "load", "torques", "gravity_torques", "jacobian", "fk", "wrench", "estimate_mass"]:
+        assert f"def {method}(" in stub and callable(getattr(rs.Robot, method))
+    assert (pathlib.Path(rs.__file__).parent / "py.typed").exists()
+
+
+def test_the_readme_python_examples_run():
+    readme = (ROOT / "README.md").read_text()
+    section = readme[readme.index("## Python") :]
+    section = section[: section.index("\n## ", 4)]
+    blocks = re.findall(r"```python\n(.*?)```", section, re.S)
+    assert blocks
+    for block in blocks:
+        exec(compile(block, "README.md", "exec"), {"__name__": "readme"})
