@@ -54,6 +54,31 @@ impl<'r> Batch<'r> {
         })
     }
 
+    /// One warning for the configurations with joints outside their limits (the first
+    /// named), as the command line warns for each.
+    pub fn warn_limits(&self, py: Python<'_>) -> PyResult<()> {
+        let n = self.robot.dof().max(1);
+        let unit = statics::AngleUnit::Radians;
+        let mut outside = self.values.chunks(n).enumerate().filter_map(|(k, q)| {
+            statics::query::warnings::limit_warnings(self.robot, q, unit)
+                .first()
+                .map(|w| (k, w.clone()))
+        });
+        let Some((k, first)) = outside.next() else {
+            return Ok(());
+        };
+        let message = if self.single {
+            first
+        } else {
+            format!(
+                "{} of {} configurations put a joint outside its limits; the first, row {k}: {first}",
+                1 + outside.count(),
+                self.rows
+            )
+        };
+        super::warn(py, &message)
+    }
+
     /// The joint values, row after row.
     pub fn values(&self) -> &[f64] {
         &self.values
@@ -151,6 +176,7 @@ impl<'r> Batch<'r> {
                 ),
             )?;
         }
+        self.warn_limits(py)?;
         let mut full = Vec::with_capacity(shape.len() + 1);
         if !self.single {
             full.push(self.rows);

@@ -254,3 +254,26 @@ def test_the_readme_python_examples_run():
     assert blocks
     for block in blocks:
         exec(compile(block, "README.md", "exec"), {"__name__": "readme"})
+
+
+def test_joints_outside_their_limits_warn_once_per_call():
+    arm = rs.Robot.builtin("puma560")
+    inside = np.zeros((3, 6))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        arm.torques(inside)
+    outside = inside.copy()
+    outside[1, 1] = 4.0
+    outside[2, 1] = 4.0
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        arm.torques(outside)
+    assert len(caught) == 1 and issubclass(caught[0].category, rs.StaticsWarning)
+    text = str(caught[0].message)
+    assert text.startswith("2 of 3 configurations put a joint outside its limits; the first, row 1: joint 2")
+    # The command line says the same of that configuration.
+    out = subprocess.run(
+        [statics_binary(), "torques", "--robot", "puma560", "--rad", "--q", joined(outside[1])],
+        capture_output=True, text=True, cwd=ROOT,
+    )
+    assert text.split("row 1: ")[1] in out.stderr
