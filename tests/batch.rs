@@ -411,3 +411,27 @@ fn torque_rows_match_single_queries() {
     );
     assert!(stderr.contains(":5: q2 'x' is not a number"), "{stderr}");
 }
+
+/// A wrench log of a redundant arm (a PUMA 560 with the task space [x, y, z]: J^T is 6 x 3)
+/// cannot be answered row by row without the pseudo-inverse: one refusal before any row,
+/// not an error cell per row; with --pinv the rows are answered.
+#[test]
+fn a_wrench_log_without_an_inverse_is_refused_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = dir.path().join("puma-xyz.yaml");
+    let base = std::fs::read_to_string("robots/puma560.yaml").unwrap();
+    std::fs::write(&arm, format!("{base}task_space: [x, y, z]\n")).unwrap();
+    let log = dir.path().join("log.csv");
+    std::fs::write(&log, "q1,q2,q3,q4,q5,q6,tau1,tau2,tau3,tau4,tau5,tau6\n0,40,-80,10,30,0,1,2,3,0,0,0\n10,40,-80,10,30,0,1,2,3,0,0,0\n").unwrap();
+    let (code, out, err) = run_file(&["wrench", "--robot", arm.to_str().unwrap()], &log);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.is_empty(), "{out}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("cannot invert J^T") && err.contains("--pinv"),
+        "{err}"
+    );
+    let (code, out, err) = run_file(&["wrench", "--robot", arm.to_str().unwrap(), "--pinv"], &log);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out.lines().count(), 3, "{out}");
+}

@@ -148,6 +148,23 @@ impl Batch<'_> {
         out: Output<'_, W>,
         diagnostic: &mut dyn FnMut(&str),
     ) -> Result<Summary> {
+        // No row of a wrench job can be answered without an inverse of a J^T that is not
+        // square: say so once, before reading any.
+        if let Job::Wrench {
+            inversion: Inversion::Exact,
+            ..
+        } = self.job
+        {
+            let (joints, components) = (self.robot.dof(), self.robot.task_space.len());
+            if joints != components {
+                return Err(Error::NotInvertible {
+                    joints,
+                    task: self.robot.task_space.to_string(),
+                    components,
+                    condition: f64::INFINITY,
+                });
+            }
+        }
         let Output {
             writer: out,
             name: out_name,
