@@ -852,3 +852,75 @@ fn weighing_without_an_inverse_fits_in_torque_space_quietly() {
     let v: serde_json::Value = serde_json::from_str(&several.stdout).unwrap();
     assert!((v["mass"].as_f64().unwrap() - 2.0).abs() < 1e-9, "{v}");
 }
+
+/// Where G is zero whatever q is, the header says so instead of "with gravity": no link
+/// has mass, or gravity is perpendicular to the plane a planar arm moves in; the second,
+/// with masses on the links (a vertical arm that forgot its gravity), also warns and says
+/// how to set it. An arm whose plane holds gravity keeps "with gravity".
+#[test]
+fn a_zero_g_says_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = |name: &str, gravity: &str, mass: f64| {
+        let path = dir.path().join(format!("{name}.yaml"));
+        std::fs::write(
+            &path,
+            format!("name: {name}\nconvention: planar\ngravity: {gravity}\njoints:\n  - {{name: a, type: revolute, a: 0.8, mass: {mass}, com: [-0.4, 0, 0]}}\n  - {{name: b, type: revolute, a: 0.8, mass: {mass}, com: [-0.4, 0, 0]}}\n"),
+        )
+        .unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let forgot = run_line(&format!(
+        "torques --robot {} --q 10,20",
+        arm("forgot", "[0, 0, -9.81]", 5.0)
+    ));
+    assert_eq!(forgot.code, 0, "{}", forgot.stderr);
+    assert!(
+        forgot
+            .stdout
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with("gravity out of the arm's plane: G = 0"),
+        "{}",
+        forgot.stdout
+    );
+    assert!(
+        forgot.stderr.contains("G is zero") && forgot.stderr.contains("gravity: [0, -9.81, 0]"),
+        "{}",
+        forgot.stderr
+    );
+    let massless = run_line(&format!(
+        "torques --robot {} --q 10,20",
+        arm("massless", "[0, -9.81, 0]", 0.0)
+    ));
+    assert!(
+        massless
+            .stdout
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with("no link has mass: G = 0"),
+        "{}",
+        massless.stdout
+    );
+    assert_eq!(massless.stderr, "");
+    let vertical = run_line(&format!(
+        "torques --robot {} --q 10,20",
+        arm("vertical", "[0, -9.81, 0]", 5.0)
+    ));
+    assert!(
+        vertical.stdout.lines().next().unwrap().ends_with("with gravity"),
+        "{}",
+        vertical.stdout
+    );
+    // G by hand at q = (10, 20) deg: (m/2 + m) g l c1 + (m/2) g l c12, (m/2) g l c12.
+    let (c1, c12) = (10f64.to_radians().cos(), 30f64.to_radians().cos());
+    let v = json_line(&format!(
+        "torques --robot {} --q 10,20 --format json",
+        arm("vertical", "[0, -9.81, 0]", 5.0)
+    ));
+    assert!(
+        (v["g1"].as_f64().unwrap() - (7.5 * 9.81 * 0.8 * c1 + 2.5 * 9.81 * 0.8 * c12)).abs() < 1e-9,
+        "{v}"
+    );
+}

@@ -167,6 +167,15 @@ pub(crate) fn check_tau(robot: &Robot, tau: &[f64]) -> Result<()> {
     check_len(robot, tau, robot.dof(), "joint efforts", "joints")
 }
 
+/// Why gravity loads no joint of a robot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GravityBlind {
+    /// No link has mass.
+    NoMass,
+    /// The arm moves in a plane perpendicular to gravity.
+    OutOfPlane,
+}
+
 /// First and last link of a chain taken from a tree of links.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ChainEnds {
@@ -229,6 +238,22 @@ impl Robot {
     pub fn total_mass(&self) -> f64 {
         let branches = self.coupling.iter().flat_map(|c| &c.branches);
         self.chain().iter().map(|j| j.mass).sum::<f64>() + branches.map(|b| b.joint.mass).sum::<f64>()
+    }
+
+    /// Why G is zero at every configuration, if it is: no link has mass, or the arm moves in
+    /// a plane that gravity is perpendicular to (a vertical arm described with gravity
+    /// along z). A payload still weighs in the first case, not in the second.
+    pub fn gravity_blind(&self) -> Option<GravityBlind> {
+        if self.gravity.norm() == 0.0 {
+            return None;
+        }
+        if self.moves_in_plane() {
+            let g = self.base.rotation.inverse() * self.gravity;
+            if g.x.hypot(g.y) <= 1e-12 * g.norm() {
+                return Some(GravityBlind::OutOfPlane);
+            }
+        }
+        (self.total_mass() == 0.0).then_some(GravityBlind::NoMass)
     }
 
     /// True when every joint moves the tool within planes parallel to the base's x-y plane:

@@ -6,7 +6,7 @@ use super::text::{percent, tuple, wrench_rows, Style};
 use super::{json_number, Cell, Machine, Record, Report, Rows};
 use crate::algo::torques::{Gravity, Load};
 use crate::error::{Error, Result};
-use crate::model::{Frame, Robot};
+use crate::model::{Frame, GravityBlind, Robot};
 use crate::query::warnings::{conditioning_warning, outside_limits};
 use crate::query::{Answer, Query, TorquesAnswer};
 use serde_json::{json, Value};
@@ -166,10 +166,15 @@ fn torques(
         .zip(wrench)
         .map(|(c, v)| format!("{} = {} {}", c.wrench_name(), fixed(*v, p), c.wrench_unit()))
         .collect();
-    let gravity = match (load.gravity, load.payload > 0.0) {
-        (Gravity::Off, _) => "gravity off".to_string(),
-        (Gravity::On, false) => "with gravity".to_string(),
-        (Gravity::On, true) => format!("with gravity and a {} kg payload", fixed(load.payload, p)),
+    let blind = robot.gravity_blind();
+    let gravity = match (load.gravity, load.payload > 0.0, blind) {
+        (Gravity::Off, ..) => "gravity off".to_string(),
+        (Gravity::On, _, Some(GravityBlind::OutOfPlane)) => {
+            "gravity out of the arm's plane: G = 0".to_string()
+        }
+        (Gravity::On, false, Some(GravityBlind::NoMass)) => "no link has mass: G = 0".to_string(),
+        (Gravity::On, false, None) => "with gravity".to_string(),
+        (Gravity::On, true, _) => format!("with gravity and a {} kg payload", fixed(load.payload, p)),
     };
     let limited = a.utilisation.iter().any(Option::is_some);
     let mut header = vec!["joint", "type", "q", "tau", "unit", "of which gravity"];
@@ -207,6 +212,17 @@ fn torques(
     );
     let mut r = record_report(record, text);
     r.warnings = a.over_limits(robot);
+    if load.gravity == Gravity::On
+        && blind == Some(GravityBlind::OutOfPlane)
+        && (robot.total_mass() > 0.0 || load.payload > 0.0)
+    {
+        let g = robot.gravity;
+        r.warnings.push(format!(
+            "G is zero: gravity [{}, {}, {}] m/s^2 is perpendicular to the plane {} moves in, although it carries mass; \
+             for an arm in a vertical plane, give the robot file `gravity: [0, -9.81, 0]` (or --no-gravity to mean it)",
+            g.x, g.y, g.z, robot.name
+        ));
+    }
     r
 }
 
