@@ -36,7 +36,7 @@ fn chapter6_passes_and_writes_both_figures() {
     assert_eq!(code, 0, "{out}\n{err}");
     assert!(
         out.trim_end()
-            .ends_with("8 of 8 entries ran and passed their checks"),
+            .ends_with("8 of 8 entries ran; 6 of the 6 with checks passed them, 2 had no checks"),
         "{out}"
     );
     for f in ["fig6-2.csv", "fig6-2.svg", "fig6-3.csv", "fig6-3.svg"] {

@@ -218,3 +218,36 @@ fn a_wrench_in_tool_axes_is_the_same_load() {
         );
     }
 }
+
+/// A task space of forces alone holds one unit: the report says m/N and N/m, and no word of
+/// mixed units; with moments too it says both and warns of the mix.
+#[test]
+fn a_force_only_stiffness_mixes_no_units() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = dir.path().join("springy.yaml");
+    std::fs::write(
+        &arm,
+        "name: springy\nconvention: planar\ngravity: [0, -9.81, 0]\ntask_space: [x, y]\njoints:\n  - {name: a, type: revolute, a: 0.5, stiffness: 100}\n  - {name: b, type: revolute, a: 0.5, stiffness: 100}\n",
+    )
+    .unwrap();
+    let out = common::run(&["stiffness", "--robot", arm.to_str().unwrap(), "--q", "10,40"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stdout.lines().next().unwrap().ends_with("(world frame; m/N)"),
+        "{}",
+        out.stdout
+    );
+    assert!(
+        out.stdout.contains("Stiffness K_x = C^-1 (N/m):") && !out.stdout.contains("mixes"),
+        "{}",
+        out.stdout
+    );
+    let mixed = common::run(&[
+        "stiffness",
+        "--robot",
+        "robots/planar-3r-springs.yaml",
+        "--q",
+        "10,40,20",
+    ]);
+    assert!(mixed.stdout.contains("mixes N/m and N m/rad"), "{}", mixed.stdout);
+}

@@ -165,10 +165,28 @@ fn table(outcomes: &[Outcome]) -> String {
             }
         }
     }
-    let passed = outcomes.iter().filter(|o| o.passed()).count();
-    out.push_str(&format!(
-        "{passed} of {} entries ran and passed their checks\n",
-        outcomes.len()
-    ));
+    out.push_str(&summary(outcomes));
     out
+}
+
+/// The last line: how many entries ran, and how many of those with checks passed them; an
+/// entry without checks ran, it did not pass anything.
+fn summary(outcomes: &[Outcome]) -> String {
+    let total = outcomes.len();
+    let ran = outcomes.iter().filter(|o| o.result.is_ok()).count();
+    let checked = outcomes
+        .iter()
+        .filter(|o| o.result.is_ok() && !o.checks.is_empty())
+        .count();
+    let passed = outcomes
+        .iter()
+        .filter(|o| !o.checks.is_empty() && o.passed())
+        .count();
+    if checked == ran {
+        return format!("{passed} of {total} entries ran and passed their checks\n");
+    }
+    format!(
+        "{ran} of {total} entries ran; {passed} of the {checked} with checks passed them, {} had no checks\n",
+        ran - checked
+    )
 }

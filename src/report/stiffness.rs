@@ -56,14 +56,28 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
     // Flat fields, for CSV too: the principal stiffnesses, then the deflection.
     let mut names: Vec<String> = (1..=c.principal.len()).map(|k| format!("k{k}")).collect();
     let mut cells: Vec<Cell> = c.principal.iter().map(|(k, _)| Cell::Number(*k)).collect();
+    // The units the matrices hold: forces and moments both, or one kind alone.
+    let kinds = robot.task_space.components();
+    let (forces, moments) = (
+        kinds.iter().any(|k| k.is_linear()),
+        kinds.iter().any(|k| !k.is_linear()),
+    );
+    let (c_units, k_units) = match (forces, moments) {
+        (true, true) => (
+            "SI units with radians: m/N, m/(N m), rad/(N m)",
+            "N/m, N/rad, N m/m, N m/rad",
+        ),
+        (true, false) => ("m/N", "N/m"),
+        _ => ("rad/(N m)", "N m/rad"),
+    };
     let mut text = format!(
-        "Tool compliance of {} at q = {} ({frame} frame; SI units with radians: m/N, m/(N m), rad/(N m))\n\n{}\n",
+        "Tool compliance of {} at q = {} ({frame} frame; {c_units})\n\n{}\n",
         robot.name,
         tuple(&a.at.shown, p),
         matrix_table(&comps, &c.compliance, p)
     );
     match &c.stiffness {
-        Some(k) => text += &format!("\nStiffness K_x = C^-1 (N/m, N/rad, N m/m, N m/rad):\n\n{}\n", matrix_table(&comps, k, p)),
+        Some(k) => text += &format!("\nStiffness K_x = C^-1 ({k_units}):\n\n{}\n", matrix_table(&comps, k, p)),
         None => text += "\nStiffness: none, C is singular: the tool is rigid along some direction (no compliant joint moves it that way)\n",
     }
     let mut pt = table::new(&["principal stiffness", "direction"], 1);
@@ -78,7 +92,12 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
             format!("[{}]", dir.join(", ")),
         ]);
     }
-    text += &format!("\n{pt}\n(the matrix mixes N/m and N m/rad: a direction mixes forces and moments)\n");
+    let note = if forces && moments {
+        "\n(the matrix mixes N/m and N m/rad: a direction mixes forces and moments)"
+    } else {
+        ""
+    };
+    text += &format!("\n{pt}{note}\n");
     if let Some(d) = &a.deflection {
         text += &deflection(robot, &comps, d, style, &mut names, &mut cells, &mut doc);
     }
