@@ -430,3 +430,34 @@ fn long_numerical_sweeps_stay_on_one_branch() {
         "the generic solution is on the other wrist"
     );
 }
+
+/// A plot's title says "gravity on" only where gravity loads the arm: the horizontal
+/// planar 3R arm's title says G = 0 and why, the vertical 2R arm's says gravity on.
+#[test]
+fn plot_titles_say_whether_gravity_loads_the_arm() {
+    let dir = tempfile::tempdir().unwrap();
+    for (robot, pose, says) in [
+        ("planar-3r", "y=0,phi=0", "G = 0 (gravity out of the plane)"),
+        ("vertical-2r", "y=0.5", "gravity on, no payload"),
+    ] {
+        let svg = dir.path().join(format!("{robot}.svg"));
+        let out = common::run(&[
+            "sweep",
+            "--robot",
+            robot,
+            "--vary",
+            "x=0.5:0.9:0.1",
+            "--pose",
+            pose,
+            "--force",
+            "fy=10",
+            "--plot",
+            svg.to_str().unwrap(),
+            "-o",
+            dir.path().join(format!("{robot}.csv")).to_str().unwrap(),
+        ]);
+        assert_eq!(out.code, 0, "{}", out.stderr);
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert!(text.contains(says), "{robot}: {}", &text[..text.len().min(600)]);
+    }
+}

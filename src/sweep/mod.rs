@@ -251,10 +251,17 @@ impl Sweep<'_> {
             r if r == robot.dof() => "joint torque (N m)",
             _ => "joint torque (N m) or force (N)",
         };
-        let gravity = match (self.load.gravity, self.load.payload > 0.0) {
-            (crate::Gravity::Off, _) => "gravity off".to_string(),
-            (crate::Gravity::On, false) => "gravity on, no payload".to_string(),
-            (crate::Gravity::On, true) => format!("gravity on, payload {} kg", fixed(self.load.payload, 2)),
+        use crate::model::GravityBlind;
+        let gravity = match (self.load.gravity, self.load.payload > 0.0, robot.gravity_blind()) {
+            (crate::Gravity::Off, ..) => "gravity off".to_string(),
+            (crate::Gravity::On, _, Some(GravityBlind::OutOfPlane)) => {
+                "G = 0 (gravity out of the plane)".to_string()
+            }
+            (crate::Gravity::On, false, Some(GravityBlind::NoMass)) => "G = 0 (no link has mass)".to_string(),
+            (crate::Gravity::On, false, None) => "gravity on, no payload".to_string(),
+            (crate::Gravity::On, true, _) => {
+                format!("gravity on, payload {} kg", fixed(self.load.payload, 2))
+            }
         };
         Plot::new(
             format!(
