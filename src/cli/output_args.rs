@@ -50,7 +50,8 @@ impl From<FrameArg> for Frame {
 #[derive(Debug, Args)]
 pub struct LoadingArgs {
     /// Wrench the tool exerts on its environment, as name=value pairs from the robot's task
-    /// space (fx fy fz in N, mx my mz in N m about the tool point); unnamed components are 0
+    /// space (fx fy fz in N, mx my mz in N m about the tool point; a value may carry its
+    /// unit: fz=-10N, fz=-0.01kN, mx=2Nm, mx=2N.m); unnamed components are 0
     #[arg(long, value_name = "fx=..,mz=..", allow_hyphen_values = true)]
     pub force: Option<String>,
     /// Axes the wrench is given in

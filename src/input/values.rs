@@ -42,6 +42,51 @@ pub fn number(flag: &str, what: &str, item: &str) -> Result<f64> {
 
 /// `name=value` pairs: `fy=-10,mz=0.5`. Names are lower-cased; a repeated name is an error.
 pub fn named(flag: &str, text: &str) -> Result<Vec<(String, f64)>> {
+    named_with(flag, text, |name, value| {
+        number(flag, &format!("'{name}'"), value)
+    })
+}
+
+/// A wrench component's value, in N or N m, with an optional unit: `-10N`, `-0.01kN` for a
+/// force, `2Nm`, `2N.m`, `0.002kNm` for a moment (any case).
+fn wrench_value(flag: &str, name: &str, value: &str) -> Result<f64> {
+    const FORCE: &[(&str, f64)] = &[("kn", 1000.0), ("n", 1.0)];
+    const MOMENT: &[(&str, f64)] = &[("kn.m", 1000.0), ("knm", 1000.0), ("n.m", 1.0), ("nm", 1.0)];
+    let moment = name.starts_with('m');
+    let (units, other) = if moment { (MOMENT, FORCE) } else { (FORCE, MOMENT) };
+    let t = value.trim();
+    let lower = t.to_ascii_lowercase();
+    let what = format!("'{name}'");
+    for (unit, scale) in units {
+        if let Some(num) = lower.strip_suffix(unit) {
+            if num.trim().parse::<f64>().is_ok() {
+                return Ok(number(flag, &what, &t[..num.len()])? * scale);
+            }
+        }
+    }
+    for (unit, _) in other {
+        if let Some(num) = lower.strip_suffix(unit) {
+            if num.trim().parse::<f64>().is_ok() {
+                let expected = if moment {
+                    "a moment: write N m (2Nm, 2N.m)"
+                } else {
+                    "a force: write N or kN"
+                };
+                return Err(Error::input(format!(
+                    "{flag}: {what} '{t}' has the wrong unit: {name} is {expected}"
+                )));
+            }
+        }
+    }
+    number(flag, &what, t)
+}
+
+/// [`named`] with `parse(name, value)` for the values.
+fn named_with(
+    flag: &str,
+    text: &str,
+    parse: impl Fn(&str, &str) -> Result<f64>,
+) -> Result<Vec<(String, f64)>> {
     let mut out: Vec<(String, f64)> = Vec::new();
     for item in text.split(',') {
         let item = item.trim();
@@ -54,7 +99,7 @@ pub fn named(flag: &str, text: &str) -> Result<Vec<(String, f64)>> {
             )));
         };
         let name = name.trim().to_ascii_lowercase();
-        let value = number(flag, &format!("'{name}'"), value)?;
+        let value = parse(&name, value)?;
         if out.iter().any(|(n, _)| *n == name) {
             return Err(Error::input(format!("{flag}: '{name}' is given twice")));
         }
@@ -241,7 +286,10 @@ pub fn payload(text: Option<&str>) -> Result<f64> {
 /// unnamed components are 0.
 pub fn wrench(flag: &str, robot: &Robot, text: Option<&str>) -> Result<Vec<f64>> {
     match text {
-        Some(text) => wrench_from_pairs(flag, robot, &named(flag, text)?),
+        Some(text) => {
+            let pairs = named_with(flag, text, |name, value| wrench_value(flag, name, value))?;
+            wrench_from_pairs(flag, robot, &pairs)
+        }
         None => Ok(vec![0.0; robot.task_space.len()]),
     }
 }
@@ -272,6 +320,28 @@ pub fn wrench_from_pairs(flag: &str, robot: &Robot, pairs: &[(String, f64)]) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn forces_and_moments_may_carry_their_units() {
+        let robot = crate::load::builtin::load("puma560").unwrap();
+        let f = wrench(
+            "--force",
+            &robot,
+            Some("fz=-10N,fx=-0.01kN,mx=2Nm,my=2N.m,mz=0.5"),
+        )
+        .unwrap();
+        assert_eq!(f, vec![-10.0, 0.0, -10.0, 2.0, 2.0, 0.5]);
+        let f = wrench("--force", &robot, Some("fy=1.5n,mz=-0.002KN.M")).unwrap();
+        assert_eq!(f, vec![0.0, 1.5, 0.0, 0.0, 0.0, -2.0]);
+        let e = wrench("--force", &robot, Some("fz=2Nm")).unwrap_err().to_string();
+        assert!(e.contains("'fz' '2Nm' has the wrong unit: fz is a force"), "{e}");
+        let e = wrench("--force", &robot, Some("mx=2N")).unwrap_err().to_string();
+        assert!(e.contains("mx is a moment"), "{e}");
+        let e = wrench("--force", &robot, Some("fz=10lbf"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("is not a number"), "{e}");
+    }
 
     #[test]
     fn numbers_accept_negatives_and_spaces() {
