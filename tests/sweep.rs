@@ -461,3 +461,36 @@ fn plot_titles_say_whether_gravity_loads_the_arm() {
         assert!(text.contains(says), "{robot}: {}", &text[..text.len().min(600)]);
     }
 }
+
+/// A sweep of more than 100,000 points to a terminal is refused before it starts, unless
+/// --yes; to a pipe it runs. The terminal is a pseudo-terminal made by util-linux `script`.
+#[test]
+fn a_huge_sweep_to_a_terminal_is_refused() {
+    let bin = assert_cmd::cargo::cargo_bin("statics");
+    let huge = format!(
+        "{} sweep --robot planar-3r --vary q1=0:200000:1 --q 0,0,0",
+        bin.display()
+    );
+    let Ok(out) = std::process::Command::new("script")
+        .args(["-qec", &huge, "/dev/null"])
+        .output()
+    else {
+        panic!("util-linux `script` is needed for a pseudo-terminal");
+    };
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("error: --vary: 200001 points would be printed to the terminal"),
+        "{text}"
+    );
+    let small = format!(
+        "{} sweep --robot planar-3r --vary q1=0:20:1 --q 0,0,0",
+        bin.display()
+    );
+    let out = std::process::Command::new("script")
+        .args(["-qec", &small, "/dev/null"])
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&out.stdout).contains("swept_q1"));
+    let piped = run_line("sweep --robot planar-3r --vary q1=0:200000:1 --q 0,0,0 --format csv");
+    assert_eq!((piped.code, piped.stdout.lines().count()), (0, 200_002));
+}

@@ -51,7 +51,14 @@ pub struct SweepArgs {
     /// that limits it as columns `capacity`, `limiting_joint`
     #[arg(long, value_name = "fx=..,fy=..", allow_hyphen_values = true)]
     capacity: Option<String>,
+    /// Print a sweep of more than 100,000 points to a terminal all the same
+    #[arg(long)]
+    yes: bool,
 }
+
+/// Points above which a sweep printed to a terminal is refused unless --yes: a screen
+/// cannot show them, and such a count is usually a mistyped step.
+const TERMINAL_POINTS: u64 = 100_000;
 
 fn swept(args: &SweepArgs, robot: &Robot, name: &str) -> Result<Swept> {
     let rad = args.ik.rad;
@@ -146,6 +153,14 @@ pub fn run(args: &SweepArgs) -> Result<String> {
     }
     let robot = args.robot.load()?;
     let sweep = plan(args, &robot)?;
+    let to_terminal = args.out_file.is_none() && std::io::IsTerminal::is_terminal(&std::io::stdout());
+    if to_terminal && sweep.range.count > TERMINAL_POINTS && !args.yes {
+        return Err(Error::input(format!(
+            "--vary: {} points would be printed to the terminal; write them to a file (-o FILE) or a pipe, check the step, or pass --yes",
+            sweep.range.count
+        ))
+        .into());
+    }
     super::sweep_output::write(
         &sweep,
         args.out_file.as_deref(),
