@@ -924,3 +924,36 @@ fn a_zero_g_says_why() {
         "{v}"
     );
 }
+
+/// The out-of-reach message names the point it measures: the tool point of a 2R arm, the
+/// wrist (joint 3) of a 3R arm, which for planar-3r (0.5, 0.5, 0.1 m) pointing along +x at
+/// x = 1.2 sits 0.1 m short of the tip, 1.1 m from joint 1, beyond the 1.0 m it reaches.
+/// Pose angles that look like radians get the hint, naming the multiple of pi.
+#[test]
+fn out_of_reach_names_its_point_and_radian_poses_are_noticed() {
+    let two = run_line("ik --robot vertical-2r --pose x=2,y=0");
+    assert_eq!(
+        two.stderr.trim_end(),
+        "error: the pose is out of reach by 0.400000 m: the tool point is 2.000000 m from joint 1; the arm reaches 1.600000 m"
+    );
+    let three = run_line("ik --robot planar-3r --pose x=1.2,y=0,phi=0");
+    assert_eq!(
+        three.stderr.trim_end(),
+        "error: the pose is out of reach by 0.100000 m: the wrist point (joint 3), 0.100000 m short of the tool tip x=1.2, y=0, is 1.100000 m from joint 1; the arm reaches 1.000000 m"
+    );
+    let hinted = run_line("ik --robot planar-3r --pose x=0.6,y=0,phi=-1.5708");
+    assert!(
+        hinted
+            .stderr
+            .contains("--pose phi=-1.5708 is read as degrees but looks like radians (-pi/2)"),
+        "{}",
+        hinted.stderr
+    );
+    for quiet in [
+        "ik --robot planar-3r --pose x=0.6,y=0,phi=-90",
+        "ik --robot planar-3r --pose x=0.6,y=0,phi=-1.5708 --rad",
+        "ik --robot planar-3r --pose x=0.6,y=0,phi=-1.5708rad",
+    ] {
+        assert!(!run_line(quiet).stderr.contains("hint"), "{quiet}");
+    }
+}

@@ -151,6 +151,11 @@ impl IkArgs {
     /// The pose of `--pose` as joints to solve for.
     pub fn pose(&self, robot: &Robot, text: &str) -> Result<Joints> {
         let template = pose::PoseTemplate::parse(robot, Some(text), None, self.unit())?;
+        if let (false, Some((item, multiple))) = (self.rad, pose::radian_looking_angle(text)) {
+            eprintln!(
+                "hint: --pose {item} is read as degrees but looks like radians ({multiple}): add --rad, or write the unit ({item}rad)"
+            );
+        }
         Ok(Joints::pose(
             template.target(None),
             self.options(robot)?,

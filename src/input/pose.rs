@@ -51,6 +51,35 @@ impl PoseComp {
     }
 }
 
+/// The first angle of `--pose` text, written without a unit and read as degrees, that
+/// looks like radians: within 1e-3 of a nonzero multiple of pi/2 up to 2 pi, and not a
+/// whole number of degrees. Returns the item as written and the multiple (`-pi/2`).
+pub fn radian_looking_angle(text: &str) -> Option<(String, String)> {
+    let angles = ["phi", "roll", "pitch", "yaw"];
+    for item in text.split(',').map(str::trim) {
+        let Some((name, value)) = item.split_once('=') else {
+            continue;
+        };
+        let (name, value) = (name.trim().to_ascii_lowercase(), value.trim());
+        let Ok(v) = value.parse::<f64>() else { continue };
+        if !angles.contains(&name.as_str()) || v.fract() == 0.0 {
+            continue;
+        }
+        let k = (v / std::f64::consts::FRAC_PI_2).round();
+        if k != 0.0 && k.abs() <= 4.0 && (v - k * std::f64::consts::FRAC_PI_2).abs() < 1e-3 {
+            let sign = if k < 0.0 { "-" } else { "" };
+            let multiple = match k.abs() as u32 {
+                1 => "pi/2".to_string(),
+                2 => "pi".to_string(),
+                4 => "2 pi".to_string(),
+                n => format!("{n} pi/2"),
+            };
+            return Some((item.to_string(), format!("{sign}{multiple}")));
+        }
+    }
+    None
+}
+
 /// The pose components that pin down `robot`'s task space: x y z for its linear
 /// components; phi for a planar arm's rz; roll pitch yaw for a full orientation.
 pub fn components(robot: &Robot) -> Result<Vec<PoseComp>> {

@@ -51,6 +51,34 @@ struct Law {
     q2_offset: f64,
 }
 
+/// A point the arm's triangle cannot reach: its distance from joint 1 and the reach.
+struct Unreachable {
+    distance: f64,
+    outer: f64,
+    inner: f64,
+}
+
+impl Unreachable {
+    /// The error, with `point` saying which point is measured ("the tool point is").
+    #[cold]
+    fn error(&self, point: String) -> Error {
+        let d = self.distance;
+        Error::NoSolution(if d > self.outer {
+            format!(
+                "the pose is out of reach by {:.6} m: {point} {d:.6} m from joint 1; the arm reaches {:.6} m",
+                d - self.outer,
+                self.outer
+            )
+        } else {
+            format!(
+                "the pose is out of reach by {:.6} m: {point} {d:.6} m from joint 1, closer than the {:.6} m the folded arm reaches",
+                self.inner - d,
+                self.inner
+            )
+        })
+    }
+}
+
 /// The solved triangle: joint values 1 and 2, and the rotations they make (sine, cosine)
 /// in joint 1's frame, so that the joints' positions follow without more trigonometry.
 struct TwoLink {
@@ -168,7 +196,7 @@ impl PlanarArm {
     /// Joints 1 and 2 placing the triangle's tip (the tool for 2R, joint 3's axis for 3R)
     /// at `target` (world).
     #[inline(always)]
-    fn two_link(&self, target: Vector2<f64>, elbow: Elbow) -> Result<TwoLink> {
+    fn two_link(&self, target: Vector2<f64>, elbow: Elbow) -> std::result::Result<TwoLink, Unreachable> {
         let (s, c) = self.unroot;
         let d0 = target - self.root.t;
         let p = Vector2::new(c * d0.x - s * d0.y, s * d0.x + c * d0.y);
@@ -182,24 +210,15 @@ impl PlanarArm {
         let slack = 8.0 * f64::EPSILON * (d2 + lu * lu + lt * lt) * self.law.inv_2ab;
         let clamped = c.abs() > 1.0 - slack;
         if clamped {
-            let d = d2.sqrt();
             // Exactly at full stretch or full fold, rounding may step just outside [-1, 1].
             if c.abs() - 1.0 < 1e-9 {
                 c = c.signum();
-            } else if c > 0.0 {
-                return Err(Error::NoSolution(format!(
-                    "the pose is out of reach by {:.6} m: the target is {d:.6} m from joint 1, \
-                     the arm reaches {:.6} m",
-                    d - (lu + lt),
-                    lu + lt
-                )));
             } else {
-                let inner = (lu - lt).abs();
-                return Err(Error::NoSolution(format!(
-                    "the pose is out of reach by {:.6} m: the target is {d:.6} m from joint 1, \
-                     closer than the {inner:.6} m the folded arm reaches",
-                    inner - d
-                )));
+                return Err(Unreachable {
+                    distance: d2.sqrt(),
+                    outer: lu + lt,
+                    inner: (lu - lt).abs(),
+                });
             }
         }
         // psi is the angle from link 1's direction u to link 2's direction R(beta + q2) tip.
@@ -275,7 +294,9 @@ impl PlanarArm {
         let world = |v: Vector2<f64>| self.root.t + Motion2::rotate_by(self.root_turn, v);
         let root = self.root.t;
         if self.links.len() == 1 {
-            let t = self.two_link(p, elbow)?;
+            let t = self
+                .two_link(p, elbow)
+                .map_err(|u| u.error("the tool point is".into()))?;
             q[0] = t.q1;
             q[1] = t.q2;
             let elbow_at = world(Motion2::rotate_by(t.turn1, self.reach.u));
@@ -290,7 +311,14 @@ impl PlanarArm {
         // World angle of joint 3's moving frame, and the position of joint 3's axis.
         let pose = self.tool_pose(&target.rotation, pose);
         let wrist = p - pose.offset;
-        let t = self.two_link(wrist, elbow)?;
+        let t = self.two_link(wrist, elbow).map_err(|u| {
+            u.error(format!(
+                "the wrist point (joint 3), {:.6} m short of the tool tip x={}, y={}, is",
+                pose.offset.norm(),
+                crate::output::tidy(p.x),
+                crate::output::tidy(p.y)
+            ))
+        })?;
         let before3 = self.root.angle + t.q1 + self.links[0].angle + t.q2 + self.links[1].angle;
         q[0] = t.q1;
         q[1] = t.q2;
