@@ -957,3 +957,48 @@ fn out_of_reach_names_its_point_and_radian_poses_are_noticed() {
         assert!(!run_line(quiet).stderr.contains("hint"), "{quiet}");
     }
 }
+
+/// check warns of the link mistakes students make, naming the joint: a planar link's centre
+/// of mass outside the link (the sign slip com: [a/2, 0, 0]) and a length in millimetres;
+/// no built-in robot warns; the JSON gives each link's centre of mass in its joint's moving
+/// frame (vertical 2R: mid-link, 0.4 m along the 0.8 m link from its joint).
+#[test]
+fn check_warns_of_link_mistakes() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = dir.path().join("slip.yaml");
+    std::fs::write(
+        &arm,
+        "name: slip\nconvention: planar\ngravity: [0, -9.81, 0]\njoints:\n  - {name: shoulder, type: revolute, a: 0.8, mass: 10, com: [0.4, 0, 0]}\n  - {name: elbow, type: revolute, a: 800, mass: 5, com: [-400, 0, 0]}\n",
+    )
+    .unwrap();
+    let out = run_line(&format!("check --robot {}", arm.display()));
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains("joints[0] (shoulder): com x = 0.4 lies outside its link")
+            && out.stderr.contains("com: [-0.4, 0, 0]"),
+        "{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr
+            .contains("joints[1] (elbow): a = 800 m is longer than 20 m")
+            && out.stderr.contains("(0.8 m)"),
+        "{}",
+        out.stderr
+    );
+    for name in statics::builtin::NAMES {
+        let out = run_line(&format!("check --robot {name}"));
+        assert_eq!((out.code, out.stderr.as_str()), (0, ""), "{name}");
+    }
+    let v = json_line("check --robot vertical-2r --format json");
+    for j in 0..2 {
+        let com: Vec<f64> = v["joints"][j]["com"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(com, [0.4, 0.0, 0.0], "{v}");
+    }
+}

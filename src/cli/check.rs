@@ -38,11 +38,18 @@ fn json(robot: &Robot) -> serde_json::Value {
                 .filter(|(_, f)| f.coordinate == i)
                 .map(|(j, _)| j.mass)
                 .sum();
+            // The centre of mass of what the joint's own link carries, in its moving frame
+            // (for a coupled coordinate, that of its first joint on the chain).
+            let com = robot
+                .chain_follows()
+                .find(|(_, f)| f.coordinate == i)
+                .map_or(j.com, |(c, _)| c.com);
             serde_json::json!({
                 "name": j.name,
                 "type": j.kind.name(),
                 "axis": j.axis.as_slice(),
                 "mass": json_number(mass),
+                "com": [json_number(com.x), json_number(com.y), json_number(com.z)],
                 "limits": shown_limits(j).map(|(lo, hi)| [lo, hi]),
                 "tau_max": j.tau_max,
                 "gear_ratio": j.drive.gear_ratio,

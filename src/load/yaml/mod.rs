@@ -19,7 +19,7 @@ use crate::error::{Error, Result};
 use crate::model::Robot;
 use build::build;
 use errors::{check_nesting, is_blank, parse_error};
-use schema::{Convention, RobotFile};
+use schema::{Convention, KindFile, RobotFile};
 use std::path::Path;
 use wrapper::wrap_urdf;
 
@@ -70,10 +70,50 @@ pub fn parse_file(text: &str, source_name: &str, dir: Option<&Path>, choice: &Ch
         ));
     }
     super::refuse_choice(choice, source_name)?;
-    let warnings = radian_looking_angles(&file, source_name);
+    let mut warnings = radian_looking_angles(&file, source_name);
+    warnings.extend(mistaken_links(&file, source_name));
     let robot = build(file, source_name)?;
     robot.validate(source_name)?;
     Ok(Loaded { robot, warnings })
+}
+
+/// Lengths beyond this look like millimetres written as metres.
+const LONGEST_LINK: f64 = 20.0;
+
+/// The link mistakes students make: a planar link's centre of mass outside the link (the
+/// link frame sits at its far end, so the link runs from x = -a to 0: `com: [a/2, 0, 0]` is
+/// the sign slip for the midpoint `[-a/2, 0, 0]`), and a length that looks like millimetres.
+fn mistaken_links(file: &RobotFile, source_name: &str) -> Vec<String> {
+    let planar = matches!(file.convention, Some(Convention::Planar));
+    let mut out = Vec::new();
+    for (i, jf) in file.joints.iter().flatten().enumerate() {
+        let name = jf.name.clone().unwrap_or_else(|| format!("j{}", i + 1));
+        let at = format!("{source_name}: joints[{i}] ({name})");
+        for (key, value) in [("a", jf.a), ("d", jf.d)] {
+            if let Some(v) = value.filter(|v| v.abs() > LONGEST_LINK) {
+                out.push(format!(
+                    "{at}: {key} = {v} m is longer than {LONGEST_LINK} m: lengths are metres; is it millimetres ({} m)?",
+                    crate::output::tidy(v / 1000.0)
+                ));
+            }
+        }
+        let a = jf.a.unwrap_or(0.0);
+        let x = jf.com[0];
+        if planar
+            && matches!(jf.kind, KindFile::Revolute)
+            && jf.mass > 0.0
+            && a > 0.0
+            && (x > 0.01 * a || x < -1.01 * a)
+        {
+            out.push(format!(
+                "{at}: com x = {} lies outside its link: the link frame sits at the link's far end, so the link runs \
+                 from x = -{a} to 0, and mid-link is com: [{}, 0, 0]",
+                crate::output::tidy(x),
+                crate::output::tidy(-a / 2.0)
+            ));
+        }
+    }
+    out
 }
 
 /// Angles of a DH or MDH table that look like radians (within 1e-3 of pi/2, pi, 3 pi/2
