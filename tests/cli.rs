@@ -573,7 +573,10 @@ fn pose_and_q_are_exclusive_and_one_is_needed() {
 fn ik_lists_both_elbows_in_every_format() {
     let out = run_line("ik --robot planar-3r --pose x=0.6,y=0,phi=-90 --format csv");
     let lines: Vec<&str> = out.stdout.lines().collect();
-    assert_eq!(lines[0], "solution,q1,q2,q3,position_error,orientation_error");
+    assert_eq!(
+        lines[0],
+        "solution,q1,q2,q3,position_error,orientation_error,chosen"
+    );
     assert_eq!(lines.len(), 3);
     let v: serde_json::Value =
         serde_json::from_str(&run_line("ik --robot planar-3r --pose x=0.6,y=0,phi=-90 --format json").stdout)

@@ -139,3 +139,41 @@ fn unreachable_pose_is_an_error_not_a_wrong_answer() {
         assert!(r.is_err(), "{name}: {q:?}");
     }
 }
+
+/// `ik` lists first, and marks `chosen`, the solution that `torques --pose` (and every other
+/// command) uses for the same pose and options; the others are not chosen.
+#[test]
+fn ik_marks_the_solution_the_other_commands_use() {
+    for (robot, pose, extra) in [
+        ("planar-3r", "x=0.6,y=0,phi=-90", ""),
+        ("planar-3r", "x=0.6,y=0,phi=-90", " --elbow down"),
+        ("puma560", "x=0.4,y=0.1,z=0.3,roll=0,pitch=90,yaw=0", ""),
+        ("ur5", "x=0.3,y=0.2,z=0.4,roll=180,pitch=0,yaw=30", ""),
+    ] {
+        let ik = common::json_line(&format!("ik --robot {robot} --pose {pose}{extra} --format json"));
+        let list = ik.as_array().unwrap();
+        assert!(list.len() > 1, "{robot}: {ik}");
+        assert_eq!(list[0]["chosen"], true, "{robot}{extra}: {ik}");
+        assert!(
+            list[1..].iter().all(|s| s["chosen"] == false),
+            "{robot}{extra}: {ik}"
+        );
+        let t = common::json_line(&format!(
+            "torques --robot {robot} --pose {pose}{extra} --format json"
+        ));
+        for i in 1..=list[0]
+            .as_object()
+            .unwrap()
+            .keys()
+            .filter(|k| k.starts_with('q'))
+            .count()
+        {
+            let (a, b) = (
+                list[0][format!("q{i}")].as_f64().unwrap(),
+                t[format!("q{i}")].as_f64().unwrap(),
+            );
+            let d = (a - b).rem_euclid(360.0);
+            assert!(d.min(360.0 - d) < 1e-6, "{robot}{extra} q{i}: {a} vs {b}");
+        }
+    }
+}

@@ -122,6 +122,9 @@ pub struct IkAnswer {
     /// True when the arm has more joints than task components: `solutions` are then
     /// representatives of a continuum.
     pub redundant: bool,
+    /// True when the first solution is the one every other command would use for this pose
+    /// (`torques --pose`, ...); false when that solve found none among them.
+    pub chosen_first: bool,
 }
 
 /// Force capacity and payload capacity.

@@ -32,9 +32,24 @@ pub(crate) fn ik(robot: &Robot, a: &IkAnswer, style: &Style) -> Report {
             Value::Object(obj)
         })
         .collect();
+    let chosen = |k: usize| k == 0 && a.chosen_first;
+    let list: Vec<Value> = list
+        .into_iter()
+        .enumerate()
+        .map(|(k, mut v)| {
+            if let Value::Object(o) = &mut v {
+                o.insert("chosen".into(), Value::Bool(chosen(k)));
+            }
+            v
+        })
+        .collect();
     let mut columns = vec!["solution".to_string()];
     columns.extend(names.iter().cloned());
-    columns.extend(["position_error".to_string(), "orientation_error".to_string()]);
+    columns.extend([
+        "position_error".to_string(),
+        "orientation_error".to_string(),
+        "chosen".to_string(),
+    ]);
     let rows = a
         .solutions
         .iter()
@@ -44,6 +59,7 @@ pub(crate) fn ik(robot: &Robot, a: &IkAnswer, style: &Style) -> Report {
             let mut row = vec![Cell::Text((k + 1).to_string())];
             row.extend(q.iter().map(|v| Cell::Number(*v)));
             row.extend([Cell::Number(s.position_error), Cell::Number(s.orientation_error)]);
+            row.push(Cell::Text(chosen(k).to_string()));
             row
         })
         .collect();
@@ -53,6 +69,7 @@ pub(crate) fn ik(robot: &Robot, a: &IkAnswer, style: &Style) -> Report {
     }
     header.push("position error (m)".into());
     header.push("orientation error (rad)".into());
+    header.push("chosen".into());
     let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut t = table::new(&header_refs, 1);
     for (k, (s, q)) in a.solutions.iter().zip(&shown).enumerate() {
@@ -60,15 +77,29 @@ pub(crate) fn ik(robot: &Robot, a: &IkAnswer, style: &Style) -> Report {
         row.extend(q.iter().map(|v| fixed(*v, p)));
         row.push(compact(s.position_error));
         row.push(compact(s.orientation_error));
+        row.push(if chosen(k) { "yes".into() } else { String::new() });
         t.add_row(row);
     }
+    let text = ik_heading(robot, a, style, method, &t);
+    Report {
+        machine: Machine::Document {
+            json: Value::Array(list),
+            csv: Rows { names: columns, rows },
+        },
+        table: text,
+        warnings: Vec::new(),
+    }
+}
+
+/// The heading and table of an IK report.
+fn ik_heading(robot: &Robot, a: &IkAnswer, style: &Style, method: &str, t: &comfy_table::Table) -> String {
     let n = a.solutions.len();
     let order = if robot.home.is_some() {
         "nearest to the seed (else the home configuration) first"
     } else {
         "nearest to the seed (else to all joints at zero) first"
     };
-    let text = if a.redundant {
+    if a.redundant {
         format!(
             "Inverse kinematics of {} for {} ({method}): the arm is redundant ({} joints for {} task components), so \
              the pose has a continuum of solutions;\n{n} well-separated representatives, {order}\n\n{t}\n",
@@ -84,14 +115,6 @@ pub(crate) fn ik(robot: &Robot, a: &IkAnswer, style: &Style) -> Report {
             style.pose_text.as_deref().unwrap_or(""),
             if n == 1 { "" } else { "s" }
         )
-    };
-    Report {
-        machine: Machine::Document {
-            json: Value::Array(list),
-            csv: Rows { names: columns, rows },
-        },
-        table: text,
-        warnings: Vec::new(),
     }
 }
 
