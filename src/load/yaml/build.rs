@@ -47,6 +47,22 @@ pub(super) fn attach_sensor(
     Ok(())
 }
 
+/// The file's `base` and `tool` placements (degrees in the file), each checked finite.
+pub(super) fn base_and_tool(
+    base: &Option<PlacementFile>,
+    tool: &Option<PlacementFile>,
+) -> std::result::Result<[Option<Isometry3<f64>>; 2], String> {
+    let checked = |key: &str, p: &Option<PlacementFile>| match p {
+        Some(p) if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) => Err(format!(
+            "{key}: xyz {:?} and rpy {:?} must be finite",
+            p.xyz, p.rpy
+        )),
+        Some(p) => Ok(Some(placement(p.xyz, p.rpy.map(f64::to_radians)))),
+        None => Ok(None),
+    };
+    Ok([checked("base", base)?, checked("tool", tool)?])
+}
+
 pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
     let model_err = |message: String| Error::Model {
         source_name: source_name.to_string(),
@@ -100,21 +116,11 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         });
         pending = after;
     }
-    for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
-        if let Some(p) = p {
-            if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) {
-                return Err(model_err(format!(
-                    "{key}: xyz {:?} and rpy {:?} must be finite",
-                    p.xyz, p.rpy
-                )));
-            }
-        }
-    }
-    let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
-    let base = file.base.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
+    let [base, tool] = base_and_tool(&file.base, &file.tool).map_err(model_err)?;
+    let base = base.unwrap_or_else(Isometry3::identity);
     // The flange: the last link's frame (DH frame n), before any tool offset.
     let flange = pending;
-    let tool = pending * file.tool.as_ref().map(deg).unwrap_or_else(Isometry3::identity);
+    let tool = pending * tool.unwrap_or_else(Isometry3::identity);
     let task_space = match &file.task_space {
         Some(names) => parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?,
         None => default_task_space(convention == Convention::Planar, joints.len()),

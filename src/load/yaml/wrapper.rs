@@ -1,11 +1,10 @@
 //! A YAML file that wraps a URDF: the chain from the URDF, the rest (gravity, task space,
 //! tool, base, sensor, joint properties) from the YAML.
 
-use super::build::{attach_sensor, home, parse_task_space};
+use super::build::{attach_sensor, base_and_tool, home, parse_task_space};
 use super::schema::*;
 use crate::error::{Error, Result};
 use crate::load::{read_text, urdf, ChainChoice, Format, Loaded};
-use crate::model::transform::placement;
 use nalgebra::{Isometry3, Vector3};
 use std::path::Path;
 
@@ -66,22 +65,12 @@ pub(super) fn wrap_urdf(
         let at = format!("joint_properties.{name}");
         joint.drive = p.drive(&at).map_err(model_err)?;
     }
-    for (key, p) in [("base", &file.base), ("tool", &file.tool)] {
-        if let Some(p) = p {
-            if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) {
-                return Err(model_err(format!(
-                    "{key}: xyz {:?} and rpy {:?} must be finite",
-                    p.xyz, p.rpy
-                )));
-            }
-        }
+    let [base, tool] = base_and_tool(&file.base, &file.tool).map_err(model_err)?;
+    if let Some(b) = base {
+        robot.base = b;
     }
-    let deg = |p: &PlacementFile| placement(p.xyz, p.rpy.map(f64::to_radians));
-    if let Some(b) = &file.base {
-        robot.base = deg(b);
-    }
-    if let Some(t) = &file.tool {
-        robot.tool *= deg(t);
+    if let Some(t) = tool {
+        robot.tool *= t;
     }
     // A chain in a plane with a planar task space is a planar arm: poses take phi.
     robot.planar = robot.is_planar();
