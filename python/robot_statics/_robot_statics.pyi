@@ -1,6 +1,6 @@
 """Type stubs of the compiled module (see robot_statics/__init__.py for the conventions)."""
 
-from typing import Literal, Optional, Sequence, Union
+from typing import Any, Literal, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -48,6 +48,12 @@ class Robot:
     def components(self) -> list[str]: ...
     @property
     def tau_max(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def limits(self) -> list[tuple[Optional[float], Optional[float]]]:
+        """Each joint's range (rad or m), (None, None) where a joint has none."""
+    @property
+    def pose_components(self) -> list[str]:
+        """The components of an `ik` pose, in order: x, y, z, roll, pitch, yaw (spatial) or x, y, phi."""
     def torques(
         self,
         q: ArrayLike,
@@ -84,3 +90,26 @@ class Robot:
         self, q: ArrayLike, tau: ArrayLike, *, com: bool = False, pinv: bool = False
     ) -> MassEstimate:
         """The mass of a held object from K measurements of q and tau, (K, dof) each."""
+    @overload
+    def capacity(
+        self,
+        q: Sequence[float],
+        direction: ArrayLike,
+        *,
+        frame: Frame = "world",
+        payload: float = 0.0,
+        errors: Errors = "raise",
+    ) -> tuple[float, int]: ...
+    @overload
+    def capacity(
+        self,
+        q: ArrayLike,
+        direction: ArrayLike,
+        *,
+        frame: Frame = "world",
+        payload: float = 0.0,
+        errors: Errors = "raise",
+    ) -> tuple[Any, Any]: ...
+    def ik(self, pose: ArrayLike, *, seed: Optional[ArrayLike] = None) -> npt.NDArray[np.float64]:
+        """Every solution found for a tool pose (pose_components order, m and rad, world axes),
+        the one torques and the CLI would use first: (k, dof)."""

@@ -6,6 +6,9 @@ use pyo3::prelude::*;
 use rayon::prelude::*;
 use statics::{Robot, Workspace};
 
+/// Up to this many rows are answered on the calling thread.
+const SEQUENTIAL_ROWS: usize = 32;
+
 /// What a bad row does to a batch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum OnError {
@@ -58,25 +61,48 @@ impl<'r> Batch<'r> {
     /// named), as the command line warns for each.
     pub fn warn_limits(&self, py: Python<'_>) -> PyResult<()> {
         let n = self.robot.dof().max(1);
-        let unit = statics::AngleUnit::Radians;
-        let mut outside = self.values.chunks(n).enumerate().filter_map(|(k, q)| {
-            statics::query::warnings::limit_warnings(self.robot, q, unit)
-                .first()
-                .map(|w| (k, w.clone()))
-        });
-        let Some((k, first)) = outside.next() else {
+        let robot = self.robot;
+        // Counted without the GIL and without formatting: only the first is put in words.
+        let (count, first) = if self.rows <= SEQUENTIAL_ROWS {
+            self.values
+                .chunks(n)
+                .enumerate()
+                .filter(|(_, q)| !robot.within_limits(q))
+                .fold((0, usize::MAX), |(c, f), (k, _)| (c + 1, f.min(k)))
+        } else {
+            py.detach(|| {
+                self.values
+                    .par_chunks(n)
+                    .enumerate()
+                    .filter(|(_, q)| !robot.within_limits(q))
+                    .map(|(k, _)| (1_usize, k))
+                    .reduce(|| (0, usize::MAX), |a, b| (a.0 + b.0, a.1.min(b.1)))
+            })
+        };
+        if count == 0 {
+            return Ok(());
+        }
+        let q = &self.values[first * n..(first + 1) * n];
+        let Some(text) = statics::query::warnings::limit_warnings(robot, q, statics::AngleUnit::Radians)
+            .into_iter()
+            .next()
+        else {
             return Ok(());
         };
         let message = if self.single {
-            first
+            text
         } else {
             format!(
-                "{} of {} configurations put a joint outside its limits; the first, row {k}: {first}",
-                1 + outside.count(),
+                "{count} of {} configurations put a joint outside its limits; the first, row {first}: {text}",
                 self.rows
             )
         };
         super::warn(py, &message)
+    }
+
+    /// True for one configuration (q of shape (dof,)).
+    pub fn single(&self) -> bool {
+        self.single
     }
 
     /// The joint values, row after row.
@@ -116,29 +142,37 @@ impl<'r> Batch<'r> {
             // No answers: the caller raises whatever `errors` says.
             return (Vec::new(), failed);
         }
+        let answer_row = |ws: &mut Workspace, (k, row): (usize, &mut [f64])| {
+            let q = &self.values[k * n..(k + 1) * n];
+            let e = match (per_row, extra_width) {
+                (_, 0) => &[][..],
+                (true, w) => &extra[k * w..(k + 1) * w],
+                (false, _) => extra,
+            };
+            let answer = f(ws, q, e, row).and_then(|()| {
+                row.iter().all(|v| v.is_finite()).then_some(()).ok_or_else(|| {
+                    statics::Error::input("the answer is not finite (a NaN or infinite input?)")
+                })
+            });
+            answer.err().map(|e| {
+                row.fill(f64::NAN);
+                (k, super::message(&e))
+            })
+        };
+        if self.rows <= SEQUENTIAL_ROWS {
+            // Handing a few rows to the pool costs more than answering them.
+            let mut ws = Workspace::new(self.robot);
+            failed.extend(
+                out.chunks_mut(width)
+                    .enumerate()
+                    .filter_map(|kr| answer_row(&mut ws, kr)),
+            );
+            return (out, failed);
+        }
         let results: Vec<Option<(usize, String)>> = out
             .par_chunks_mut(width)
             .enumerate()
-            .map_init(
-                || Workspace::new(self.robot),
-                |ws, (k, row)| {
-                    let q = &self.values[k * n..(k + 1) * n];
-                    let e = match (per_row, extra_width) {
-                        (_, 0) => &[][..],
-                        (true, w) => &extra[k * w..(k + 1) * w],
-                        (false, _) => extra,
-                    };
-                    let answer = f(ws, q, e, row).and_then(|()| {
-                        row.iter().all(|v| v.is_finite()).then_some(()).ok_or_else(|| {
-                            statics::Error::input("the answer is not finite (a NaN or infinite input?)")
-                        })
-                    });
-                    answer.err().map(|e| {
-                        row.fill(f64::NAN);
-                        (k, super::message(&e))
-                    })
-                },
-            )
+            .map_init(|| Workspace::new(self.robot), answer_row)
             .collect();
         failed.extend(results.into_iter().flatten());
         (out, failed)

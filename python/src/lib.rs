@@ -3,12 +3,14 @@
 //! this crate only converts arrays and errors.
 
 mod batch;
+mod pose;
 
 use batch::{Batch, OnError};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
+use statics::algo::gravity::gravity_torques;
 use statics::algo::jacobian::tool_jacobian;
 use statics::algo::weighing::{weigh, Measurement};
 use statics::load::ChainChoice;
@@ -51,6 +53,13 @@ fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
 
 /// An array-like of numbers as a contiguous float64 array: its values and shape.
 fn numbers(py: Python<'_>, value: &Bound<'_, PyAny>, what: &str) -> PyResult<(Vec<f64>, Vec<usize>)> {
+    // A contiguous float64 array needs no trip through numpy's conversion: a single call
+    // spends most of its time there otherwise.
+    if let Ok(array) = value.extract::<PyReadonlyArrayDyn<f64>>() {
+        if let Ok(values) = array.as_slice() {
+            return Ok((values.to_vec(), array.shape().to_vec()));
+        }
+    }
     let np = py.import("numpy")?;
     let array = np
         .call_method1("ascontiguousarray", (value, "float64"))
@@ -62,6 +71,9 @@ fn numbers(py: Python<'_>, value: &Bound<'_, PyAny>, what: &str) -> PyResult<(Ve
 
 /// `values` (row-major) as a float64 array of `shape`.
 fn array<'py>(py: Python<'py>, values: Vec<f64>, shape: &[usize]) -> PyResult<Bound<'py, PyAny>> {
+    if shape.len() == 1 {
+        return Ok(PyArray1::from_vec(py, values).into_any());
+    }
     Ok(PyArray1::from_vec(py, values).reshape(shape.to_vec())?.into_any())
 }
 
@@ -205,6 +217,16 @@ impl PyRobot {
         PyArray1::from_vec(py, v)
     }
 
+    /// Each joint's range (rad or m) as (lower, upper), (None, None) where a joint has none.
+    #[getter]
+    fn limits(&self) -> Vec<(Option<f64>, Option<f64>)> {
+        self.robot
+            .joints
+            .iter()
+            .map(|j| j.limits.map_or((None, None), |(lo, hi)| (Some(lo), Some(hi))))
+            .collect()
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Robot('{}', dof={}, components={:?})",
@@ -249,7 +271,9 @@ impl PyRobot {
         batch.finish(py, values, failures, on_error, &[n])
     }
 
-    /// Gravity torques G(q) (N m, N), with a point payload (kg) at the tool point.
+    /// Gravity torques G(q) (N m, N), with a point payload (kg) at the tool point: the
+    /// efforts that hold the arm still. The same numbers as `torques(q)`, without the
+    /// Jacobian.
     #[pyo3(signature = (q, *, payload=0.0, errors="raise"))]
     fn gravity_torques<'py>(
         &self,
@@ -258,7 +282,20 @@ impl PyRobot {
         payload: f64,
         errors: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        self.torques(py, q, None, "world", true, payload, errors)
+        let on_error = OnError::parse(errors)?;
+        load_of(true, payload)?;
+        let batch = self.batch(py, q)?;
+        let n = self.robot.dof();
+        let robot = &self.robot;
+        let (values, failures) = py.detach(|| {
+            batch.run(n, &[], 0, |ws, q, _, out| {
+                statics::forward_kinematics(robot, ws, q)?;
+                gravity_torques(robot, ws, payload);
+                out.copy_from_slice(ws.gravity.as_slice());
+                Ok(())
+            })
+        });
+        batch.finish(py, values, failures, on_error, &[n])
     }
 
     /// The task Jacobian, rows in `components` order: (m, dof), or (N, m, dof).
@@ -345,6 +382,106 @@ impl PyRobot {
             })
         });
         batch.finish(py, values, failures, on_error, &[m])
+    }
+
+    /// The largest wrench the tool can exert along `direction` (task components, `frame`
+    /// axes; normalised here) with every joint within its `tau_max`, gravity and `payload`
+    /// (kg) held: `(capacity, limiting_joint)`, the joint 1-based. Batched over q (and
+    /// direction): two arrays, the joint 0 in a NaN row.
+    #[pyo3(signature = (q, direction, *, frame="world", payload=0.0, errors="raise"))]
+    #[allow(clippy::too_many_arguments)]
+    fn capacity<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        direction: &Bound<'py, PyAny>,
+        frame: &str,
+        payload: f64,
+        errors: &str,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let frame = frame_of(frame)?;
+        let on_error = OnError::parse(errors)?;
+        load_of(true, payload)?;
+        statics::algo::capacity::effort_limits(&self.robot).map_err(error)?;
+        let m = self.robot.task_space.len();
+        let d = self.per_row(py, direction, "direction", m)?;
+        let batch = self.batch(py, q)?;
+        let robot = &self.robot;
+        let (values, failures) = py.detach(|| {
+            batch.run(2, &d, m, |ws, q, d, out| {
+                let six = robot.task_space.to_six(d);
+                let c = statics::algo::capacity::capacity(robot, ws, q, &six, frame, payload)?;
+                out[0] = c.magnitude;
+                out[1] = (c.limiting_joint + 1) as f64;
+                Ok(())
+            })
+        });
+        let both = batch.finish(py, values, failures, on_error, &[2])?;
+        let np = py.import("numpy")?;
+        let magnitude = both.get_item((py.Ellipsis(), 0))?;
+        let joint = np
+            .call_method1("nan_to_num", (both.get_item((py.Ellipsis(), 1))?,))?
+            .call_method1("astype", ("int64",))?;
+        if batch.single() {
+            let magnitude = magnitude.call_method0("item")?;
+            let joint = joint.call_method0("item")?;
+            return Ok((magnitude, joint));
+        }
+        Ok((magnitude.call_method0("copy")?, joint))
+    }
+
+    /// Every joint solution found for a tool pose, the one `torques` and the command line
+    /// would use first: (k, dof). `pose` holds the robot's pose components in order (see
+    /// `pose_components`: x, y, z, roll, pitch, yaw for a spatial arm, x, y, phi for a
+    /// planar one), world axes, metres and radians; `seed` starts the numerical search and
+    /// is the solution preferred.
+    #[pyo3(signature = (pose, *, seed=None))]
+    fn ik<'py>(
+        &self,
+        py: Python<'py>,
+        pose: &Bound<'py, PyAny>,
+        seed: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (values, _) = numbers(py, pose, "pose")?;
+        let seed = match seed {
+            Some(s) => {
+                let (v, _) = numbers(py, s, "seed")?;
+                statics::Joints::radians(&self.robot, v.clone()).map_err(error)?;
+                Some(v)
+            }
+            None => None,
+        };
+        let robot = &self.robot;
+        let n = robot.dof();
+        let answer = py
+            .detach(|| pose::solve_all(robot, &values, seed))
+            .map_err(|e| error(message(&e)))?;
+        if answer.redundant {
+            warn(
+                py,
+                &format!(
+                    "{} has more joints than task components: these {} solutions are samples of a continuum",
+                    robot.name,
+                    answer.solutions.len()
+                ),
+            )?;
+        }
+        let flat: Vec<f64> = answer
+            .solutions
+            .iter()
+            .flat_map(|s| s.q.iter().copied())
+            .collect();
+        array(py, flat, &[answer.solutions.len(), n])
+    }
+
+    /// The names of `ik`'s pose components, in order.
+    #[getter]
+    fn pose_components(&self) -> PyResult<Vec<&'static str>> {
+        Ok(statics::input::pose::components(&self.robot)
+            .map_err(error)?
+            .into_iter()
+            .map(|c| c.name())
+            .collect())
     }
 
     /// The mass of a held object from K measurements: q and tau of shape (K, dof) (or one

@@ -241,7 +241,8 @@ def test_the_stubs_name_what_the_module_has():
     stub = (pathlib.Path(rs.__file__).parent / "_robot_statics.pyi").read_text()
     for name in rs.__all__:
         assert re.search(rf"\b{name}\b", stub), name
-    for method in ["builtin", "load", "torques", "gravity_torques", "jacobian", "fk", "wrench", "estimate_mass"]:
+    for method in ["builtin", "load", "torques", "gravity_torques", "jacobian", "fk", "wrench", "estimate_mass",
+                   "capacity", "ik"]:
         assert f"def {method}(" in stub and callable(getattr(rs.Robot, method))
     assert (pathlib.Path(rs.__file__).parent / "py.typed").exists()
 
@@ -277,3 +278,64 @@ def test_joints_outside_their_limits_warn_once_per_call():
         capture_output=True, text=True, cwd=ROOT,
     )
     assert text.split("row 1: ")[1] in out.stderr
+
+
+def test_capacity_matches_the_command_line_and_batches():
+    arm = rs.Robot.load(str(ROOT / "robots/ur5.yaml"))
+    rng = np.random.default_rng(11)
+    q = random_q(arm, rng, 4)
+    d = np.array([1.0, 0.0, -1.0, 0.0, 0.0, 0.0])
+    mags, joints = arm.capacity(q, d, payload=0.5)
+    assert mags.shape == (4,) and joints.dtype == np.int64
+    for k in range(4):
+        want = cli_json("capacity", "--robot", "robots/ur5.yaml", "--rad", "--q", joined(q[k]),
+                        "--direction", "fx=1,fz=-1", "--payload", "0.5")
+        one, joint = arm.capacity(q[k], d, payload=0.5)
+        assert isinstance(one, float) and isinstance(joint, int)
+        assert one == mags[k] and joint == joints[k]
+        assert one == pytest.approx(want["capacity"], rel=1e-12)
+        assert joint == want["limiting_joint"]
+    # Independently: at the capacity the limiting joint is at its limit and none is past it.
+    J = arm.jacobian(q[0])
+    tau = arm.gravity_torques(q[0], payload=0.5) + J.T @ (mags[0] * d / np.linalg.norm(d))
+    assert np.all(np.abs(tau) <= arm.tau_max * (1 + 1e-12))
+    assert abs(tau[joints[0] - 1]) == pytest.approx(arm.tau_max[joints[0] - 1], rel=1e-12)
+    with pytest.raises(rs.StaticsError, match="has no tau_max"):
+        rs.Robot.builtin("puma560").capacity(np.zeros(6), d)
+
+
+def test_ik_returns_the_command_line_solutions_chosen_first():
+    arm = rs.Robot.builtin("puma560")
+    pose = [0.4, 0.1, 0.3, 0.0, 1.5, 0.0]
+    got = arm.ik(pose)
+    assert arm.pose_components == ["x", "y", "z", "roll", "pitch", "yaw"]
+    want = cli_json("ik", "--robot", "puma560", "--rad", "--pose",
+                    ",".join(f"{c}={v!r}" for c, v in zip(arm.pose_components, pose)))
+    assert got.shape == (len(want), 6)
+    for row, sol in zip(got, want):
+        assert np.allclose(row, [sol[f"q{i + 1}"] for i in range(6)], atol=1e-12)
+    # Every solution reaches the pose (by forward kinematics, not the solver's own residual).
+    for row in got:
+        t = arm.fk(row)
+        assert np.allclose(t[:3, 3], pose[:3], atol=1e-9)
+    # The first is the configuration torques --pose uses.
+    tau = cli_json("torques", "--robot", "puma560", "--rad", "--pose",
+                   ",".join(f"{c}={v!r}" for c, v in zip(arm.pose_components, pose)))
+    assert np.allclose(got[0], [tau[f"q{i + 1}"] for i in range(6)], atol=1e-9)
+    planar = rs.Robot.builtin("planar-3r")
+    assert planar.pose_components == ["x", "y", "phi"]
+    with pytest.raises(rs.StaticsError, match="out of reach"):
+        planar.ik([1.2, 0.5, 0.3])
+    with pytest.raises(rs.StaticsError, match="takes 3 numbers"):
+        planar.ik([1.2, 0.5])
+    with pytest.raises(rs.StaticsError):
+        planar.ik([np.nan, 0.5, 0.3])
+
+
+def test_limits_are_in_radians_and_metres():
+    pr = rs.Robot.load(str(ROOT / "robots/planar-pr.yaml"))
+    # The file gives the lift [0, 1.2] m and the arm [-170, 170] degrees.
+    assert pr.limits[0] == (0.0, 1.2)
+    assert pr.limits[1] == pytest.approx((-np.radians(170), np.radians(170)), rel=1e-15)
+    assert list(pr.tau_max) == [800.0, 40.0]
+    assert rs.Robot.builtin("vertical-2r").limits == [(None, None), (None, None)]

@@ -24,6 +24,10 @@ use nalgebra::{Isometry3, Unit, Vector3};
 /// making every query slow.
 pub const MAX_JOINTS: usize = 100;
 
+/// A joint this far past a limit (relative to the range, at least 1) is within it: a hair
+/// of rounding, as from a limit given in degrees, is not a violation.
+const LIMIT_SLACK: f64 = 1e-9;
+
 /// How a joint moves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum JointKind {
@@ -291,6 +295,18 @@ impl Robot {
             && self.moves_in_plane()
     }
 
+    /// True when every joint of `q` is within its limits (allocation-free, for batches:
+    /// [`Robot::outside_limits`] says which are not).
+    pub fn within_limits(&self, q: &[f64]) -> bool {
+        self.joints.iter().zip(q).all(|(j, &v)| match j.limits {
+            Some((lo, hi)) => {
+                let slack = LIMIT_SLACK * (hi - lo).abs().max(1.0);
+                v >= lo - slack && v <= hi + slack
+            }
+            None => true,
+        })
+    }
+
     /// The joints whose value in `q` (internal units) lies outside their limits, with the
     /// value: index, value, limits.
     pub fn outside_limits(&self, q: &[f64]) -> Vec<(usize, f64, (f64, f64))> {
@@ -300,8 +316,7 @@ impl Robot {
             .enumerate()
             .filter_map(|(i, (j, &v))| {
                 let (lo, hi) = j.limits?;
-                // A hair of rounding (a limit given in degrees) is not a violation.
-                let slack = 1e-9 * (hi - lo).abs().max(1.0);
+                let slack = LIMIT_SLACK * (hi - lo).abs().max(1.0);
                 (v < lo - slack || v > hi + slack).then_some((i, v, (lo, hi)))
             })
             .collect()
