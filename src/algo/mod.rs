@@ -10,6 +10,7 @@ pub mod ik;
 pub mod jacobian;
 pub mod linalg;
 pub(crate) mod plane;
+pub mod polytope;
 pub mod sensor;
 pub mod stats;
 pub mod stiffness;
