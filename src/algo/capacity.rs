@@ -22,6 +22,11 @@ pub struct Capacity {
 
 /// Every joint's `tau_max`, or an error naming the first joint without one.
 pub fn effort_limits(robot: &Robot) -> Result<Vec<f64>> {
+    effort_limits_for(robot, "capacity needs")
+}
+
+/// [`effort_limits`], the error saying what `needs` them ("the polytope needs").
+pub fn effort_limits_for(robot: &Robot, needs: &str) -> Result<Vec<f64>> {
     robot
         .joints
         .iter()
@@ -29,7 +34,7 @@ pub fn effort_limits(robot: &Robot) -> Result<Vec<f64>> {
         .map(|(i, j)| {
             j.tau_max.ok_or_else(|| {
                 Error::input(format!(
-                    "joint {} ({}) of {} has no tau_max: capacity needs every joint's effort limit",
+                    "joint {} ({}) of {} has no tau_max: {needs} every joint's effort limit",
                     i + 1,
                     j.name,
                     robot.name

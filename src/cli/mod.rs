@@ -12,6 +12,7 @@ mod fk;
 mod ik;
 mod jacobian;
 mod joint_text;
+mod polytope;
 mod robots;
 mod run_spec;
 mod sensor;
@@ -114,6 +115,9 @@ enum Command {
     Capacity(capacity::CapacityArgs),
     /// Force ellipsoid: principal axes, manipulability and condition number
     Ellipsoid(ellipsoid::EllipsoidArgs),
+    /// Force polytope: every wrench the tool can exert within the joints' tau_max, its
+    /// faces by joint, inscribed radius and area or volume
+    Polytope(polytope::PolytopeArgs),
     /// Tool compliance C = J K^-1 J^T and stiffness from joint springs; with --force, how
     /// far the tool yields
     Stiffness(stiffness::StiffnessArgs),
@@ -200,6 +204,7 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Sweep(a) => sweep::run(&a),
         Command::Capacity(a) => capacity::run(&a),
         Command::Ellipsoid(a) => ellipsoid::run(&a),
+        Command::Polytope(a) => polytope::run(&a),
         Command::Stiffness(a) => stiffness::run(&a),
         Command::Sensor(a) => sensor::run(&a),
         Command::SensorCalibrate(a) => sensor::calibrate(&a),

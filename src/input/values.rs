@@ -282,6 +282,63 @@ pub fn payload(text: Option<&str>) -> Result<f64> {
     Ok(m)
 }
 
+/// 2 or 3 wrench components named in `text` (`fx,fy,mz`), in the robot's task order; by
+/// default its force components (fx, fy for a planar arm; fx, fy, fz for a spatial one).
+pub fn polytope_components(
+    flag: &str,
+    robot: &Robot,
+    text: Option<&str>,
+) -> Result<Vec<crate::model::Component>> {
+    use crate::model::Component;
+    let task = robot.task_space.components();
+    let names = || {
+        task.iter()
+            .map(|c| c.wrench_name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let chosen: Vec<Component> = match text {
+        None => {
+            let forces: Vec<Component> = task.iter().copied().filter(|c| c.is_linear()).collect();
+            if forces.len() < 2 {
+                return Err(Error::input(format!(
+                    "{flag}: {} has fewer than 2 force components ({}); name 2 or 3 of them",
+                    robot.name,
+                    names()
+                )));
+            }
+            forces.into_iter().take(3).collect()
+        }
+        Some(text) => {
+            let mut out = Vec::new();
+            for name in text.split(',').map(str::trim) {
+                let c = Component::from_wrench_name(name)
+                    .filter(|c| task.contains(c))
+                    .ok_or_else(|| {
+                        Error::input(format!(
+                            "{flag}: '{name}' is not a wrench component of {} (its task space: {})",
+                            robot.name,
+                            names()
+                        ))
+                    })?;
+                if out.contains(&c) {
+                    return Err(Error::input(format!("{flag}: '{name}' is named twice")));
+                }
+                out.push(c);
+            }
+            out.sort_by_key(|c| c.row());
+            out
+        }
+    };
+    if !(2..=3).contains(&chosen.len()) {
+        return Err(Error::input(format!(
+            "{flag}: a polytope takes 2 or 3 components, {} were named",
+            chosen.len()
+        )));
+    }
+    Ok(chosen)
+}
+
 /// A wrench from `fx=..,mz=..` pairs given with `flag`, in the robot's task-space order;
 /// unnamed components are 0.
 pub fn wrench(flag: &str, robot: &Robot, text: Option<&str>) -> Result<Vec<f64>> {

@@ -167,10 +167,21 @@ pub enum Answer {
     Capacity(CapacityAnswer),
     /// For [`super::Query::Ellipsoid`].
     Ellipsoid(EllipsoidAnswer),
+    /// For [`super::Query::Polytope`].
+    Polytope(PolytopeAnswer),
     /// For [`super::Query::Stiffness`].
     Stiffness(StiffnessAnswer),
     /// For [`super::Query::Sensor`].
     Sensor(SensorAnswer),
+}
+
+/// The force polytope.
+#[derive(Debug, Clone)]
+pub struct PolytopeAnswer {
+    /// Where.
+    pub at: Configuration,
+    /// The polytope.
+    pub polytope: crate::algo::polytope::Polytope,
 }
 
 /// The contact wrench from a sensor reading.
@@ -206,6 +217,7 @@ impl Answer {
             Answer::Ik(a) => a.solutions.first().map_or(&[], |s| &s.q),
             Answer::Capacity(a) => &a.at.q,
             Answer::Ellipsoid(a) => &a.at.q,
+            Answer::Polytope(a) => &a.at.q,
             Answer::Stiffness(a) => &a.at.q,
             Answer::Sensor(a) => &a.at.q,
         }

@@ -11,6 +11,7 @@ use crate::algo::jacobian::tool_jacobian;
 use crate::algo::linalg::Inversion;
 use crate::algo::linalg::{condition_number, manipulability};
 use crate::algo::plane::PlaneChain;
+use crate::algo::polytope::force_polytope;
 use crate::algo::torques::{check_q, check_wrench, torques_unchecked, wrench_from_torques, Gravity, Load};
 use crate::algo::weighing::ComFit;
 use crate::algo::weighing::{weigh, Measurement};
@@ -178,6 +179,41 @@ impl<'r> Evaluator<'r> {
         capacity(self.robot, &mut self.ws, q, direction, frame, payload)
     }
 
+    /// Every solution of a pose, the one the other commands would use first.
+    fn ik(&mut self, goal: &PoseGoal) -> Result<IkAnswer> {
+        let robot = self.robot;
+        let mut solutions = ik::solve_all(robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik)?;
+        // The solution the other commands would use for this pose goes first.
+        let mut q = vec![0.0; robot.dof()];
+        let chosen = self
+            .solve_pose(goal, &mut q)
+            .ok()
+            .and_then(|()| nearest_solution(robot, &solutions, &q));
+        if let Some(k) = chosen {
+            let s = solutions.remove(k);
+            solutions.insert(0, s);
+        }
+        Ok(IkAnswer {
+            solutions,
+            closed_form: self.iws.closed_form(),
+            redundant: crate::algo::ik::choice::redundant(robot),
+            chosen_first: chosen.is_some(),
+        })
+    }
+
+    /// The force polytope at `joints`.
+    fn polytope(
+        &mut self,
+        joints: &Joints,
+        components: &[crate::model::Component],
+        frame: Frame,
+        load: Load,
+    ) -> Result<PolytopeAnswer> {
+        let at = self.resolve(joints)?;
+        let polytope = force_polytope(self.robot, &mut self.ws, &at.q, components, frame, load)?;
+        Ok(PolytopeAnswer { at, polytope })
+    }
+
     /// Answers `query`.
     pub fn answer(&mut self, query: &Query) -> Result<Answer> {
         let robot = self.robot;
@@ -212,26 +248,7 @@ impl<'r> Evaluator<'r> {
             } => Answer::Mass(self.mass(measurements, *fit, *inversion, bands.as_deref())?),
             Query::Jacobian { joints, frame } => Answer::Jacobian(self.jacobian(joints, *frame)?),
             Query::Fk { joints } => Answer::Fk(self.fk(joints)?),
-            Query::Ik { goal } => {
-                let mut solutions =
-                    ik::solve_all(robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik)?;
-                // The solution the other commands would use for this pose goes first.
-                let mut q = vec![0.0; robot.dof()];
-                let chosen = self
-                    .solve_pose(goal, &mut q)
-                    .ok()
-                    .and_then(|()| nearest_solution(robot, &solutions, &q));
-                if let Some(k) = chosen {
-                    let s = solutions.remove(k);
-                    solutions.insert(0, s);
-                }
-                Answer::Ik(IkAnswer {
-                    solutions,
-                    closed_form: self.iws.closed_form(),
-                    redundant: crate::algo::ik::choice::redundant(robot),
-                    chosen_first: chosen.is_some(),
-                })
-            }
+            Query::Ik { goal } => Answer::Ik(self.ik(goal)?),
             Query::Capacity {
                 joints,
                 direction,
@@ -249,6 +266,12 @@ impl<'r> Evaluator<'r> {
                     payload,
                 })
             }
+            Query::Polytope {
+                joints,
+                components,
+                frame,
+                load,
+            } => Answer::Polytope(self.polytope(joints, components, *frame, *load)?),
             Query::Ellipsoid {
                 joints,
                 frame,

@@ -14,7 +14,7 @@ pub mod warnings;
 pub(crate) use answer::over_limit;
 pub use answer::{
     Answer, CapacityAnswer, Configuration, EllipsoidAnswer, FkAnswer, IkAnswer, JacobianAnswer, MassAnswer,
-    SensorAnswer, StiffnessAnswer, TorquesAnswer, WrenchAnswer,
+    PolytopeAnswer, SensorAnswer, StiffnessAnswer, TorquesAnswer, WrenchAnswer,
 };
 pub use evaluator::Evaluator;
 pub use tracker::SeedTracker;
@@ -169,6 +169,18 @@ pub enum Query {
         /// A mass held at the tool meanwhile, kg.
         payload: f64,
     },
+    /// The force polytope: every wrench of `components` (the others zero) the tool can
+    /// exert with each joint within its effort limits, holding `load`.
+    Polytope {
+        /// The configuration.
+        joints: Joints,
+        /// 2 or 3 of the robot's task components, in task order.
+        components: Vec<crate::model::Component>,
+        /// The axes of the wrenches.
+        frame: Frame,
+        /// Gravity and payload.
+        load: crate::algo::torques::Load,
+    },
     /// The force ellipsoid.
     Ellipsoid {
         /// The configuration.
@@ -245,6 +257,7 @@ impl Query {
             Query::Ik { .. } => "ik",
             Query::Capacity { .. } => "capacity",
             Query::Ellipsoid { .. } => "ellipsoid",
+            Query::Polytope { .. } => "polytope",
             Query::Stiffness { .. } => "stiffness",
             Query::Sensor { .. } => "sensor",
         }

@@ -124,6 +124,9 @@ fn report_answer(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -
         (Query::Stiffness { frame, .. }, Answer::Stiffness(a)) => {
             super::stiffness::report(robot, *frame, a, style)
         }
+        (Query::Polytope { frame, load, .. }, Answer::Polytope(a)) => {
+            super::polytope::polytope(robot, *frame, *load, a, p)
+        }
         (Query::Ellipsoid { frame, length, .. }, Answer::Ellipsoid(a)) => {
             super::solutions::ellipsoid(robot, *frame, *length, a, p)
         }

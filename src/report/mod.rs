@@ -8,6 +8,8 @@
 
 pub mod answers;
 pub mod calibration;
+pub mod polytope;
+pub mod polytope_plot;
 mod solutions;
 mod stiffness;
 pub mod text;

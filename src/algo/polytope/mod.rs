@@ -9,7 +9,7 @@ pub mod hull;
 
 pub use self::hull::Bound;
 use self::hull::{hull, Slab};
-use super::capacity::{effort_limits, NULL_RTOL};
+use super::capacity::{effort_limits_for, NULL_RTOL};
 use super::fk::forward_kinematics;
 use super::gravity::gravity_torques;
 use super::jacobian::tool_jacobian;
@@ -82,7 +82,7 @@ pub fn force_polytope(
     frame: Frame,
     load: Load,
 ) -> Result<Polytope> {
-    let limits = effort_limits(robot)?;
+    let limits = effort_limits_for(robot, "the force polytope needs")?;
     let dim = components.len();
     if !(2..=3).contains(&dim) {
         return Err(Error::input(format!(
@@ -114,36 +114,8 @@ pub fn force_polytope(
             d.iter().map(|v| format!("{v:.4}")).collect::<Vec<_>>().join(", ")
         )));
     }
-    let jnorm = js.norm();
     let g = ws.gravity.as_slice();
-    let mut slabs = Vec::with_capacity(n);
-    let mut joint_of = Vec::with_capacity(n);
-    for i in 0..n {
-        let a: [f64; 3] = std::array::from_fn(|r| if r < dim { js[(r, i)] } else { 0.0 });
-        let s = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-        let (lo, hi) = (-limits[i] - g[i], limits[i] - g[i]);
-        if s <= NULL_RTOL * jnorm {
-            if lo > 0.0 || hi < 0.0 {
-                return Err(Error::NoSolution(format!(
-                    "the polytope is empty: joint {} ({}) cannot be held within its limits here: gravity asks \
-                     {:.4} {} of it, beyond its tau_max {}, and no wrench of ({}) loads it",
-                    i + 1,
-                    robot.joints[i].name,
-                    g[i],
-                    robot.joints[i].kind.effort_unit(),
-                    limits[i],
-                    names()
-                )));
-            }
-            continue;
-        }
-        slabs.push(Slab {
-            normal: a.map(|v| v / s),
-            lo: lo / s,
-            hi: hi / s,
-        });
-        joint_of.push(i);
-    }
+    let (slabs, joint_of) = slabs(robot, &js, g, &limits, &names)?;
     let overloaded: Vec<usize> = (0..n).filter(|&i| g[i].abs() > limits[i]).collect();
     let size = slabs
         .iter()
@@ -189,6 +161,49 @@ pub fn force_polytope(
         ellipsoid: limit_ellipsoid(&js, g, &limits),
         overloaded,
     })
+}
+
+/// Joint i's slab `-T_i - G_i <= J_s[:, i] . F <= T_i - G_i`, normalised, for each joint the
+/// components load; a joint they do not load must hold gravity within its limits alone.
+fn slabs(
+    robot: &Robot,
+    js: &DMatrix<f64>,
+    g: &[f64],
+    limits: &[f64],
+    names: &dyn Fn() -> String,
+) -> Result<(Vec<Slab>, Vec<usize>)> {
+    let dim = js.nrows();
+    let n = js.ncols();
+    let jnorm = js.norm();
+    let mut slabs = Vec::with_capacity(n);
+    let mut joint_of = Vec::with_capacity(n);
+    for i in 0..n {
+        let a: [f64; 3] = std::array::from_fn(|r| if r < dim { js[(r, i)] } else { 0.0 });
+        let s = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        let (lo, hi) = (-limits[i] - g[i], limits[i] - g[i]);
+        if s <= NULL_RTOL * jnorm {
+            if lo > 0.0 || hi < 0.0 {
+                return Err(Error::NoSolution(format!(
+                    "the polytope is empty: joint {} ({}) cannot be held within its limits here: gravity asks \
+                     {:.4} {} of it, beyond its tau_max {}, and no wrench of ({}) loads it",
+                    i + 1,
+                    robot.joints[i].name,
+                    g[i],
+                    robot.joints[i].kind.effort_unit(),
+                    limits[i],
+                    names()
+                )));
+            }
+            continue;
+        }
+        slabs.push(Slab {
+            normal: a.map(|v| v / s),
+            lo: lo / s,
+            hi: hi / s,
+        });
+        joint_of.push(i);
+    }
+    Ok((slabs, joint_of))
 }
 
 /// A direction of the components that no joint feels, if the Jacobian's rows leave one.

@@ -318,7 +318,7 @@ fn the_refusals_name_what_fails() {
 fn the_origin_outside_has_no_inscribed_radius() {
     let robot = arm(
         "name: heavy\nconvention: planar\ngravity: [0, -9.81, 0]\njoints:\n  \
-        - {name: a, type: revolute, a: 1, mass: 3, com: [0.5, 0, 0], tau_max: 10}\n  \
+        - {name: a, type: revolute, a: 1, mass: 3, com: [-0.5, 0, 0], tau_max: 10}\n  \
         - {name: b, type: revolute, a: 1, tau_max: 10}\n",
     );
     let mut ws = Workspace::new(&robot);

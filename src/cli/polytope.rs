@@ -1,0 +1,107 @@
+//! `statics polytope`: every wrench of 2 or 3 components the tool can exert with each joint
+//! within its effort limit, gravity held; its faces by joint, and a picture.
+
+use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
+use clap::Args;
+use statics::input::values;
+use statics::model::Frame;
+use statics::report::atomic::AtomicFile;
+use statics::{Answer, Error, Evaluator, Load, Query};
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct PolytopeArgs {
+    #[command(flatten)]
+    robot: RobotArg,
+    #[command(flatten)]
+    joints: JointArgs,
+    /// 2 or 3 wrench components of the task space, the others held at zero [default: the
+    /// force components: fx,fy (planar) or fx,fy,fz]
+    #[arg(long, value_name = "fx,fy,..")]
+    components: Option<String>,
+    /// Axes the wrenches are given in
+    #[arg(long, value_enum, default_value_t = FrameArg::World)]
+    frame: FrameArg,
+    /// Mass held at the tool point meanwhile, kg
+    #[arg(
+        long,
+        value_name = "KG",
+        allow_hyphen_values = true,
+        conflicts_with = "no_gravity"
+    )]
+    payload: Option<String>,
+    /// Leave out gravity: the limits bound J^T F alone
+    #[arg(long)]
+    no_gravity: bool,
+    /// Exit 1 instead of warning (gravity alone past a joint's limit, a joint outside its range)
+    #[arg(long)]
+    strict: bool,
+    /// Also draw the polytope (SVG): the polygon, or three projections of the polyhedron, with
+    /// the inscribed circle and the limit-scaled ellipsoid; replaced only when drawn whole
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+pub fn run(args: &PolytopeArgs) -> Result<String> {
+    args.joints.no_batch("polytope")?;
+    if let Some(path) = &args.plot {
+        if path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase)
+            .as_deref()
+            != Some("svg")
+        {
+            return Err(Error::input(format!(
+                "--plot {}: plots are SVG; name the file .svg",
+                path.display()
+            ))
+            .into());
+        }
+    }
+    let robot = args.robot.load()?;
+    let components = values::polytope_components("--components", &robot, args.components.as_deref())?;
+    statics::algo::capacity::effort_limits_for(&robot, "the force polytope needs")?;
+    let load = Load {
+        gravity: super::gravity(args.no_gravity),
+        payload: values::payload(args.payload.as_deref())?,
+    };
+    let query = Query::Polytope {
+        joints: args.joints.joints(&robot)?,
+        components,
+        frame: Frame::from(args.frame),
+        load,
+    };
+    let style = args.output.style(args.joints.ik.unit());
+    let answer = Evaluator::new(&robot).answer(&query)?;
+    let report = statics::report::report(&robot, &query, &answer, &style)?;
+    if let (Some(path), Answer::Polytope(a)) = (&args.plot, &answer) {
+        if !args.strict || report.warnings.is_empty() {
+            let names: Vec<String> = a
+                .polytope
+                .components
+                .iter()
+                .map(|c| format!("{} ({})", c.wrench_name(), c.wrench_unit()))
+                .collect();
+            let title = format!(
+                "Force polytope of {} at q = {} ({} frame)",
+                robot.name,
+                statics::report::text::tuple(&a.at.shown, style.precision),
+                Frame::from(args.frame)
+            );
+            let svg = statics::report::polytope_plot::render(&a.polytope, &title, &names)?;
+            let file = AtomicFile::create(path)?;
+            {
+                use std::io::Write;
+                let mut w = file.writer()?;
+                w.write_all(svg.as_bytes())
+                    .and_then(|()| w.flush())
+                    .map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+            }
+            file.commit()?;
+        }
+    }
+    super::emit_strict(&report, args.output.format, args.strict)
+}

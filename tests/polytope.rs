@@ -1,0 +1,216 @@
+//! `statics polytope` from the command line: the 2R arm worked by hand, the JSON and CSV
+//! forms, a capacity along each vertex direction, the origin-outside warning and --strict,
+//! and the picture written only when whole.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+use common::{field, json, run};
+use std::path::{Path, PathBuf};
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+const TWO_R: &str = "name: two-r\nconvention: planar\ngravity: [0, -9.81, 0]\njoints:\n  \
+    - {name: a, type: revolute, a: 1, tau_max: 1}\n  - {name: b, type: revolute, a: 1, tau_max: 1}\n";
+
+fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// q = (0, 90 deg), unit links and limits, no gravity: tau1 = -fx + fy, tau2 = -fx, so the
+/// corners are where (tau1, tau2) = (+-1, +-1).
+#[test]
+fn the_2r_arm_by_hand_in_json_and_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = write(dir.path(), "two-r.yaml", TWO_R);
+    let arm = arm.to_str().unwrap();
+    let v = json(&[
+        "polytope",
+        "--robot",
+        arm,
+        "--q",
+        "0,90",
+        "--no-gravity",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["components"], serde_json::json!(["fx", "fy"]));
+    let verts: Vec<Vec<f64>> = v["vertices"].as_array().unwrap().iter().map(numbers).collect();
+    let want = [[1.0, 0.0], [1.0, 2.0], [-1.0, 0.0], [-1.0, -2.0]];
+    let start = verts
+        .iter()
+        .position(|p| (p[0] - 1.0).abs() < 1e-9 && p[1].abs() < 1e-9)
+        .unwrap();
+    for (k, w) in want.iter().enumerate() {
+        let p = &verts[(start + k) % 4];
+        assert!(
+            (p[0] - w[0]).abs() < 1e-9 && (p[1] - w[1]).abs() < 1e-9,
+            "{verts:?}"
+        );
+    }
+    assert!((field(&v, "area") - 4.0).abs() < 1e-9);
+    assert!((field(&v, "inscribed_radius") - 0.5_f64.sqrt()).abs() < 1e-12);
+    assert!(v.get("volume").is_none());
+    let faces = v["faces"].as_array().unwrap();
+    let r = 0.5_f64.sqrt();
+    for (f, (joint, bound, normal, offset)) in faces.iter().zip([
+        (1, "upper", [-r, r], r),
+        (1, "lower", [r, -r], r),
+        (2, "upper", [-1.0, 0.0], 1.0),
+        (2, "lower", [1.0, 0.0], 1.0),
+    ]) {
+        assert_eq!(f["joint"], joint);
+        assert_eq!(f["bound"], bound);
+        let n = numbers(&f["normal"]);
+        assert!((n[0] - normal[0]).abs() < 1e-12 && (n[1] - normal[1]).abs() < 1e-12);
+        assert!((field(f, "offset") - offset).abs() < 1e-12);
+        assert_eq!(f["vertices"].as_array().unwrap().len(), 2);
+    }
+    let csv = run(&[
+        "polytope",
+        "--robot",
+        arm,
+        "--q",
+        "0,90",
+        "--no-gravity",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(csv.code, 0);
+    let lines: Vec<&str> = csv.stdout.lines().collect();
+    assert_eq!(lines[0], "vertex,fx,fy");
+    assert_eq!(lines.len(), 5);
+}
+
+/// `capacity` along the direction of each vertex reaches exactly that vertex: the ray
+/// from the origin leaves P there.
+#[test]
+fn capacity_toward_each_vertex_reaches_it() {
+    let v = json(&[
+        "polytope",
+        "--robot",
+        "robots/ur5.yaml",
+        "--q",
+        "10,-60,80,-100,-90,0",
+        "--format",
+        "json",
+    ]);
+    for p in v["vertices"].as_array().unwrap().iter().map(numbers) {
+        let norm = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        let dir = format!("fx={},fy={},fz={}", p[0], p[1], p[2]);
+        let c = json(&[
+            "capacity",
+            "--robot",
+            "robots/ur5.yaml",
+            "--q",
+            "10,-60,80,-100,-90,0",
+            "--direction",
+            &dir,
+            "--format",
+            "json",
+        ]);
+        assert!(
+            (field(&c, "capacity") - norm).abs() < 1e-8 * norm,
+            "{} vs {norm}",
+            field(&c, "capacity")
+        );
+    }
+    assert!(field(&v, "volume") > 0.0 && field(&v, "inscribed_radius") > 0.0);
+}
+
+/// Gravity alone past joint 1's limit: exit 0 with the polytope, a warning and no radius;
+/// --strict makes it an error and leaves an existing picture as it was.
+#[test]
+fn the_origin_outside_warns_and_strict_refuses() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = write(
+        dir.path(),
+        "heavy.yaml",
+        "name: heavy\nconvention: planar\ngravity: [0, -9.81, 0]\njoints:\n  \
+         - {name: a, type: revolute, a: 1, mass: 3, com: [-0.5, 0, 0], tau_max: 10}\n  \
+         - {name: b, type: revolute, a: 1, tau_max: 10}\n",
+    );
+    let arm = arm.to_str().unwrap();
+    let out = run(&["polytope", "--robot", arm, "--q", "0,90", "--format", "json"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains("gravity alone takes joint 1 (a) past its tau_max"),
+        "{}",
+        out.stderr
+    );
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    assert!(v["inscribed_radius"].is_null());
+    assert_eq!(v["gravity_overloads"], serde_json::json!([1]));
+    let plot = dir.path().join("p.svg");
+    std::fs::write(&plot, "before").unwrap();
+    let out = run(&[
+        "polytope",
+        "--robot",
+        arm,
+        "--q",
+        "0,90",
+        "--strict",
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr.starts_with("error: --strict: gravity alone"),
+        "{}",
+        out.stderr
+    );
+    assert_eq!(std::fs::read_to_string(&plot).unwrap(), "before");
+}
+
+#[test]
+fn the_picture_has_the_polygon_and_its_labels() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = write(dir.path(), "two-r.yaml", TWO_R);
+    let plot = dir.path().join("p.svg");
+    let out = run(&[
+        "polytope",
+        "--robot",
+        arm.to_str().unwrap(),
+        "--q",
+        "0,90",
+        "--no-gravity",
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    for label in [
+        "j1 upper",
+        "j1 lower",
+        "j2 upper",
+        "j2 lower",
+        "fx (N)",
+        "fy (N)",
+        "inscribed circle",
+    ] {
+        assert!(svg.contains(label), "{label}");
+    }
+    // Three views for three components.
+    let plot3 = dir.path().join("p3.svg");
+    let out = run(&[
+        "polytope",
+        "--robot",
+        "robots/ur5.yaml",
+        "--q",
+        "10,-60,80,-100,-90,0",
+        "--plot",
+        plot3.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let svg = std::fs::read_to_string(&plot3).unwrap();
+    assert!(svg.contains("fx (N)") && svg.contains("fz (N)") && svg.contains("fy (N)"));
+}
