@@ -219,6 +219,7 @@ fn sweep_engine_runs_without_the_command_line() {
         load: Load::gravity(),
         unit: AngleUnit::Degrees,
         capacity: None,
+        polytope: None,
         on_failure: OnFailure::Skip,
     };
     let format = RowFormat::new(Format::Csv, sweep.columns(), 4);
@@ -328,6 +329,7 @@ fn engines_run_inside_a_one_thread_pool() {
                 load: Load::gravity(),
                 unit: AngleUnit::Degrees,
                 capacity: None,
+                polytope: None,
                 on_failure: OnFailure::Skip,
             };
             let format = RowFormat::new(Format::Csv, sweep.columns(), 4);

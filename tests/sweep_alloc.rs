@@ -46,6 +46,7 @@ fn sweep(robot: &Robot, points: u64) -> Sweep<'_> {
         load: Load::gravity(),
         unit: AngleUnit::Degrees,
         capacity: None,
+        polytope: None,
         on_failure: OnFailure::Skip,
     }
 }

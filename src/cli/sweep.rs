@@ -51,6 +51,11 @@ pub struct SweepArgs {
     /// that limits it as columns `capacity`, `limiting_joint`
     #[arg(long, value_name = "fx=..,fy=..", allow_hyphen_values = true)]
     capacity: Option<String>,
+    /// Add the force polytope's inscribed radius and area (2 components) or volume (3) as
+    /// columns (see `statics polytope`); optionally the components, e.g. --polytope fx,fy,fz
+    /// [default: the force components]
+    #[arg(long, value_name = "COMPONENTS", num_args = 0..=1, default_missing_value = "", require_equals = false)]
+    polytope: Option<String>,
     /// Print a sweep of more than 100,000 points to a terminal all the same
     #[arg(long)]
     yes: bool,
@@ -124,6 +129,14 @@ fn plan<'r>(args: &SweepArgs, robot: &'r Robot) -> Result<Sweep<'r>> {
         }
         None => None,
     };
+    let polytope = match args.polytope.as_deref() {
+        Some(text) => {
+            statics::algo::capacity::effort_limits_for(robot, "--polytope needs")?;
+            let text = (!text.is_empty()).then_some(text);
+            Some(values::polytope_components("--polytope", robot, text)?)
+        }
+        None => None,
+    };
     Ok(Sweep {
         robot,
         range,
@@ -133,6 +146,7 @@ fn plan<'r>(args: &SweepArgs, robot: &'r Robot) -> Result<Sweep<'r>> {
         load: args.loading.load()?,
         unit: args.ik.unit(),
         capacity,
+        polytope,
         on_failure: if args.strict {
             OnFailure::Stop
         } else {

@@ -201,6 +201,17 @@ impl<'r> Evaluator<'r> {
         })
     }
 
+    /// The force polytope at `q` (internal units, checked by the caller), for sweeps.
+    pub fn polytope_at(
+        &mut self,
+        q: &[f64],
+        components: &[crate::model::Component],
+        frame: Frame,
+        load: Load,
+    ) -> Result<crate::algo::polytope::Polytope> {
+        force_polytope(self.robot, &mut self.ws, q, components, frame, load)
+    }
+
     /// The force polytope at `joints`.
     fn polytope(
         &mut self,

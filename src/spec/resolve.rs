@@ -315,6 +315,7 @@ impl<'a> Resolved<'a> {
             load: self.load()?,
             unit,
             capacity,
+            polytope: None,
             on_failure: if self.strict() {
                 OnFailure::Stop
             } else {

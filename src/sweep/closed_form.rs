@@ -142,6 +142,7 @@ mod tests {
                     load: Load::gravity(),
                     unit,
                     capacity: limits.then(|| vec![1.0; robot.task_space.len()]),
+                    polytope: None,
                     on_failure: OnFailure::Skip,
                 };
                 let plan = Plan::new(&sweep, 0);

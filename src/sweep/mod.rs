@@ -21,6 +21,7 @@
 //!     load: Load::gravity(),
 //!     unit: AngleUnit::Degrees,
 //!     capacity: None,
+//!     polytope: None,
 //!     on_failure: Default::default(),
 //! };
 //! let format = RowFormat::new(Format::Csv, sweep.columns(), 4);
@@ -128,6 +129,9 @@ pub struct Sweep<'a> {
     pub unit: AngleUnit,
     /// Adds the force capacity along this direction (task components) as columns.
     pub capacity: Option<Vec<f64>>,
+    /// Adds the force polytope of these components (2 or 3) as columns: its inscribed
+    /// radius (empty where gravity alone takes a joint past its limit) and area or volume.
+    pub polytope: Option<Vec<crate::model::Component>>,
     /// Skip or stop at a point that fails.
     pub on_failure: OnFailure,
 }
@@ -186,7 +190,8 @@ const IK_CHUNK: u64 = 2048;
 
 impl Sweep<'_> {
     /// The row's column names: the swept variable, `q1..qn`, `tau1..taun`, `g1..gn`,
-    /// `utilK` for the joints with a limit, and `capacity`, `limiting_joint` when asked for.
+    /// `utilK` for the joints with a limit, and `capacity`, `limiting_joint` and
+    /// `inscribed_radius`, `area` or `volume` when asked for.
     pub fn columns(&self) -> Vec<String> {
         let n = self.robot.dof();
         // A joint sweep's variable is also one of the q columns; a distinct name keeps JSON
@@ -202,6 +207,10 @@ impl Sweep<'_> {
         if self.capacity.is_some() {
             names.push("capacity".into());
             names.push("limiting_joint".into());
+        }
+        if let Some(comps) = &self.polytope {
+            names.push("inscribed_radius".into());
+            names.push(if comps.len() == 2 { "area" } else { "volume" }.into());
         }
         names
     }

@@ -136,8 +136,18 @@ impl<'r> PointEvaluator<'r> {
                 .eval
                 .capacity(&self.q, d, sweep.frame, sweep.load.payload)
                 .map_err(|e| e.to_string())?;
-            self.row[plan.width - 2] = c.magnitude;
-            self.row[plan.width - 1] = (c.limiting_joint + 1) as f64;
+            let at = plan.width - if sweep.polytope.is_some() { 4 } else { 2 };
+            self.row[at] = c.magnitude;
+            self.row[at + 1] = (c.limiting_joint + 1) as f64;
+        }
+        if let Some(comps) = &sweep.polytope {
+            let p = self
+                .eval
+                .polytope_at(&self.q, comps, sweep.frame, sweep.load)
+                .map_err(|e| e.to_string())?;
+            // No inscribed radius (the origin outside P): an empty cell.
+            self.row[plan.width - 2] = p.inscribed_radius.unwrap_or(f64::NAN);
+            self.row[plan.width - 1] = p.measure;
         }
         Ok(())
     }
