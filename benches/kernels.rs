@@ -107,5 +107,47 @@ fn kernels(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, kernels);
+/// The force polytope (fx, fy, fz) of the 7-joint arm with the Panda's published effort
+/// limits (87 N m for joints 1-4, 12 N m for 5-7), and of a URDF given in
+/// `STATICS_BENCH_URDF` (with `STATICS_BENCH_TIP`), e.g. the Panda's.
+fn polytopes(c: &mut Criterion) {
+    use statics::algo::polytope::force_polytope;
+    use statics::model::Component;
+    let limits = [87, 87, 87, 87, 12, 12, 12];
+    let mut seven = String::from(SEVEN);
+    for t in limits {
+        // Each insertion takes its joint out of the matches: the next match is the next joint.
+        let at = seven.find("{type: revolute").unwrap();
+        seven.insert_str(at + 1, &format!("tau_max: {t}, "));
+    }
+    let mut robots = vec![yaml::parse(&seven, "seven").unwrap()];
+    if let Ok(path) = std::env::var("STATICS_BENCH_URDF") {
+        let choice = statics::load::ChainChoice {
+            tip: std::env::var("STATICS_BENCH_TIP").ok(),
+            root: None,
+        };
+        robots.push(statics::load::resolve(&path, &choice).unwrap().robot);
+    }
+    let comps = [Component::X, Component::Y, Component::Z];
+    for robot in robots {
+        let mut ws = Workspace::new(&robot);
+        let q: Vec<f64> = (0..robot.dof()).map(|i| 0.2 + 0.15 * i as f64).collect();
+        c.bench_function(&format!("{}/force_polytope", robot.name), |b| {
+            b.iter(|| {
+                force_polytope(
+                    &robot,
+                    &mut ws,
+                    black_box(&q),
+                    &comps,
+                    Frame::World,
+                    Load::default(),
+                )
+                .unwrap()
+                .measure
+            })
+        });
+    }
+}
+
+criterion_group!(benches, kernels, polytopes);
 criterion_main!(benches);

@@ -138,14 +138,18 @@ def polytope_rows(args, arm, out):
         for q in Q:
             arm.force_polytope(q, components=comps)
 
+    # pycapacity takes the bounds on J^T F: tau_max - G and -tau_max - G; faces asked for,
+    # as robot_statics always gives them (and computes J and G itself).
+    faces = {"calculate_faces": True}
+
     def theirs():
         for k in range(len(Q)):
-            pyc.force_polytope(J[k], -tau_max - G[k], tau_max - G[k])
+            pyc.force_polytope(J[k], tau_max - G[k], -tau_max - G[k], options=faces)
 
     t_ours = best(ours, 3) / len(Q)
-    t_theirs = best(theirs, 1) / len(Q)
+    t_theirs = best(theirs, 2) / len(Q)
     ours_vol = arm.force_polytope(Q[0], components=comps).volume
-    poly = pyc.force_polytope(J[0], -tau_max - G[0], tau_max - G[0])
+    poly = pyc.force_polytope(J[0], tau_max - G[0], -tau_max - G[0])
     from scipy.spatial import ConvexHull
 
     their_vol = ConvexHull(poly.vertices.T).volume

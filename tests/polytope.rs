@@ -220,8 +220,16 @@ fn the_picture_has_the_polygon_and_its_labels() {
 #[test]
 fn sweep_columns_are_the_polytope_at_each_point() {
     let out = run(&[
-        "sweep", "--robot", "robots/ur5.yaml", "--vary", "q2=-90:0:45", "--q", "0,-60,80,-100,-90,0", "--polytope",
-        "--format", "json",
+        "sweep",
+        "--robot",
+        "robots/ur5.yaml",
+        "--vary",
+        "q2=-90:0:45",
+        "--q",
+        "0,-60,80,-100,-90,0",
+        "--polytope",
+        "--format",
+        "json",
     ]);
     assert_eq!(out.code, 0, "{}", out.stderr);
     let rows: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
@@ -229,7 +237,15 @@ fn sweep_columns_are_the_polytope_at_each_point() {
     assert_eq!(rows.len(), 3);
     for (row, q2) in rows.iter().zip(["-90", "-45", "0"]) {
         let q = format!("0,{q2},80,-100,-90,0");
-        let p = json(&["polytope", "--robot", "robots/ur5.yaml", "--q", &q, "--format", "json"]);
+        let p = json(&[
+            "polytope",
+            "--robot",
+            "robots/ur5.yaml",
+            "--q",
+            &q,
+            "--format",
+            "json",
+        ]);
         assert_eq!(field(row, "inscribed_radius"), field(&p, "inscribed_radius"));
         assert_eq!(field(row, "volume"), field(&p, "volume"));
     }

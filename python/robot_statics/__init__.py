@@ -8,6 +8,8 @@ tau = J(q)^T F + G(q). A function given q of shape (dof,) returns one answer; gi
 """
 
 from ._robot_statics import (
+    Face,
+    ForcePolytope,
     MassEstimate,
     Robot,
     StaticsError,
@@ -17,6 +19,8 @@ from ._robot_statics import (
 )
 
 __all__ = [
+    "Face",
+    "ForcePolytope",
     "MassEstimate",
     "Robot",
     "StaticsError",

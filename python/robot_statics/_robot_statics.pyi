@@ -29,6 +29,25 @@ class MassEstimate:
     com: Optional[list[float]]
     wrenches: npt.NDArray[np.float64]
 
+class Face:
+    """A face of a force polytope: the joint limit that bounds it."""
+
+    joint: int
+    bound: Literal["upper", "lower"]
+    normal: npt.NDArray[np.float64]
+    offset: float
+    vertices: list[int]
+
+class ForcePolytope:
+    """Every wrench of `components` the tool can exert within the joints' effort limits."""
+
+    components: list[str]
+    vertices: npt.NDArray[np.float64]
+    faces: list[Face]
+    inscribed_radius: Optional[float]
+    area: Optional[float]
+    volume: Optional[float]
+
 class Robot:
     """A serial arm with the library's engine behind it."""
 
@@ -113,3 +132,13 @@ class Robot:
     def ik(self, pose: ArrayLike, *, seed: Optional[ArrayLike] = None) -> npt.NDArray[np.float64]:
         """Every solution found for a tool pose (pose_components order, m and rad, world axes),
         the one torques and the CLI would use first: (k, dof)."""
+    def force_polytope(
+        self,
+        q: ArrayLike,
+        components: Optional[Sequence[str]] = None,
+        *,
+        frame: Frame = "world",
+        gravity: bool = True,
+        payload: float = 0.0,
+    ) -> Any:
+        """The force polytope at q (a ForcePolytope), or a list of them for q of shape (N, dof)."""

@@ -3,6 +3,7 @@
 //! this crate only converts arrays and errors.
 
 mod batch;
+mod polytope;
 mod pose;
 
 use batch::{Batch, OnError};
@@ -474,6 +475,33 @@ impl PyRobot {
         array(py, flat, &[answer.solutions.len(), n])
     }
 
+    /// The force polytope at q: every wrench of `components` (2 or 3 of the task
+    /// components, the others zero; default the force components) the tool can exert with
+    /// each joint within its tau_max, gravity and `payload` held. q of shape (N, dof) gives
+    /// a list, computed in parallel.
+    #[pyo3(signature = (q, components=None, *, frame="world", gravity=true, payload=0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn force_polytope<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        components: Option<Vec<String>>,
+        frame: &str,
+        gravity: bool,
+        payload: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let frame = frame_of(frame)?;
+        let load = load_of(gravity, payload)?;
+        let text = components.map(|c| c.join(","));
+        let comps = statics::input::values::polytope_components("components", &self.robot, text.as_deref())
+            .map_err(error)?;
+        statics::algo::capacity::effort_limits_for(&self.robot, "the force polytope needs").map_err(error)?;
+        let batch = self.batch(py, q)?;
+        let robot = &self.robot;
+        let results = py.detach(|| polytope::compute(robot, batch.values(), &comps, frame, load));
+        polytope::to_python(py, robot, results, batch.single(), &comps)
+    }
+
     /// The names of `ik`'s pose components, in order.
     #[getter]
     fn pose_components(&self) -> PyResult<Vec<&'static str>> {
@@ -575,6 +603,8 @@ fn _robot_statics(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("StaticsWarning", py.get_type::<StaticsWarning>())?;
     m.add_class::<PyRobot>()?;
     m.add_class::<MassEstimate>()?;
+    m.add_class::<polytope::ForcePolytope>()?;
+    m.add_class::<polytope::Face>()?;
     m.add_function(wrap_pyfunction!(builtin_names, m)?)?;
     Ok(())
 }

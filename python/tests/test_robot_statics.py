@@ -242,7 +242,7 @@ def test_the_stubs_name_what_the_module_has():
     for name in rs.__all__:
         assert re.search(rf"\b{name}\b", stub), name
     for method in ["builtin", "load", "torques", "gravity_torques", "jacobian", "fk", "wrench", "estimate_mass",
-                   "capacity", "ik"]:
+                   "capacity", "ik", "force_polytope"]:
         assert f"def {method}(" in stub and callable(getattr(rs.Robot, method))
     assert (pathlib.Path(rs.__file__).parent / "py.typed").exists()
 
@@ -339,3 +339,100 @@ def test_limits_are_in_radians_and_metres():
     assert pr.limits[1] == pytest.approx((-np.radians(170), np.radians(170)), rel=1e-15)
     assert list(pr.tau_max) == [800.0, 40.0]
     assert rs.Robot.builtin("vertical-2r").limits == [(None, None), (None, None)]
+
+
+def test_force_polytope_matches_the_command_line():
+    arm = rs.Robot.load(str(ROOT / "robots/ur5.yaml"))
+    q = np.radians([10, -60, 80, -100, -90, 0])
+    p = arm.force_polytope(q)
+    want = cli_json("polytope", "--robot", "robots/ur5.yaml", "--rad", "--q", joined(q))
+    assert p.components == ["fx", "fy", "fz"] and p.area is None
+    assert p.vertices.shape == (len(want["vertices"]), 3) and p.vertices.dtype == np.float64
+    assert np.allclose(p.vertices, want["vertices"], atol=1e-9)
+    assert p.volume == pytest.approx(want["volume"], rel=1e-12)
+    assert p.inscribed_radius == pytest.approx(want["inscribed_radius"], rel=1e-12)
+    for f, w in zip(p.faces, want["faces"]):
+        assert (f.joint, f.bound, f.vertices) == (w["joint"], w["bound"], w["vertices"])
+        assert np.allclose(f.normal, w["normal"]) and f.offset == pytest.approx(w["offset"])
+    # Independently of the library: every vertex puts each joint within its limit, and the
+    # joints of its faces at their limits.
+    J = arm.jacobian(q)[:3]
+    G = arm.gravity_torques(q)
+    for k, v in enumerate(p.vertices):
+        tau = G + J.T @ v
+        assert np.all(np.abs(tau) <= arm.tau_max * (1 + 1e-9))
+        for f in p.faces:
+            if k in f.vertices:
+                sign = 1 if f.bound == "upper" else -1
+                assert tau[f.joint - 1] == pytest.approx(sign * arm.tau_max[f.joint - 1], rel=1e-9)
+    # A batch is a list of the same polytopes.
+    qs = np.stack([q, q + 0.1])
+    ps = arm.force_polytope(qs, ["fx", "fz"], frame="tool")
+    assert len(ps) == 2 and ps[0].area > 0 and ps[0].volume is None
+    assert np.array_equal(ps[1].vertices, arm.force_polytope(q + 0.1, ["fx", "fz"], frame="tool").vertices)
+
+
+def test_force_polytope_errors_and_warnings(tmp_path):
+    two_r = tmp_path / "two-r.yaml"
+    two_r.write_text(
+        "name: two-r\nconvention: planar\ngravity: [0, -9.81, 0]\njoints:\n"
+        "  - {name: a, type: revolute, a: 1, mass: 3, com: [-0.5, 0, 0], tau_max: 10}\n"
+        "  - {name: b, type: revolute, a: 1, tau_max: 10}\n"
+    )
+    arm = rs.Robot.load(str(two_r))
+    with pytest.raises(rs.StaticsError, match="unbounded"):
+        arm.force_polytope([0.0, 0.0], gravity=False)
+    with pytest.raises(rs.StaticsError, match="row 1: the polytope is unbounded"):
+        arm.force_polytope([[0.0, 1.0], [0.0, 0.0]], gravity=False)
+    with pytest.raises(rs.StaticsError, match="not a wrench component"):
+        arm.force_polytope([0.0, 1.0], ["fx", "mz"])
+    with pytest.raises(rs.StaticsError, match="has no tau_max"):
+        rs.Robot.builtin("planar-3r").force_polytope([0.1, 0.2, 0.3])
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        p = arm.force_polytope([0.0, np.pi / 2])
+    assert p.inscribed_radius is None and p.area > 0
+    assert len(caught) == 1 and "gravity alone takes joint 1 (a)" in str(caught[0].message)
+
+
+def test_the_stub_signatures_are_the_module_signatures():
+    """Every function and method in the stubs has the compiled one's parameters: names, kinds
+    and defaults (what mypy.stubtest checks, without mypy)."""
+    import ast
+    import inspect
+
+    stub = ast.parse((pathlib.Path(rs.__file__).parent / "_robot_statics.pyi").read_text())
+
+    def stub_params(fn):
+        a = fn.args
+        out = []
+        pos = a.posonlyargs + a.args
+        defaults = [None] * (len(pos) - len(a.defaults)) + list(a.defaults)
+        for arg, d in zip(pos, defaults):
+            out.append((arg.arg, "positional", None if d is None else ast.literal_eval(d)))
+        for arg, d in zip(a.kwonlyargs, a.kw_defaults):
+            out.append((arg.arg, "keyword", None if d is None else ast.literal_eval(d)))
+        return [p for p in out if p[0] != "self"]
+
+    def real_params(obj):
+        out = []
+        for p in inspect.signature(obj).parameters.values():
+            if p.name == "self":
+                continue
+            kind = "keyword" if p.kind == p.KEYWORD_ONLY else "positional"
+            out.append((p.name, kind, None if p.default is p.empty else p.default))
+        return out
+
+    checked = 0
+    for node in stub.body:
+        if isinstance(node, ast.FunctionDef):
+            assert stub_params(node) == real_params(getattr(rs, node.name)), node.name
+            checked += 1
+        if isinstance(node, ast.ClassDef) and node.name == "Robot":
+            for fn in node.body:
+                if isinstance(fn, ast.FunctionDef) and not any(
+                    isinstance(d, ast.Name) and d.id == "property" for d in fn.decorator_list
+                ):
+                    assert stub_params(fn) == real_params(getattr(rs.Robot, fn.name)), fn.name
+                    checked += 1
+    assert checked >= 12
