@@ -25,6 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         load: Load::gravity(),
         unit: AngleUnit::Degrees,
         capacity: None,
+        polytope: None,
         on_failure: Default::default(),
     };
     let columns = sweep.columns();
