@@ -110,7 +110,7 @@ impl<'r> Batch<'r> {
         &self.values
     }
 
-    /// Each row's answer of `width` numbers from `f(ws, q, extra_row, out)`, in parallel;
+    /// Each row's answer of `width` numbers from `f(ws, row_index, q, extra_row, out)`, in parallel;
     /// `extra` holds one row of `extra_width` numbers for all, or one per configuration.
     /// Returns the answers and each failed row's message.
     pub fn run<F>(
@@ -121,7 +121,7 @@ impl<'r> Batch<'r> {
         f: F,
     ) -> (Vec<f64>, Vec<(usize, String)>)
     where
-        F: Fn(&mut Workspace, &[f64], &[f64], &mut [f64]) -> statics::Result<()> + Sync,
+        F: Fn(&mut Workspace, usize, &[f64], &[f64], &mut [f64]) -> statics::Result<()> + Sync,
     {
         let n = self.robot.dof();
         let per_row = extra_width > 0 && extra.len() > extra_width;
@@ -149,7 +149,7 @@ impl<'r> Batch<'r> {
                 (true, w) => &extra[k * w..(k + 1) * w],
                 (false, _) => extra,
             };
-            let answer = f(ws, q, e, row).and_then(|()| {
+            let answer = f(ws, k, q, e, row).and_then(|()| {
                 row.iter().all(|v| v.is_finite()).then_some(()).ok_or_else(|| {
                     statics::Error::input("the answer is not finite (a NaN or infinite input?)")
                 })

@@ -263,7 +263,7 @@ impl PyRobot {
         let n = self.robot.dof();
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
-            batch.run(n, &w, m, |ws, q, f, out| {
+            batch.run(n, &w, m, |ws, _, q, f, out| {
                 let tau = statics::joint_torques(robot, ws, q, f, frame, load)?;
                 out.copy_from_slice(tau.as_slice());
                 Ok(())
@@ -289,7 +289,7 @@ impl PyRobot {
         let n = self.robot.dof();
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
-            batch.run(n, &[], 0, |ws, q, _, out| {
+            batch.run(n, &[], 0, |ws, _, q, _, out| {
                 statics::forward_kinematics(robot, ws, q)?;
                 gravity_torques(robot, ws, payload);
                 out.copy_from_slice(ws.gravity.as_slice());
@@ -314,7 +314,7 @@ impl PyRobot {
         let (n, m) = (self.robot.dof(), self.robot.task_space.len());
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
-            batch.run(n * m, &[], 0, |ws, q, _, out| {
+            batch.run(n * m, &[], 0, |ws, _, q, _, out| {
                 statics::forward_kinematics(robot, ws, q)?;
                 tool_jacobian(robot, ws, frame);
                 for (r, c) in robot.task_space.components().iter().enumerate() {
@@ -335,7 +335,7 @@ impl PyRobot {
         let batch = self.batch(py, q)?;
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
-            batch.run(16, &[], 0, |ws, q, _, out| {
+            batch.run(16, &[], 0, |ws, _, q, _, out| {
                 let t = statics::forward_kinematics(robot, ws, q)?.to_homogeneous();
                 for r in 0..4 {
                     for c in 0..4 {
@@ -375,14 +375,44 @@ impl PyRobot {
         };
         let batch = self.batch(py, q)?;
         let robot = &self.robot;
+        // Rows whose Jacobian is near-singular, and the worst one: one warning for all.
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let (count, first) = (AtomicUsize::new(0), AtomicUsize::new(usize::MAX));
+        let worst = std::sync::Mutex::new(0.0_f64);
+        let max = statics::query::warnings::MAX_COND;
         let (values, failures) = py.detach(|| {
-            batch.run(m, &t, n, |ws, q, tau, out| {
+            batch.run(m, &t, n, |ws, row, q, tau, out| {
                 let s = statics::wrench_from_torques(robot, ws, q, tau, frame, load, inversion)?;
                 out.copy_from_slice(s.x.as_slice());
+                if s.condition > max {
+                    count.fetch_add(1, Ordering::Relaxed);
+                    // Rows run in any order: the first is the smallest seen.
+                    first.fetch_min(row, Ordering::Relaxed);
+                    let mut w = worst.lock().unwrap_or_else(|e| e.into_inner());
+                    *w = w.max(s.condition);
+                }
                 Ok(())
             })
         });
-        batch.finish(py, values, failures, on_error, &[m])
+        let result = batch.finish(py, values, failures, on_error, &[m])?;
+        let count = count.into_inner();
+        if count > 0 {
+            let worst = worst.into_inner().unwrap_or_else(|e| e.into_inner());
+            let text = statics::query::warnings::conditioning_warning(worst, max, "here").unwrap_or_default();
+            if batch.single() {
+                warn(py, &text)?;
+            } else {
+                warn(
+                    py,
+                    &format!(
+                        "{count} of {} rows are near-singular, the first row {}; at the worst: {text}",
+                        batch.values().len() / n.max(1),
+                        first.into_inner()
+                    ),
+                )?;
+            }
+        }
+        Ok(result)
     }
 
     /// The largest wrench the tool can exert along `direction` (task components, `frame`
@@ -409,7 +439,7 @@ impl PyRobot {
         let batch = self.batch(py, q)?;
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
-            batch.run(2, &d, m, |ws, q, d, out| {
+            batch.run(2, &d, m, |ws, _, q, d, out| {
                 let six = robot.task_space.to_six(d);
                 let c = statics::algo::capacity::capacity(robot, ws, q, &six, frame, payload)?;
                 out[0] = c.magnitude;

@@ -436,3 +436,31 @@ def test_the_stub_signatures_are_the_module_signatures():
                     assert stub_params(fn) == real_params(getattr(rs.Robot, fn.name)), fn.name
                     checked += 1
     assert checked >= 12
+
+
+def test_near_singular_wrenches_warn_once_per_call():
+    arm = rs.Robot.builtin("vertical-2r")
+    # q2 = 0.5 deg: nearly stretched; J's condition number is far above 1000.
+    near = np.radians([30.0, 0.05])
+    ok = np.radians([30.0, 60.0])
+    tau = [100.0, 20.0]
+    J = arm.jacobian(near)
+    assert np.linalg.cond(J) > 1000 > np.linalg.cond(arm.jacobian(ok))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        arm.wrench(ok, tau)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        arm.wrench(np.stack([ok, near, near]), tau)
+    near_singular = [w for w in caught if "near-singular" in str(w.message)]
+    assert len(near_singular) == 1
+    assert str(near_singular[0].message).startswith("2 of 3 rows are near-singular, the first row 1")
+    out = subprocess.run(
+        [statics_binary(), "wrench", "--robot", "vertical-2r", "--rad", "--q", joined(near), "--tau", "100,20"],
+        capture_output=True, text=True, cwd=ROOT,
+    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        arm.wrench(near, tau)
+    # The single call's words are the command line's warning.
+    assert str(caught[0].message) in out.stderr
