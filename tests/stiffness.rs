@@ -233,7 +233,11 @@ fn a_force_only_stiffness_mixes_no_units() {
     let out = common::run(&["stiffness", "--robot", arm.to_str().unwrap(), "--q", "10,40"]);
     assert_eq!(out.code, 0, "{}", out.stderr);
     assert!(
-        out.stdout.lines().next().unwrap().ends_with("(world frame; m/N)"),
+        out.stdout
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with("(joint springs; about the tool point, world axes; m/N)"),
         "{}",
         out.stdout
     );

@@ -15,4 +15,5 @@ pub mod sensor;
 pub mod stats;
 pub mod stiffness;
 pub mod torques;
+pub mod transport;
 pub mod weighing;

@@ -21,6 +21,10 @@ pub struct StiffnessArgs {
     /// load-dependent term K_g and without it (the classical K^-1 J^T F)
     #[arg(long, value_name = "fx=..,..", allow_hyphen_values = true)]
     force: Option<String>,
+    /// The reference point of every matrix, as an offset from the tool point in tool axes, m:
+    /// x,y,z (planar arms x,y) [default: the tool point]
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    at: Option<String>,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -36,6 +40,11 @@ pub fn run(args: &StiffnessArgs) -> Result<String> {
         joints: args.joints.joints(&robot)?,
         frame: Frame::from(args.frame),
         wrench,
+        at: args
+            .at
+            .as_deref()
+            .map(|t| values::offset("--at", &robot, t))
+            .transpose()?,
     };
     super::answer_one(
         &robot,

@@ -282,6 +282,21 @@ pub fn payload(text: Option<&str>) -> Result<f64> {
     Ok(m)
 }
 
+/// A point offset as `x,y,z` in m (`x,y` for a planar arm), from `flag`.
+pub fn offset(flag: &str, robot: &Robot, text: &str) -> Result<[f64; 3]> {
+    let v = numbers(flag, text)?;
+    let want = if robot.planar { 2 } else { 3 };
+    if v.len() != want {
+        return Err(Error::input(format!(
+            "{flag}: {} takes {want} numbers ({}) in m, {} given",
+            robot.name,
+            if robot.planar { "x,y" } else { "x,y,z" },
+            v.len()
+        )));
+    }
+    Ok([v[0], v[1], v.get(2).copied().unwrap_or(0.0)])
+}
+
 /// 2 or 3 wrench components named in `text` (`fx,fy,mz`), in the robot's task order; by
 /// default its force components (fx, fy for a planar arm; fx, fy, fz for a spatial one).
 pub fn polytope_components(

@@ -6,6 +6,7 @@
 
 pub mod coupling;
 pub mod drive;
+pub mod rcc;
 pub mod task;
 pub mod transform;
 mod unit;
@@ -13,6 +14,7 @@ mod workspace;
 
 pub use coupling::{Branch, Coupling, Follow, Mount};
 pub use drive::Drive;
+pub use rcc::Rcc;
 pub use task::{Component, Frame, TaskSpace};
 pub use unit::AngleUnit;
 pub use workspace::Workspace;
@@ -109,6 +111,8 @@ pub struct Robot {
     pub home: Option<Vec<f64>>,
     /// A wrist force/torque sensor between the flange and the end-effector.
     pub sensor: Option<Sensor>,
+    /// A compliant wrist device (RCC) between the flange and the tool.
+    pub rcc: Option<Rcc>,
     /// The physical chain, when some of its joints follow others (URDF `<mimic>`).
     pub coupling: Option<Coupling>,
 }

@@ -306,7 +306,13 @@ impl<'r> Evaluator<'r> {
                 joints,
                 frame,
                 wrench,
-            } => Answer::Stiffness(self.stiffness_answer(joints, *frame, wrench.as_deref())?),
+                at,
+            } => Answer::Stiffness(self.stiffness_answer(
+                joints,
+                *frame,
+                wrench.as_deref(),
+                at.unwrap_or_default(),
+            )?),
         })
     }
 
@@ -367,9 +373,11 @@ impl<'r> Evaluator<'r> {
         joints: &Joints,
         frame: Frame,
         wrench: Option<&[f64]>,
+        point: [f64; 3],
     ) -> Result<StiffnessAnswer> {
         let at = self.resolve(joints)?;
-        let compliance = crate::algo::stiffness::compliance(self.robot, &mut self.ws, &at.q, frame)?;
+        let compliance =
+            crate::algo::stiffness::compliance_at(self.robot, &mut self.ws, &at.q, frame, point)?;
         let deflection = match wrench {
             Some(w) => Some(crate::algo::stiffness::deflection(
                 self.robot,
@@ -377,6 +385,7 @@ impl<'r> Evaluator<'r> {
                 &at.q,
                 w,
                 frame,
+                point,
             )?),
             None => None,
         };

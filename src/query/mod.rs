@@ -209,6 +209,9 @@ pub enum Query {
         frame: Frame,
         /// The wrench the tool exerts (task components), for the deflection.
         wrench: Option<Vec<f64>>,
+        /// The matrices' reference point: its offset from the tool point in tool axes (m);
+        /// the tool point when None.
+        at: Option<[f64; 3]>,
     },
 }
 

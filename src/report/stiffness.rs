@@ -30,15 +30,41 @@ fn matrix_table(names: &[&str], m: &DMatrix<f64>, p: usize) -> String {
     t.to_string()
 }
 
+/// The reference point as given: x, y for a planar arm, else x, y, z.
+fn point_of(robot: &Robot, c: &crate::algo::stiffness::Compliance) -> Vec<f64> {
+    c.at[..if robot.planar { 2 } else { 3 }].to_vec()
+}
+
+/// The centre of compliance in words, and the coupling there.
+fn centre_text(c: &crate::algo::stiffness::Compliance, frame: Frame, p: usize) -> String {
+    match (&c.centre, &c.coupling_at_centre) {
+        (Ok(r), Some(b)) => {
+            let m = DMatrix::from_fn(3, 3, |i, k| b[(i, k)]);
+            format!(
+                "\ncentre of compliance: {} m from the reference point ({frame} axes): there a force gives pure \
+                 translation and a moment pure rotation, but for the coupling (m/(N m), symmetric there; zero for an \
+                 ideal RCC):\n\n{}\n",
+                tuple(r, p),
+                matrix_table(&["x", "y", "z"], &m, p)
+            )
+        }
+        (Ok(r), None) => format!(
+            "\ncentre of compliance: {} m from the reference point ({frame} axes): a force through it gives pure \
+             translation, a moment pure rotation\n",
+            tuple(r, p)
+        ),
+        (Err(why), _) => format!("\ncentre of compliance: none ({why})\n"),
+    }
+}
+
 /// `dx`, `drz`, ... for a task component's motion.
 fn motion_name(component: &str) -> String {
     format!("d{component}")
 }
 
-pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &Style) -> Report {
-    let p = style.precision;
+/// The matrices' JSON document (the flat fields are added by the caller).
+fn document(robot: &Robot, frame: Frame, c: &crate::algo::stiffness::Compliance) -> Map<String, Value> {
     let comps: Vec<&str> = robot.task_space.components().iter().map(|c| c.name()).collect();
-    let c = &a.compliance;
     let principal: Vec<Value> = c
         .principal
         .iter()
@@ -53,6 +79,32 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
         c.stiffness.as_ref().map_or(Value::Null, matrix_json),
     );
     doc.insert("principal".into(), Value::Array(principal));
+    doc.insert("at".into(), json!(point_of(robot, c)));
+    doc.insert("device".into(), json!(c.device));
+    doc.insert(
+        "centre_of_compliance".into(),
+        c.centre.as_ref().map_or(Value::Null, |r| {
+            json!(r.iter().map(|v| json_number(*v)).collect::<Vec<_>>())
+        }),
+    );
+    if !robot.planar {
+        let coupling = c
+            .coupling_at_centre
+            .as_ref()
+            .map(|b| DMatrix::from_fn(3, 3, |r, k| b[(r, k)]));
+        doc.insert(
+            "coupling_at_centre".into(),
+            coupling.as_ref().map_or(Value::Null, matrix_json),
+        );
+    }
+    doc
+}
+
+pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &Style) -> Report {
+    let p = style.precision;
+    let comps: Vec<&str> = robot.task_space.components().iter().map(|c| c.name()).collect();
+    let c = &a.compliance;
+    let mut doc = document(robot, frame, c);
     // Flat fields, for CSV too: the principal stiffnesses, then the deflection.
     let mut names: Vec<String> = (1..=c.principal.len()).map(|k| format!("k{k}")).collect();
     let mut cells: Vec<Cell> = c.principal.iter().map(|(k, _)| Cell::Number(*k)).collect();
@@ -70,8 +122,22 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
         (true, false) => ("m/N", "N/m"),
         _ => ("rad/(N m)", "N m/rad"),
     };
+    let point = point_of(robot, c);
+    let about = if point.iter().all(|v| *v == 0.0) {
+        "about the tool point".to_string()
+    } else {
+        format!(
+            "about the point {} m from the tool point in tool axes",
+            tuple(&point, p)
+        )
+    };
+    let with = if c.device {
+        "joint springs and the compliant device in series"
+    } else {
+        "joint springs"
+    };
     let mut text = format!(
-        "Tool compliance of {} at q = {} ({frame} frame; {c_units})\n\n{}\n",
+        "Tool compliance of {} at q = {} ({with}; {about}, {frame} axes; {c_units})\n\n{}\n",
         robot.name,
         tuple(&a.at.shown, p),
         matrix_table(&comps, &c.compliance, p)
@@ -98,6 +164,7 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
         ""
     };
     text += &format!("\n{pt}{note}\n");
+    text += &centre_text(c, frame, p);
     if let Some(d) = &a.deflection {
         text += &deflection(robot, &comps, d, style, &mut names, &mut cells, &mut doc);
     }

@@ -223,6 +223,7 @@ impl<'a> Resolved<'a> {
                     Some(_) => Some(self.wrench(robot, &self.params.force, "force")?),
                     None => None,
                 },
+                at: None,
             },
             "jacobian" => Query::Jacobian {
                 joints: self.joints(robot)?,

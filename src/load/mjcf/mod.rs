@@ -366,6 +366,7 @@ fn build(
         planar: false,
         home: None,
         sensor: None,
+        rcc: None,
         coupling,
         chain_ends: Some(ChainEnds {
             root: bodies[root].name.clone(),

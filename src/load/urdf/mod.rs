@@ -300,6 +300,7 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
         planar: false,
         home: None,
         sensor: None,
+        rcc: None,
         coupling,
         chain_ends: Some(ChainEnds {
             root: root.to_string(),

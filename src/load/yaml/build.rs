@@ -47,6 +47,59 @@ pub(super) fn attach_sensor(
     Ok(())
 }
 
+/// Puts the compliant device `file` on `robot`, `flange` being the flange in the last
+/// joint's moving frame.
+pub(super) fn attach_rcc(
+    robot: &mut Robot,
+    file: &RccFile,
+    flange: Isometry3<f64>,
+) -> std::result::Result<(), String> {
+    if robot.planar {
+        return Err(format!(
+            "rcc: {} is planar; a compliant wrist device needs a spatial arm (its lateral, axial and cocking \
+             directions leave the plane)",
+            robot.name
+        ));
+    }
+    if !file
+        .xyz
+        .iter()
+        .chain(&file.rpy)
+        .chain([&file.centre])
+        .all(|v| v.is_finite())
+    {
+        return Err("rcc: xyz, rpy and centre must be finite".into());
+    }
+    let mut diagonal = [0.0; 6];
+    for (key, value, slots) in [
+        ("lateral", file.lateral, &[0, 1][..]),
+        ("axial", file.axial, &[2][..]),
+        ("cocking", file.cocking, &[3, 4][..]),
+        ("torsional", file.torsional, &[5][..]),
+    ] {
+        let Some(k) = value else { continue };
+        if !(k.is_finite() && k > 0.0) {
+            let unit = if key == "lateral" || key == "axial" {
+                "N/m"
+            } else {
+                "N m/rad"
+            };
+            return Err(format!(
+                "rcc.{key}: {k} is not a stiffness (a finite number > 0, {unit}); leave it out for a rigid direction"
+            ));
+        }
+        for &i in slots {
+            diagonal[i] = 1.0 / k;
+        }
+    }
+    robot.rcc = Some(crate::model::Rcc {
+        plate: flange * placement(file.xyz, file.rpy.map(f64::to_radians)),
+        centre: file.centre,
+        diagonal,
+    });
+    Ok(())
+}
+
 /// The file's `base` and `tool` placements (degrees in the file), each checked finite.
 pub(super) fn base_and_tool(
     base: &Option<PlacementFile>,
@@ -142,6 +195,7 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         planar: false,
         chain_ends: None,
         sensor: None,
+        rcc: None,
         coupling: None,
         home: None,
     };
@@ -149,6 +203,9 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
     robot.home = home(&robot, file.home.as_deref()).map_err(model_err)?;
     if let Some(sensor) = &file.sensor {
         attach_sensor(&mut robot, sensor, flange).map_err(model_err)?;
+    }
+    if let Some(rcc) = &file.rcc {
+        attach_rcc(&mut robot, rcc, flange).map_err(model_err)?;
     }
     Ok(robot)
 }

@@ -34,6 +34,9 @@ pub(super) struct RobotFile {
     /// A wrist force/torque sensor.
     #[serde(default)]
     pub(super) sensor: Option<SensorFile>,
+    /// A compliant wrist device (remote centre of compliance).
+    #[serde(default)]
+    pub(super) rcc: Option<RccFile>,
     /// A wrapped URDF's joints' drives, by joint name.
     #[serde(default)]
     pub(super) joint_properties: Option<std::collections::BTreeMap<String, JointProperties>>,
@@ -52,6 +55,28 @@ pub(super) struct SensorFile {
     pub(super) load: Option<SensorLoadFile>,
     #[serde(default)]
     pub(super) bias: Option<Vec<f64>>,
+}
+
+/// `rcc: {xyz, rpy, centre, lateral, axial, cocking, torsional}`: the device's plate relative
+/// to the flange (rpy in degrees), its compliance centre `centre` m along the plate's z axis,
+/// and its stiffnesses there (N/m, N m/rad); an absent stiffness is rigid.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RccFile {
+    #[serde(default)]
+    pub(super) xyz: [f64; 3],
+    #[serde(default)]
+    pub(super) rpy: [f64; 3],
+    #[serde(default)]
+    pub(super) centre: f64,
+    #[serde(default)]
+    pub(super) lateral: Option<f64>,
+    #[serde(default)]
+    pub(super) axial: Option<f64>,
+    #[serde(default)]
+    pub(super) cocking: Option<f64>,
+    #[serde(default)]
+    pub(super) torsional: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -1,7 +1,7 @@
 //! A YAML file that wraps a URDF: the chain from the URDF, the rest (gravity, task space,
 //! tool, base, sensor, joint properties) from the YAML.
 
-use super::build::{attach_sensor, base_and_tool, home, parse_task_space};
+use super::build::{attach_rcc, attach_sensor, base_and_tool, home, parse_task_space};
 use super::schema::*;
 use crate::error::{Error, Result};
 use crate::load::{read_text, urdf, ChainChoice, Format, Loaded};
@@ -53,6 +53,9 @@ pub(super) fn wrap_urdf(
     if let Some(sensor) = &file.sensor {
         // The flange of a URDF chain is the last movable joint's child link frame.
         attach_sensor(robot, sensor, Isometry3::identity()).map_err(model_err)?;
+    }
+    if let Some(rcc) = &file.rcc {
+        attach_rcc(robot, rcc, Isometry3::identity()).map_err(model_err)?;
     }
     for (name, p) in file.joint_properties.iter().flatten() {
         let Some(joint) = robot.joints.iter_mut().find(|j| &j.name == name) else {
