@@ -8,6 +8,7 @@ tau = J(q)^T F + G(q). A function given q of shape (dof,) returns one answer; gi
 """
 
 from ._robot_statics import (
+    Compliance,
     Face,
     ForcePolytope,
     MassEstimate,
@@ -19,6 +20,7 @@ from ._robot_statics import (
 )
 
 __all__ = [
+    "Compliance",
     "Face",
     "ForcePolytope",
     "MassEstimate",

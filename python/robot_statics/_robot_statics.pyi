@@ -48,6 +48,16 @@ class ForcePolytope:
     area: Optional[float]
     volume: Optional[float]
 
+class Compliance:
+    """The tool's compliance about a reference point, in one frame's axes."""
+
+    matrix: npt.NDArray[np.float64]
+    stiffness: Optional[npt.NDArray[np.float64]]
+    centre_of_compliance: Optional[npt.NDArray[np.float64]]
+    no_centre: Optional[str]
+    coupling_at_centre: Optional[npt.NDArray[np.float64]]
+    device: bool
+
 class Robot:
     """A serial arm with the library's engine behind it."""
 
@@ -142,3 +152,8 @@ class Robot:
         payload: float = 0.0,
     ) -> Any:
         """The force polytope at q (a ForcePolytope), or a list of them for q of shape (N, dof)."""
+    def compliance(
+        self, q: ArrayLike, *, frame: Frame = "world", at: Optional[ArrayLike] = None
+    ) -> Any:
+        """C (joint springs and a compliant device in series) about `at` (from the tool point,
+        tool axes, m), in `frame` axes, with the centre of compliance; a list for q (N, dof)."""

@@ -3,6 +3,7 @@
 //! this crate only converts arrays and errors.
 
 mod batch;
+mod compliance;
 mod polytope;
 mod pose;
 
@@ -532,6 +533,40 @@ impl PyRobot {
         polytope::to_python(py, robot, results, batch.single(), &comps)
     }
 
+    /// The tool's compliance C (joint springs and a compliant wrist device in series) about
+    /// the reference point `at` (offset from the tool point in tool axes, m; the tool point
+    /// when None), in `frame` axes, with the centre of compliance. A list for q (N, dof).
+    #[pyo3(signature = (q, *, frame="world", at=None))]
+    fn compliance<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+        at: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let frame = frame_of(frame)?;
+        let point = match at {
+            Some(a) => {
+                let (v, _) = numbers(py, a, "at")?;
+                let want = if self.robot.planar { 2 } else { 3 };
+                if v.len() != want || !v.iter().all(|x| x.is_finite()) {
+                    return Err(error(format!(
+                        "at: {} takes {want} finite numbers ({}) in m, {} given",
+                        self.robot.name,
+                        if self.robot.planar { "x, y" } else { "x, y, z" },
+                        v.len()
+                    )));
+                }
+                [v[0], v[1], v.get(2).copied().unwrap_or(0.0)]
+            }
+            None => [0.0; 3],
+        };
+        let batch = self.batch(py, q)?;
+        let robot = &self.robot;
+        let results = py.detach(|| compliance::compute(robot, batch.values(), frame, point));
+        compliance::to_python(py, results, batch.single())
+    }
+
     /// The names of `ik`'s pose components, in order.
     #[getter]
     fn pose_components(&self) -> PyResult<Vec<&'static str>> {
@@ -635,6 +670,7 @@ fn _robot_statics(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<MassEstimate>()?;
     m.add_class::<polytope::ForcePolytope>()?;
     m.add_class::<polytope::Face>()?;
+    m.add_class::<compliance::PyCompliance>()?;
     m.add_function(wrap_pyfunction!(builtin_names, m)?)?;
     Ok(())
 }

@@ -242,7 +242,7 @@ def test_the_stubs_name_what_the_module_has():
     for name in rs.__all__:
         assert re.search(rf"\b{name}\b", stub), name
     for method in ["builtin", "load", "torques", "gravity_torques", "jacobian", "fk", "wrench", "estimate_mass",
-                   "capacity", "ik", "force_polytope"]:
+                   "capacity", "ik", "force_polytope", "compliance"]:
         assert f"def {method}(" in stub and callable(getattr(rs.Robot, method))
     assert (pathlib.Path(rs.__file__).parent / "py.typed").exists()
 
@@ -464,3 +464,32 @@ def test_near_singular_wrenches_warn_once_per_call():
         arm.wrench(near, tau)
     # The single call's words are the command line's warning.
     assert str(caught[0].message) in out.stderr
+
+
+def test_compliance_matches_the_command_line():
+    arm = rs.Robot.load(str(ROOT / "robots/ur5-rcc.yaml"))
+    q = np.radians([0, -90, 90, -90, -90, 0])
+    for frame, at in [("world", None), ("tool", [0.0, 0.0, -0.05])]:
+        c = arm.compliance(q, frame=frame, at=at)
+        args = ["stiffness", "--robot", "robots/ur5-rcc.yaml", "--rad", "--q", joined(q), "--frame", frame]
+        if at is not None:
+            args += ["--at", joined(at)]
+        want = cli_json(*args)
+        assert c.device and c.matrix.shape == (6, 6)
+        assert np.allclose(c.matrix, want["compliance"], rtol=1e-12, atol=1e-18)
+        assert np.allclose(c.stiffness, want["stiffness"], rtol=1e-9)
+        assert np.allclose(c.centre_of_compliance, want["centre_of_compliance"], atol=1e-12)
+        assert np.allclose(c.coupling_at_centre, want["coupling_at_centre"], atol=1e-15)
+        # Independently: the coupling at the centre is symmetric (the definition of the centre).
+        b = c.coupling_at_centre
+        assert np.allclose(b, b.T, atol=1e-15)
+    # Batches are lists; a planar arm without rotation has no centre and says why.
+    cs = arm.compliance(np.stack([q, q + 0.1]))
+    assert len(cs) == 2 and np.array_equal(cs[1].matrix, arm.compliance(q + 0.1).matrix)
+    planar = rs.Robot.load(str(ROOT / "robots/planar-3r-springs.yaml"))
+    c = planar.compliance([0.1, 0.2, 0.3])
+    assert c.centre_of_compliance.shape == (2,) and c.coupling_at_centre is None and not c.device
+    with pytest.raises(rs.StaticsError, match="no joint has a stiffness"):
+        rs.Robot.builtin("puma560").compliance(np.zeros(6))
+    with pytest.raises(rs.StaticsError, match="at: planar-3r-springs takes 2"):
+        planar.compliance([0.1, 0.2, 0.3], at=[1, 2, 3])
