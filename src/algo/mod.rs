@@ -7,6 +7,7 @@ pub mod ellipsoid;
 pub mod fk;
 pub mod gravity;
 pub mod ik;
+pub mod insertion;
 pub mod jacobian;
 pub mod linalg;
 pub(crate) mod plane;

@@ -185,12 +185,7 @@ pub fn compliance_at(
     if !at.iter().all(|v| v.is_finite()) {
         return Err(Error::input(format!("the reference point {at:?} must be finite")));
     }
-    let springs = springs(robot)?;
-    fk_unchecked(robot, ws, q);
-    tool_jacobian(robot, ws, Frame::World);
-    let total = arm_compliance6(ws, &springs) + device_compliance6(robot, ws);
-    let offset = ws.tool.rotation * Vector3::from(at);
-    let c6 = in_frame(ws, &move_compliance(&total, &offset), frame);
+    let c6 = compliance6(robot, ws, q, frame, at)?;
     let c = task_block(robot, &c6);
     let (stiffness, principal) = invert(&c);
     let (centre, coupling_at_centre) = centre_of(robot, &c6);
@@ -203,6 +198,24 @@ pub fn compliance_at(
         centre,
         coupling_at_centre,
     })
+}
+
+/// The whole 6x6 compliance (joint springs and device) about `at` (from the tool point, tool
+/// axes) in `frame` axes, whatever the task space.
+pub fn compliance6(
+    robot: &Robot,
+    ws: &mut Workspace,
+    q: &[f64],
+    frame: Frame,
+    at: [f64; 3],
+) -> Result<Matrix6<f64>> {
+    check_q(robot, q)?;
+    let springs = springs(robot)?;
+    fk_unchecked(robot, ws, q);
+    tool_jacobian(robot, ws, Frame::World);
+    let total = arm_compliance6(ws, &springs) + device_compliance6(robot, ws);
+    let offset = ws.tool.rotation * Vector3::from(at);
+    Ok(in_frame(ws, &move_compliance(&total, &offset), frame))
 }
 
 /// The centre of compliance of `c6`, as [`Compliance::centre`] holds it.

@@ -10,6 +10,7 @@ mod ellipsoid;
 mod estimate_mass;
 mod fk;
 mod ik;
+mod insertion;
 mod jacobian;
 mod joint_text;
 mod polytope;
@@ -121,6 +122,9 @@ enum Command {
     /// Tool compliance C = J K^-1 J^T and stiffness from joint springs; with --force, how
     /// far the tool yields
     Stiffness(stiffness::StiffnessArgs),
+    /// Peg-in-hole insertion (Whitney): clearance, wedging, the jamming diagram, and the
+    /// contact states and forces of an insertion with a compliant support
+    Insertion(insertion::InsertionArgs),
     /// Contact wrench the tool exerts, from a wrist force/torque sensor's reading (bias and
     /// end-effector weight removed)
     Sensor(sensor::SensorArgs),
@@ -206,6 +210,7 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Ellipsoid(a) => ellipsoid::run(&a),
         Command::Polytope(a) => polytope::run(&a),
         Command::Stiffness(a) => stiffness::run(&a),
+        Command::Insertion(a) => insertion::run(&a),
         Command::Sensor(a) => sensor::run(&a),
         Command::SensorCalibrate(a) => sensor::calibrate(&a),
         Command::Jacobian(a) => jacobian::run(&a),

@@ -8,6 +8,8 @@
 
 pub mod answers;
 pub mod calibration;
+pub mod insertion;
+pub mod insertion_plot;
 pub mod polytope;
 pub mod polytope_plot;
 mod solutions;
