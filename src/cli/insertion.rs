@@ -6,7 +6,6 @@ use clap::Args;
 use statics::algo::insertion::{support_from_compliance, Fit, Start, Support};
 use statics::input::values;
 use statics::model::{AngleUnit, Frame, Workspace};
-use statics::report::atomic::AtomicFile;
 use statics::report::insertion::{report, steps, Question, SupportSource};
 use statics::Error;
 use std::path::PathBuf;
@@ -228,15 +227,7 @@ pub fn run(args: &InsertionArgs) -> Result<String> {
     let r = report(&q, args.output.precision());
     if let (Some(path), Some(rows)) = (&args.plot, steps(&q)) {
         let svg = statics::report::insertion_plot::render(&q.fit, &rows)?;
-        let file = AtomicFile::create(path)?;
-        {
-            use std::io::Write;
-            let mut w = file.writer()?;
-            w.write_all(svg.as_bytes())
-                .and_then(|()| w.flush())
-                .map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
-        }
-        file.commit()?;
+        super::svg_file::write(path, &svg)?;
     }
     super::emit(&r, args.output.format)
 }

@@ -20,6 +20,7 @@ mod sensor;
 mod spec_files;
 mod spec_outcomes;
 mod stiffness;
+mod svg_file;
 mod sweep;
 mod sweep_output;
 mod torques;

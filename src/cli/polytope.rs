@@ -5,7 +5,6 @@ use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::input::values;
 use statics::model::Frame;
-use statics::report::atomic::AtomicFile;
 use statics::{Answer, Error, Evaluator, Load, Query};
 use std::path::PathBuf;
 
@@ -92,15 +91,7 @@ pub fn run(args: &PolytopeArgs) -> Result<String> {
                 Frame::from(args.frame)
             );
             let svg = statics::report::polytope_plot::render(&a.polytope, &title, &names)?;
-            let file = AtomicFile::create(path)?;
-            {
-                use std::io::Write;
-                let mut w = file.writer()?;
-                w.write_all(svg.as_bytes())
-                    .and_then(|()| w.flush())
-                    .map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
-            }
-            file.commit()?;
+            super::svg_file::write(path, &svg)?;
         }
     }
     super::emit_strict(&report, args.output.format, args.strict)

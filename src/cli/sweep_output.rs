@@ -50,17 +50,7 @@ fn check_paths(out: Option<&Path>, plot: Option<&Path>, format: Option<FormatArg
         }
     }
     if let Some(p) = plot {
-        let svg = p
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_none_or(|e| e.eq_ignore_ascii_case("svg"));
-        if !svg {
-            return Err(Error::input(format!(
-                "--plot {}: plots are SVG; name the file .svg",
-                p.display()
-            ))
-            .into());
-        }
+        super::svg_file::check(p)?;
     }
     if let (Some(o), Some(p)) = (out, plot) {
         if same_file(o, p) {

@@ -2,6 +2,7 @@
 //! drawn with plotters' SVG backend (no system font library needed).
 
 use crate::{Error, Result};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 /// Points kept per series: enough for a smooth figure, bounded whatever the sweep length.
@@ -27,7 +28,7 @@ const HEIGHT: u32 = 800;
 const LEGEND_WIDTH: u32 = 220;
 
 /// Drawing units per screen pixel.
-const SCALE: u32 = 4;
+pub const SCALE: u32 = 4;
 
 /// Dash and gap lengths in screen pixels, one pattern per series (the first solid): each
 /// differs from every other, so two curves on top of each other show both colours.
@@ -211,6 +212,34 @@ impl Plot {
 
 fn px_of(v: u32) -> u32 {
     v * SCALE
+}
+
+/// Drawing units for `v` screen pixels (every picture is drawn at [`SCALE`] times its
+/// display size, so that whole-unit coordinates are smooth on screen).
+pub fn px(v: u32) -> u32 {
+    px_of(v)
+}
+
+/// The pictures' font at `size` screen pixels.
+pub fn font(size: u32) -> (&'static str, u32) {
+    ("sans-serif", px(size))
+}
+
+/// A chart of the pictures: f64 axes on an SVG drawing.
+pub type SvgChart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Axes, grid and axis labels in the pictures' one style, labels at `size` pixels.
+pub fn draw_mesh(chart: &mut SvgChart<'_, '_>, x_label: &str, y_label: &str, size: u32) -> Result<()> {
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .label_style(font(size))
+        .axis_style(BLACK.stroke_width(px(1)))
+        .bold_line_style(BLACK.mix(0.12).stroke_width(px(1)))
+        .light_line_style(BLACK.mix(0.04).stroke_width(px(1)))
+        .draw()
+        .map_err(|e| Error::input(format!("cannot draw the axes: {e}")))
 }
 
 /// The dash pattern of series `i` in drawing units (`""`: solid), as SVG's

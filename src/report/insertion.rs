@@ -174,6 +174,16 @@ pub fn report(q: &Question, p: usize) -> Report {
     }
     let rows = steps(q).unwrap_or_default();
     let machine = machine(doc, &rows, &mut text, p);
+    let warnings = warnings(fit, &rows);
+    Report {
+        machine,
+        table: text,
+        warnings,
+    }
+}
+
+/// One warning for the first row that wedges, one for the first that jams.
+fn warnings(fit: &Fit, rows: &[Step]) -> Vec<String> {
     let mut warnings: Vec<String> = Vec::new();
     if let Some(s) = rows.iter().find(|s| s.wedged) {
         warnings.push(format!(
@@ -191,11 +201,7 @@ pub fn report(q: &Question, p: usize) -> Report {
             s.state.name()
         ));
     }
-    Report {
-        machine,
-        table: text,
-        warnings,
-    }
+    warnings
 }
 
 /// JSON and CSV: the rows where there are some, else the scalar fields as one record.

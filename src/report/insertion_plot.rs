@@ -3,24 +3,16 @@
 
 use crate::algo::insertion::{Fit, State, Step};
 use crate::error::{Error, Result};
+use crate::output::plot::{draw_mesh, font, px};
 use plotters::prelude::*;
 
-const SCALE: u32 = 4;
 const PANEL: u32 = 640;
 const LINE: RGBColor = RGBColor(31, 119, 180);
 const JAM: RGBColor = RGBColor(214, 39, 40);
 const DIAGRAM: RGBColor = RGBColor(44, 160, 44);
 
-fn px(v: u32) -> u32 {
-    v * SCALE
-}
-
 fn fail(e: &dyn std::fmt::Display) -> Error {
     Error::input(format!("cannot draw the insertion: {e}"))
-}
-
-fn font(size: u32) -> (&'static str, u32) {
-    ("sans-serif", px(size))
 }
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
@@ -64,16 +56,12 @@ fn force_panel(area: &Area<'_>, rows: &[Step]) -> Result<()> {
         .caption("insertion force (red: the peg wedges or jams there)", font(15))
         .build_cartesian_2d(x0..x1.max(x0 + 1e-9), (bottom - pad)..(top + pad))
         .map_err(|e| fail(&e))?;
-    chart
-        .configure_mesh()
-        .x_desc("depth of the peg tip (mm)")
-        .y_desc("insertion force Fz (N)")
-        .label_style(font(13))
-        .axis_style(BLACK.stroke_width(px(1)))
-        .bold_line_style(BLACK.mix(0.12).stroke_width(px(1)))
-        .light_line_style(BLACK.mix(0.04).stroke_width(px(1)))
-        .draw()
-        .map_err(|e| fail(&e))?;
+    draw_mesh(
+        &mut chart,
+        "depth of the peg tip (mm)",
+        "insertion force Fz (N)",
+        13,
+    )?;
     chart
         .draw_series(LineSeries::new(
             rows.iter().map(|s| (depth_mm(s), s.insertion_force)),
@@ -136,16 +124,7 @@ fn diagram_panel(area: &Area<'_>, fit: &Fit, rows: &[Step]) -> Result<()> {
         )
         .build_cartesian_2d(-1.1 * reach_x..1.1 * reach_x, -1.1 * reach_y..1.1 * reach_y)
         .map_err(|e| fail(&e))?;
-    chart
-        .configure_mesh()
-        .x_desc("X = Fx / Fz")
-        .y_desc("Y = M / (r Fz)")
-        .label_style(font(13))
-        .axis_style(BLACK.stroke_width(px(1)))
-        .bold_line_style(BLACK.mix(0.12).stroke_width(px(1)))
-        .light_line_style(BLACK.mix(0.04).stroke_width(px(1)))
-        .draw()
-        .map_err(|e| fail(&e))?;
+    draw_mesh(&mut chart, "X = Fx / Fz", "Y = M / (r Fz)", 13)?;
     corners.push(corners[0]);
     let outline: Vec<(f64, f64)> = corners.iter().map(|c| (c[0], c[1])).collect();
     chart

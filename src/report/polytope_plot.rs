@@ -5,17 +5,13 @@
 
 use crate::algo::polytope::{Bound, Polytope};
 use crate::error::{Error, Result};
+use crate::output::plot::{draw_mesh, font, px};
 use plotters::prelude::*;
 
 const PANEL: u32 = 760;
-const SCALE: u32 = 4;
 const FILL: RGBColor = RGBColor(31, 119, 180);
 const CIRCLE: RGBColor = RGBColor(44, 160, 44);
 const ELLIPSE: RGBColor = RGBColor(214, 39, 40);
-
-fn px(v: u32) -> u32 {
-    v * SCALE
-}
 
 /// A view: which two components go across and up.
 struct View {
@@ -136,10 +132,6 @@ fn fail(e: &dyn std::fmt::Display) -> Error {
     Error::input(format!("cannot draw the polytope: {e}"))
 }
 
-fn font(size: u32) -> (&'static str, u32) {
-    ("sans-serif", px(size))
-}
-
 /// One panel: the projection's outline, the inscribed circle, the ellipse, the origin and
 /// the labels of the faces seen edge-on.
 fn draw_view(area: &Area<'_>, p: &Polytope, view: &View, half: f64, names: &[String]) -> Result<()> {
@@ -150,16 +142,12 @@ fn draw_view(area: &Area<'_>, p: &Polytope, view: &View, half: f64, names: &[Str
         .y_label_area_size(px(64))
         .build_cartesian_2d(-half..half, -half..half)
         .map_err(|e| fail(&e))?;
-    chart
-        .configure_mesh()
-        .x_desc(names[view.across].as_str())
-        .y_desc(names[view.up].as_str())
-        .label_style(font(13))
-        .axis_style(BLACK.stroke_width(px(1)))
-        .bold_line_style(BLACK.mix(0.12).stroke_width(px(1)))
-        .light_line_style(BLACK.mix(0.04).stroke_width(px(1)))
-        .draw()
-        .map_err(|e| fail(&e))?;
+    draw_mesh(
+        &mut chart,
+        names[view.across].as_str(),
+        names[view.up].as_str(),
+        13,
+    )?;
     let outline = hull2(p.vertices.iter().map(|v| (v[view.across], v[view.up])).collect());
     chart
         .draw_series(std::iter::once(Polygon::new(
