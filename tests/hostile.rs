@@ -121,12 +121,19 @@ fn outputs_are_checked_before_anything_runs() {
         "{}",
         out.stderr
     );
-    let out = with(&["--plot", &at("plot.png")]);
+    let out = with(&["--plot", &at("plot.pdf")]);
     assert!(
-        out.code == 1 && out.stderr.contains("plots are SVG"),
+        out.code == 1 && out.stderr.contains("plots are SVG or PNG"),
         "{}",
         out.stderr
     );
+    // A PNG is a PNG: its signature, and the picture's display size twice over (IHDR).
+    let out = with(&["--plot", &at("plot.png")]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let png = std::fs::read(at("plot.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let be = |i: usize| u32::from_be_bytes([png[i], png[i + 1], png[i + 2], png[i + 3]]);
+    assert_eq!((be(16), be(20)), (2560, 1600));
     let out = with(&["-o", &at("rows.csv"), "--format", "json"]);
     assert!(
         out.code == 1 && out.stderr.contains("the extension does not match the JSON"),

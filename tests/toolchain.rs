@@ -5,8 +5,13 @@
 
 use std::process::Command;
 
-fn version(v: &str) -> Vec<u64> {
-    v.split('.').map(|p| p.parse().unwrap_or(0)).collect()
+/// Major, minor, patch: "1.89" is 1.89.0.
+fn version(v: &str) -> [u64; 3] {
+    let mut out = [0; 3];
+    for (slot, p) in out.iter_mut().zip(v.split('.')) {
+        *slot = p.parse().unwrap_or(0);
+    }
+    out
 }
 
 #[test]

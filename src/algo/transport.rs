@@ -2,7 +2,7 @@
 //!
 //! A 6x6 compliance C maps a wrench (f, m), the moment about the reference point, to the
 //! small motion (dx, dtheta) of that point. Moving the reference point from O to P = O + r
-//! (same axes): C_P = T C_O T^T with T = [[I, -[r]], [0, I]], `[r]` the cross-product
+//! (same axes): C_P = T C_O T^T with `T = [[I, -[r]], [0, I]]`, `[r]` the cross-product
 //! matrix; the motion of P is dx + dtheta x r, and the wrench's moment about O is r x f + m.
 //! Changing axes with R (old-axis components to new-axis components):
 //! diag(R, R) C diag(R, R)^T.

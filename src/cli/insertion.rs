@@ -77,8 +77,8 @@ pub struct InsertionArgs {
     #[arg(long, value_name = "N", default_value_t = 50)]
     points: usize,
     /// Also draw the insertion force against depth and the path of (X, Y) over the jamming
-    /// diagram (SVG); replaced only when drawn whole
-    #[arg(long, value_name = "FILE.svg", requires = "depths")]
+    /// diagram (SVG, or PNG for a .png name); replaced only when drawn whole
+    #[arg(long, value_name = "FILE.svg|FILE.png", requires = "depths")]
     plot: Option<PathBuf>,
     #[command(flatten)]
     output: OutputArgs,
@@ -209,25 +209,13 @@ fn question(args: &InsertionArgs) -> Result<Question> {
 
 pub fn run(args: &InsertionArgs) -> Result<String> {
     if let Some(path) = &args.plot {
-        if path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase)
-            .as_deref()
-            != Some("svg")
-        {
-            return Err(Error::input(format!(
-                "--plot {}: plots are SVG; name the file .svg",
-                path.display()
-            ))
-            .into());
-        }
+        super::svg_file::check(path)?;
     }
     let q = question(args)?;
     let r = report(&q, args.output.precision());
     if let (Some(path), Some(rows)) = (&args.plot, steps(&q)) {
         let svg = statics::report::insertion_plot::render(&q.fit, &rows)?;
-        super::svg_file::write(path, &svg)?;
+        super::svg_file::write(path, svg)?;
     }
     super::emit(&r, args.output.format)
 }

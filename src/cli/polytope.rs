@@ -5,7 +5,7 @@ use super::{FrameArg, JointArgs, OutputArgs, Result, RobotArg};
 use clap::Args;
 use statics::input::values;
 use statics::model::Frame;
-use statics::{Answer, Error, Evaluator, Load, Query};
+use statics::{Answer, Evaluator, Load, Query};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -35,9 +35,9 @@ pub struct PolytopeArgs {
     /// Exit 1 instead of warning (gravity alone past a joint's limit, a joint outside its range)
     #[arg(long)]
     strict: bool,
-    /// Also draw the polytope (SVG): the polygon, or three projections of the polyhedron, with
+    /// Also draw the polytope (SVG, or PNG for a .png name): the polygon, or three projections of the polyhedron, with
     /// the inscribed circle and the limit-scaled ellipsoid; replaced only when drawn whole
-    #[arg(long, value_name = "FILE.svg")]
+    #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<PathBuf>,
     #[command(flatten)]
     output: OutputArgs,
@@ -46,19 +46,7 @@ pub struct PolytopeArgs {
 pub fn run(args: &PolytopeArgs) -> Result<String> {
     args.joints.no_batch("polytope")?;
     if let Some(path) = &args.plot {
-        if path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase)
-            .as_deref()
-            != Some("svg")
-        {
-            return Err(Error::input(format!(
-                "--plot {}: plots are SVG; name the file .svg",
-                path.display()
-            ))
-            .into());
-        }
+        super::svg_file::check(path)?;
     }
     let robot = args.robot.load()?;
     let components = values::polytope_components("--components", &robot, args.components.as_deref())?;
@@ -91,7 +79,7 @@ pub fn run(args: &PolytopeArgs) -> Result<String> {
                 Frame::from(args.frame)
             );
             let svg = statics::report::polytope_plot::render(&a.polytope, &title, &names)?;
-            super::svg_file::write(path, &svg)?;
+            super::svg_file::write(path, svg)?;
         }
     }
     super::emit_strict(&report, args.output.format, args.strict)

@@ -40,8 +40,8 @@ pub struct SweepArgs {
     /// Write the rows to FILE instead of stdout; FILE is replaced only when the sweep succeeds
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     out_file: Option<PathBuf>,
-    /// Also draw the joint efforts against the swept variable as an SVG plot
-    #[arg(long, value_name = "FILE.svg")]
+    /// Also draw the joint efforts against the swept variable: an SVG plot, or PNG for a .png name
+    #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<PathBuf>,
     /// Stop with an error at the first point that cannot be solved, or where a joint needs
     /// more than its tau_max, instead of skipping or warning

@@ -173,9 +173,9 @@ pub fn write(
         .into());
     }
     if let (Some(p), Some(target), Some(path)) = (&plot, plot_file, plot_path) {
-        let svg = p.render()?;
+        let bytes = super::svg_file::bytes(path, p.render()?)?;
         let mut w = target.writer()?;
-        w.write_all(svg.as_bytes())
+        w.write_all(&bytes)
             .and_then(|()| w.flush())
             .map_err(|e| Error::write(path.display().to_string(), e))?;
         drop(w);

@@ -1,9 +1,10 @@
 //! Output primitives: formats, the number rules, rows streamed as tables, CSV or JSON,
-//! SVG plots and files that appear whole. Below every engine, so that sweeps and batch runs
+//! SVG plots (and their PNG renderings) and files that appear whole. Below every engine, so that sweeps and batch runs
 //! stream through them; the answers' renderers ([`crate::report`]) build on them too.
 
 pub mod atomic;
 pub mod plot;
+pub mod png;
 pub mod rows;
 pub mod table;
 
