@@ -32,6 +32,7 @@ fn torques_do_not_allocate() {
         let load = Load {
             gravity: statics::Gravity::On,
             payload: 1.5,
+            payload_com: [0.0; 3],
         };
         let n = allocations(|| {
             for frame in [Frame::World, Frame::Tool] {

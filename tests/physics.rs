@@ -129,6 +129,7 @@ fn virtual_work_balances() {
                 Load {
                     gravity: statics::Gravity::Off,
                     payload: 0.0,
+                    payload_com: [0.0; 3],
                 },
             )
             .unwrap()
@@ -297,6 +298,40 @@ fn torques_then_wrench_round_trips() {
                 assert!(err < 1e-8, "{name} {frame}: error {err}");
             }
             checked += 1;
+        }
+    }
+}
+
+/// A payload off the tool point: what it adds to G is the gradient of its potential energy
+/// -m g . p(q), p(q) = T_tool(q) c from forward kinematics alone, by central differences.
+#[test]
+fn an_offset_payload_adds_the_gradient_of_its_potential() {
+    use statics::algo::gravity::gravity_torques_of;
+    let mut rng = Rng(0x5eed);
+    for name in ["puma560", "ur5", "stanford", "planar-pr"] {
+        let robot = builtin::load(name).unwrap();
+        let mut ws = Workspace::new(&robot);
+        let (m, c) = (2.5, [0.03, -0.05, 0.12]);
+        for _ in 0..10 {
+            let q = rng.q(&robot);
+            forward_kinematics(&robot, &mut ws, &q).unwrap();
+            gravity_torques_of(&robot, &mut ws, m, &c);
+            let with = ws.gravity.clone();
+            gravity_torques(&robot, &mut ws, 0.0);
+            let without = ws.gravity.clone();
+            for i in 0..robot.dof() {
+                let g = robot.gravity;
+                let potential = |qq: &[f64]| {
+                    let t = *forward_kinematics(&robot, &mut Workspace::new(&robot), qq).unwrap();
+                    -m * g.dot(&t.transform_point(&nalgebra::Point3::from(c)).coords)
+                };
+                let want = fd_partial(&q, i, potential);
+                let got = with[i] - without[i];
+                assert!(
+                    (got - want).abs() < 1e-6 * (1.0 + want.abs()),
+                    "{name} joint {i}: {got} vs {want}"
+                );
+            }
         }
     }
 }

@@ -266,7 +266,7 @@ proptest! {
             let m = robot.task_space.len();
             let f: Vec<f64> = (0..m).map(|k| ((seed >> (k * 8)) & 0xff) as f64 / 12.8 - 10.0).collect();
             let dq: Vec<f64> = (0..robot.dof()).map(|k| ((seed >> ((k * 5) % 60)) & 0x1f) as f64 / 16.0 - 1.0).collect();
-            let tau = joint_torques(&robot, &mut ws, &s.q, &f, Frame::World, Load { gravity: statics::Gravity::Off, payload: 0.0 }).unwrap().clone();
+            let tau = joint_torques(&robot, &mut ws, &s.q, &f, Frame::World, Load { gravity: statics::Gravity::Off, payload: 0.0, payload_com: [0.0; 3] }).unwrap().clone();
             let t = twist(&robot, &mut ws, &s.q, &dq);
             let tool_work: f64 = robot.task_space.components().iter().zip(&f).map(|(c, fi)| fi * t[c.row()]).sum();
             let joint_work: f64 = tau.iter().zip(&dq).map(|(a, b)| a * b).sum();

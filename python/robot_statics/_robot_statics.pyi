@@ -91,11 +91,17 @@ class Robot:
         frame: Frame = "world",
         gravity: bool = True,
         payload: float = 0.0,
+        payload_com: Optional[Sequence[float]] = None,
         errors: Errors = "raise",
     ) -> npt.NDArray[np.float64]:
         """tau = J(q)^T F + G(q), N m or N: (dof,) or (N, dof)."""
     def gravity_torques(
-        self, q: ArrayLike, *, payload: float = 0.0, errors: Errors = "raise"
+        self,
+        q: ArrayLike,
+        *,
+        payload: float = 0.0,
+        payload_com: Optional[Sequence[float]] = None,
+        errors: Errors = "raise",
     ) -> npt.NDArray[np.float64]:
         """G(q), N m or N: (dof,) or (N, dof)."""
     def jacobian(
@@ -127,6 +133,7 @@ class Robot:
         *,
         frame: Frame = "world",
         payload: float = 0.0,
+        payload_com: Optional[Sequence[float]] = None,
         errors: Errors = "raise",
     ) -> tuple[float, int]: ...
     @overload
@@ -137,6 +144,7 @@ class Robot:
         *,
         frame: Frame = "world",
         payload: float = 0.0,
+        payload_com: Optional[Sequence[float]] = None,
         errors: Errors = "raise",
     ) -> tuple[Any, Any]: ...
     def ik(self, pose: ArrayLike, *, seed: Optional[ArrayLike] = None) -> npt.NDArray[np.float64]:
@@ -150,6 +158,7 @@ class Robot:
         frame: Frame = "world",
         gravity: bool = True,
         payload: float = 0.0,
+        payload_com: Optional[Sequence[float]] = None,
     ) -> Any:
         """The force polytope at q (a ForcePolytope), or a list of them for q of shape (N, dof)."""
     def compliance(

@@ -12,7 +12,7 @@ use numpy::{PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods}
 use pyo3::create_exception;
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
-use statics::algo::gravity::gravity_torques;
+use statics::algo::gravity::gravity_torques_of;
 use statics::algo::jacobian::tool_jacobian;
 use statics::algo::weighing::{weigh, Measurement};
 use statics::load::ChainChoice;
@@ -240,7 +240,7 @@ impl PyRobot {
 
     /// Joint efforts tau = J(q)^T F + G(q) (N m, N): q (dof,) or (N, dof) radians and metres;
     /// wrench (m,) or (N, m) in `frame` axes ("world" or "tool"), zero when None.
-    #[pyo3(signature = (q, wrench=None, *, frame="world", gravity=true, payload=0.0, errors="raise"))]
+    #[pyo3(signature = (q, wrench=None, *, frame="world", gravity=true, payload=0.0, payload_com=None, errors="raise"))]
     #[allow(clippy::too_many_arguments)]
     fn torques<'py>(
         &self,
@@ -250,6 +250,7 @@ impl PyRobot {
         frame: &str,
         gravity: bool,
         payload: f64,
+        payload_com: Option<[f64; 3]>,
         errors: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let frame = frame_of(frame)?;
@@ -259,7 +260,7 @@ impl PyRobot {
             Some(w) => self.per_row(py, w, "wrench", m)?,
             None => vec![0.0; m],
         };
-        let load = load_of(gravity, payload)?;
+        let load = load_of(gravity, payload, payload_com)?;
         let batch = self.batch(py, q)?;
         let n = self.robot.dof();
         let robot = &self.robot;
@@ -276,23 +277,24 @@ impl PyRobot {
     /// Gravity torques G(q) (N m, N), with a point payload (kg) at the tool point: the
     /// efforts that hold the arm still. The same numbers as `torques(q)`, without the
     /// Jacobian.
-    #[pyo3(signature = (q, *, payload=0.0, errors="raise"))]
+    #[pyo3(signature = (q, *, payload=0.0, payload_com=None, errors="raise"))]
     fn gravity_torques<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         payload: f64,
+        payload_com: Option<[f64; 3]>,
         errors: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let on_error = OnError::parse(errors)?;
-        load_of(true, payload)?;
+        let load = load_of(true, payload, payload_com)?;
         let batch = self.batch(py, q)?;
         let n = self.robot.dof();
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
             batch.run(n, &[], 0, |ws, _, q, _, out| {
                 statics::forward_kinematics(robot, ws, q)?;
-                gravity_torques(robot, ws, payload);
+                gravity_torques_of(robot, ws, load.payload, &load.payload_com);
                 out.copy_from_slice(ws.gravity.as_slice());
                 Ok(())
             })
@@ -368,7 +370,7 @@ impl PyRobot {
         let n = self.robot.dof();
         let m = self.robot.task_space.len();
         let t = self.per_row(py, tau, "tau", n)?;
-        let load = load_of(gravity, 0.0)?;
+        let load = load_of(gravity, 0.0, None)?;
         let inversion = if pinv {
             Inversion::PseudoInverse
         } else {
@@ -420,7 +422,7 @@ impl PyRobot {
     /// axes; normalised here) with every joint within its `tau_max`, gravity and `payload`
     /// (kg) held: `(capacity, limiting_joint)`, the joint 1-based. Batched over q (and
     /// direction): two arrays, the joint 0 in a NaN row.
-    #[pyo3(signature = (q, direction, *, frame="world", payload=0.0, errors="raise"))]
+    #[pyo3(signature = (q, direction, *, frame="world", payload=0.0, payload_com=None, errors="raise"))]
     #[allow(clippy::too_many_arguments)]
     fn capacity<'py>(
         &self,
@@ -429,11 +431,12 @@ impl PyRobot {
         direction: &Bound<'py, PyAny>,
         frame: &str,
         payload: f64,
+        payload_com: Option<[f64; 3]>,
         errors: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let frame = frame_of(frame)?;
         let on_error = OnError::parse(errors)?;
-        load_of(true, payload)?;
+        let load = load_of(true, payload, payload_com)?;
         statics::algo::capacity::effort_limits(&self.robot).map_err(error)?;
         let m = self.robot.task_space.len();
         let d = self.per_row(py, direction, "direction", m)?;
@@ -442,7 +445,15 @@ impl PyRobot {
         let (values, failures) = py.detach(|| {
             batch.run(2, &d, m, |ws, _, q, d, out| {
                 let six = robot.task_space.to_six(d);
-                let c = statics::algo::capacity::capacity(robot, ws, q, &six, frame, payload)?;
+                let c = statics::algo::capacity::capacity_of(
+                    robot,
+                    ws,
+                    q,
+                    &six,
+                    frame,
+                    load.payload,
+                    &load.payload_com,
+                )?;
                 out[0] = c.magnitude;
                 out[1] = (c.limiting_joint + 1) as f64;
                 Ok(())
@@ -510,7 +521,7 @@ impl PyRobot {
     /// components, the others zero; default the force components) the tool can exert with
     /// each joint within its tau_max, gravity and `payload` held. q of shape (N, dof) gives
     /// a list, computed in parallel.
-    #[pyo3(signature = (q, components=None, *, frame="world", gravity=true, payload=0.0))]
+    #[pyo3(signature = (q, components=None, *, frame="world", gravity=true, payload=0.0, payload_com=None))]
     #[allow(clippy::too_many_arguments)]
     fn force_polytope<'py>(
         &self,
@@ -520,9 +531,10 @@ impl PyRobot {
         frame: &str,
         gravity: bool,
         payload: f64,
+        payload_com: Option<[f64; 3]>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let frame = frame_of(frame)?;
-        let load = load_of(gravity, payload)?;
+        let load = load_of(gravity, payload, payload_com)?;
         let text = components.map(|c| c.join(","));
         let comps = statics::input::values::polytope_components("components", &self.robot, text.as_deref())
             .map_err(error)?;
@@ -647,15 +659,27 @@ impl MassEstimate {
     }
 }
 
-fn load_of(gravity: bool, payload: f64) -> PyResult<Load> {
+fn load_of(gravity: bool, payload: f64, payload_com: Option<[f64; 3]>) -> PyResult<Load> {
     if !payload.is_finite() || payload < 0.0 {
         return Err(error(format!(
             "payload: {payload} kg is not a mass (finite and >= 0)"
         )));
     }
+    let com = payload_com.unwrap_or_default();
+    if !com.iter().all(|v| v.is_finite()) {
+        return Err(error(format!(
+            "payload_com: {com:?} must be finite (m, tool axes)"
+        )));
+    }
+    if payload_com.is_some() && payload == 0.0 {
+        return Err(error(
+            "payload_com: a centre of mass without a payload moves nothing; give payload too",
+        ));
+    }
     Ok(Load {
         gravity: if gravity { Gravity::On } else { Gravity::Off },
         payload,
+        payload_com: com,
     })
 }
 

@@ -493,3 +493,21 @@ def test_compliance_matches_the_command_line():
         rs.Robot.builtin("puma560").compliance(np.zeros(6))
     with pytest.raises(rs.StaticsError, match="at: planar-3r-springs takes 2"):
         planar.compliance([0.1, 0.2, 0.3], at=[1, 2, 3])
+
+
+def test_payload_com_matches_the_command_line():
+    arm = rs.Robot.builtin("ur5")
+    q = np.radians([10, -70, 60, -80, -90, 20])
+    com = [0.04, -0.02, 0.1]
+    want = cli_json("torques", "--robot", "ur5", "--rad", "--q", joined(q), "--payload", "3",
+                    "--payload-com", joined(com))
+    g = arm.gravity_torques(q, payload=3.0, payload_com=com)
+    assert np.allclose(g, [want[f"g{i + 1}"] for i in range(6)], atol=1e-12)
+    assert np.array_equal(arm.torques(q, payload=3.0, payload_com=com), g)
+    assert not np.allclose(g, arm.gravity_torques(q, payload=3.0))
+    c, j = arm.capacity(q, [0, 0, -1, 0, 0, 0], payload=3.0, payload_com=com)
+    want = cli_json("capacity", "--robot", "ur5", "--rad", "--q", joined(q), "--direction", "fz=-1",
+                    "--payload", "3", "--payload-com", joined(com))
+    assert c == pytest.approx(want["capacity"], rel=1e-12) and j == want["limiting_joint"]
+    with pytest.raises(rs.StaticsError, match="without a payload"):
+        arm.gravity_torques(q, payload_com=com)

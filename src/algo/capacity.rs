@@ -2,7 +2,7 @@
 //! and how heavy a payload it can hold, with gravity held.
 
 use super::fk::forward_kinematics;
-use super::gravity::gravity_torques;
+use super::gravity::{gravity_torques, gravity_torques_of};
 use super::jacobian::tool_jacobian;
 use crate::error::{Error, Result};
 use crate::model::{Frame, Robot, Workspace};
@@ -117,6 +117,19 @@ pub fn capacity(
     frame: Frame,
     payload: f64,
 ) -> Result<Capacity> {
+    capacity_of(robot, ws, q, direction, frame, payload, &[0.0; 3])
+}
+
+/// [`capacity`] with the payload's centre of mass `com` off the tool point (tool axes, m).
+pub fn capacity_of(
+    robot: &Robot,
+    ws: &mut Workspace,
+    q: &[f64],
+    direction: &Vector6<f64>,
+    frame: Frame,
+    payload: f64,
+    com: &[f64; 3],
+) -> Result<Capacity> {
     let limits = effort_limits(robot)?;
     let norm = direction.norm();
     if norm == 0.0 || !norm.is_finite() {
@@ -125,7 +138,7 @@ pub fn capacity(
     let d = direction / norm;
     forward_kinematics(robot, ws, q)?;
     tool_jacobian(robot, ws, frame);
-    gravity_torques(robot, ws, payload);
+    gravity_torques_of(robot, ws, payload, com);
     let a: Vec<f64> = (0..robot.dof()).map(|i| ws.jacobian.column(i).dot(&d)).collect();
     largest_scale(robot, ws.gravity.as_slice(), &a, &limits, ws.jacobian.norm())
 }

@@ -21,19 +21,40 @@ use nalgebra::Vector3;
 /// # Ok::<(), statics::Error>(())
 /// ```
 pub fn gravity_torques(robot: &Robot, ws: &mut Workspace, payload: f64) {
+    gravity_torques_of(robot, ws, payload, &[0.0; 3]);
+}
+
+/// [`gravity_torques`] with the payload's centre of mass `com` away from the tool point, in
+/// tool axes (m): the payload then weighs at `tool * com`.
+pub fn gravity_torques_of(robot: &Robot, ws: &mut Workspace, payload: f64, com: &[f64; 3]) {
+    let at = if payload == 0.0 || *com == [0.0; 3] {
+        ws.tool.translation.vector
+    } else {
+        ws.tool.transform_point(&nalgebra::Point3::from(*com)).coords
+    };
     match &robot.coupling {
-        None => suffix_sums(&robot.joints, robot.gravity, ws, payload, |gravity, i, effort| {
-            gravity[i] = effort
-        }),
+        None => suffix_sums(
+            &robot.joints,
+            robot.gravity,
+            ws,
+            (payload, at),
+            |gravity, i, effort| gravity[i] = effort,
+        ),
         Some(c) => {
             ws.gravity.fill(0.0);
             if !c.branches.is_empty() {
                 branch_efforts(c, robot.gravity, ws);
             }
             // By virtual work a coordinate bears its joints' efforts times their multipliers.
-            suffix_sums(&c.chain, robot.gravity, ws, payload, |gravity, i, effort| {
-                gravity[c.follows[i].coordinate] += c.follows[i].multiplier * effort;
-            });
+            suffix_sums(
+                &c.chain,
+                robot.gravity,
+                ws,
+                (payload, at),
+                |gravity, i, effort| {
+                    gravity[c.follows[i].coordinate] += c.follows[i].multiplier * effort;
+                },
+            );
         }
     }
 }
@@ -87,11 +108,11 @@ fn suffix_sums(
     chain: &[Joint],
     g: Vector3<f64>,
     ws: &mut Workspace,
-    payload: f64,
+    (payload, at): (f64, Vector3<f64>),
     mut deposit: impl FnMut(&mut [f64], usize, f64),
 ) {
     let mut mass = payload;
-    let mut moment: Vector3<f64> = ws.tool.translation.vector * payload;
+    let mut moment: Vector3<f64> = at * payload;
     for i in (0..chain.len()).rev() {
         let joint = &chain[i];
         mass += joint.mass;

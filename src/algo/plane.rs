@@ -232,6 +232,7 @@ mod tests {
             let load = Load {
                 gravity: Gravity::Off,
                 payload: 0.0,
+                payload_com: [0.0; 3],
             };
             assert!(chain.gravity_free(load));
             for frame in [Frame::World, Frame::Tool] {
@@ -256,6 +257,7 @@ mod tests {
         let on = |payload| Load {
             gravity: Gravity::On,
             payload,
+            payload_com: [0.0; 3],
         };
         let flat = PlaneChain::of(&builtin::load("planar-3r").unwrap()).unwrap();
         assert!(flat.gravity_free(on(2.0)));
@@ -263,7 +265,8 @@ mod tests {
         assert!(!vertical.gravity_free(on(0.0)));
         assert!(vertical.gravity_free(Load {
             gravity: Gravity::Off,
-            payload: 0.0
+            payload: 0.0,
+            payload_com: [0.0; 3],
         }));
     }
 }

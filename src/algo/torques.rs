@@ -2,7 +2,7 @@
 //! (`tau = J^T F + G`), and the wrench the tool exerts given measured torques.
 
 use super::fk::fk_unchecked;
-use super::gravity::gravity_torques;
+use super::gravity::gravity_torques_of;
 use super::jacobian::{column, tool_jacobian};
 use super::linalg::{self, Inversion, Solution};
 use crate::error::{Error, Result};
@@ -25,8 +25,10 @@ pub enum Gravity {
 pub struct Load {
     /// Whether G(q) counts.
     pub gravity: Gravity,
-    /// Mass held at the tool point, kg; only acts with gravity on.
+    /// Mass held at the tool, kg; only acts with gravity on.
     pub payload: f64,
+    /// The payload's centre of mass from the tool point, in tool axes (m).
+    pub payload_com: [f64; 3],
 }
 
 impl Load {
@@ -39,7 +41,7 @@ impl Load {
     pub fn none() -> Load {
         Load {
             gravity: Gravity::Off,
-            payload: 0.0,
+            ..Load::default()
         }
     }
 
@@ -48,6 +50,7 @@ impl Load {
         Load {
             gravity: Gravity::On,
             payload: mass,
+            ..Load::default()
         }
     }
 }
@@ -59,7 +62,7 @@ fn evaluate(robot: &Robot, ws: &mut Workspace, q: &[f64], frame: Frame, load: Lo
     fk_unchecked(robot, ws, q);
     tool_jacobian(robot, ws, frame);
     if load.gravity == Gravity::On {
-        gravity_torques(robot, ws, load.payload);
+        gravity_torques_of(robot, ws, load.payload, &load.payload_com);
     } else {
         ws.gravity.fill(0.0);
     }
@@ -108,7 +111,7 @@ pub(crate) fn torques_unchecked<'w>(
     fk_unchecked(robot, ws, q);
     // A massless arm without payload has G = 0 whatever the pose.
     if load.gravity == Gravity::On && (load.payload > 0.0 || robot.chain().iter().any(|j| j.mass > 0.0)) {
-        gravity_torques(robot, ws, load.payload);
+        gravity_torques_of(robot, ws, load.payload, &load.payload_com);
     } else {
         ws.gravity.fill(0.0);
     }

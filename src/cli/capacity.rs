@@ -23,6 +23,9 @@ pub struct CapacityArgs {
     /// Mass held at the tool point while pushing, kg
     #[arg(long, value_name = "KG", allow_hyphen_values = true)]
     payload: Option<String>,
+    /// The payload's centre of mass off the tool point, tool axes, m (with --payload)
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires = "payload")]
+    payload_com: Option<String>,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -42,6 +45,7 @@ pub fn run(args: &CapacityArgs) -> Result<String> {
         direction,
         frame: Frame::from(args.frame),
         payload,
+        payload_com: values::payload_com("--payload-com", args.payload_com.as_deref(), payload)?,
     };
     super::answer_one(
         &robot,

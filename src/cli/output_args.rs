@@ -65,6 +65,10 @@ pub struct LoadingArgs {
         conflicts_with = "no_gravity"
     )]
     pub payload: Option<String>,
+    /// The payload's centre of mass off the tool point, tool axes, m (with --payload; default
+    /// the tool point)
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires = "payload")]
+    pub payload_com: Option<String>,
     /// Leave out gravity: tau = J^T F only
     #[arg(long)]
     pub no_gravity: bool,
@@ -78,9 +82,11 @@ impl LoadingArgs {
 
     /// Gravity and payload.
     pub fn load(&self) -> Result<Load> {
+        let payload = values::payload(self.payload.as_deref())?;
         Ok(Load {
             gravity: gravity(self.no_gravity),
-            payload: values::payload(self.payload.as_deref())?,
+            payload,
+            payload_com: values::payload_com("--payload-com", self.payload_com.as_deref(), payload)?,
         })
     }
 }

@@ -29,6 +29,9 @@ pub struct PolytopeArgs {
         conflicts_with = "no_gravity"
     )]
     payload: Option<String>,
+    /// The payload's centre of mass off the tool point, tool axes, m (with --payload)
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires = "payload")]
+    payload_com: Option<String>,
     /// Leave out gravity: the limits bound J^T F alone
     #[arg(long)]
     no_gravity: bool,
@@ -51,9 +54,11 @@ pub fn run(args: &PolytopeArgs) -> Result<String> {
     let robot = args.robot.load()?;
     let components = values::polytope_components("--components", &robot, args.components.as_deref())?;
     statics::algo::capacity::effort_limits_for(&robot, "the force polytope needs")?;
+    let payload = values::payload(args.payload.as_deref())?;
     let load = Load {
         gravity: super::gravity(args.no_gravity),
-        payload: values::payload(args.payload.as_deref())?,
+        payload,
+        payload_com: values::payload_com("--payload-com", args.payload_com.as_deref(), payload)?,
     };
     let query = Query::Polytope {
         joints: args.joints.joints(&robot)?,

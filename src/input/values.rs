@@ -354,6 +354,25 @@ pub fn polytope_components(
     Ok(chosen)
 }
 
+/// A payload's centre of mass `x,y,z` off the tool point (tool axes, m) from `flag`; only
+/// with a payload, where it means something.
+pub fn payload_com(flag: &str, text: Option<&str>, payload: f64) -> Result<[f64; 3]> {
+    let Some(text) = text else { return Ok([0.0; 3]) };
+    if payload == 0.0 {
+        return Err(Error::input(format!(
+            "{flag}: a centre of mass without a payload moves nothing; give --payload KG too"
+        )));
+    }
+    let v = numbers(flag, text)?;
+    match v[..] {
+        [x, y, z] => Ok([x, y, z]),
+        _ => Err(Error::input(format!(
+            "{flag}: x,y,z in m (tool axes), {} numbers given",
+            v.len()
+        ))),
+    }
+}
+
 /// A wrench from `fx=..,mz=..` pairs given with `flag`, in the robot's task-space order;
 /// unnamed components are 0.
 pub fn wrench(flag: &str, robot: &Robot, text: Option<&str>) -> Result<Vec<f64>> {

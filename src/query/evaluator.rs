@@ -3,7 +3,7 @@
 use super::answer::*;
 use super::tracker::SeedTracker;
 use super::{Joints, Measured, PoseGoal, Query};
-use crate::algo::capacity::{capacity, payload_capacity, Capacity};
+use crate::algo::capacity::{capacity_of, payload_capacity, Capacity};
 use crate::algo::ellipsoid::force_ellipsoid_scaled;
 use crate::algo::fk::fk_unchecked;
 use crate::algo::ik::{self, IkOptions, IkWorkspace};
@@ -174,9 +174,17 @@ impl<'r> Evaluator<'r> {
         q: &[f64],
         direction: &Vector6<f64>,
         frame: Frame,
-        payload: f64,
+        load: Load,
     ) -> Result<Capacity> {
-        capacity(self.robot, &mut self.ws, q, direction, frame, payload)
+        capacity_of(
+            self.robot,
+            &mut self.ws,
+            q,
+            direction,
+            frame,
+            load.payload,
+            &load.payload_com,
+        )
     }
 
     /// Every solution of a pose, the one the other commands would use first.
@@ -265,11 +273,12 @@ impl<'r> Evaluator<'r> {
                 direction,
                 frame,
                 payload,
+                payload_com,
             } => {
                 check_wrench(robot, direction)?;
                 let at = self.resolve(joints)?;
                 let six = robot.task_space.to_six(direction);
-                let capacity = capacity(robot, &mut self.ws, &at.q, &six, *frame, *payload)?;
+                let capacity = capacity_of(robot, &mut self.ws, &at.q, &six, *frame, *payload, payload_com)?;
                 let payload = payload_capacity(robot, &mut self.ws, &at.q)?;
                 Answer::Capacity(CapacityAnswer {
                     at,
@@ -358,7 +367,7 @@ impl<'r> Evaluator<'r> {
         let at = self.resolve(joints)?;
         let load = Load {
             gravity,
-            payload: 0.0,
+            ..Load::default()
         };
         let solution = wrench_from_torques(self.robot, &mut self.ws, &at.q, tau, frame, load, inversion)?;
         let err = match bands {

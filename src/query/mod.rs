@@ -168,6 +168,8 @@ pub enum Query {
         frame: Frame,
         /// A mass held at the tool meanwhile, kg.
         payload: f64,
+        /// Its centre of mass off the tool point, tool axes, m.
+        payload_com: [f64; 3],
     },
     /// The force polytope: every wrench of `components` (the others zero) the tool can
     /// exert with each joint within its effort limits, holding `load`.

@@ -177,6 +177,11 @@ fn torques(
         }
         (Gravity::On, false, Some(GravityBlind::NoMass)) => "no link has mass: G = 0".to_string(),
         (Gravity::On, false, None) => "with gravity".to_string(),
+        (Gravity::On, true, _) if load.payload_com != [0.0; 3] => format!(
+            "with gravity and a {} kg payload centred at {} m from the tool point (tool axes)",
+            fixed(load.payload, p),
+            tuple(&load.payload_com, p)
+        ),
         (Gravity::On, true, _) => format!("with gravity and a {} kg payload", fixed(load.payload, p)),
     };
     let limited = a.utilisation.iter().any(Option::is_some);

@@ -116,6 +116,7 @@ impl<'a> Resolved<'a> {
         Ok(Load {
             gravity: self.gravity(),
             payload,
+            ..Load::default()
         })
     }
 
@@ -254,6 +255,7 @@ impl<'a> Resolved<'a> {
                     direction,
                     frame: self.frame()?,
                     payload: self.load()?.payload,
+                    payload_com: [0.0; 3],
                 }
             }
             other => return Err(Error::input(format!("{other} is not a query"))),

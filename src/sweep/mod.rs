@@ -268,6 +268,11 @@ impl Sweep<'_> {
             }
             (crate::Gravity::On, false, Some(GravityBlind::NoMass)) => "G = 0 (no link has mass)".to_string(),
             (crate::Gravity::On, false, None) => "gravity on, no payload".to_string(),
+            (crate::Gravity::On, true, _) if self.load.payload_com != [0.0; 3] => format!(
+                "gravity on, payload {} kg at ({}) m off the tool",
+                fixed(self.load.payload, 2),
+                self.load.payload_com.map(|v| fixed(v, 3)).join(", ")
+            ),
             (crate::Gravity::On, true, _) => {
                 format!("gravity on, payload {} kg", fixed(self.load.payload, 2))
             }

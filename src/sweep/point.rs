@@ -134,7 +134,7 @@ impl<'r> PointEvaluator<'r> {
         if let Some(d) = &plan.direction {
             let c = self
                 .eval
-                .capacity(&self.q, d, sweep.frame, sweep.load.payload)
+                .capacity(&self.q, d, sweep.frame, sweep.load)
                 .map_err(|e| e.to_string())?;
             let at = plan.width - if sweep.polytope.is_some() { 4 } else { 2 };
             self.row[at] = c.magnitude;

@@ -11,7 +11,7 @@ pub use self::hull::Bound;
 use self::hull::{hull, Slab};
 use super::capacity::{effort_limits_for, NULL_RTOL};
 use super::fk::forward_kinematics;
-use super::gravity::gravity_torques;
+use super::gravity::gravity_torques_of;
 use super::jacobian::tool_jacobian;
 use crate::algo::torques::{Gravity, Load};
 use crate::error::{Error, Result};
@@ -93,7 +93,7 @@ pub fn force_polytope(
     forward_kinematics(robot, ws, q)?;
     tool_jacobian(robot, ws, frame);
     if load.gravity == Gravity::On {
-        gravity_torques(robot, ws, load.payload);
+        gravity_torques_of(robot, ws, load.payload, &load.payload_com);
     } else {
         ws.gravity.fill(0.0);
     }

@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::algo::capacity::capacity;
+use crate::algo::gravity::gravity_torques;
 use crate::load::yaml::parse;
 use nalgebra::{DVector, Vector6};
 

@@ -53,6 +53,7 @@ fn payload_round_trips() {
     let load = Load {
         gravity: crate::algo::torques::Gravity::On,
         payload: 3.25,
+        payload_com: [0.0; 3],
     };
     let tau = joint_torques(&robot, &mut ws, &q, &[0.0, 0.0], Frame::World, load)
         .unwrap()
