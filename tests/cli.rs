@@ -740,3 +740,44 @@ fn every_command_has_a_manual_page() {
         out.stderr
     );
 }
+
+/// Joint numbers are integers in JSON and CSV: `4`, not `4.0` (a script comparing with a
+/// string, or indexing with it, gets what it expects).
+#[test]
+fn joint_numbers_are_integers() {
+    let v = json(&[
+        "capacity",
+        "--robot",
+        "ur5",
+        "--q",
+        "0,-90,90,-90,-90,0",
+        "--direction",
+        "fz=-1",
+        "--format",
+        "json",
+    ]);
+    assert!(
+        v["limiting_joint"].is_u64() && v["payload_limiting_joint"].is_u64(),
+        "{v}"
+    );
+    let out = run(&[
+        "sweep",
+        "--robot",
+        "ur5",
+        "--vary",
+        "q2=-90:0:45",
+        "--q",
+        "0,-60,80,-100,-90,0",
+        "--capacity",
+        "fz=-1",
+        "--format",
+        "csv",
+    ]);
+    let last: Vec<&str> = out
+        .stdout
+        .lines()
+        .map(|l| l.rsplit(',').next().unwrap())
+        .collect();
+    assert_eq!(last[0], "limiting_joint");
+    assert!(last[1..].iter().all(|c| c.parse::<u32>().is_ok()), "{last:?}");
+}

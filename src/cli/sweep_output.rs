@@ -115,7 +115,8 @@ pub fn write(
     };
     let shown = out.map_or("stdout".into(), |p| p.display().to_string());
     let io_err = |e: std::io::Error| Error::write(shown.clone(), e);
-    let row_format = RowFormat::new(format_for(format, out), sweep.columns(), usize::from(precision));
+    let row_format = RowFormat::new(format_for(format, out), sweep.columns(), usize::from(precision))
+        .with_integers(&["limiting_joint"]);
     let mut writer = RowWriter::new(sink, row_format.clone()).map_err(io_err)?;
     let mut plot = plot_path.map(|_| sweep.plot());
     let progress = progress_bar(sweep.range.count);

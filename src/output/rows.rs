@@ -15,6 +15,8 @@ use std::io::{self, Write};
 pub enum Cell {
     /// A number, written in its shortest round-trip form.
     Number(f64),
+    /// A count or an index (a joint number), written without a decimal point.
+    Integer(i64),
     /// Text, quoted in CSV where it needs it and escaped in JSON.
     Text(String),
     /// No value: an empty CSV cell, a JSON `null`.
@@ -72,6 +74,13 @@ trait Item {
     fn csv(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>);
     fn json(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>);
     fn text(&self, precision: usize) -> String;
+    /// The value as a whole number, where it is one (for integer columns).
+    fn integral(&self) -> Option<i64>;
+}
+
+/// `v` as a whole number when it is one that an f64 holds exactly.
+fn whole(v: f64) -> Option<i64> {
+    (v.is_finite() && v.fract() == 0.0 && v.abs() < 9.0e15).then_some(v as i64)
 }
 
 impl Item for f64 {
@@ -86,12 +95,17 @@ impl Item for f64 {
     fn text(&self, precision: usize) -> String {
         fixed(*self, precision)
     }
+    #[inline(always)]
+    fn integral(&self) -> Option<i64> {
+        whole(*self)
+    }
 }
 
 impl Item for Cell {
     fn csv(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>) {
         match self {
             Cell::Number(v) => csv_number(numbers, out, *v),
+            Cell::Integer(k) => out.extend_from_slice(k.to_string().as_bytes()),
             Cell::Text(t) => out.extend_from_slice(csv_text(t).as_bytes()),
             Cell::Empty => {}
         }
@@ -99,6 +113,7 @@ impl Item for Cell {
     fn json(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>) {
         match self {
             Cell::Number(v) => json_number(numbers, out, *v),
+            Cell::Integer(k) => out.extend_from_slice(k.to_string().as_bytes()),
             Cell::Text(t) => out.extend_from_slice(json_text(t).as_bytes()),
             Cell::Empty => out.extend_from_slice(b"null"),
         }
@@ -106,8 +121,16 @@ impl Item for Cell {
     fn text(&self, precision: usize) -> String {
         match self {
             Cell::Number(v) => fixed(*v, precision),
+            Cell::Integer(k) => k.to_string(),
             Cell::Text(t) => t.clone(),
             Cell::Empty => String::new(),
+        }
+    }
+    fn integral(&self) -> Option<i64> {
+        match self {
+            Cell::Number(v) => whole(*v),
+            Cell::Integer(k) => Some(*k),
+            _ => None,
         }
     }
 }
@@ -121,6 +144,8 @@ pub struct RowFormat {
     keys: Vec<String>,
     widths: Vec<usize>,
     precision: usize,
+    /// Columns of counts and indices: whole numbers there are written without ".0".
+    integer: Vec<bool>,
 }
 
 impl RowFormat {
@@ -129,13 +154,23 @@ impl RowFormat {
         // Wide enough for the names and for values up to 1e5 with the chosen decimals.
         let widths = names.iter().map(|n| n.len().max(precision + 8)).collect();
         let keys = names.iter().map(|n| format!("{}:", json_text(n))).collect();
+        let integer = vec![false; names.len()];
         RowFormat {
             format,
             names,
             keys,
             widths,
             precision,
+            integer,
         }
+    }
+
+    /// Marks the columns `names` (those present) as integer columns.
+    pub fn with_integers(mut self, names: &[&str]) -> RowFormat {
+        for (flag, n) in self.integer.iter_mut().zip(&self.names) {
+            *flag |= names.contains(&n.as_str());
+        }
+        self
     }
 
     /// The output format.
@@ -188,7 +223,10 @@ impl RowFormat {
                     if i > 0 {
                         out.push(b',');
                     }
-                    v.csv(numbers, out);
+                    match self.integer[i].then(|| v.integral()).flatten() {
+                        Some(k) => out.extend_from_slice(k.to_string().as_bytes()),
+                        None => v.csv(numbers, out),
+                    }
                 }
                 out.push(b'\n');
             }
@@ -199,7 +237,10 @@ impl RowFormat {
                         out.push(b',');
                     }
                     out.extend_from_slice(k.as_bytes());
-                    v.json(numbers, out);
+                    match self.integer[i].then(|| v.integral()).flatten() {
+                        Some(k) => out.extend_from_slice(k.to_string().as_bytes()),
+                        None => v.json(numbers, out),
+                    }
                 }
                 out.push(b'}');
             }

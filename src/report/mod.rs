@@ -32,6 +32,8 @@ pub struct Record {
     /// Fields that may be infinite (a condition number at a singularity): facts about the
     /// configuration, not results; they render as `inf` in CSV and `null` in JSON.
     unbounded: Vec<bool>,
+    /// Fields that are counts or indices (a joint number): written without ".0".
+    integer: Vec<bool>,
 }
 
 impl Record {
@@ -44,12 +46,21 @@ impl Record {
     pub fn push(&mut self, name: impl Into<String>, value: f64) {
         self.fields.push((name.into(), value));
         self.unbounded.push(false);
+        self.integer.push(false);
+    }
+
+    /// Appends a count or an index (a joint number), written as a whole number.
+    pub fn push_integer(&mut self, name: impl Into<String>, value: usize) {
+        self.fields.push((name.into(), value as f64));
+        self.unbounded.push(false);
+        self.integer.push(true);
     }
 
     /// Appends a field that may be infinite (never NaN), such as a condition number.
     pub fn push_unbounded(&mut self, name: impl Into<String>, value: f64) {
         self.fields.push((name.into(), value));
         self.unbounded.push(!value.is_nan());
+        self.integer.push(false);
     }
 
     /// The fields in order.
@@ -68,7 +79,18 @@ impl Record {
 
     fn render(&self, format: Format) -> String {
         let names: Vec<String> = self.fields.iter().map(|(n, _)| n.clone()).collect();
-        let cells: Vec<Cell> = self.fields.iter().map(|(_, v)| Cell::Number(*v)).collect();
+        let cells: Vec<Cell> = self
+            .fields
+            .iter()
+            .zip(&self.integer)
+            .map(|((_, v), int)| {
+                if *int {
+                    Cell::Integer(*v as i64)
+                } else {
+                    Cell::Number(*v)
+                }
+            })
+            .collect();
         rows::single(format, &names, &cells)
     }
 }

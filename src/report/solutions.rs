@@ -145,13 +145,13 @@ pub(crate) fn capacity(
     };
     let mut record = Record::new();
     record.push("capacity", cap.magnitude);
-    record.push("limiting_joint", (cap.limiting_joint + 1) as f64);
+    record.push_integer("limiting_joint", cap.limiting_joint + 1);
     for (i, u) in cap.utilisation.iter().enumerate() {
         record.push(format!("util{}", i + 1), *u);
     }
     if let Some((mass, pc)) = &a.payload {
         record.push("payload_capacity", *mass);
-        record.push("payload_limiting_joint", (pc.limiting_joint + 1) as f64);
+        record.push_integer("payload_limiting_joint", pc.limiting_joint + 1);
     }
     let dir: Vec<String> = comps
         .iter()
