@@ -494,3 +494,39 @@ fn a_huge_sweep_to_a_terminal_is_refused() {
     let piped = run_line("sweep --robot planar-3r --vary q1=0:200000:1 --q 0,0,0 --format csv");
     assert_eq!((piped.code, piped.stdout.lines().count()), (0, 200_002));
 }
+
+/// `--limits` adds a line at +-tau_max for each limited joint (two per joint) and says so.
+#[test]
+fn limits_draw_each_joints_tau_max() {
+    let dir = tempfile::tempdir().unwrap();
+    let with = dir.path().join("with.svg");
+    let without = dir.path().join("without.svg");
+    let base = [
+        "sweep",
+        "--robot",
+        "ur5",
+        "--vary",
+        "q2=-180:0:10",
+        "--q",
+        "0,0,0,0,0,0",
+        "--plot",
+    ];
+    let mut a: Vec<&str> = base.to_vec();
+    a.extend([with.to_str().unwrap(), "--limits"]);
+    assert_eq!(common::run(&a).code, 0);
+    let mut b: Vec<&str> = base.to_vec();
+    b.push(without.to_str().unwrap());
+    assert_eq!(common::run(&b).code, 0);
+    let (with, without) = (
+        std::fs::read_to_string(with).unwrap(),
+        std::fs::read_to_string(without).unwrap(),
+    );
+    assert!(with.contains("+-tau_max") && !without.contains("+-tau_max"));
+    // The limit lines are the translucent ones.
+    let lines = |svg: &str| svg.matches("<polyline fill=\"none\" opacity=\"0.7\"").count();
+    assert_eq!(
+        (lines(&with), lines(&without)),
+        (12, 0),
+        "two lines for each of ur5's six limited joints"
+    );
+}

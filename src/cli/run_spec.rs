@@ -55,7 +55,7 @@ fn answer(
         for p in out.iter().chain(plot.iter()) {
             confinement.check(p)?;
         }
-        super::sweep_output::write(&sweep, out.as_deref(), plot.as_deref(), None, 4)?;
+        super::sweep_output::write(&sweep, out.as_deref(), plot.as_deref(), None, 4, false)?;
         let json = serde_json::json!({
             "output": entry.output.as_ref().map(|o| beside(dir, o)),
             "plot": entry.plot.as_ref().map(|p| beside(dir, p)),

@@ -43,6 +43,9 @@ pub struct SweepArgs {
     /// Also draw the joint efforts against the swept variable: an SVG plot, or PNG for a .png name
     #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<PathBuf>,
+    /// With --plot: also draw each limited joint's +-tau_max as thin lines in its colour
+    #[arg(long, requires = "plot")]
+    limits: bool,
     /// Stop with an error at the first point that cannot be solved, or where a joint needs
     /// more than its tau_max, instead of skipping or warning
     #[arg(long)]
@@ -181,5 +184,6 @@ pub fn run(args: &SweepArgs) -> Result<String> {
         args.plot.as_deref(),
         args.format,
         args.precision,
+        args.limits,
     )
 }

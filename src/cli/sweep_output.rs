@@ -102,6 +102,7 @@ pub fn write(
     plot_path: Option<&std::path::Path>,
     format: Option<FormatArg>,
     precision: u8,
+    limits: bool,
 ) -> Result<String> {
     check_paths(out, plot_path, format)?;
     let file = out.map(AtomicFile::create).transpose()?;
@@ -118,7 +119,14 @@ pub fn write(
     let row_format = RowFormat::new(format_for(format, out), sweep.columns(), usize::from(precision))
         .with_integers(&["limiting_joint"]);
     let mut writer = RowWriter::new(sink, row_format.clone()).map_err(io_err)?;
-    let mut plot = plot_path.map(|_| sweep.plot());
+    let mut plot = plot_path.map(|_| {
+        let p = sweep.plot();
+        if limits {
+            p.with_limits(sweep.limit_lines())
+        } else {
+            p
+        }
+    });
     let progress = progress_bar(sweep.range.count);
     if file.is_some() || plot_file.is_some() {
         // Best effort: without a handler, SIGINT still leaves the target files untouched.

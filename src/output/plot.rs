@@ -58,6 +58,8 @@ pub struct Plot {
     series: Vec<(String, Vec<Segment>)>,
     stride: u64,
     broken: bool,
+    /// Effort limits to draw as thin lines at +-tau_max: (series, tau_max).
+    limits: Vec<(usize, f64)>,
 }
 
 impl Plot {
@@ -71,7 +73,15 @@ impl Plot {
             series: names.into_iter().map(|n| (n, vec![Vec::new()])).collect(),
             stride: count.div_ceil(MAX_POINTS_PER_SERIES).max(1),
             broken: false,
+            limits: Vec::new(),
         }
+    }
+
+    /// Also draws thin lines at +-tau_max for these (series, tau_max), in the series' colour,
+    /// and widens the vertical range to show them.
+    pub fn with_limits(mut self, limits: Vec<(usize, f64)>) -> Plot {
+        self.limits = limits;
+        self
     }
 
     /// Every how many points one is kept.
@@ -125,6 +135,10 @@ impl Plot {
             (lo - p, hi + p)
         };
         let (x0, x1) = if x1 > x0 { (x0, x1) } else { pad(x0, x1) };
+        for &(_, t) in &self.limits {
+            y0 = y0.min(-t);
+            y1 = y1.max(t);
+        }
         let (y0, y1) = pad(y0, y1);
         Ok((x0, x1, y0, y1))
     }
@@ -168,6 +182,24 @@ impl Plot {
                         .draw_series(LineSeries::new(seg.iter().copied(), color.stroke_width(px(2))))
                         .map_err(|e| fail(&e))?;
                 }
+            }
+            for &(i, t) in &self.limits {
+                let color = COLORS[i % COLORS.len()].mix(0.7).stroke_width(px(1));
+                for level in [t, -t] {
+                    chart
+                        .draw_series(LineSeries::new([(x0, level), (x1, level)], color))
+                        .map_err(|e| fail(&e))?;
+                }
+            }
+            if !self.limits.is_empty() {
+                let y = px(60 + 28 * self.series.len() as u32 + 12) as i32;
+                right
+                    .draw(&Text::new(
+                        "thin lines: +-tau_max",
+                        (px(12) as i32, y - px(8) as i32),
+                        font(15),
+                    ))
+                    .map_err(|e| fail(&e))?;
             }
             for (i, (name, _)) in self.series.iter().enumerate() {
                 let color = COLORS[i % COLORS.len()];

@@ -294,6 +294,14 @@ impl Sweep<'_> {
         )
     }
 
+    /// The plot's +-tau_max lines: (series, tau_max) for each joint with a limit.
+    pub fn limit_lines(&self) -> Vec<(usize, f64)> {
+        self.limited()
+            .into_iter()
+            .filter_map(|i| self.robot.joints[i].tau_max.map(|t| (i, t)))
+            .collect()
+    }
+
     /// True when each point's inverse kinematics starts from the point before (numerical
     /// IK): each chunk then starts from a seed that a pilot walk along the path found (see
     /// the `pilot` module), so that the chunks run in parallel on one branch.
