@@ -8,6 +8,8 @@ use assert_cmd::cargo::cargo_bin;
 use std::io::{BufRead, BufReader, Write};
 use std::process::{Command, Stdio};
 
+mod common;
+
 const G: f64 = 9.81;
 
 /// Torques of the vertical 2R arm holding `m` kg still at (t1, t2) degrees: example B's
@@ -434,4 +436,65 @@ fn a_wrench_log_without_an_inverse_is_refused_once() {
     let (code, out, err) = run_file(&["wrench", "--robot", arm.to_str().unwrap(), "--pinv"], &log);
     assert_eq!(code, 0, "{err}");
     assert_eq!(out.lines().count(), 3, "{out}");
+}
+
+/// `-o FILE` for batch rows: written whole (rows with errors included, exit 3), its
+/// extension naming the format, never an input, and left as it was when --strict stops.
+#[test]
+fn batch_rows_go_to_a_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("q.csv");
+    std::fs::write(&input, "q1,q2,q3\n10,20,30\n1,2\n").unwrap();
+    let input = input.to_str().unwrap();
+    let at = |n: &str| dir.path().join(n).to_str().unwrap().to_string();
+    let out = common::run(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--input",
+        input,
+        "-o",
+        &at("rows.json"),
+    ]);
+    assert_eq!(out.code, 3, "{}", out.stderr);
+    assert!(out.stdout.is_empty());
+    let rows: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(at("rows.json")).unwrap()).unwrap();
+    assert_eq!(rows.as_array().unwrap().len(), 2);
+    assert!(rows[1]["error"].as_str().unwrap().contains("2 fields"));
+    let out = common::run(&["torques", "--robot", "planar-3r", "--input", input, "-o", input]);
+    assert!(
+        out.code == 1 && out.stderr.contains("an output may not replace an input"),
+        "{}",
+        out.stderr
+    );
+    let out = common::run(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--input",
+        input,
+        "-o",
+        &at("rows.json"),
+        "--format",
+        "csv",
+    ]);
+    assert!(
+        out.code == 1 && out.stderr.contains("does not match the CSV"),
+        "{}",
+        out.stderr
+    );
+    std::fs::write(at("keep.csv"), "old").unwrap();
+    let out = common::run(&[
+        "torques",
+        "--robot",
+        "planar-3r",
+        "--input",
+        input,
+        "-o",
+        &at("keep.csv"),
+        "--strict",
+    ]);
+    assert_eq!(out.code, 1);
+    assert_eq!(std::fs::read_to_string(at("keep.csv")).unwrap(), "old");
 }

@@ -61,6 +61,8 @@ pub struct MassArgs {
     rad: bool,
     #[command(flatten)]
     output: OutputArgs,
+    #[command(flatten)]
+    batch_out: super::batch::BatchOutArgs,
 }
 
 fn efforts(robot: &Robot, text: &str) -> Result<Vec<f64>> {
@@ -172,7 +174,13 @@ pub fn run(args: &MassArgs) -> Result<String> {
             delimiter: args.delimiter,
             explain: super::failure::explain,
         };
-        return super::batch::run(&batch, input, args.output.batch_format());
+        return super::batch::run(
+            &batch,
+            input,
+            args.batch_out.format(&args.output),
+            args.batch_out.out.as_deref(),
+            &args.robot.robot,
+        );
     }
     let query = Query::Mass {
         measurements: measurements(args, &robot)?,

@@ -19,6 +19,8 @@ pub struct JacobianArgs {
     frame: FrameArg,
     #[command(flatten)]
     output: OutputArgs,
+    #[command(flatten)]
+    batch_out: super::batch::BatchOutArgs,
 }
 
 pub fn run(args: &JacobianArgs) -> Result<String> {
@@ -26,7 +28,15 @@ pub fn run(args: &JacobianArgs) -> Result<String> {
     let frame = Frame::from(args.frame);
     if let Some(input) = &args.joints.input {
         let job = statics::batch::Job::Jacobian { frame };
-        return super::batch::run_with(&robot, job, input, &args.joints, &args.output, args.strict);
+        return super::batch::run_with(
+            &robot,
+            job,
+            input,
+            &args.joints,
+            &args.output,
+            args.strict,
+            (&args.batch_out, &args.robot.robot),
+        );
     }
     let query = Query::Jacobian {
         joints: args.joints.joints(&robot)?,

@@ -106,14 +106,6 @@ impl OutputArgs {
         usize::from(self.precision)
     }
 
-    /// Batch output is rows for programs: CSV unless JSON is asked for.
-    pub fn batch_format(&self) -> Format {
-        match self.format {
-            FormatArg::Json => Format::Json,
-            _ => Format::Csv,
-        }
-    }
-
     /// How reports show numbers, with joint values in `unit`.
     pub fn style(&self, unit: AngleUnit) -> Style {
         Style {

@@ -31,6 +31,8 @@ pub struct SensorArgs {
     frame: FrameArg,
     #[command(flatten)]
     output: OutputArgs,
+    #[command(flatten)]
+    batch_out: super::batch::BatchOutArgs,
 }
 
 pub fn run(args: &SensorArgs) -> Result<String> {
@@ -44,7 +46,15 @@ pub fn run(args: &SensorArgs) -> Result<String> {
             .into());
         }
         let job = statics::batch::Job::Sensor { frame };
-        return super::batch::run_with(&robot, job, input, &args.joints, &args.output, args.strict);
+        return super::batch::run_with(
+            &robot,
+            job,
+            input,
+            &args.joints,
+            &args.output,
+            args.strict,
+            (&args.batch_out, &args.robot.robot),
+        );
     }
     let query = Query::Sensor {
         joints: args.joints.joints(&robot)?,

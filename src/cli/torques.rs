@@ -24,6 +24,8 @@ pub struct TorquesArgs {
     currents: bool,
     #[command(flatten)]
     output: OutputArgs,
+    #[command(flatten)]
+    batch_out: super::batch::BatchOutArgs,
 }
 
 pub fn run(args: &TorquesArgs) -> Result<String> {
@@ -39,7 +41,15 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
             .into());
         }
         let job = statics::batch::Job::Torques { force, frame, load };
-        return super::batch::run_with(&robot, job, input, &args.joints, &args.output, args.strict);
+        return super::batch::run_with(
+            &robot,
+            job,
+            input,
+            &args.joints,
+            &args.output,
+            args.strict,
+            (&args.batch_out, &args.robot.robot),
+        );
     }
     let query = Query::Torques {
         joints: args.joints.joints(&robot)?,

@@ -29,6 +29,8 @@ pub struct WrenchArgs {
     no_gravity: bool,
     #[command(flatten)]
     output: OutputArgs,
+    #[command(flatten)]
+    batch_out: super::batch::BatchOutArgs,
 }
 
 /// When a wrench from torques is too uncertain to give without a warning.
@@ -132,7 +134,15 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
             gravity: gravity(args.no_gravity),
             inversion,
         };
-        return super::batch::run_with(&robot, job, input, &args.joints, &args.output, args.strict);
+        return super::batch::run_with(
+            &robot,
+            job,
+            input,
+            &args.joints,
+            &args.output,
+            args.strict,
+            (&args.batch_out, &args.robot.robot),
+        );
     }
     let tau = match args.measured.drive.efforts(&robot, 0)? {
         Some(tau) => tau,
