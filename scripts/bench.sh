@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole-process benchmarks of statics: every ratio of the README's performance table, from one run:
+# Whole-process benchmarks of statics: every ratio of docs/performance.md's command-line table, from one run:
 # the numerical-IK sweep on every core against one thread, batch mode and the figure 6.2
 # sweep against the two-core floors of scripts/floor.rs, peak memory for short and long
 # runs, a large URDF against a built-in robot and, when numpy is there, a numpy peer.

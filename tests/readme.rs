@@ -1,5 +1,5 @@
-//! Every `console` example in README.md is run and its output compared, so the README stays
-//! true. After an intended output change: `TRYCMD=overwrite cargo test --test readme`, then
+//! Every `console` example in README.md and in docs/*.md is run and its output compared, so
+//! the documents stay true. After an intended output change: `TRYCMD=overwrite cargo test --test readme`, then
 //! read the diff.
 //!
 //! The README shows what a terminal shows. An example that exits non-zero is marked by an
@@ -11,7 +11,7 @@
 
 use std::path::Path;
 
-const CASES: &str = ".readme-cases.md";
+const CASES: &str = "cases.md";
 
 /// README text with `? N` after the command of every block marked `<!-- exit N -->`.
 fn with_exit_lines(readme: &str) -> String {
@@ -64,24 +64,45 @@ fn without_exit_lines(cases: &str) -> String {
     out
 }
 
+/// The documents whose `console` examples run: the README and every page under docs/.
+fn documents(root: &Path) -> Vec<String> {
+    let mut docs = vec!["README.md".to_string()];
+    let mut pages: Vec<String> = std::fs::read_dir(root.join("docs"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".md"))
+        .map(|n| format!("docs/{n}"))
+        .collect();
+    pages.sort();
+    docs.extend(pages);
+    docs
+}
+
 #[test]
 fn readme_examples() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
-    let cases = root.join(CASES);
-    std::fs::write(&cases, with_exit_lines(&readme)).unwrap();
-    let outcome = std::panic::catch_unwind(|| {
-        trycmd::TestCases::new()
-            .register_bin("statics", trycmd::cargo::cargo_bin!("statics"))
-            .case(&cases);
-    });
-    if std::env::var("TRYCMD").is_ok_and(|v| v == "overwrite") {
-        let refreshed = std::fs::read_to_string(&cases).unwrap();
-        std::fs::write(root.join("README.md"), without_exit_lines(&refreshed)).unwrap();
-    }
-    std::fs::remove_file(&cases).unwrap();
-    if let Err(e) = outcome {
-        std::panic::resume_unwind(e);
+    for doc in documents(root) {
+        let text = std::fs::read_to_string(root.join(&doc)).unwrap();
+        if !text.contains("```console") {
+            continue;
+        }
+        // At the root, so that the examples' paths read as in the README.
+        let cases = root.join(format!(".{}-{CASES}", doc.replace('/', "-")));
+        std::fs::write(&cases, with_exit_lines(&text)).unwrap();
+        let outcome = std::panic::catch_unwind(|| {
+            trycmd::TestCases::new()
+                .register_bin("statics", trycmd::cargo::cargo_bin!("statics"))
+                .case(&cases);
+        });
+        if std::env::var("TRYCMD").is_ok_and(|v| v == "overwrite") {
+            let refreshed = std::fs::read_to_string(&cases).unwrap();
+            std::fs::write(root.join(&doc), without_exit_lines(&refreshed)).unwrap();
+        }
+        std::fs::remove_file(&cases).unwrap();
+        if let Err(e) = outcome {
+            std::panic::resume_unwind(e);
+        }
     }
 }
 
