@@ -250,3 +250,71 @@ fn sweep_columns_are_the_polytope_at_each_point() {
         assert_eq!(field(row, "volume"), field(&p, "volume"));
     }
 }
+
+/// Asymmetric limits, by hand: the 2R arm of the first test with joint 1 in [-0.5, 1]:
+/// tau2 = -fx = -+1 at fx = +-1, and tau1 = -fx + fy in [-0.5, 1] there gives fy in
+/// [0.5, 2] and [-1.5, 0]: corners (1, 0.5), (1, 2), (-1, 0), (-1, -1.5); the lower face of
+/// joint 1 lies 0.5/sqrt(2) from the origin.
+#[test]
+fn asymmetric_limits_by_hand() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = write(
+        dir.path(),
+        "asym.yaml",
+        "name: asym\nconvention: planar\njoints:\n  - {name: a, type: revolute, a: 1, tau_max: 1, tau_min: -0.5}\n  \
+         - {name: b, type: revolute, a: 1, tau_max: 1}\n",
+    );
+    let arm = arm.to_str().unwrap();
+    let v = json(&[
+        "polytope",
+        "--robot",
+        arm,
+        "--q",
+        "0,90",
+        "--no-gravity",
+        "--format",
+        "json",
+    ]);
+    let verts: Vec<Vec<f64>> = v["vertices"].as_array().unwrap().iter().map(numbers).collect();
+    for want in [[1.0, 0.5], [1.0, 2.0], [-1.0, 0.0], [-1.0, -1.5]] {
+        assert!(
+            verts
+                .iter()
+                .any(|p| (p[0] - want[0]).abs() < 1e-9 && (p[1] - want[1]).abs() < 1e-9),
+            "{want:?} in {verts:?}"
+        );
+    }
+    // A parallelogram 2 wide in fx between the joint-2 faces, 1.5 tall in fy.
+    assert!((field(&v, "area") - 3.0).abs() < 1e-9);
+    assert!((field(&v, "inscribed_radius") - 0.5 / 2_f64.sqrt()).abs() < 1e-12);
+    let lower = &v["faces"].as_array().unwrap()[1];
+    assert_eq!(
+        (lower["joint"].as_u64(), lower["bound"].as_str()),
+        (Some(1), Some("lower"))
+    );
+    assert!((field(lower, "offset") - 0.5 / 2_f64.sqrt()).abs() < 1e-12);
+    // capacity along -fy (tau1 = -s) stops at joint 1's tau_min: s = 0.5.
+    let c = json(&[
+        "capacity",
+        "--robot",
+        arm,
+        "--q",
+        "0,90",
+        "--direction",
+        "fy=-1",
+        "--format",
+        "json",
+    ]);
+    assert!((field(&c, "capacity") - 0.5).abs() < 1e-12 && c["limiting_joint"] == 1);
+    // torques past tau_min warn with it; utilisation is against the limit on that side.
+    let out = run(&[
+        "torques", "--robot", arm, "--q", "0,90", "--force", "fy=-0.8", "--format", "json",
+    ]);
+    assert!(
+        out.stderr.contains("beyond its tau_min of -0.5"),
+        "{}",
+        out.stderr
+    );
+    let t: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    assert!((field(&t, "util1") - 0.8 / 0.5).abs() < 1e-12);
+}

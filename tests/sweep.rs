@@ -495,7 +495,8 @@ fn a_huge_sweep_to_a_terminal_is_refused() {
     assert_eq!((piped.code, piped.stdout.lines().count()), (0, 200_002));
 }
 
-/// `--limits` adds a line at +-tau_max for each limited joint (two per joint) and says so.
+/// `--limits` adds lines at tau_max and tau_min for each limited joint (two per joint) and
+/// says so.
 #[test]
 fn limits_draw_each_joints_tau_max() {
     let dir = tempfile::tempdir().unwrap();
@@ -521,7 +522,7 @@ fn limits_draw_each_joints_tau_max() {
         std::fs::read_to_string(with).unwrap(),
         std::fs::read_to_string(without).unwrap(),
     );
-    assert!(with.contains("+-tau_max") && !without.contains("+-tau_max"));
+    assert!(with.contains("thin lines: tau_max, tau_min") && !without.contains("thin lines"));
     // The limit lines are the translucent ones.
     let lines = |svg: &str| svg.matches("<polyline fill=\"none\" opacity=\"0.7\"").count();
     assert_eq!(

@@ -78,6 +78,9 @@ class Robot:
     @property
     def tau_max(self) -> npt.NDArray[np.float64]: ...
     @property
+    def tau_min(self) -> npt.NDArray[np.float64]:
+        """Each joint's lower effort limit: tau_min, else -tau_max; NaN without a limit."""
+    @property
     def limits(self) -> list[tuple[Optional[float], Optional[float]]]:
         """Each joint's range (rad or m), (None, None) where a joint has none."""
     @property

@@ -219,6 +219,19 @@ impl PyRobot {
         PyArray1::from_vec(py, v)
     }
 
+    /// Each joint's lower effort limit (N m or N): its tau_min, else -tau_max; NaN where a
+    /// joint has no limit.
+    #[getter]
+    fn tau_min<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let v = self
+            .robot
+            .joints
+            .iter()
+            .map(|j| j.effort_range().map_or(f64::NAN, |(lo, _)| lo))
+            .collect();
+        PyArray1::from_vec(py, v)
+    }
+
     /// Each joint's range (rad or m) as (lower, upper), (None, None) where a joint has none.
     #[getter]
     fn limits(&self) -> Vec<(Option<f64>, Option<f64>)> {

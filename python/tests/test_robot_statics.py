@@ -511,3 +511,17 @@ def test_payload_com_matches_the_command_line():
     assert c == pytest.approx(want["capacity"], rel=1e-12) and j == want["limiting_joint"]
     with pytest.raises(rs.StaticsError, match="without a payload"):
         arm.gravity_torques(q, payload_com=com)
+
+
+def test_asymmetric_limits(tmp_path):
+    f = tmp_path / "asym.yaml"
+    f.write_text("name: asym\nconvention: planar\njoints:\n"
+                 "  - {name: a, type: revolute, a: 1, tau_max: 1, tau_min: -0.5}\n"
+                 "  - {name: b, type: revolute, a: 1, tau_max: 1}\n")
+    arm = rs.Robot.load(str(f))
+    assert list(arm.tau_min) == [-0.5, -1.0] and list(arm.tau_max) == [1.0, 1.0]
+    # Along -fy only joint 1 works (tau1 = -s), and its tau_min stops it at 0.5.
+    c, j = arm.capacity([0.0, np.pi / 2], [0.0, -1.0])
+    assert c == pytest.approx(0.5, rel=1e-12) and j == 1
+    p = arm.force_polytope([0.0, np.pi / 2], gravity=False)
+    assert p.area == pytest.approx(3.0, rel=1e-12)

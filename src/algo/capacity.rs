@@ -25,6 +25,13 @@ pub fn effort_limits(robot: &Robot) -> Result<Vec<f64>> {
     effort_limits_for(robot, "capacity needs")
 }
 
+/// Every joint's effort range [tau_min, tau_max] (`tau_min` -tau_max unless given), or an
+/// error naming the first joint without a limit and what `needs` it.
+pub fn effort_ranges_for(robot: &Robot, needs: &str) -> Result<Vec<(f64, f64)>> {
+    effort_limits_for(robot, needs)?;
+    Ok(robot.joints.iter().filter_map(|j| j.effort_range()).collect())
+}
+
 /// [`effort_limits`], the error saying what `needs` them ("the polytope needs").
 pub fn effort_limits_for(robot: &Robot, needs: &str) -> Result<Vec<f64>> {
     robot
@@ -44,34 +51,35 @@ pub fn effort_limits_for(robot: &Robot, needs: &str) -> Result<Vec<f64>> {
         .collect()
 }
 
-/// Solves `max s >= 0 s.t. -T_i <= g_i + s a_i <= T_i` joint by joint: each joint with
-/// `a_i != 0` bounds s by `(T_i - g_i) / a_i` (a_i > 0) or `(T_i + g_i) / -a_i` (a_i < 0).
+/// Solves `max s >= 0 s.t. lo_i <= g_i + s a_i <= hi_i` joint by joint: each joint with
+/// `a_i != 0` bounds s by `(hi_i - g_i) / a_i` (a_i > 0) or `(lo_i - g_i) / a_i` (a_i < 0).
 /// A joint with `|a_i| <= NULL_RTOL |J|` does not feel the direction: round-off leaves about
 /// 1e-16 |J| where the true value is zero, and a real lever arm is far above 1e-9 |J|.
 pub const NULL_RTOL: f64 = 1e-9;
 
 /// `jnorm` is the size of the Jacobian (its Frobenius norm), the scale against which an
-/// `a_i` counts as zero.
-fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], limits: &[f64], jnorm: f64) -> Result<Capacity> {
-    for (i, (gi, ti)) in g.iter().zip(limits).enumerate() {
-        if gi.abs() > *ti {
+/// `a_i` counts as zero; `ranges` each joint's [tau_min, tau_max].
+fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], ranges: &[(f64, f64)], jnorm: f64) -> Result<Capacity> {
+    for (i, (gi, (lo, hi))) in g.iter().zip(ranges).enumerate() {
+        if gi > hi || gi < lo {
+            let (name, bound) = if gi > hi {
+                ("tau_max", *hi)
+            } else {
+                ("tau_min", *lo)
+            };
             return Err(Error::NoSolution(format!(
-                "joint {} ({}) cannot even hold the arm here: its gravity torque {gi:.4} exceeds its tau_max {ti}",
+                "joint {} ({}) cannot even hold the arm here: its gravity torque {gi:.4} exceeds its {name} {bound}",
                 i + 1,
                 robot.joints[i].name
             )));
         }
     }
     let mut best: Option<(f64, usize)> = None;
-    for (i, ((gi, ai), ti)) in g.iter().zip(a).zip(limits).enumerate() {
+    for (i, ((gi, ai), (lo, hi))) in g.iter().zip(a).zip(ranges).enumerate() {
         if ai.abs() <= NULL_RTOL * jnorm || *ai == 0.0 {
             continue;
         }
-        let s = if *ai > 0.0 {
-            (ti - gi) / ai
-        } else {
-            (ti + gi) / -ai
-        };
+        let s = if *ai > 0.0 { (hi - gi) / ai } else { (lo - gi) / ai };
         if best.is_none_or(|(b, _)| s < b) {
             best = Some((s, i));
         }
@@ -85,8 +93,15 @@ fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], limits: &[f64], jnorm: f64
     let utilisation = g
         .iter()
         .zip(a)
-        .zip(limits)
-        .map(|((gi, ai), ti)| (gi + magnitude * ai).abs() / ti)
+        .zip(ranges)
+        .map(|((gi, ai), (lo, hi))| {
+            let t = gi + magnitude * ai;
+            if t >= 0.0 {
+                t / hi
+            } else {
+                t / lo
+            }
+        })
         .collect();
     Ok(Capacity {
         magnitude,
@@ -130,7 +145,7 @@ pub fn capacity_of(
     payload: f64,
     com: &[f64; 3],
 ) -> Result<Capacity> {
-    let limits = effort_limits(robot)?;
+    let limits = effort_ranges_for(robot, "capacity needs")?;
     let norm = direction.norm();
     if norm == 0.0 || !norm.is_finite() {
         return Err(Error::input("the direction is zero; name at least one component"));
@@ -151,7 +166,7 @@ pub fn payload_capacity(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<
     if g.norm() == 0.0 {
         return Ok(None);
     }
-    let limits = effort_limits(robot)?;
+    let limits = effort_ranges_for(robot, "capacity needs")?;
     let up: Vector3<f64> = -g / g.norm();
     let d = Vector6::new(up.x, up.y, up.z, 0.0, 0.0, 0.0);
     forward_kinematics(robot, ws, q)?;
@@ -174,13 +189,41 @@ mod tests {
     fn scale_is_limited_by_the_tightest_joint() {
         let robot = crate::load::builtin::load("planar-pr").unwrap();
         // Joint 1: g = 10, a = 2, T = 30 -> s <= 10; joint 2: g = -1, a = -1, T = 5 -> s <= 4.
-        let c = largest_scale(&robot, &[10.0, -1.0], &[2.0, -1.0], &[30.0, 5.0], 1.0).unwrap();
+        let c = largest_scale(
+            &robot,
+            &[10.0, -1.0],
+            &[2.0, -1.0],
+            &[(-30.0, 30.0), (-5.0, 5.0)],
+            1.0,
+        )
+        .unwrap();
         assert_eq!(c.limiting_joint, 1);
         assert!((c.magnitude - 4.0).abs() < 1e-12);
         assert!((c.utilisation[1] - 1.0).abs() < 1e-12 && (c.utilisation[0] - 18.0 / 30.0).abs() < 1e-12);
-        assert!(largest_scale(&robot, &[40.0, 0.0], &[1.0, 1.0], &[30.0, 5.0], 1.0).is_err());
-        assert!(largest_scale(&robot, &[0.0, 0.0], &[0.0, 0.0], &[30.0, 5.0], 1.0).is_err());
+        assert!(largest_scale(
+            &robot,
+            &[40.0, 0.0],
+            &[1.0, 1.0],
+            &[(-30.0, 30.0), (-5.0, 5.0)],
+            1.0
+        )
+        .is_err());
+        assert!(largest_scale(
+            &robot,
+            &[0.0, 0.0],
+            &[0.0, 0.0],
+            &[(-30.0, 30.0), (-5.0, 5.0)],
+            1.0
+        )
+        .is_err());
         // Round-off of a null direction (1e-16 of |J|) is no lever arm.
-        assert!(largest_scale(&robot, &[0.0, 0.0], &[3e-16, 0.0], &[30.0, 5.0], 1.0).is_err());
+        assert!(largest_scale(
+            &robot,
+            &[0.0, 0.0],
+            &[3e-16, 0.0],
+            &[(-30.0, 30.0), (-5.0, 5.0)],
+            1.0
+        )
+        .is_err());
     }
 }

@@ -85,14 +85,13 @@ impl Batch<'_> {
         s.values.extend(eval.workspace().gravity.iter());
         let mut over = None;
         for (i, j) in robot.joints.iter().enumerate() {
-            let Some(max) = j.tau_max else {
+            let t = eval.workspace().tau[i];
+            let Some(u) = j.utilisation(t) else {
                 continue;
             };
-            let t = eval.workspace().tau[i];
-            let u = t.abs() / max;
             s.values.push(u);
             if u > 1.0 && over.is_none() {
-                over = Some(crate::query::over_limit(robot, i, t, max));
+                over = Some(crate::query::over_limit(robot, i, t));
             }
         }
         if !s.values.iter().all(|v| v.is_finite()) {

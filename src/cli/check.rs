@@ -52,6 +52,7 @@ fn json(robot: &Robot) -> serde_json::Value {
                 "com": [json_number(com.x), json_number(com.y), json_number(com.z)],
                 "limits": shown_limits(j).map(|(lo, hi)| [lo, hi]),
                 "tau_max": j.tau_max,
+                "tau_min": j.effort_range().map(|(lo, _)| lo),
                 "gear_ratio": j.drive.gear_ratio,
                 "torque_constant": j.drive.torque_constant,
                 "efficiency": j.drive.efficiency,
@@ -175,9 +176,16 @@ fn summary(robot: &Robot, p: usize) -> String {
             axis_text(&j.axis),
             table::fixed(j.mass, p),
             limits_text(j, p),
-            j.tau_max.map_or("-".into(), |v| {
-                format!("{} {}", table::fixed(v, p), j.kind.effort_unit())
-            }),
+            match (j.tau_min, j.tau_max) {
+                (Some(lo), Some(hi)) => format!(
+                    "{} / {} {}",
+                    table::fixed(lo, p),
+                    table::fixed(hi, p),
+                    j.kind.effort_unit()
+                ),
+                (_, Some(v)) => format!("{} {}", table::fixed(v, p), j.kind.effort_unit()),
+                _ => "-".into(),
+            },
         ];
         if driven {
             row.push(drive);

@@ -43,7 +43,7 @@ pub struct SweepArgs {
     /// Also draw the joint efforts against the swept variable: an SVG plot, or PNG for a .png name
     #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<PathBuf>,
-    /// With --plot: also draw each limited joint's +-tau_max as thin lines in its colour
+    /// With --plot: also draw each limited joint's tau_max and tau_min as thin lines in its colour
     #[arg(long, requires = "plot")]
     limits: bool,
     /// Stop with an error at the first point that cannot be solved, or where a joint needs

@@ -74,8 +74,12 @@ pub struct Joint {
     pub com: Vector3<f64>,
     /// Joint range in internal units (rad or m), if known.
     pub limits: Option<(f64, f64)>,
-    /// Largest |effort| the joint can deliver (N m or N), if known.
+    /// Largest effort the joint can deliver (N m or N), if known; also the limit the
+    /// other way unless `tau_min` says otherwise.
     pub tau_max: Option<f64>,
+    /// The limit in the negative direction (N m or N, below 0), where it differs from
+    /// `-tau_max`.
+    pub tau_min: Option<f64>,
     /// The motor and gearbox behind the joint.
     pub drive: Drive,
 }
@@ -115,6 +119,19 @@ pub struct Robot {
     pub rcc: Option<Rcc>,
     /// The physical chain, when some of its joints follow others (URDF `<mimic>`).
     pub coupling: Option<Coupling>,
+}
+
+impl Joint {
+    /// The effort range [lower, upper] (N m or N), where the joint has a tau_max.
+    pub fn effort_range(&self) -> Option<(f64, f64)> {
+        self.tau_max.map(|hi| (self.tau_min.unwrap_or(-hi), hi))
+    }
+
+    /// `tau` as a fraction of the limit on its side: 1 at a limit, above 1 past it.
+    pub fn utilisation(&self, tau: f64) -> Option<f64> {
+        let (lo, hi) = self.effort_range()?;
+        Some(if tau >= 0.0 { tau / hi } else { tau / lo })
+    }
 }
 
 /// A wrist force/torque sensor (section 6.4.2). A reading is the wrench the end-effector
@@ -417,6 +434,16 @@ impl Robot {
             if let Some(t) = j.tau_max {
                 if !t.is_finite() || t <= 0.0 {
                     return Err(err(format!("{at}: tau_max {t} must be a finite number > 0")));
+                }
+            }
+            if let Some(t) = j.tau_min {
+                if j.tau_max.is_none() {
+                    return Err(err(format!("{at}: tau_min {t} needs a tau_max beside it")));
+                }
+                if !t.is_finite() || t >= 0.0 {
+                    return Err(err(format!(
+                        "{at}: tau_min {t} must be a finite number < 0 (the limit in the negative direction)"
+                    )));
                 }
             }
         }

@@ -58,8 +58,8 @@ pub struct Plot {
     series: Vec<(String, Vec<Segment>)>,
     stride: u64,
     broken: bool,
-    /// Effort limits to draw as thin lines at +-tau_max: (series, tau_max).
-    limits: Vec<(usize, f64)>,
+    /// Effort limits to draw as thin lines: (series, lower, upper).
+    limits: Vec<(usize, f64, f64)>,
 }
 
 impl Plot {
@@ -77,9 +77,9 @@ impl Plot {
         }
     }
 
-    /// Also draws thin lines at +-tau_max for these (series, tau_max), in the series' colour,
-    /// and widens the vertical range to show them.
-    pub fn with_limits(mut self, limits: Vec<(usize, f64)>) -> Plot {
+    /// Also draws thin lines at each (series, lower, upper) effort limit, in the series'
+    /// colour, and widens the vertical range to show them.
+    pub fn with_limits(mut self, limits: Vec<(usize, f64, f64)>) -> Plot {
         self.limits = limits;
         self
     }
@@ -135,9 +135,9 @@ impl Plot {
             (lo - p, hi + p)
         };
         let (x0, x1) = if x1 > x0 { (x0, x1) } else { pad(x0, x1) };
-        for &(_, t) in &self.limits {
-            y0 = y0.min(-t);
-            y1 = y1.max(t);
+        for &(_, lo, hi) in &self.limits {
+            y0 = y0.min(lo);
+            y1 = y1.max(hi);
         }
         let (y0, y1) = pad(y0, y1);
         Ok((x0, x1, y0, y1))
@@ -183,9 +183,9 @@ impl Plot {
                         .map_err(|e| fail(&e))?;
                 }
             }
-            for &(i, t) in &self.limits {
+            for &(i, lo, hi) in &self.limits {
                 let color = COLORS[i % COLORS.len()].mix(0.7).stroke_width(px(1));
-                for level in [t, -t] {
+                for level in [hi, lo] {
                     chart
                         .draw_series(LineSeries::new([(x0, level), (x1, level)], color))
                         .map_err(|e| fail(&e))?;
@@ -195,7 +195,7 @@ impl Plot {
                 let y = px(60 + 28 * self.series.len() as u32 + 12) as i32;
                 right
                     .draw(&Text::new(
-                        "thin lines: +-tau_max",
+                        "thin lines: tau_max, tau_min",
                         (px(12) as i32, y - px(8) as i32),
                         font(15),
                     ))

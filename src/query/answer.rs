@@ -27,23 +27,36 @@ pub struct TorquesAnswer {
     pub tau: Vec<f64>,
     /// `G(q)`, the part that holds the weight.
     pub gravity: Vec<f64>,
-    /// `|tau_i| / tau_max_i` for the joints that have a limit.
+    /// `tau_i` over the limit on its side (`tau_max_i`, or `tau_min_i` for a negative effort)
+    /// for the joints that have one.
     pub utilisation: Vec<Option<f64>>,
     /// The motor currents that give `tau` (A), where asked for.
     pub currents: Option<Vec<f64>>,
 }
 
-/// The sentence for joint `i` needing `tau`, beyond its `tau_max` of `max`.
-pub(crate) fn over_limit(robot: &Robot, i: usize, tau: f64, max: f64) -> String {
+/// The sentence for joint `i` needing `tau`, beyond its limit on that side.
+pub(crate) fn over_limit(robot: &Robot, i: usize, tau: f64) -> String {
     let j = &robot.joints[i];
-    format!(
-        "joint {} ({}) needs {:.4} {unit}, beyond its tau_max of {max} {unit} ({:.1} %)",
-        i + 1,
-        j.name,
-        tau.abs(),
-        tau.abs() / max * 100.0,
-        unit = j.kind.effort_unit()
-    )
+    let (lo, hi) = j.effort_range().unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+    let u = j.utilisation(tau).unwrap_or(0.0);
+    match j.tau_min {
+        Some(_) if tau < 0.0 => format!(
+            "joint {} ({}) needs {:.4} {unit}, beyond its tau_min of {lo} {unit} ({:.1} %)",
+            i + 1,
+            j.name,
+            tau,
+            u * 100.0,
+            unit = j.kind.effort_unit()
+        ),
+        _ => format!(
+            "joint {} ({}) needs {:.4} {unit}, beyond its tau_max of {hi} {unit} ({:.1} %)",
+            i + 1,
+            j.name,
+            tau.abs(),
+            u * 100.0,
+            unit = j.kind.effort_unit()
+        ),
+    }
 }
 
 impl TorquesAnswer {
@@ -51,11 +64,8 @@ impl TorquesAnswer {
     pub fn over_limits(&self, robot: &Robot) -> Vec<String> {
         let mut out = Vec::new();
         for (i, u) in self.utilisation.iter().enumerate() {
-            let (Some(u), Some(max)) = (u, robot.joints[i].tau_max) else {
-                continue;
-            };
-            if *u > 1.0 {
-                out.push(over_limit(robot, i, self.tau[i], max));
+            if u.is_some_and(|u| u > 1.0) {
+                out.push(over_limit(robot, i, self.tau[i]));
             }
         }
         out

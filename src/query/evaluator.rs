@@ -344,7 +344,7 @@ impl<'r> Evaluator<'r> {
             .joints
             .iter()
             .zip(&tau)
-            .map(|(j, t)| j.tau_max.map(|m| t.abs() / m))
+            .map(|(j, t)| j.utilisation(*t))
             .collect();
         Ok(TorquesAnswer {
             at,

@@ -163,7 +163,15 @@ pub(crate) fn capacity(
     for (j, u) in robot.joints.iter().zip(&cap.utilisation) {
         t.add_row(vec![
             j.name.clone(),
-            format!("{} {}", fixed(j.tau_max.unwrap_or(0.0), p), j.kind.effort_unit()),
+            match j.tau_min {
+                Some(lo) => format!(
+                    "{} / {} {}",
+                    fixed(lo, p),
+                    fixed(j.tau_max.unwrap_or(0.0), p),
+                    j.kind.effort_unit()
+                ),
+                None => format!("{} {}", fixed(j.tau_max.unwrap_or(0.0), p), j.kind.effort_unit()),
+            },
             percent(*u),
         ]);
     }

@@ -294,11 +294,11 @@ impl Sweep<'_> {
         )
     }
 
-    /// The plot's +-tau_max lines: (series, tau_max) for each joint with a limit.
-    pub fn limit_lines(&self) -> Vec<(usize, f64)> {
+    /// The plot's limit lines: (series, tau_min, tau_max) for each joint with a limit.
+    pub fn limit_lines(&self) -> Vec<(usize, f64, f64)> {
         self.limited()
             .into_iter()
-            .filter_map(|i| self.robot.joints[i].tau_max.map(|t| (i, t)))
+            .filter_map(|i| self.robot.joints[i].effort_range().map(|(lo, hi)| (i, lo, hi)))
             .collect()
     }
 

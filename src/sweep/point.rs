@@ -111,7 +111,7 @@ impl<'r> PointEvaluator<'r> {
             return Err("the joint torques are not finite here".into());
         }
         for (k, &j) in plan.limited.iter().enumerate() {
-            let u = row[1 + n + j].abs() / robot.joints[j].tau_max.unwrap_or(f64::INFINITY);
+            let u = robot.joints[j].utilisation(row[1 + n + j]).unwrap_or(0.0);
             row[1 + 3 * n + k] = u;
             if u > 1.0 {
                 if sweep.on_failure == OnFailure::Stop {

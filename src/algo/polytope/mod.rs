@@ -9,7 +9,7 @@ pub mod hull;
 
 pub use self::hull::Bound;
 use self::hull::{hull, Slab};
-use super::capacity::{effort_limits_for, NULL_RTOL};
+use super::capacity::{effort_ranges_for, NULL_RTOL};
 use super::fk::forward_kinematics;
 use super::gravity::gravity_torques_of;
 use super::jacobian::tool_jacobian;
@@ -41,8 +41,9 @@ pub struct Face {
     pub vertices: Vec<usize>,
 }
 
-/// The force ellipsoid scaled to the limits, `{F : |diag(1/tau_max)(G + J_s^T F)| <= 1}`:
-/// inside P, centred where J_s^T F best cancels G.
+/// The force ellipsoid scaled to the limits, `{F : |diag(1/T)(G + J_s^T F)| <= 1}` with T
+/// each joint's smaller limit (tau_max, or |tau_min| where that is smaller): inside P,
+/// centred where J_s^T F best cancels G.
 #[derive(Debug, Clone)]
 pub struct LimitEllipsoid {
     /// Its centre.
@@ -82,7 +83,7 @@ pub fn force_polytope(
     frame: Frame,
     load: Load,
 ) -> Result<Polytope> {
-    let limits = effort_limits_for(robot, "the force polytope needs")?;
+    let limits = effort_ranges_for(robot, "the force polytope needs")?;
     let dim = components.len();
     if !(2..=3).contains(&dim) {
         return Err(Error::input(format!(
@@ -116,7 +117,9 @@ pub fn force_polytope(
     }
     let g = ws.gravity.as_slice();
     let (slabs, joint_of) = slabs(robot, &js, g, &limits, &names)?;
-    let overloaded: Vec<usize> = (0..n).filter(|&i| g[i].abs() > limits[i]).collect();
+    let overloaded: Vec<usize> = (0..n)
+        .filter(|&i| g[i] < limits[i].0 || g[i] > limits[i].1)
+        .collect();
     let size = slabs
         .iter()
         .fold(0.0_f64, |m, s| m.max(s.lo.abs()).max(s.hi.abs()));
@@ -158,7 +161,11 @@ pub fn force_polytope(
         faces,
         inscribed_radius,
         measure: h.measure,
-        ellipsoid: limit_ellipsoid(&js, g, &limits),
+        ellipsoid: limit_ellipsoid(
+            &js,
+            g,
+            &limits.iter().map(|(lo, hi)| hi.min(-lo)).collect::<Vec<_>>(),
+        ),
         overloaded,
     })
 }
@@ -169,7 +176,7 @@ fn slabs(
     robot: &Robot,
     js: &DMatrix<f64>,
     g: &[f64],
-    limits: &[f64],
+    limits: &[(f64, f64)],
     names: &dyn Fn() -> String,
 ) -> Result<(Vec<Slab>, Vec<usize>)> {
     let dim = js.nrows();
@@ -180,17 +187,18 @@ fn slabs(
     for i in 0..n {
         let a: [f64; 3] = std::array::from_fn(|r| if r < dim { js[(r, i)] } else { 0.0 });
         let s = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-        let (lo, hi) = (-limits[i] - g[i], limits[i] - g[i]);
+        let (lo, hi) = (limits[i].0 - g[i], limits[i].1 - g[i]);
         if s <= NULL_RTOL * jnorm {
             if lo > 0.0 || hi < 0.0 {
                 return Err(Error::NoSolution(format!(
                     "the polytope is empty: joint {} ({}) cannot be held within its limits here: gravity asks \
-                     {:.4} {} of it, beyond its tau_max {}, and no wrench of ({}) loads it",
+                     {:.4} {} of it, beyond its {} {}, and no wrench of ({}) loads it",
                     i + 1,
                     robot.joints[i].name,
                     g[i],
                     robot.joints[i].kind.effort_unit(),
-                    limits[i],
+                    if g[i] > limits[i].1 { "tau_max" } else { "tau_min" },
+                    if g[i] > limits[i].1 { limits[i].1 } else { limits[i].0 },
                     names()
                 )));
             }

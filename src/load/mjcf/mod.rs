@@ -295,6 +295,7 @@ fn model_joint(j: &MjJoint, placement: Isometry3<f64>) -> Result<Joint> {
         com: Vector3::zeros(),
         limits: j.range,
         tau_max: None,
+        tau_min: None,
         drive: Default::default(),
     })
 }

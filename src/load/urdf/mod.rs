@@ -80,6 +80,7 @@ fn chain<'a>(
             com: Vector3::zeros(),
             limits,
             tau_max,
+            tau_min: None,
             drive: Default::default(),
         });
         pending = Isometry3::identity();
@@ -161,6 +162,7 @@ fn carry_masses(
                             com: Vector3::zeros(),
                             limits: None,
                             tau_max: None,
+                            tau_min: None,
                             drive: Default::default(),
                         },
                         follow,

@@ -165,6 +165,7 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
             com: after.transform_point(&com_link).coords,
             limits,
             tau_max: jf.tau_max,
+            tau_min: jf.tau_min,
             drive,
         });
         pending = after;

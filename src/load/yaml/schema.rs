@@ -166,6 +166,9 @@ pub(super) struct JointFile {
     pub(super) limits: Option<[f64; 2]>,
     #[serde(default)]
     pub(super) tau_max: Option<f64>,
+    /// The limit in the negative direction, where it is not -tau_max.
+    #[serde(default)]
+    pub(super) tau_min: Option<f64>,
     // The drive (section 6.4.1), all optional.
     #[serde(default)]
     pub(super) gear_ratio: Option<f64>,
