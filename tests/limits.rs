@@ -299,3 +299,34 @@ fn torque_limits_are_flagged() {
         .unwrap()
         .ends_with("capacity,limiting_joint"));
 }
+
+/// A URDF wrapper's `joint_properties` override the file's effort limits and range.
+#[test]
+fn wrapper_joint_properties_override_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/vertical-2r.urdf");
+    let wrapper = dir.path().join("wrap.yaml");
+    std::fs::write(
+        &wrapper,
+        format!(
+            "name: wrapped\nurdf: {}\ngravity: [0, -9.81, 0]\ntask_space: [x, y]\njoint_properties:\n  \
+             shoulder: {{tau_max: 900, tau_min: -700, limits: [-90, 90]}}\n",
+            urdf.display()
+        ),
+    )
+    .unwrap();
+    let out = common::run(&["check", "--robot", wrapper.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    let j = &v["joints"][0];
+    assert_eq!(
+        (j["tau_max"].as_f64(), j["tau_min"].as_f64()),
+        (Some(900.0), Some(-700.0))
+    );
+    assert_eq!(j["limits"], serde_json::json!([-90.0, 90.0]));
+    // The file's own effort limit stays on the other joint, symmetric.
+    assert_eq!(
+        v["joints"][1]["tau_min"].as_f64(),
+        Some(-v["joints"][1]["tau_max"].as_f64().unwrap())
+    );
+}

@@ -87,10 +87,17 @@ pub(super) struct SensorLoadFile {
     pub(super) com: [f64; 3],
 }
 
-/// What a URDF does not say about a joint: its drive.
+/// What a URDF does not say about a joint (its drive), and limits that override the file's:
+/// `tau_max`, `tau_min` (N m or N) and `limits` (degrees for revolute joints, m otherwise).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct JointProperties {
+    #[serde(default)]
+    pub(super) tau_max: Option<f64>,
+    #[serde(default)]
+    pub(super) tau_min: Option<f64>,
+    #[serde(default)]
+    pub(super) limits: Option<[f64; 2]>,
     #[serde(default)]
     pub(super) gear_ratio: Option<f64>,
     #[serde(default)]
@@ -190,6 +197,9 @@ impl JointFile {
             efficiency: self.efficiency,
             friction: self.friction,
             stiffness: self.stiffness,
+            tau_max: None,
+            tau_min: None,
+            limits: None,
         }
         .drive(at)
     }

@@ -67,6 +67,18 @@ pub(super) fn wrap_urdf(
         };
         let at = format!("joint_properties.{name}");
         joint.drive = p.drive(&at).map_err(model_err)?;
+        if p.tau_max.is_some() {
+            joint.tau_max = p.tau_max;
+        }
+        if p.tau_min.is_some() {
+            joint.tau_min = p.tau_min;
+        }
+        if let Some([lo, hi]) = p.limits {
+            joint.limits = Some(match joint.kind {
+                crate::model::JointKind::Revolute => (lo.to_radians(), hi.to_radians()),
+                crate::model::JointKind::Prismatic => (lo, hi),
+            });
+        }
     }
     let [base, tool] = base_and_tool(&file.base, &file.tool).map_err(model_err)?;
     if let Some(b) = base {
