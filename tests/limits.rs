@@ -330,3 +330,29 @@ fn wrapper_joint_properties_override_limits() {
         Some(-v["joints"][1]["tau_max"].as_f64().unwrap())
     );
 }
+
+/// A direction mixing forces and moments is taken as given: doubling it halves the capacity,
+/// and at the capacity the limiting joint is at its limit (efforts from `torques`).
+#[test]
+fn a_mixed_direction_is_a_multiple_of_itself() {
+    let q = "0,-90,90,-90,-90,0";
+    let cap = |d: &str| {
+        let v = json_line(&format!(
+            "capacity --robot ur5 --q {q} --direction {d} --format json"
+        ));
+        (f(&v, "capacity"), v["limiting_joint"].as_u64().unwrap() as usize)
+    };
+    let (s1, j1) = cap("fz=-1,mx=0.1");
+    let (s2, j2) = cap("fz=-2,mx=0.2");
+    assert!((s1 - 2.0 * s2).abs() < 1e-9 * s1 && j1 == j2);
+    let force = format!("fz={},mx={}", -s1, 0.1 * s1);
+    let t = json_line(&format!(
+        "torques --robot ur5 --q {q} --force {force} --format json"
+    ));
+    let util = f(&t, &format!("util{j1}"));
+    assert!((util - 1.0).abs() < 1e-9, "{util}");
+    // A pure force keeps the unit-vector rule.
+    let (p1, _) = cap("fz=-1");
+    let (p2, _) = cap("fz=-5");
+    assert!((p1 - p2).abs() < 1e-9 * p1);
+}

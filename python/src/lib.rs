@@ -432,7 +432,8 @@ impl PyRobot {
     }
 
     /// The largest wrench the tool can exert along `direction` (task components, `frame`
-    /// axes; normalised here) with every joint within its `tau_max`, gravity and `payload`
+    /// axes; normalised where it is forces alone or moments alone, else taken as given and the
+    /// capacity a multiple of it) with every joint within its limits, gravity and `payload`
     /// (kg) held: `(capacity, limiting_joint)`, the joint 1-based. Batched over q (and
     /// direction): two arrays, the joint 0 in a NaN row.
     #[pyo3(signature = (q, direction, *, frame="world", payload=0.0, payload_com=None, errors="raise"))]

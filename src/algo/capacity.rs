@@ -110,8 +110,9 @@ fn largest_scale(robot: &Robot, g: &[f64], a: &[f64], ranges: &[(f64, f64)], jno
     })
 }
 
-/// Capacity along `direction` (6 components, forces then moments, in `frame` axes; it is
-/// normalised here) at `q`, with gravity and a `payload` at the tool held.
+/// Capacity along `direction` (6 components, forces then moments, in `frame` axes;
+/// normalised where it is forces alone or moments alone, taken as given where it mixes them,
+/// the capacity then a multiple of it) at `q`, with gravity and a `payload` at the tool held.
 ///
 /// ```
 /// use statics::algo::capacity::capacity;
@@ -150,7 +151,10 @@ pub fn capacity_of(
     if norm == 0.0 || !norm.is_finite() {
         return Err(Error::input("the direction is zero; name at least one component"));
     }
-    let d = direction / norm;
+    // A direction of forces and moments together has no length (N and N m do not add): it
+    // is taken as given, and the capacity is the largest multiple of it.
+    let mixed = direction.fixed_rows::<3>(0).norm() > 0.0 && direction.fixed_rows::<3>(3).norm() > 0.0;
+    let d = if mixed { *direction } else { direction / norm };
     forward_kinematics(robot, ws, q)?;
     tool_jacobian(robot, ws, frame);
     gravity_torques_of(robot, ws, payload, com);

@@ -13,8 +13,9 @@ pub struct CapacityArgs {
     robot: RobotArg,
     #[command(flatten)]
     joints: JointArgs,
-    /// Direction to push in, as wrench components of the task space (normalised here):
-    /// fx=0,fy=1 is straight along +y
+    /// Direction to push in, as wrench components of the task space: forces alone or moments
+    /// alone are normalised (fx=0,fy=1 is straight along +y, the capacity in N or N m); a mix
+    /// of both is taken as given, and the capacity is the largest multiple of it
     #[arg(long, value_name = "fx=..,fy=..", allow_hyphen_values = true)]
     direction: String,
     /// Axes the direction is given in

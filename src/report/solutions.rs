@@ -188,13 +188,21 @@ pub(crate) fn capacity(
     } else {
         String::new()
     };
+    let largest = if unit.starts_with('(') {
+        format!(
+            "largest multiple of the direction as given (forces and moments together have no one length, so it \
+             is not normalised): {}",
+            fixed(cap.magnitude, p)
+        )
+    } else {
+        format!("largest magnitude: {} {unit}", fixed(cap.magnitude, p))
+    };
     let text = format!(
         "Capacity of {} at q = {} along ({}) ({frame} frame{payload_text}):\n\
-         largest magnitude: {} {unit}, limited by joint {} ({})\n{held_text}\n{t}\n",
+         {largest}, limited by joint {} ({})\n{held_text}\n{t}\n",
         robot.name,
         tuple(&a.at.shown, p),
         dir.join(", "),
-        fixed(cap.magnitude, p),
         cap.limiting_joint + 1,
         lim.name
     );
