@@ -121,6 +121,40 @@ pub struct Robot {
     pub coupling: Option<Coupling>,
 }
 
+/// A joint's own numbers: finite, a mass not negative, limits ordered, effort limits signed.
+fn check_joint(j: &Joint) -> std::result::Result<(), String> {
+    if !j.mass.is_finite() || j.mass < 0.0 {
+        return Err(format!("mass {} must be a finite number >= 0", j.mass));
+    }
+    if !all_finite(j.com.iter()) {
+        return Err(format!("com {:?} is not finite", j.com.as_slice()));
+    }
+    if !isometry_finite(&j.placement) || !all_finite(j.axis.iter()) {
+        return Err("placement or axis is not finite".into());
+    }
+    if let Some((lo, hi)) = j.limits {
+        if !lo.is_finite() || !hi.is_finite() || lo > hi {
+            return Err(format!("limits [{lo}, {hi}] must be finite with lower <= upper"));
+        }
+    }
+    if let Some(t) = j.tau_max {
+        if !t.is_finite() || t <= 0.0 {
+            return Err(format!("tau_max {t} must be a finite number > 0"));
+        }
+    }
+    if let Some(t) = j.tau_min {
+        if j.tau_max.is_none() {
+            return Err(format!("tau_min {t} needs a tau_max beside it"));
+        }
+        if !t.is_finite() || t >= 0.0 {
+            return Err(format!(
+                "tau_min {t} must be a finite number < 0 (the limit in the negative direction)"
+            ));
+        }
+    }
+    Ok(())
+}
+
 impl Joint {
     /// The effort range [lower, upper] (N m or N), where the joint has a tau_max.
     pub fn effort_range(&self) -> Option<(f64, f64)> {
@@ -415,37 +449,7 @@ impl Robot {
             .chain(self.coupling.iter().flat_map(|c| c.chain.iter().enumerate()))
         {
             let at = format!("joint {} ({})", i + 1, j.name);
-            if !j.mass.is_finite() || j.mass < 0.0 {
-                return Err(err(format!("{at}: mass {} must be a finite number >= 0", j.mass)));
-            }
-            if !all_finite(j.com.iter()) {
-                return Err(err(format!("{at}: com {:?} is not finite", j.com.as_slice())));
-            }
-            if !isometry_finite(&j.placement) || !all_finite(j.axis.iter()) {
-                return Err(err(format!("{at}: placement or axis is not finite")));
-            }
-            if let Some((lo, hi)) = j.limits {
-                if !lo.is_finite() || !hi.is_finite() || lo > hi {
-                    return Err(err(format!(
-                        "{at}: limits [{lo}, {hi}] must be finite with lower <= upper"
-                    )));
-                }
-            }
-            if let Some(t) = j.tau_max {
-                if !t.is_finite() || t <= 0.0 {
-                    return Err(err(format!("{at}: tau_max {t} must be a finite number > 0")));
-                }
-            }
-            if let Some(t) = j.tau_min {
-                if j.tau_max.is_none() {
-                    return Err(err(format!("{at}: tau_min {t} needs a tau_max beside it")));
-                }
-                if !t.is_finite() || t >= 0.0 {
-                    return Err(err(format!(
-                        "{at}: tau_min {t} must be a finite number < 0 (the limit in the negative direction)"
-                    )));
-                }
-            }
+            check_joint(j).map_err(|m| err(format!("{at}: {m}")))?;
         }
         Ok(())
     }
