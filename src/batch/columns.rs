@@ -63,9 +63,17 @@ impl Batch<'_> {
         let robot = self.robot;
         let n = robot.dof();
         let mut used = vec![false; header.len()];
-        let pose_names: Vec<String> = pose::components(robot)
+        let mut pose_names: Vec<String> = pose::components(robot)
             .map(|c| c.iter().map(|p| p.name().to_string()).collect())
             .unwrap_or_default();
+        // An orientation may come as a quaternion: qw, qx, qy, qz columns for roll, pitch, yaw.
+        let angles = ["roll", "pitch", "yaw"];
+        if pose_names.iter().any(|n| n == "yaw")
+            && pose::QUATERNION.iter().all(|q| header.iter().any(|h| h == *q))
+        {
+            pose_names.retain(|n| !angles.contains(&n.as_str()));
+            pose_names.extend(pose::QUATERNION.iter().map(|q| q.to_string()));
+        }
         let pose_cols: Vec<(usize, String)> = pose_names
             .iter()
             .filter_map(|p| header.iter().position(|h| h == p).map(|i| (i, p.clone())))

@@ -90,7 +90,8 @@ pub fn delimiter(text: &str) -> std::result::Result<u8, String> {
 pub struct IkArgs {
     /// Tool pose instead of joint values, solved by inverse kinematics: planar arms
     /// x=..,y=..,phi=.. ; spatial arms x=..,y=..,z=..,roll=..,pitch=..,yaw=.. (m and degrees,
-    /// R = Rz(yaw) Ry(pitch) Rx(roll)); exactly the robot's task-space components
+    /// R = Rz(yaw) Ry(pitch) Rx(roll), or qw=..,qx=..,qy=..,qz=.. for the orientation);
+    /// exactly the robot's task-space components
     #[arg(long, value_name = "x=..,y=..,..", allow_hyphen_values = true)]
     pub pose: Option<String>,
     /// Elbow branch of the closed-form planar solution (up: theta2 < 0 reaching along +x)

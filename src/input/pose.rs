@@ -124,7 +124,15 @@ pub struct PoseTemplate {
     set: [bool; 7],
     unit: AngleUnit,
     planar: bool,
+    /// The orientation given as a unit quaternion instead of roll, pitch and yaw.
+    quaternion: Option<nalgebra::UnitQuaternion<f64>>,
 }
+
+/// The names of a pose's quaternion components, scalar first.
+pub const QUATERNION: [&str; 4] = ["qw", "qx", "qy", "qz"];
+
+/// A quaternion's norm may differ from 1 by this much (rounding in a log or a file).
+pub const QUATERNION_TOLERANCE: f64 = 1e-3;
 
 impl PoseTemplate {
     /// Parses `--pose` for `robot`. Every task component must be given, except `swept`,
@@ -138,6 +146,15 @@ impl PoseTemplate {
     ) -> Result<PoseTemplate> {
         let mut pairs = Vec::new();
         for (name, value, suffix) in values::named_quantities("--pose", text.unwrap_or(""))? {
+            if QUATERNION.contains(&name.as_str()) {
+                if suffix.is_some() {
+                    return Err(Error::input(format!(
+                        "--pose: '{name}' is a quaternion component: it takes no unit"
+                    )));
+                }
+                pairs.push((name, value));
+                continue;
+            }
             let length = matches!(name.as_str(), "x" | "y" | "z");
             let v = match suffix {
                 None => value,
@@ -176,7 +193,9 @@ impl PoseTemplate {
             set: [false; 7],
             unit,
             planar: robot.planar,
+            quaternion: None,
         };
+        let pairs = t.take_quaternion(robot, pairs, swept)?;
         for (name, value) in pairs.iter().map(|(n, v)| (n.as_str(), *v)) {
             let Some(c) = t.comps.iter().copied().find(|c| c.name() == name) else {
                 return Err(Error::input(format!(
@@ -212,6 +231,57 @@ impl PoseTemplate {
         Ok(t)
     }
 
+    /// Takes `qw, qx, qy, qz` out of `pairs` (all four or none, for a full orientation, not
+    /// beside roll, pitch or yaw, nor with one of those swept), normalised, standing for the
+    /// three angles; returns the other pairs.
+    fn take_quaternion(
+        &mut self,
+        robot: &Robot,
+        pairs: &[(String, f64)],
+        swept: Option<PoseComp>,
+    ) -> Result<Vec<(String, f64)>> {
+        type Pairs<'a> = Vec<&'a (String, f64)>;
+        let (quat, rest): (Pairs, Pairs) = pairs.iter().partition(|(n, _)| QUATERNION.contains(&n.as_str()));
+        if quat.is_empty() {
+            return Ok(rest.into_iter().cloned().collect());
+        }
+        let angles = [PoseComp::Roll, PoseComp::Pitch, PoseComp::Yaw];
+        if !angles.iter().all(|c| self.comps.contains(c)) {
+            return Err(Error::input(format!(
+                "--pose: {} takes no orientation as a quaternion (its task space {} holds no full orientation)",
+                robot.name, robot.task_space
+            )));
+        }
+        let given: Vec<&str> = rest.iter().map(|(n, _)| n.as_str()).collect();
+        if let Some(a) = angles
+            .iter()
+            .find(|a| given.contains(&a.name()) || swept == Some(**a))
+        {
+            return Err(Error::input(format!(
+                "--pose: '{}' beside a quaternion: give the orientation one way, qw,qx,qy,qz or roll,pitch,yaw",
+                a.name()
+            )));
+        }
+        let value = |name: &str| quat.iter().find(|(n, _)| n == name).map(|(_, v)| *v);
+        let (Some(w), Some(x), Some(y), Some(z)) = (value("qw"), value("qx"), value("qy"), value("qz"))
+        else {
+            return Err(Error::input("--pose: a quaternion needs all of qw, qx, qy, qz"));
+        };
+        let q = nalgebra::Quaternion::new(w, x, y, z);
+        let norm = q.norm();
+        if !norm.is_finite() || (norm - 1.0).abs() > QUATERNION_TOLERANCE {
+            return Err(Error::input(format!(
+                "--pose: the quaternion ({w}, {x}, {y}, {z}) has norm {norm:.6}, not 1 (within {QUATERNION_TOLERANCE}): \
+                 is it a quaternion, and in the order qw, qx, qy, qz?"
+            )));
+        }
+        self.quaternion = Some(nalgebra::UnitQuaternion::from_quaternion(q));
+        for a in angles {
+            self.set[a.slot()] = true;
+        }
+        Ok(rest.into_iter().cloned().collect())
+    }
+
     /// The target transform, with `swept` (if any) set to `value` in user units.
     pub fn target(&self, swept: Option<(PoseComp, f64)>) -> Isometry3<f64> {
         let mut v = self.values;
@@ -219,7 +289,9 @@ impl PoseTemplate {
             v[c.slot()] = value;
         }
         let angle = |a: f64| self.unit.joint_to_internal(crate::model::JointKind::Revolute, a);
-        let rotation = if self.planar {
+        let rotation = if let Some(q) = self.quaternion {
+            q
+        } else if self.planar {
             rotation_from_rpy(0.0, 0.0, angle(v[PoseComp::Phi.slot()]))
         } else {
             rotation_from_rpy(
