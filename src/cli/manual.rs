@@ -11,6 +11,13 @@ fn man_page(cmd: clap::Command) -> Result<String> {
         .render(&mut out)
         .map_err(|e| statics::Error::input(format!("cannot render the manual page: {e}")))?;
     let mut page = examples_unfilled(&String::from_utf8_lossy(&out));
+    // A command's page is statics-NAME(1), but what one types is `statics NAME`.
+    if let Some(at) = page.find(".SH SYNOPSIS\n") {
+        let from = at + ".SH SYNOPSIS\n".len();
+        if page[from..].starts_with("\\fBstatics\\-") {
+            page.replace_range(from..from + "\\fBstatics\\-".len(), "\\fBstatics ");
+        }
+    }
     page.push_str(".SH \"EXIT STATUS\"\n");
     page.push_str(&exit_codes!().replace('-', "\\-"));
     page.push('\n');
