@@ -146,7 +146,16 @@ fn summary(robot: &Robot, p: usize) -> String {
         .joints
         .iter()
         .any(|j| j.drive != statics::model::Drive::default());
-    let mut header = vec!["joint", "name", "type", "axis", "mass (kg)", "limits", "tau_max"];
+    let mut header = vec![
+        "joint",
+        "name",
+        "type",
+        "axis",
+        "mass (kg)",
+        "com (m, joint frame)",
+        "limits",
+        "tau_max",
+    ];
     if driven {
         header.push("drive (N, kt, eta, friction)");
     }
@@ -154,7 +163,9 @@ fn summary(robot: &Robot, p: usize) -> String {
         header.push("moves as");
     }
     let mut t = table::new(&header, 4);
-    for (j, f) in robot.chain_follows() {
+    let last = robot.chain().len().saturating_sub(1);
+    let end_effector = robot.sensor.as_ref().map_or(0.0, |s| s.mass);
+    for (k, (j, f)) in robot.chain_follows().enumerate() {
         let i = f.coordinate;
         let d = &j.drive;
         let drive = format!(
@@ -174,7 +185,17 @@ fn summary(robot: &Robot, p: usize) -> String {
             j.name.clone(),
             j.kind.name().to_string(),
             axis_text(&j.axis),
-            table::fixed(j.mass, p),
+            // The sensor's end-effector rides on the last link: its mass is in that link's.
+            if k == last && end_effector > 0.0 {
+                format!(
+                    "{} (incl. {} end-effector)",
+                    table::fixed(j.mass, p),
+                    table::fixed(end_effector, p)
+                )
+            } else {
+                table::fixed(j.mass, p)
+            },
+            statics::report::text::tuple(j.com.as_slice(), p),
             limits_text(j, p),
             match (j.tau_min, j.tau_max) {
                 (Some(lo), Some(hi)) => format!(
