@@ -53,25 +53,18 @@ pub struct ForcePolytope {
 
 #[pymethods]
 impl ForcePolytope {
-    fn __repr__(&self) -> String {
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let count = self
+            .vertices
+            .bind(py)
+            .len()
+            .map_or_else(|_| "?".into(), |n| n.to_string());
         format!(
-            "ForcePolytope(components={:?}, vertices={}, faces={}, inscribed_radius={:?})",
+            "ForcePolytope(components={:?}, vertices={count}, faces={}, inscribed_radius={:?})",
             self.components,
-            self.vertices_len(),
             self.faces.len(),
             self.inscribed_radius
         )
-    }
-}
-
-impl ForcePolytope {
-    fn vertices_len(&self) -> String {
-        Python::attach(|py| {
-            self.vertices
-                .bind(py)
-                .len()
-                .map_or_else(|_| "?".into(), |n| n.to_string())
-        })
     }
 }
 

@@ -189,45 +189,20 @@ pub fn payload_capacity(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<
 mod tests {
     use super::*;
 
+    /// Joint 1 within +-30, joint 2 within +-5.
+    const RANGES: [(f64, f64); 2] = [(-30.0, 30.0), (-5.0, 5.0)];
+
     #[test]
     fn scale_is_limited_by_the_tightest_joint() {
         let robot = crate::load::builtin::load("planar-pr").unwrap();
         // Joint 1: g = 10, a = 2, T = 30 -> s <= 10; joint 2: g = -1, a = -1, T = 5 -> s <= 4.
-        let c = largest_scale(
-            &robot,
-            &[10.0, -1.0],
-            &[2.0, -1.0],
-            &[(-30.0, 30.0), (-5.0, 5.0)],
-            1.0,
-        )
-        .unwrap();
+        let c = largest_scale(&robot, &[10.0, -1.0], &[2.0, -1.0], &RANGES, 1.0).unwrap();
         assert_eq!(c.limiting_joint, 1);
         assert!((c.magnitude - 4.0).abs() < 1e-12);
         assert!((c.utilisation[1] - 1.0).abs() < 1e-12 && (c.utilisation[0] - 18.0 / 30.0).abs() < 1e-12);
-        assert!(largest_scale(
-            &robot,
-            &[40.0, 0.0],
-            &[1.0, 1.0],
-            &[(-30.0, 30.0), (-5.0, 5.0)],
-            1.0
-        )
-        .is_err());
-        assert!(largest_scale(
-            &robot,
-            &[0.0, 0.0],
-            &[0.0, 0.0],
-            &[(-30.0, 30.0), (-5.0, 5.0)],
-            1.0
-        )
-        .is_err());
+        assert!(largest_scale(&robot, &[40.0, 0.0], &[1.0, 1.0], &RANGES, 1.0).is_err());
+        assert!(largest_scale(&robot, &[0.0, 0.0], &[0.0, 0.0], &RANGES, 1.0).is_err());
         // Round-off of a null direction (1e-16 of |J|) is no lever arm.
-        assert!(largest_scale(
-            &robot,
-            &[0.0, 0.0],
-            &[3e-16, 0.0],
-            &[(-30.0, 30.0), (-5.0, 5.0)],
-            1.0
-        )
-        .is_err());
+        assert!(largest_scale(&robot, &[0.0, 0.0], &[3e-16, 0.0], &RANGES, 1.0).is_err());
     }
 }
