@@ -149,5 +149,49 @@ fn polytopes(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, kernels, polytopes);
+/// The batched kernel on 1024 configurations per iteration (divide the time by 1024 for
+/// one), gravity alone and with a wrench per row, on puma560, the 7-joint arm and a URDF
+/// given in `STATICS_BENCH_URDF`; one core.
+fn packed(c: &mut Criterion) {
+    use statics::algo::packed::{TorqueKernel, Wrenches};
+    let mut robots = robots();
+    robots.remove(0);
+    if let Ok(path) = std::env::var("STATICS_BENCH_URDF") {
+        let choice = statics::load::ChainChoice {
+            tip: std::env::var("STATICS_BENCH_TIP").ok(),
+            root: None,
+        };
+        robots.push(statics::load::resolve(&path, &choice).unwrap().robot);
+    }
+    const ROWS: usize = 1024;
+    for robot in robots {
+        let kernel = TorqueKernel::new(&robot).unwrap();
+        let mut s = kernel.scratch();
+        let n = robot.dof();
+        let q: Vec<f64> = (0..ROWS * n).map(|i| (i as f64 * 0.618).sin() * 2.5).collect();
+        let w: Vec<f64> = (0..ROWS * robot.task_space.len())
+            .map(|i| (i % 7) as f64 - 3.0)
+            .collect();
+        let mut tau = vec![0.0; ROWS * n];
+        let how = (Frame::World, Load::default());
+        c.bench_function(&format!("{}/packed_gravity_x1024", robot.name), |b| {
+            b.iter(|| {
+                kernel
+                    .torques(&mut s, black_box(&q), Wrenches::None, how, &mut tau, None)
+                    .unwrap();
+                tau[0]
+            })
+        });
+        c.bench_function(&format!("{}/packed_torques_x1024", robot.name), |b| {
+            b.iter(|| {
+                kernel
+                    .torques(&mut s, black_box(&q), Wrenches::PerRow(&w), how, &mut tau, None)
+                    .unwrap();
+                tau[0]
+            })
+        });
+    }
+}
+
+criterion_group!(benches, kernels, polytopes, packed);
 criterion_main!(benches);

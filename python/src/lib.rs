@@ -14,6 +14,7 @@ use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use statics::algo::gravity::gravity_torques_of;
 use statics::algo::jacobian::tool_jacobian;
+use statics::algo::packed::TorqueKernel;
 use statics::algo::weighing::{weigh, Measurement};
 use statics::load::ChainChoice;
 use statics::{ComFit, Frame, Gravity, Inversion, Load, Robot, Workspace};
@@ -55,20 +56,50 @@ fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
 
 /// An array-like of numbers as a contiguous float64 array: its values and shape.
 fn numbers(py: Python<'_>, value: &Bound<'_, PyAny>, what: &str) -> PyResult<(Vec<f64>, Vec<usize>)> {
-    // A contiguous float64 array needs no trip through numpy's conversion: a single call
-    // spends most of its time there otherwise.
-    if let Ok(array) = value.extract::<PyReadonlyArrayDyn<f64>>() {
-        if let Ok(values) = array.as_slice() {
-            return Ok((values.to_vec(), array.shape().to_vec()));
+    let input = Numbers::read(py, value, what)?;
+    Ok((input.values().to_vec(), input.shape()))
+}
+
+/// Numbers from Python: a contiguous float64 array read in place (a batch then costs no
+/// copy), or anything else converted by numpy.
+enum Numbers<'py> {
+    InPlace(PyReadonlyArrayDyn<'py, f64>),
+    Converted(Vec<f64>, Vec<usize>),
+}
+
+impl<'py> Numbers<'py> {
+    fn read(py: Python<'py>, value: &Bound<'py, PyAny>, what: &str) -> PyResult<Numbers<'py>> {
+        // A contiguous float64 array needs no trip through numpy's conversion: a single call
+        // spends most of its time there otherwise. It is read while the GIL is released, as
+        // numpy's own functions read theirs: another thread writing to it meanwhile races.
+        if let Ok(array) = value.extract::<PyReadonlyArrayDyn<f64>>() {
+            if array.as_slice().is_ok() {
+                return Ok(Numbers::InPlace(array));
+            }
+        }
+        let np = py.import("numpy")?;
+        let array = np
+            .call_method1("ascontiguousarray", (value, "float64"))
+            .map_err(|e| error(format!("{what}: not an array of numbers ({e})")))?;
+        let array: PyReadonlyArrayDyn<f64> = array.extract().map_err(|e| error(format!("{what}: {e}")))?;
+        let values = array.as_slice().map_err(error)?.to_vec();
+        Ok(Numbers::Converted(values, array.shape().to_vec()))
+    }
+
+    fn values(&self) -> &[f64] {
+        match self {
+            // Contiguous: checked when read.
+            Numbers::InPlace(array) => array.as_slice().unwrap_or_default(),
+            Numbers::Converted(values, _) => values,
         }
     }
-    let np = py.import("numpy")?;
-    let array = np
-        .call_method1("ascontiguousarray", (value, "float64"))
-        .map_err(|e| error(format!("{what}: not an array of numbers ({e})")))?;
-    let array: PyReadonlyArrayDyn<f64> = array.extract().map_err(|e| error(format!("{what}: {e}")))?;
-    let values = array.as_slice().map_err(error)?.to_vec();
-    Ok((values, array.shape().to_vec()))
+
+    fn shape(&self) -> Vec<usize> {
+        match self {
+            Numbers::InPlace(array) => array.shape().to_vec(),
+            Numbers::Converted(_, shape) => shape.clone(),
+        }
+    }
 }
 
 /// `values` (row-major) as a float64 array of `shape`.
@@ -99,6 +130,17 @@ fn builtin_names() -> Vec<&'static str> {
 #[pyclass(frozen, name = "Robot", module = "robot_statics")]
 struct PyRobot {
     robot: Robot,
+    /// The batched kernel behind `torques` and `gravity_torques`, unless joints are coupled.
+    kernel: Option<TorqueKernel>,
+}
+
+impl From<Robot> for PyRobot {
+    fn from(robot: Robot) -> PyRobot {
+        PyRobot {
+            kernel: TorqueKernel::new(&robot),
+            robot,
+        }
+    }
 }
 
 /// A weighing's result: the same numbers as `statics estimate-mass`.
@@ -118,9 +160,8 @@ struct MassEstimate {
 }
 
 impl PyRobot {
-    fn batch<'a>(&'a self, py: Python<'_>, q: &Bound<'_, PyAny>) -> PyResult<Batch<'a>> {
-        let (values, shape) = numbers(py, q, "q")?;
-        Batch::new(&self.robot, values, &shape)
+    fn batch<'a>(&'a self, q: &'a Numbers<'_>) -> PyResult<Batch<'a>> {
+        Batch::new(&self.robot, q.values(), &q.shape())
     }
 
     /// One row per configuration, or one for all, of a per-row input of `width` numbers.
@@ -131,9 +172,21 @@ impl PyRobot {
         what: &str,
         width: usize,
     ) -> PyResult<Vec<f64>> {
-        let (values, shape) = numbers(py, value, what)?;
+        Ok(self.rows_of(py, value, what, width)?.values().to_vec())
+    }
+
+    /// [`PyRobot::per_row`], read in place where it can be.
+    fn rows_of<'py>(
+        &self,
+        py: Python<'py>,
+        value: &Bound<'py, PyAny>,
+        what: &str,
+        width: usize,
+    ) -> PyResult<Numbers<'py>> {
+        let input = Numbers::read(py, value, what)?;
+        let shape = input.shape();
         match shape.last() {
-            Some(&w) if w == width && shape.len() <= 2 => Ok(values),
+            Some(&w) if w == width && shape.len() <= 2 => Ok(input),
             _ => Err(error(format!(
                 "{what}: {} has {width} per row ({}), the array's shape is {shape:?}",
                 self.robot.name,
@@ -162,7 +215,7 @@ impl PyRobot {
                 ))
             }
         };
-        Ok(PyRobot { robot })
+        Ok(PyRobot::from(robot))
     }
 
     /// A robot from a file (YAML, URDF or MJCF, told from its content), or a built-in name;
@@ -174,7 +227,7 @@ impl PyRobot {
         for w in &loaded.warnings {
             warn(py, w)?;
         }
-        Ok(PyRobot { robot: loaded.robot })
+        Ok(PyRobot::from(loaded.robot))
     }
 
     /// The robot's name.
@@ -270,15 +323,20 @@ impl PyRobot {
         let on_error = OnError::parse(errors)?;
         let m = self.robot.task_space.len();
         let w = match wrench {
-            Some(w) => self.per_row(py, w, "wrench", m)?,
-            None => vec![0.0; m],
+            Some(w) => self.rows_of(py, w, "wrench", m)?,
+            None => Numbers::Converted(vec![0.0; m], vec![m]),
         };
+        let w = w.values();
         let load = load_of(gravity, payload, payload_com)?;
-        let batch = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
         let n = self.robot.dof();
         let robot = &self.robot;
+        if let Some(kernel) = &self.kernel {
+            return batch.kernel_answers(py, kernel, w, m, (frame, load), on_error);
+        }
         let (values, failures) = py.detach(|| {
-            batch.run(n, &w, m, |ws, _, q, f, out| {
+            batch.run(n, w, m, |ws, _, q, f, out| {
                 let tau = statics::joint_torques(robot, ws, q, f, frame, load)?;
                 out.copy_from_slice(tau.as_slice());
                 Ok(())
@@ -301,9 +359,14 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let on_error = OnError::parse(errors)?;
         let load = load_of(true, payload, payload_com)?;
-        let batch = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
         let n = self.robot.dof();
         let robot = &self.robot;
+        if let Some(kernel) = &self.kernel {
+            let m = self.robot.task_space.len();
+            return batch.kernel_answers(py, kernel, &[], m, (Frame::World, load), on_error);
+        }
         let (values, failures) = py.detach(|| {
             batch.run(n, &[], 0, |ws, _, q, _, out| {
                 statics::forward_kinematics(robot, ws, q)?;
@@ -326,7 +389,8 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let frame = frame_of(frame)?;
         let on_error = OnError::parse(errors)?;
-        let batch = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
         let (n, m) = (self.robot.dof(), self.robot.task_space.len());
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
@@ -348,7 +412,8 @@ impl PyRobot {
     #[pyo3(signature = (q, *, errors="raise"))]
     fn fk<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>, errors: &str) -> PyResult<Bound<'py, PyAny>> {
         let on_error = OnError::parse(errors)?;
-        let batch = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
             batch.run(16, &[], 0, |ws, _, q, _, out| {
@@ -389,7 +454,8 @@ impl PyRobot {
         } else {
             Inversion::Exact
         };
-        let batch = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
         let robot = &self.robot;
         // Rows whose Jacobian is near-singular, and the worst one: one warning for all.
         use std::sync::atomic::{AtomicUsize, Ordering};
@@ -454,7 +520,8 @@ impl PyRobot {
         statics::algo::capacity::effort_limits(&self.robot).map_err(error)?;
         let m = self.robot.task_space.len();
         let d = self.per_row(py, direction, "direction", m)?;
-        let batch = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
             batch.run(2, &d, m, |ws, _, q, d, out| {
@@ -553,7 +620,8 @@ impl PyRobot {
         let comps = statics::input::values::polytope_components("components", &self.robot, text.as_deref())
             .map_err(error)?;
         statics::algo::capacity::effort_limits_for(&self.robot, "the force polytope needs").map_err(error)?;
-        let batch = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
         let robot = &self.robot;
         let results = py.detach(|| polytope::compute(robot, batch.values(), &comps, frame, load));
         polytope::to_python(py, robot, results, batch.single(), &comps)
@@ -587,7 +655,8 @@ impl PyRobot {
             }
             None => [0.0; 3],
         };
-        let batch = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
         let robot = &self.robot;
         let results = py.detach(|| compliance::compute(robot, batch.values(), frame, point));
         compliance::to_python(py, results, batch.single())
@@ -616,7 +685,8 @@ impl PyRobot {
         pinv: bool,
     ) -> PyResult<MassEstimate> {
         let n = self.robot.dof();
-        let qs = self.batch(py, q)?;
+        let q = Numbers::read(py, q, "q")?;
+        let qs = self.batch(&q)?;
         let taus = self.per_row(py, tau, "tau", n)?;
         if taus.len() != qs.values().len() {
             return Err(error(format!(

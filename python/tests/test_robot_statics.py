@@ -280,6 +280,28 @@ def test_joints_outside_their_limits_warn_once_per_call():
     assert text.split("row 1: ")[1] in out.stderr
 
 
+def test_large_batches_count_limits_and_bad_rows_across_blocks():
+    # Rows spread over several of the parallel blocks: the count and the first row are
+    # those of a row-by-row check, and bad rows are named wherever they fall.
+    arm = rs.Robot.builtin("puma560")
+    q = np.zeros((1000, 6))
+    for k in (700, 300, 999):
+        q[k, 1] = 4.0
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        g = arm.gravity_torques(q)
+    assert len(caught) == 1
+    assert str(caught[0].message).startswith("3 of 1000 configurations put a joint outside its limits; the first, row 300:")
+    assert np.array_equal(g[300], arm.gravity_torques(q[300]))
+    q[[5, 600], 2] = np.nan
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        g = arm.gravity_torques(q, errors="nan")
+    assert np.isnan(g[[5, 600]]).all() and np.isfinite(np.delete(g, [5, 600], axis=0)).all()
+    assert "2 of 1000 rows could not be computed and are NaN (rows 5, 600)" in str(caught[0].message)
+    assert "row 5: " in error_of(arm.gravity_torques, q)
+
+
 def test_capacity_matches_the_command_line_and_batches():
     arm = rs.Robot.load(str(ROOT / "robots/ur5.yaml"))
     rng = np.random.default_rng(11)

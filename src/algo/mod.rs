@@ -10,6 +10,7 @@ pub mod ik;
 pub mod insertion;
 pub mod jacobian;
 pub mod linalg;
+pub mod packed;
 pub(crate) mod plane;
 pub mod polytope;
 pub mod sensor;

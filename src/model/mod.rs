@@ -156,6 +156,18 @@ fn check_joint(j: &Joint) -> std::result::Result<(), String> {
 }
 
 impl Joint {
+    /// The values [`Robot::within_limits`] accepts: the limits widened by a rounding
+    /// slack, or everything for a joint without limits.
+    pub fn accepted_range(&self) -> (f64, f64) {
+        match self.limits {
+            Some((lo, hi)) => {
+                let slack = LIMIT_SLACK * (hi - lo).abs().max(1.0);
+                (lo - slack, hi + slack)
+            }
+            None => (f64::NEG_INFINITY, f64::INFINITY),
+        }
+    }
+
     /// The effort range [lower, upper] (N m or N), where the joint has a tau_max.
     pub fn effort_range(&self) -> Option<(f64, f64)> {
         self.tau_max.map(|hi| (self.tau_min.unwrap_or(-hi), hi))
@@ -353,12 +365,9 @@ impl Robot {
     /// True when every joint of `q` is within its limits (allocation-free, for batches:
     /// [`Robot::outside_limits`] says which are not).
     pub fn within_limits(&self, q: &[f64]) -> bool {
-        self.joints.iter().zip(q).all(|(j, &v)| match j.limits {
-            Some((lo, hi)) => {
-                let slack = LIMIT_SLACK * (hi - lo).abs().max(1.0);
-                v >= lo - slack && v <= hi + slack
-            }
-            None => true,
+        self.joints.iter().zip(q).all(|(j, &v)| {
+            let (lo, hi) = j.accepted_range();
+            v >= lo && v <= hi
         })
     }
 

@@ -10,6 +10,7 @@ use crate::algo::ik::{self, IkOptions, IkWorkspace};
 use crate::algo::jacobian::tool_jacobian;
 use crate::algo::linalg::Inversion;
 use crate::algo::linalg::{condition_number, manipulability};
+use crate::algo::packed::{KernelScratch, TorqueKernel, Wrenches};
 use crate::algo::plane::PlaneChain;
 use crate::algo::polytope::force_polytope;
 use crate::algo::torques::{check_q, check_wrench, torques_unchecked, wrench_from_torques, Gravity, Load};
@@ -43,6 +44,10 @@ pub struct Evaluator<'r> {
     tracker: Option<SeedTracker>,
     /// The chain in plane coordinates, for an arm that moves in the xy plane.
     plane: Option<PlaneChain>,
+    /// The batched torque kernel and its scratch, for a chain without coupled joints:
+    /// [`Evaluator::torques`] answers with it, so that a query, a batch row and the Python
+    /// module's batches give the same bits.
+    kernel: Option<(TorqueKernel, KernelScratch)>,
 }
 
 impl<'r> Evaluator<'r> {
@@ -54,6 +59,10 @@ impl<'r> Evaluator<'r> {
             iws: IkWorkspace::new(robot),
             tracker: None,
             plane: PlaneChain::of(robot),
+            kernel: TorqueKernel::new(robot).map(|k| {
+                let s = k.scratch();
+                (k, s)
+            }),
         }
     }
 
@@ -152,11 +161,24 @@ impl<'r> Evaluator<'r> {
         }
     }
 
-    /// `tau = J^T F + G(q)` into the workspace (see [`crate::joint_torques`]); lengths are
-    /// checked, nothing is allocated.
+    /// `tau = J^T F + G(q)` into the workspace's `tau` and `gravity` (see
+    /// [`crate::joint_torques`]), from the batched kernel ([`crate::algo::packed`]) unless
+    /// joints are coupled; lengths are checked, nothing is allocated. The workspace's
+    /// frames and Jacobian are left as they were.
     pub fn torques(&mut self, q: &[f64], wrench: &[f64], frame: Frame, load: Load) -> Result<&DVector<f64>> {
         check_q(self.robot, q)?;
         check_wrench(self.robot, wrench)?;
+        if let Some((kernel, scratch)) = &mut self.kernel {
+            kernel.torques(
+                scratch,
+                q,
+                Wrenches::One(wrench),
+                (frame, load),
+                self.ws.tau.as_mut_slice(),
+                Some(self.ws.gravity.as_mut_slice()),
+            )?;
+            return Ok(&self.ws.tau);
+        }
         Ok(torques_unchecked(
             self.robot,
             &mut self.ws,
