@@ -9,10 +9,11 @@ cd "$(dirname "$0")/.."
 secs=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(yaml_loader urdf_loader values)
-mkdir -p fuzz/corpus/yaml_loader fuzz/corpus/urdf_loader fuzz/corpus/values
+[ ${#targets[@]} -gt 0 ] || targets=(yaml_loader urdf_loader mjcf_loader values)
+mkdir -p fuzz/corpus/yaml_loader fuzz/corpus/urdf_loader fuzz/corpus/mjcf_loader fuzz/corpus/values
 cp robots/*.yaml tests/data/*.yaml tests/bad_inputs/catalogue.in/*.yaml fuzz/corpus/yaml_loader/ 2>/dev/null || true
 for f in robots/*.urdf tests/data/urdf/*.urdf; do (printf '\001'; cat "$f") > "fuzz/corpus/urdf_loader/$(basename "$f")"; done
+for f in robots/*.xml tests/data/mjcf/*.xml; do [ -f "$f" ] && (printf '\000'; cat "$f") > "fuzz/corpus/mjcf_loader/$(basename "$f")"; done
 i=0
 for v in "61.9974,-105.0701,-46.9273" "fy=-10,mz=0" "x=0.6,y=0,phi=-90" "x=0.2:1.1:0.01" "q2=-45:225:5" \
          "x=0,y=0,z=0.5,roll=0,pitch=90,yaw=0" "1e308,-1e308" "fx=1,fx=2"; do

@@ -415,3 +415,63 @@ fn the_mjcf_tip_follows_the_end_effector_names() {
     let e = error(&["check", "--robot", p.to_str().unwrap()]);
     assert!(e.contains("--tip hand, the link they all hang from"), "{e}");
 }
+
+/// Effort limits from actuators, by hand: joint a has a motor of gear 2 and force range
+/// +-5 from its default class (+-10 N m); b a position actuator that is not force-limited
+/// and its own actuatorfrcrange [-3, 4]; c two motors of +-1 (sum +-2) clamped by its
+/// actuatorfrcrange to +-1.5; d a motor of gear -2 on [-1, 3] ([-6, 2]); a tendon actuator
+/// is named and not mapped. Capacity and the polytope then need no wrapper.
+#[test]
+fn actuator_force_ranges_become_effort_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = model(
+        dir.path(),
+        "driven.xml",
+        r#"<default><default class="strong"><motor forcerange="-5 5" gear="2"/></default></default>
+<worldbody><body name="l1"><joint name="a" axis="0 0 1"/><geom size="0.1" mass="1"/>
+<body name="l2" pos="0.5 0 0"><joint name="b" axis="0 1 0" actuatorfrcrange="-3 4"/><geom size="0.1" mass="1"/>
+<body name="l3" pos="0.5 0 0"><joint name="c" axis="0 1 0" actuatorfrcrange="-1.5 1.5"/><geom size="0.1" mass="1"/>
+<body name="l4" pos="0.5 0 0"><joint name="d" axis="1 0 0"/><geom size="0.1" mass="1"/>
+<site name="tip" pos="0.2 0 0"/></body></body></body></body></worldbody>
+<tendon><fixed name="t"><joint joint="b" coef="1"/></fixed></tendon>
+<actuator><motor class="strong" joint="a"/><position joint="b" kp="10" forcelimited="false" forcerange="-99 99"/>
+<motor joint="c" forcerange="-1 1"/><motor joint="c" forcerange="-1 1"/>
+<motor joint="d" gear="-2 0 0 0 0 0" forcerange="-1 3"/><motor name="pull" tendon="t" forcerange="-7 7"/></actuator>"#,
+    );
+    let loaded = resolve(path.to_str().unwrap(), &ChainChoice::default()).unwrap();
+    let efforts: Vec<(Option<f64>, Option<f64>)> = loaded
+        .robot
+        .joints
+        .iter()
+        .map(|j| (j.tau_max, j.tau_min))
+        .collect();
+    assert_eq!(
+        efforts,
+        [
+            (Some(10.0), None),
+            (Some(4.0), Some(-3.0)),
+            (Some(1.5), None),
+            (Some(2.0), Some(-6.0))
+        ]
+    );
+    assert_eq!(
+        loaded.warnings,
+        ["actuator 'pull' acts through a tendon: its force range is not mapped onto joint effort limits"]
+    );
+    let out = run(&[
+        "polytope",
+        "--robot",
+        path.to_str().unwrap(),
+        "--q",
+        "0,30,-20,10",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let out = run(&["check", "--robot", path.to_str().unwrap()]);
+    assert!(
+        out.stderr.contains("actuator 'pull' acts through a tendon"),
+        "{}",
+        out.stderr
+    );
+}

@@ -152,6 +152,37 @@ impl Defaults {
         })
     }
 
+    /// The value of `attr` for an actuator in `class`: MJCF keeps one actuator default per
+    /// class, which `<general>`, `<motor>`, `<position>` and the other shortcuts all set.
+    pub fn actuator_attr(&self, class: &str, attr: &str) -> Option<&str> {
+        const TAGS: [&str; 9] = [
+            "general",
+            "motor",
+            "position",
+            "velocity",
+            "intvelocity",
+            "damper",
+            "cylinder",
+            "muscle",
+            "adhesion",
+        ];
+        let mut at = Some(class);
+        while let Some(name) = at {
+            let c = self.classes.get(name)?;
+            for tag in TAGS {
+                if let Some((_, v)) = c
+                    .attrs
+                    .get(tag)
+                    .and_then(|set| set.iter().rev().find(|(k, _)| k == attr))
+                {
+                    return Some(v);
+                }
+            }
+            at = c.parent.as_deref();
+        }
+        None
+    }
+
     /// True where `class` is defined.
     pub fn has(&self, class: &str) -> bool {
         self.classes.contains_key(class)

@@ -4,6 +4,7 @@
 //! revolute and slide joints prismatic, in path order; every body the chain carries counts
 //! in G, including bodies off the path (held at qpos0) and beyond the tip.
 
+mod actuators;
 mod attrs;
 mod carry;
 mod equality;
@@ -16,6 +17,7 @@ use crate::load::urdf::{ChainChoice, Loaded};
 use crate::model::{unit_axis, ChainEnds, Joint, JointKind, Robot, TaskSpace};
 use attrs::{Compiler, Defaults};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use std::collections::HashMap;
 use std::path::Path;
 use tree::El;
 
@@ -38,6 +40,8 @@ struct MjJoint {
     reference: f64,
     /// Range in internal units, where the joint is limited.
     range: Option<(f64, f64)>,
+    /// `actuatorfrcrange`, where it limits (N m or N).
+    effort: Option<(f64, f64)>,
     at: String,
 }
 
@@ -158,6 +162,7 @@ impl Reader<'_> {
             pos: Vector3::from(r.numbers::<3>("pos")?.unwrap_or_default()),
             reference,
             range,
+            effort: actuators::joint_range(el, |a| r.get(a))?,
             at: el.at.clone(),
         })
     }
@@ -214,7 +219,39 @@ pub fn parse(text: &str, source: &str, path: Option<&Path>, choice: &ChainChoice
     }
     let name = root.get("model").map_or_else(|| stem(source), str::to_string);
     let equalities = equality::read(&root)?;
-    build(reader, name, gravity, choice, &equalities)
+    let own: actuators::JointRanges = reader
+        .bodies
+        .iter()
+        .flat_map(|b| &b.joints)
+        .filter_map(|j| Some((j.name.clone(), j.effort?)))
+        .collect();
+    let mut warnings = Vec::new();
+    let efforts = actuators::effort_ranges(&root, &reader.defaults, &own, &mut warnings)?;
+    let mut loaded = build(reader, name, gravity, choice, &equalities)?;
+    set_efforts(&mut loaded.robot, &efforts, &mut warnings);
+    warnings.append(&mut loaded.warnings);
+    loaded.warnings = warnings;
+    loaded.robot.validate(source)?;
+    Ok(loaded)
+}
+
+/// Each coordinate's effort range from `efforts` (by joint name); a range that does not
+/// hold 0 inside cannot be a limit each way and is left out, with a warning.
+fn set_efforts(robot: &mut Robot, efforts: &HashMap<String, (f64, f64)>, warnings: &mut Vec<String>) {
+    for j in &mut robot.joints {
+        let Some(&(lo, hi)) = efforts.get(&j.name) else {
+            continue;
+        };
+        if lo < 0.0 && hi > 0.0 {
+            j.tau_max = Some(hi);
+            j.tau_min = (lo != -hi).then_some(lo);
+        } else {
+            warnings.push(format!(
+                "joint '{}': its actuators' effort range [{lo}, {hi}] does not hold 0 inside, so it is not used as a limit",
+                j.name
+            ));
+        }
+    }
 }
 
 fn world() -> Body {

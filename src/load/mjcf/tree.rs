@@ -58,7 +58,6 @@ fn used_by_statics(open: &[&[u8]], name: &[u8]) -> bool {
             b"asset"
                 | b"visual"
                 | b"contact"
-                | b"actuator"
                 | b"sensor"
                 | b"tendon"
                 | b"keyframe"
