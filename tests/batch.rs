@@ -261,7 +261,7 @@ fn a_header_without_joint_columns_is_refused() {
     let (code, _, err) = run_file(&["wrench", "--robot", "vertical-2r"], &path);
     assert_eq!(code, 1);
     assert!(
-        err.contains("the header needs columns q1..q2 (or the pose columns x, y), or give --q or --pose"),
+        err.contains("the header needs columns q1..q2 or the joint names shoulder, elbow (or the pose columns x, y), or give --q or --pose"),
         "{err}"
     );
     let (code, _, err) = run_file(&["fk", "--robot", "vertical-2r"], &path);
@@ -497,4 +497,71 @@ fn batch_rows_go_to_a_file() {
     ]);
     assert_eq!(out.code, 1);
     assert_eq!(std::fs::read_to_string(at("keep.csv")).unwrap(), "old");
+}
+
+/// Joint columns may be named by the robot's joints, in any order (a ROS `joint_states`
+/// export): the torques are example B's closed-form G row by row, and a weighing from such a
+/// file finds the payload its torques were made with; a header naming joints both ways is
+/// refused.
+#[test]
+fn joint_columns_may_be_the_joints_names_in_any_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let poses = [(60.0, -90.0), (10.0, 35.0), (-20.0, 100.0)];
+    let mut by_name = String::from("elbow,stamp,shoulder\n");
+    let mut weighed = String::from("tau2,elbow,tau1,shoulder\n");
+    for (k, (t1, t2)) in poses.iter().enumerate() {
+        by_name += &format!("{t2},{k},{t1}\n");
+        let (tau1, tau2) = torques(*t1, *t2, 4.0);
+        weighed += &format!("{tau2},{t2},{tau1},{t1}\n");
+    }
+    let file = dir.path().join("states.csv");
+    std::fs::write(&file, &by_name).unwrap();
+    let out = common::run(&[
+        "torques",
+        "--robot",
+        "vertical-2r",
+        "--input",
+        file.to_str().unwrap(),
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let lines: Vec<&str> = out.stdout.lines().collect();
+    assert!(lines[0].starts_with("stamp,q1,q2,tau1,tau2"), "{}", lines[0]);
+    for (line, (t1, t2)) in lines[1..].iter().zip(poses) {
+        let cells: Vec<f64> = line.split(',').take(5).map(|c| c.parse().unwrap()).collect();
+        let (g1, g2) = torques(t1, t2, 0.0);
+        assert_eq!((cells[1], cells[2]), (t1, t2));
+        assert!(
+            (cells[3] - g1).abs() < 1e-9 && (cells[4] - g2).abs() < 1e-9,
+            "{line}"
+        );
+    }
+    let log = dir.path().join("weighed.csv");
+    std::fs::write(&log, &weighed).unwrap();
+    let v = common::json(&[
+        "estimate-mass",
+        "--robot",
+        "vertical-2r",
+        "--measurements",
+        log.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!((common::field(&v, "mass") - 4.0).abs() < 1e-9, "{v}");
+    std::fs::write(&file, "q1,q2,elbow\n1,2,3\n").unwrap();
+    let out = common::run(&[
+        "torques",
+        "--robot",
+        "vertical-2r",
+        "--input",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr
+            .contains("both as q1..q2 and by the joints' names (elbow)"),
+        "{}",
+        out.stderr
+    );
 }

@@ -36,6 +36,43 @@ pub(super) fn columns(header: &csv::StringRecord, prefix: &str, n: usize) -> Opt
         .then(|| found.into_iter().flatten().collect())
 }
 
+/// The header's joint-value columns: q1..qn, or the robot's joint names in any order (as a
+/// ROS `joint_states` export writes them); `None` where neither set is complete. A header
+/// with some of each is an error: which column is which joint would be a guess.
+pub(crate) fn joint_columns(
+    header: &csv::StringRecord,
+    robot: &Robot,
+    source: &str,
+) -> Result<Option<Vec<usize>>> {
+    let n = robot.dof();
+    let at = |name: &str| header.iter().position(|h| h == name);
+    let numbered: Vec<Option<usize>> = (1..=n).map(|i| at(&format!("q{i}"))).collect();
+    let named: Vec<Option<usize>> = robot.joints.iter().map(|j| at(&j.name)).collect();
+    let complete = |v: &[Option<usize>]| {
+        v.iter()
+            .all(Option::is_some)
+            .then(|| v.iter().flatten().copied().collect())
+    };
+    let (by_number, by_name): (Option<Vec<usize>>, Option<Vec<usize>>) =
+        (complete(&numbered), complete(&named));
+    // A joint named q2 is its own column either way.
+    let extra_names: Vec<&str> = robot
+        .joints
+        .iter()
+        .zip(&named)
+        .filter(|(_, c)| c.is_some_and(|c| !numbered.contains(&Some(c))))
+        .map(|(j, _)| j.name.as_str())
+        .collect();
+    let any_numbered = numbered.iter().any(Option::is_some);
+    if any_numbered && !extra_names.is_empty() && by_number != by_name {
+        return Err(Error::input(format!(
+            "{source}: the header names joint columns both as q1..q{n} and by the joints' names ({}): keep one way",
+            extra_names.join(", ")
+        )));
+    }
+    Ok(by_number.or(by_name))
+}
+
 /// Refuses a one-column header that holds another separator: the file is not comma-separated.
 pub(super) fn check_separator(header: &csv::StringRecord, source: &str) -> Result<()> {
     if header.len() != 1 {
@@ -79,7 +116,7 @@ impl Batch<'_> {
             .filter_map(|p| header.iter().position(|h| h == p).map(|i| (i, p.clone())))
             .collect();
         check_separator(header, source)?;
-        let joints = if let Some(cols) = columns(header, "q", n) {
+        let joints = if let Some(cols) = joint_columns(header, robot, source)? {
             JointSource::Columns(cols)
         } else if !pose_cols.is_empty() {
             if pose_cols.len() != pose_names.len() {
@@ -94,7 +131,16 @@ impl Batch<'_> {
         } else {
             return Err(Error::MissingColumns {
                 source_name: source.to_string(),
-                columns: format!("q1..q{n} (or the pose columns {})", pose_names.join(", ")),
+                columns: format!(
+                    "q1..q{n} or the joint names {} (or the pose columns {})",
+                    robot
+                        .joints
+                        .iter()
+                        .map(|j| j.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    pose_names.join(", ")
+                ),
                 instead: "joint values or a pose",
             });
         };

@@ -6,7 +6,15 @@ use super::*;
 
 /// The named columns of every record of CSV text (named `shown` in messages), as numbers,
 /// with the file's line in every error; `needs` says what the header should hold.
-fn numeric_rows(text: &str, shown: &str, names: &[String], needs: &str) -> Result<Vec<Vec<f64>>> {
+/// The first `robot.dof()` names are the joint values q1..qn, which the header may give by
+/// the joints' names instead.
+fn numeric_rows(
+    text: &str,
+    shown: &str,
+    robot: &Robot,
+    names: &[String],
+    needs: &str,
+) -> Result<Vec<Vec<f64>>> {
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_reader(Capped::new(text.as_bytes(), MAX_LINE_BYTES));
@@ -14,10 +22,17 @@ fn numeric_rows(text: &str, shown: &str, names: &[String], needs: &str) -> Resul
         .headers()
         .map_err(|e| Error::input(format!("{shown}: {e}")))?
         .clone();
+    let n = robot.dof();
+    let by_name = super::columns::joint_columns(&header, robot, shown)?;
     let cols: Vec<usize> = names
         .iter()
-        .map(|name| {
-            header.iter().position(|h| h == name).ok_or_else(|| {
+        .enumerate()
+        .map(|(k, name)| {
+            let found = match &by_name {
+                Some(cols) if k < n => Some(cols[k]),
+                _ => header.iter().position(|h| h == name),
+            };
+            found.ok_or_else(|| {
                 Error::input(format!("{shown}: no column '{name}' (the header needs {needs})"))
             })
         })
@@ -64,7 +79,8 @@ pub fn measurements_from_csv(
         .map(|i| format!("q{i}"))
         .chain((1..=n).map(|i| format!("tau{i}")))
         .collect();
-    numeric_rows(text, shown, &names, &format!("q1..q{n} and tau1..tau{n}"))?
+    let needs = format!("q1..q{n} (or the joint names) and tau1..tau{n}");
+    numeric_rows(text, shown, robot, &names, &needs)?
         .into_iter()
         .map(|row| {
             Ok(Measured {
@@ -89,8 +105,11 @@ pub fn readings_from_csv(robot: &Robot, text: &str, shown: &str, unit: AngleUnit
         .iter()
         .map(|c| c.wrench_name().to_string());
     let names: Vec<String> = (1..=n).map(|i| format!("q{i}")).chain(wrench).collect();
-    let needs = format!("q1..q{n} and {}", robot.task_space.wrench_names());
-    let rows = numeric_rows(text, shown, &names, &needs)?;
+    let needs = format!(
+        "q1..q{n} (or the joint names) and {}",
+        robot.task_space.wrench_names()
+    );
+    let rows = numeric_rows(text, shown, robot, &names, &needs)?;
     let qs = rows.iter().map(|r| unit.to_internal(robot, &r[..n])).collect();
     let readings = rows.iter().map(|r| r[n..].to_vec()).collect();
     Ok((qs, readings))
