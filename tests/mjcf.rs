@@ -475,3 +475,78 @@ fn actuator_force_ranges_become_effort_limits() {
         out.stderr
     );
 }
+
+/// A YAML wrapper around an MJCF model, as around a URDF: the chain from the model; name,
+/// gravity, tool offset and joint properties (limits and effort overriding the file's) from
+/// the wrapper. The wrapped arm's tool is the model's tool moved by the offset, so a push
+/// along the tool's z loads the joints as a push on the bare model 0.1 m further out
+/// (moments about the model's tool point: m = r x f with r = 0.1 z_tool).
+#[test]
+fn a_yaml_wrapper_wraps_an_mjcf_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let xml = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/ur5.xml")).unwrap();
+    write(dir.path(), "ur5.xml", &xml);
+    let wrapper = write(
+        dir.path(),
+        "wrapped.yaml",
+        "name: wrapped\nmjcf: ur5.xml\ngravity: [0, 0, -9.8]\ntool: {xyz: [0, 0, 0.1]}\n\
+         joint_properties:\n  shoulder_pan_joint: {tau_max: 100, limits: [-90, 90]}\n",
+    );
+    let bare = load(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("robots/ur5.xml")
+            .to_str()
+            .unwrap(),
+        None,
+    );
+    let wrapped = load(wrapper.to_str().unwrap(), None);
+    assert_eq!(wrapped.name, "wrapped");
+    assert_eq!(wrapped.gravity, Vector3::new(0.0, 0.0, -9.8));
+    assert_eq!(wrapped.joints[0].tau_max, Some(100.0));
+    let (lo, hi) = wrapped.joints[0].limits.unwrap();
+    assert!(
+        (lo + std::f64::consts::FRAC_PI_2).abs() < 1e-12 && (hi - std::f64::consts::FRAC_PI_2).abs() < 1e-12
+    );
+    assert_eq!(wrapped.joints[1].tau_max, bare.joints[1].tau_max);
+    let q = "10,-60,45,-30,80,20";
+    let w = torques(
+        &wrapper,
+        &format!("--q {q} --frame tool --force fz=20 --no-gravity"),
+    );
+    let b = torques(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("robots/ur5.xml")
+            .as_path(),
+        &format!("--q {q} --frame tool --force fz=20 --no-gravity"),
+    );
+    // The same push 0.1 m further along z: no moment about z, so the torques are equal
+    // up to the moment arm, which for a force along the offset itself is zero.
+    for k in 1..=6 {
+        let name = format!("tau{k}");
+        assert!(
+            (field(&w, &name) - field(&b, &name)).abs() < 1e-9,
+            "{name}: {w} vs {b}"
+        );
+    }
+    let wx = torques(
+        &wrapper,
+        &format!("--q {q} --frame tool --force fx=20 --no-gravity"),
+    );
+    let bx = torques(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("robots/ur5.xml")
+            .as_path(),
+        &format!("--q {q} --frame tool --force fx=20,my=2 --no-gravity"),
+    );
+    for k in 1..=6 {
+        let name = format!("tau{k}");
+        assert!(
+            (field(&wx, &name) - field(&bx, &name)).abs() < 1e-9,
+            "{name}: {wx} vs {bx}"
+        );
+    }
+    let both = write(dir.path(), "both.yaml", "name: x\nurdf: a.urdf\nmjcf: ur5.xml\n");
+    assert!(error(&["check", "--robot", both.to_str().unwrap()]).contains("`urdf:` or `mjcf:`, not both"));
+    let wrong = write(dir.path(), "wrong.yaml", "name: x\nurdf: ur5.xml\n");
+    assert!(error(&["check", "--robot", wrong.to_str().unwrap()]).contains("wrap it with `mjcf:`"));
+}

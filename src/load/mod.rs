@@ -74,7 +74,7 @@ impl Format {
             Format::Xacro => format!(
                 "this is a xacro file, not yet a URDF: expand it first, e.g. `xacro {spec} > robot.urdf` (statics never runs xacro, which evaluates Python from the file)"
             ),
-            Format::Mjcf => "this is a MuJoCo (MJCF) model: load it directly with --robot (a YAML wrapper wraps URDF files only)".into(),
+            Format::Mjcf => "this is a MuJoCo (MJCF) model: load it directly with --robot, or wrap it with `mjcf:`".into(),
             Format::OtherXml(root) => format!(
                 "an XML file whose top element is <{root}>: statics reads URDF (<robot>) and YAML descriptions"
             ),

@@ -123,12 +123,13 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
     };
     let Some(convention) = file.convention else {
         return Err(model_err(
-            "missing `convention` (dh, mdh or planar), or `urdf:` naming a URDF file to wrap".into(),
+            "missing `convention` (dh, mdh or planar), or `urdf:` or `mjcf:` naming a model file to wrap"
+                .into(),
         ));
     };
     if file.joint_properties.is_some() {
         return Err(model_err(
-            "`joint_properties` belongs to a URDF wrapper (with `urdf:`); a DH table gives each joint's drive in its entry".into(),
+            "`joint_properties` belongs to a URDF or MJCF wrapper (with `urdf:` or `mjcf:`); a DH table gives each joint's drive in its entry".into(),
         ));
     }
     let Some(joint_files) = &file.joints else {

@@ -61,12 +61,12 @@ pub fn parse_file(text: &str, source_name: &str, dir: Option<&Path>, choice: &Ch
         source_name: source_name.to_string(),
         message,
     };
-    if file.urdf.is_some() {
+    if file.urdf.is_some() || file.mjcf.is_some() {
         return wrap_urdf(file, source_name, dir, choice);
     }
     if file.tip.is_some() || file.root.is_some() {
         return Err(model_err(
-            "`tip` and `root` belong to a URDF wrapper (with `urdf:`)".into(),
+            "`tip` and `root` belong to a URDF or MJCF wrapper (with `urdf:` or `mjcf:`)".into(),
         ));
     }
     super::refuse_choice(choice, source_name)?;

@@ -14,6 +14,9 @@ pub(super) struct RobotFile {
     /// A URDF file (relative to this file) that holds the chain instead of `joints`.
     #[serde(default)]
     pub(super) urdf: Option<String>,
+    /// An MJCF model (relative to this file) that holds the chain, as `urdf` does.
+    #[serde(default)]
+    pub(super) mjcf: Option<String>,
     #[serde(default)]
     pub(super) tip: Option<String>,
     #[serde(default)]

@@ -1,5 +1,5 @@
-//! A YAML file that wraps a URDF: the chain from the URDF, the rest (gravity, task space,
-//! tool, base, sensor, joint properties) from the YAML.
+//! A YAML file that wraps a URDF or an MJCF model: the chain from the model, the rest
+//! (gravity, task space, tool, base, sensor, RCC, joint properties) from the YAML.
 
 use super::build::{attach_rcc, attach_sensor, base_and_tool, home, parse_task_space};
 use super::schema::*;
@@ -8,8 +8,8 @@ use crate::load::{read_text, urdf, ChainChoice, Format, Loaded};
 use nalgebra::{Isometry3, Vector3};
 use std::path::Path;
 
-/// A URDF wrapped in YAML: the URDF's chain, with the wrapper's name, gravity, task space,
-/// base pose and tool offset.
+/// A URDF or MJCF model wrapped in YAML: the model's chain, with the wrapper's name,
+/// gravity, task space, base pose, tool offset and joint properties.
 pub(super) fn wrap_urdf(
     file: RobotFile,
     source_name: &str,
@@ -20,26 +20,48 @@ pub(super) fn wrap_urdf(
         source_name: source_name.to_string(),
         message,
     };
+    let (rel, want, kind) = match (&file.urdf, &file.mjcf) {
+        (Some(_), Some(_)) => {
+            return Err(model_err(
+                "a wrapper wraps one model: `urdf:` or `mjcf:`, not both".into(),
+            ))
+        }
+        (Some(u), None) => (u.clone(), Format::Urdf, "URDF"),
+        (None, m) => (m.clone().unwrap_or_default(), Format::Mjcf, "MJCF"),
+    };
     if file.convention.is_some() || file.joints.is_some() {
-        return Err(model_err(
-            "a URDF wrapper takes no `convention` or `joints`: the URDF holds the chain".into(),
-        ));
+        return Err(model_err(format!(
+            "a {kind} wrapper takes no `convention` or `joints`: the {kind} file holds the chain"
+        )));
     }
     let Some(dir) = dir else {
-        return Err(model_err("a built-in robot cannot wrap a URDF file".into()));
+        return Err(model_err(format!("a built-in robot cannot wrap a {kind} file")));
     };
-    let rel = file.urdf.as_deref().unwrap_or_default();
     let path = dir.join(rel);
     let text = read_text(&path)?;
     let format = Format::of(&text);
-    if format != Format::Urdf {
-        return Err(format.refusal(&path.display().to_string()));
+    let shown = path.display().to_string();
+    if format != want {
+        return Err(match (&format, want) {
+            (Format::Urdf, Format::Mjcf) => Error::Parse {
+                location: shown,
+                message: "this is a URDF file: wrap it with `urdf:`, not `mjcf:`".into(),
+            },
+            (Format::Mjcf, Format::Urdf) => Error::Parse {
+                location: shown,
+                message: "this is a MuJoCo (MJCF) model: wrap it with `mjcf:`, not `urdf:`".into(),
+            },
+            _ => format.refusal(&shown),
+        });
     }
     let merged = ChainChoice {
         tip: choice.tip.clone().or(file.tip.clone()),
         root: choice.root.clone().or(file.root.clone()),
     };
-    let mut loaded = urdf::parse(&text, &path.display().to_string(), &merged)?;
+    let mut loaded = match want {
+        Format::Mjcf => crate::load::mjcf::parse(&text, &shown, Some(&path), &merged)?,
+        _ => urdf::parse(&text, &shown, &merged)?,
+    };
     let robot = &mut loaded.robot;
     robot.name = file.name;
     robot.description = file.description;
@@ -51,7 +73,8 @@ pub(super) fn wrap_urdf(
     }
     robot.home = home(robot, file.home.as_deref()).map_err(model_err)?;
     if let Some(sensor) = &file.sensor {
-        // The flange of a URDF chain is the last movable joint's child link frame.
+        // The flange of a URDF chain is the last movable joint's child link frame; of an
+        // MJCF chain, the last joint's frame in its body.
         attach_sensor(robot, sensor, Isometry3::identity()).map_err(model_err)?;
     }
     if let Some(rcc) = &file.rcc {
