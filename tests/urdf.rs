@@ -251,7 +251,8 @@ fn yaml_wrapper_checks_its_keys() {
     let p = write("name: wrapped\nconvention: planar\ntip: x\njoints:\n  - {type: revolute}\n");
     let out = run_line(&format!("check --robot {p}"));
     assert!(
-        out.stderr.contains("`tip` and `root` belong to a URDF or MJCF wrapper"),
+        out.stderr
+            .contains("`tip` and `root` belong to a URDF or MJCF wrapper"),
         "{}",
         out.stderr
     );

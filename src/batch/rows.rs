@@ -285,7 +285,7 @@ impl Batch<'_> {
             layout
                 .passthrough
                 .iter()
-                .map(|i| Cell::Text(record.get(*i).unwrap_or("").to_string())),
+                .map(|i| Cell::Field(record.get(*i).unwrap_or("").to_string())),
         );
         let answered = self.shape(record, fields).and_then(|()| {
             if let Some(fast) = self.torque_row(eval, layout, record, s) {

@@ -19,6 +19,9 @@ pub enum Cell {
     Integer(i64),
     /// Text, quoted in CSV where it needs it and escaped in JSON.
     Text(String),
+    /// A cell passed through from an input file: its text as it was in CSV; in JSON a
+    /// number, as written, where the text is one (`2.50`, `-1e3`), else a string.
+    Field(String),
     /// No value: an empty CSV cell, a JSON `null`.
     Empty,
 }
@@ -101,12 +104,47 @@ impl Item for f64 {
     }
 }
 
+/// True for text that is a number in JSON's grammar: an optional minus, an integer part
+/// without leading zeros, an optional fraction and exponent. `+1`, `.5`, `1.`, `0x1`, `NaN`
+/// and `inf` are not.
+fn is_json_number(t: &str) -> bool {
+    let b = t.as_bytes();
+    let mut i = usize::from(b.first() == Some(&b'-'));
+    let digits = |i: &mut usize| {
+        let start = *i;
+        while b.get(*i).is_some_and(u8::is_ascii_digit) {
+            *i += 1;
+        }
+        *i - start
+    };
+    let whole = digits(&mut i);
+    if whole == 0 || (whole > 1 && b[i - whole] == b'0') {
+        return false;
+    }
+    if b.get(i) == Some(&b'.') {
+        i += 1;
+        if digits(&mut i) == 0 {
+            return false;
+        }
+    }
+    if matches!(b.get(i), Some(b'e' | b'E')) {
+        i += 1;
+        if matches!(b.get(i), Some(b'+' | b'-')) {
+            i += 1;
+        }
+        if digits(&mut i) == 0 {
+            return false;
+        }
+    }
+    i == b.len()
+}
+
 impl Item for Cell {
     fn csv(&self, numbers: &mut ryu::Buffer, out: &mut Vec<u8>) {
         match self {
             Cell::Number(v) => csv_number(numbers, out, *v),
             Cell::Integer(k) => out.extend_from_slice(k.to_string().as_bytes()),
-            Cell::Text(t) => out.extend_from_slice(csv_text(t).as_bytes()),
+            Cell::Text(t) | Cell::Field(t) => out.extend_from_slice(csv_text(t).as_bytes()),
             Cell::Empty => {}
         }
     }
@@ -115,6 +153,8 @@ impl Item for Cell {
             Cell::Number(v) => json_number(numbers, out, *v),
             Cell::Integer(k) => out.extend_from_slice(k.to_string().as_bytes()),
             Cell::Text(t) => out.extend_from_slice(json_text(t).as_bytes()),
+            Cell::Field(t) if is_json_number(t) => out.extend_from_slice(t.as_bytes()),
+            Cell::Field(t) => out.extend_from_slice(json_text(t).as_bytes()),
             Cell::Empty => out.extend_from_slice(b"null"),
         }
     }
@@ -122,7 +162,7 @@ impl Item for Cell {
         match self {
             Cell::Number(v) => fixed(*v, precision),
             Cell::Integer(k) => k.to_string(),
-            Cell::Text(t) => t.clone(),
+            Cell::Text(t) | Cell::Field(t) => t.clone(),
             Cell::Empty => String::new(),
         }
     }
@@ -373,6 +413,49 @@ pub(crate) fn many(format: Format, names: &[String], rows: &[Vec<Cell>]) -> Stri
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Passed-through cells: numbers in JSON exactly where JSON's grammar (RFC 8259) reads
+    /// them as numbers, each kept as written; text otherwise; CSV unchanged.
+    #[test]
+    fn passed_through_cells_are_json_numbers_where_they_are_numbers() {
+        for t in ["0", "-0", "2.50", "-1e3", "1E+2", "12.5e-07", "1700000000"] {
+            assert!(is_json_number(t), "{t}");
+        }
+        for t in [
+            "",
+            "-",
+            "+1",
+            ".5",
+            "1.",
+            "01",
+            "0x1",
+            "NaN",
+            "inf",
+            "1e",
+            "1e+",
+            "1,5",
+            " 1",
+            "2024-01-02",
+            "1_000",
+        ] {
+            assert!(!is_json_number(t), "{t}");
+        }
+        let names = vec!["t".to_string(), "label".to_string(), "stamp".to_string()];
+        let cells = [
+            Cell::Field("2.50".into()),
+            Cell::Field("up".into()),
+            Cell::Field("".into()),
+        ];
+        assert_eq!(
+            single(Format::Json, &names, &cells),
+            "{\"t\":2.50,\"label\":\"up\",\"stamp\":\"\"}\n"
+        );
+        assert_eq!(single(Format::Csv, &names, &cells), "t,label,stamp\n2.50,up,\n");
+        for t in ["0", "-1e3", "12.5e-07"] {
+            let parsed: serde_json::Value = serde_json::from_str(t).unwrap();
+            assert!(parsed.is_number(), "{t}");
+        }
+    }
 
     #[test]
     fn cells_quote_text_and_keep_the_number_rules() {
