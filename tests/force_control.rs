@@ -45,6 +45,29 @@ fn currents_give_the_torques_of_a_push() {
     // The same push from the arm without motors: the torques do not depend on the drive.
     let plain = json_line("torques --robot vertical-2r --q 60,-90 --force fx=10,fy=-20 --format json");
     assert!((field(&plain, "tau1") - field(&v, "tau1")).abs() < 1e-12);
+    // The currents within which the effort is tau up to the friction: (tau -+ f) / 8 A.
+    for k in 1..=2 {
+        let tau = field(&v, &format!("tau{k}"));
+        let (lo, hi) = (field(&v, &format!("i{k}_min")), field(&v, &format!("i{k}_max")));
+        let f = FRICTION[k - 1];
+        assert!(
+            (lo - (tau - f) / PER_AMPERE).abs() < 1e-12 && (hi - (tau + f) / PER_AMPERE).abs() < 1e-12,
+            "{v}"
+        );
+    }
+}
+
+/// A push given in tool axes is also shown in world axes: on the planar 3R arm at
+/// (10, 20, 30) deg the tool is turned by 60 deg, so 10 N along its x is (5, 8.660) N.
+#[test]
+fn a_tool_frame_push_is_also_shown_in_world_axes() {
+    let v = json_line("torques --robot planar-3r --q 10,20,30 --force fx=10,mz=2 --frame tool --format json");
+    let c = 60_f64.to_radians();
+    assert!((field(&v, "fx_world") - 10.0 * c.cos()).abs() < 1e-12, "{v}");
+    assert!((field(&v, "fy_world") - 10.0 * c.sin()).abs() < 1e-12, "{v}");
+    assert!((field(&v, "mz_world") - 2.0).abs() < 1e-12, "{v}");
+    let world = json_line("torques --robot planar-3r --q 10,20,30 --force fx=10,mz=2 --format json");
+    assert!(world.get("fx_world").is_none(), "{world}");
 }
 
 #[test]

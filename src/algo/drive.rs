@@ -32,6 +32,32 @@ pub fn currents(robot: &Robot, tau: &[f64]) -> Result<Vec<f64>> {
     Ok(per_ampere(robot)?.iter().zip(tau).map(|(k, t)| t / k).collect())
 }
 
+/// The currents (A) that make joint efforts `tau` given each drive's friction: the effort is
+/// within `friction` of `N eta kt i`, so `i` lies in `[(tau - friction), (tau + friction)] /
+/// (N eta kt)` (ends in increasing order).
+///
+/// ```
+/// use statics::algo::drive::current_bands;
+/// use statics::load::yaml::parse;
+/// let robot = parse("name: one\nconvention: planar\njoints:\n  - {type: revolute, a: 1, \
+///     gear_ratio: 100, torque_constant: 0.05, efficiency: 0.8, friction: 2}\n", "one")?;
+/// // 4 N m per ampere: 10 N m within 2 N m needs 2 A to 3 A.
+/// assert_eq!(current_bands(&robot, &[10.0])?, vec![(2.0, 3.0)]);
+/// # Ok::<(), statics::Error>(())
+/// ```
+pub fn current_bands(robot: &Robot, tau: &[f64]) -> Result<Vec<(f64, f64)>> {
+    check_tau(robot, tau)?;
+    Ok(per_ampere(robot)?
+        .iter()
+        .zip(tau)
+        .zip(&robot.joints)
+        .map(|((k, t), j)| {
+            let (a, b) = ((t - j.drive.friction) / k, (t + j.drive.friction) / k);
+            (a.min(b), a.max(b))
+        })
+        .collect())
+}
+
 /// The joint efforts that motor currents `i` (A) produce: `tau = N eta kt i`.
 pub fn efforts(robot: &Robot, currents: &[f64]) -> Result<Vec<f64>> {
     crate::model::check_len(robot, currents, robot.dof(), "motor currents", "joints")?;

@@ -32,6 +32,11 @@ pub struct TorquesAnswer {
     pub utilisation: Vec<Option<f64>>,
     /// The motor currents that give `tau` (A), where asked for.
     pub currents: Option<Vec<f64>>,
+    /// The interval of currents (A) within which each joint's effort is `tau` up to its
+    /// drive's friction, with `currents`.
+    pub current_bands: Option<Vec<(f64, f64)>>,
+    /// The wrench in world axes (task components), for a wrench given in tool axes.
+    pub wrench_world: Option<Vec<f64>>,
 }
 
 /// The sentence for joint `i` needing `tau`, beyond its limit on that side.

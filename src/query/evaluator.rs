@@ -358,9 +358,12 @@ impl<'r> Evaluator<'r> {
         let robot = self.robot;
         let at = self.resolve(joints)?;
         let tau = self.torques(&at.q, wrench, frame, load)?.as_slice().to_vec();
-        let currents = match currents {
-            true => Some(crate::algo::drive::currents(robot, &tau)?),
-            false => None,
+        let (currents, current_bands) = match currents {
+            true => (
+                Some(crate::algo::drive::currents(robot, &tau)?),
+                Some(crate::algo::drive::current_bands(robot, &tau)?),
+            ),
+            false => (None, None),
         };
         let utilisation = robot
             .joints
@@ -368,13 +371,34 @@ impl<'r> Evaluator<'r> {
             .zip(&tau)
             .map(|(j, t)| j.utilisation(*t))
             .collect();
+        let wrench_world = match frame {
+            Frame::Tool => Some(self.in_world_axes(&at.q, wrench)?),
+            Frame::World => None,
+        };
         Ok(TorquesAnswer {
             at,
             tau,
             gravity: self.ws.gravity.as_slice().to_vec(),
             utilisation,
             currents,
+            current_bands,
+            wrench_world,
         })
+    }
+
+    /// A task-space wrench in tool axes at `q`, turned into world axes (the components the
+    /// task space lacks taken as zero, the answer's components the task space's).
+    fn in_world_axes(&mut self, q: &[f64], wrench: &[f64]) -> Result<Vec<f64>> {
+        let turn = crate::algo::fk::forward_kinematics(self.robot, &mut self.ws, q)?.rotation;
+        let comps = self.robot.task_space.components();
+        let mut six = [0.0; 6];
+        for (c, v) in comps.iter().zip(wrench) {
+            six[c.row()] = *v;
+        }
+        let f = turn * nalgebra::Vector3::new(six[0], six[1], six[2]);
+        let m = turn * nalgebra::Vector3::new(six[3], six[4], six[5]);
+        let world = [f.x, f.y, f.z, m.x, m.y, m.z];
+        Ok(comps.iter().map(|c| world[c.row()]).collect())
     }
 
     fn wrench_answer(

@@ -162,6 +162,14 @@ fn torques(
     for (i, c) in a.currents.iter().flatten().enumerate() {
         record.push(format!("i{}", i + 1), *c);
     }
+    for (i, (lo, hi)) in a.current_bands.iter().flatten().enumerate() {
+        record.push(format!("i{}_min", i + 1), *lo);
+        record.push(format!("i{}_max", i + 1), *hi);
+    }
+    let comps = robot.task_space.components();
+    for (c, v) in comps.iter().zip(a.wrench_world.iter().flatten()) {
+        record.push(format!("{}_world", c.wrench_name()), *v);
+    }
     let force: Vec<String> = robot
         .task_space
         .components()
@@ -191,6 +199,7 @@ fn torques(
     }
     if a.currents.is_some() {
         header.push("current (A)");
+        header.push("within friction (A)");
     }
     let mut t = table::new(&header, 2);
     for (i, j) in robot.joints.iter().enumerate() {
@@ -208,10 +217,24 @@ fn torques(
         if let Some(c) = &a.currents {
             row.push(fixed(c[i], p));
         }
+        if let Some(b) = &a.current_bands {
+            row.push(format!("[{}, {}]", fixed(b[i].0, p), fixed(b[i].1, p)));
+        }
         t.add_row(row);
     }
+    let world = match &a.wrench_world {
+        Some(w) => {
+            let parts: Vec<String> = comps
+                .iter()
+                .zip(w)
+                .map(|(c, v)| format!("{} = {} {}", c.wrench_name(), fixed(*v, p), c.wrench_unit()))
+                .collect();
+            format!("\nF (world frame): {}", parts.join(", "))
+        }
+        None => String::new(),
+    };
     let text = format!(
-        "Joint torques of {} at q = {}, {}\nF ({} frame): {}\n\n{t}\n",
+        "Joint torques of {} at q = {}, {}\nF ({} frame): {}{world}\n\n{t}\n",
         robot.name,
         tuple(&a.at.shown, p),
         gravity,
