@@ -174,12 +174,12 @@ fn bad_rows_are_carried_through_and_counted() {
     let mass: f64 = lines[1].split(',').nth(5).unwrap().parse().unwrap();
     assert!((mass - 5.0).abs() < 1e-9, "{}", lines[1]);
     assert!(
-        lines[2].starts_with("2,,,,,,,,,") && lines[2].contains("line 3: the mass is not identified"),
+        lines[2].starts_with("2,90,0,1,1,,,,,") && lines[2].contains("line 3: the mass is not identified"),
         "{}",
         lines[2]
     );
     assert!(
-        lines[3].starts_with("3,,,,,,,,,line 4: q1 'sixty' is not a number"),
+        lines[3].starts_with("3,sixty,-90,1,1,,,,,line 4: q1 'sixty' is not a number"),
         "{}",
         lines[3]
     );
@@ -229,9 +229,10 @@ fn command_line_values_apply_to_rows_without_the_column() {
         .lines()
         .map(|l| l.split(',').map(String::from).collect())
         .collect();
-    assert_eq!(rows[0][..5], ["label", "q1", "q2", "q3", "tau1"]);
+    // Every input column first, in order (the used q columns restate the results q1..q3).
+    assert_eq!(rows[0][..6], ["label", "fy", "q1", "q2", "q3", "tau1"]);
     // tau1 = J_x1 fx + J_y1 fy with J_x1 = 0 (the pin is level with joint 1) and J_y1 = 0.6.
-    let tau1: f64 = rows[2][4].parse().unwrap();
+    let tau1: f64 = rows[2][5].parse().unwrap();
     assert!((tau1 + 6.0).abs() < 1e-4, "{tau1}");
     assert_eq!(rows[2][0], "down");
     // JSON carries the same rows, with text columns as strings.
@@ -390,15 +391,25 @@ fn torque_rows_match_single_queries() {
     ]);
     assert_eq!(code, Some(3), "{stderr}");
     let lines: Vec<&str> = batch.lines().collect();
-    assert_eq!(lines[0], "id,q1,q2,tau1,tau2,g1,g2,util1,util2,error");
+    // The input's columns as they are, then the results they do not restate.
+    assert_eq!(lines[0], "id,q1,q2,fy,tau1,tau2,g1,g2,util1,util2,error");
     for (k, (_, q, fy)) in rows.iter().enumerate() {
         let force = format!("fx=3,fy={fy}");
         let (_, single, warning) = run(&[
             "torques", "--robot", robot, "--q", q, "--force", &force, "--format", "csv",
         ]);
-        let single_row = single.lines().nth(1).unwrap();
-        let batch_row = lines[k + 1].split_once(',').unwrap().1;
-        assert_eq!(batch_row, format!("{single_row},"), "row {}", k + 1);
+        // The single answer's results (after q1, q2) are the batch row's (after id, q1, q2, fy).
+        let single_row: Vec<&str> = single.lines().nth(1).unwrap().split(',').collect();
+        let batch_row: Vec<&str> = lines[k + 1].split(',').collect();
+        assert_eq!(
+            batch_row[4..],
+            [&single_row[2..], &[""]].concat()[..],
+            "row {}",
+            k + 1
+        );
+        let given: Vec<f64> = q.split(',').map(|v| v.parse().unwrap()).collect();
+        let shown: Vec<f64> = batch_row[1..3].iter().map(|v| v.parse().unwrap()).collect();
+        assert_eq!(given, shown, "row {}", k + 1);
         if k == 1 {
             // The same sentence for the first joint past its limit.
             let first = warning.lines().next().unwrap();
@@ -527,13 +538,18 @@ fn joint_columns_may_be_the_joints_names_in_any_order() {
     ]);
     assert_eq!(out.code, 0, "{}", out.stderr);
     let lines: Vec<&str> = out.stdout.lines().collect();
-    assert!(lines[0].starts_with("stamp,q1,q2,tau1,tau2"), "{}", lines[0]);
+    // The input's columns as they are, then q1, q2 (named columns do not restate them).
+    assert!(
+        lines[0].starts_with("elbow,stamp,shoulder,q1,q2,tau1,tau2"),
+        "{}",
+        lines[0]
+    );
     for (line, (t1, t2)) in lines[1..].iter().zip(poses) {
-        let cells: Vec<f64> = line.split(',').take(5).map(|c| c.parse().unwrap()).collect();
+        let cells: Vec<f64> = line.split(',').take(7).map(|c| c.parse().unwrap()).collect();
         let (g1, g2) = torques(t1, t2, 0.0);
-        assert_eq!((cells[1], cells[2]), (t1, t2));
+        assert_eq!((cells[3], cells[4]), (t1, t2));
         assert!(
-            (cells[3] - g1).abs() < 1e-9 && (cells[4] - g2).abs() < 1e-9,
+            (cells[5] - g1).abs() < 1e-9 && (cells[6] - g2).abs() < 1e-9,
             "{line}"
         );
     }

@@ -619,6 +619,8 @@ fn the_same_pose_gives_the_same_joints_everywhere() {
             .nth(1)
             .unwrap()
             .split(',')
+            // The pose columns come first, as given.
+            .skip(names.len())
             .take(n)
             .map(|c| c.parse().unwrap())
             .collect();

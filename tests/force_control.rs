@@ -246,7 +246,7 @@ fn batch_rows_take_motor_currents() {
     ]);
     let lines: Vec<&str> = out.stdout.lines().collect();
     assert_eq!(
-        lines[0], "t,q1,q2,tau1,tau2,mass,mass_err,fx,fy,cond,error",
+        lines[0], "t,q1,q2,i1,i2,tau1,tau2,mass,mass_err,fx,fy,cond,error",
         "{}",
         out.stdout
     );
@@ -259,7 +259,7 @@ fn batch_rows_take_motor_currents() {
         ));
         let cells: Vec<f64> = row
             .split(',')
-            .skip(5)
+            .skip(7)
             .take(2)
             .map(|c| c.parse().unwrap())
             .collect();

@@ -275,7 +275,7 @@ fn batch_input_that_is_not_a_table() {
     ]);
     assert_eq!(out.code, 3, "{}", out.stderr);
     let lines: Vec<&str> = out.stdout.lines().collect();
-    assert!(lines[1].starts_with("1,10.0,20.0,30.0,"), "{}", out.stdout);
+    assert!(lines[1].starts_with("1,10,20,30,"), "{}", out.stdout);
     assert!(
         lines[2].starts_with("2,") && lines[2].contains("the record has 3 fields where the header has 4"),
         "{}",

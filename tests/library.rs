@@ -284,7 +284,7 @@ fn batch_engine_answers_rows() {
     let mass: f64 = lines[1].split(',').nth(5).unwrap().parse().unwrap();
     assert!((mass - 5.0).abs() < 1e-4, "{mass}");
     assert!(
-        lines[2].starts_with("b,,,,,,,,,line 3: the mass is not identified"),
+        lines[2].starts_with("b,90,0,1,1,,,,,line 3: the mass is not identified"),
         "{}",
         lines[2]
     );

@@ -325,7 +325,7 @@ fn batch_rows_read_the_sensor() {
     assert_eq!(out.code, 0, "{}", out.stderr);
     let lines: Vec<&str> = out.stdout.lines().collect();
     assert!(
-        lines[0].starts_with("t,input_fx,input_fy,input_fz,input_mx,input_my,input_mz,q1,"),
+        lines[0].starts_with("t,q1,q2,q3,q4,q5,q6,input_fx,input_fy,input_fz,input_mx,input_my,input_mz,fx,"),
         "{}",
         lines[0]
     );

@@ -127,14 +127,14 @@ fn the_format_comes_from_the_content() {
     let e = error(&["check", "--robot", p.to_str().unwrap()]);
     assert!(e.contains("expand it first, e.g. `xacro "), "{e}");
     assert!(e.contains("statics never runs xacro"), "{e}");
-    // An MJCF model is read as one, whatever its name, and a wrapper cannot wrap it.
+    // An MJCF model is read as one, whatever its name, and `urdf:` does not wrap it.
     let p = write(dir.path(), "model", "<mujoco model='m'><worldbody/></mujoco>\n");
     let e = error(&["check", "--robot", p.to_str().unwrap()]);
     assert!(e.contains("no body hangs from 'world'"), "{e}");
     let w = write(dir.path(), "wm.yaml", "name: w\nurdf: model\n");
     let e = error(&["check", "--robot", w.to_str().unwrap()]);
     assert!(
-        e.contains("MuJoCo (MJCF) model: load it directly with --robot"),
+        e.contains("MuJoCo (MJCF) model: wrap it with `mjcf:`, not `urdf:`"),
         "{e}"
     );
     // A wrapper that names a xacro file says the same.

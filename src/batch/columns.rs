@@ -22,8 +22,13 @@ pub(super) struct Layout {
     pub(super) currents: Option<Vec<usize>>,
     /// Wrench columns present: (column, index in the task space).
     pub(super) force: Vec<(usize, usize)>,
-    /// Columns passed through, in input order.
+    /// Columns passed through, in input order: every column of the input.
     pub(super) passthrough: Vec<usize>,
+    /// Input columns that hold a result's very quantity under its name (q1 given as joint
+    /// 1's value): that result is left out, the input column stands for it.
+    pub(super) restated: Vec<String>,
+    /// For each result column, whether it is written (not restated by an input column).
+    pub(super) keep: Vec<bool>,
 }
 
 pub(super) fn columns(header: &csv::StringRecord, prefix: &str, n: usize) -> Option<Vec<usize>> {
@@ -71,6 +76,26 @@ pub(crate) fn joint_columns(
         )));
     }
     Ok(by_number.or(by_name))
+}
+
+/// The names of the input columns that hold a result's very quantity under its name: q_k
+/// columns used as joint k's value, tau_k columns used as joint k's effort.
+fn restated(header: &csv::StringRecord, joints: &JointSource, tau: Option<&[usize]>) -> Vec<String> {
+    let named = |cols: &[usize], prefix: &str| -> Vec<String> {
+        cols.iter()
+            .enumerate()
+            .filter(|(k, c)| header[**c] == format!("{prefix}{}", k + 1))
+            .map(|(_, c)| header[*c].to_string())
+            .collect()
+    };
+    let mut out = match joints {
+        JointSource::Columns(c) => named(c, "q"),
+        _ => Vec::new(),
+    };
+    if let Some(c) = tau {
+        out.extend(named(c, "tau"));
+    }
+    out
 }
 
 /// Refuses a one-column header that holds another separator: the file is not comma-separated.
@@ -174,13 +199,16 @@ impl Batch<'_> {
             c.iter().for_each(|i| used[*i] = true);
         }
         let force = self.force_columns(header, source, &mut used)?;
-        let passthrough = (0..header.len()).filter(|i| !used[*i]).collect();
+        let passthrough = (0..header.len()).collect();
+        let restated = restated(header, &joints, tau.as_deref());
         Ok(Layout {
             joints,
             tau,
             currents,
             force,
             passthrough,
+            restated,
+            keep: Vec::new(),
         })
     }
 
@@ -288,22 +316,34 @@ impl Batch<'_> {
     }
 }
 
-/// The output's column names: the passed-through columns (renamed `input_NAME` where a
-/// result has that name, as tau1 in a torques log), the results, and `error`.
-pub(super) fn output_names(header: &csv::StringRecord, layout: &Layout, results: &[String]) -> Vec<String> {
+/// The output's column names: every input column (renamed `input_NAME` where a written
+/// result has that name, as a measured tau1 in a torques log), the results an input column
+/// does not restate, and `error`. Sets `layout.keep`.
+pub(super) fn output_names(
+    header: &csv::StringRecord,
+    layout: &mut Layout,
+    results: &[String],
+) -> Vec<String> {
+    layout.keep = results.iter().map(|r| !layout.restated.contains(r)).collect();
+    let written: Vec<&String> = results
+        .iter()
+        .zip(&layout.keep)
+        .filter(|(_, k)| **k)
+        .map(|(r, _)| r)
+        .collect();
     let mut names: Vec<String> = layout
         .passthrough
         .iter()
         .map(|i| {
             let h = &header[*i];
-            if results.iter().any(|r| r == h) || h == "error" {
+            if written.iter().any(|r| *r == h) || h == "error" {
                 format!("input_{h}")
             } else {
                 h.to_string()
             }
         })
         .collect();
-    names.extend(results.iter().cloned());
+    names.extend(written.into_iter().cloned());
     names.push("error".into());
     names
 }

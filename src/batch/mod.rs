@@ -172,9 +172,10 @@ impl Batch<'_> {
             flush_each_row,
         } = out;
         let (csv_in, header) = self.open(input, source)?;
-        let layout = self.layout(&header, source)?;
+        let mut layout = self.layout(&header, source)?;
         let results = self.names(layout.currents.is_some());
-        let names = output_names(&header, &layout, &results);
+        let names = output_names(&header, &mut layout, &results);
+        let written = layout.keep.iter().filter(|k| **k).count();
         let io_err = |e: std::io::Error| Error::write(out_name, e);
         let mut sink = RowWriter::new(out, RowFormat::new(format, names, 4)).map_err(io_err)?;
         if flush_each_row {
@@ -183,8 +184,8 @@ impl Batch<'_> {
         let shape = stream::Shape {
             layout: &layout,
             fields: header.len(),
-            results: results.len(),
-            empty_row: layout.passthrough.len() + results.len(),
+            results: written,
+            empty_row: layout.passthrough.len() + written,
         };
         let summary = stream::run(
             self,

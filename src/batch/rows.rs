@@ -298,7 +298,8 @@ impl Batch<'_> {
         });
         match answered {
             Ok(over) => {
-                s.cells.extend(s.values.iter().map(|v| Cell::Number(*v)));
+                let values = s.values.iter().zip(&layout.keep).filter(|(_, k)| **k);
+                s.cells.extend(values.map(|(v, _)| Cell::Number(*v)));
                 s.cells.push(Cell::Empty);
                 Ok(over)
             }

@@ -134,16 +134,9 @@ fn report_answer(robot: &Robot, query: &Query, answer: &Answer, style: &Style) -
     })
 }
 
-/// The torques as a record (`q`, `tau`, `g`, `util` fields) and a table per joint.
-fn torques(
-    robot: &Robot,
-    wrench: &[f64],
-    frame: Frame,
-    load: Load,
-    a: &TorquesAnswer,
-    style: &Style,
-) -> Report {
-    let p = style.precision;
+/// The record of a torques answer: q, tau, G, utilisation, currents and their bands, and
+/// the wrench in world axes where it was given in tool axes.
+fn torques_record(robot: &Robot, a: &TorquesAnswer) -> Record {
     let mut record = Record::new();
     for (i, v) in a.at.shown.iter().enumerate() {
         record.push(format!("q{}", i + 1), *v);
@@ -170,6 +163,21 @@ fn torques(
     for (c, v) in comps.iter().zip(a.wrench_world.iter().flatten()) {
         record.push(format!("{}_world", c.wrench_name()), *v);
     }
+    record
+}
+
+/// The torques as a record (`q`, `tau`, `g`, `util` fields) and a table per joint.
+fn torques(
+    robot: &Robot,
+    wrench: &[f64],
+    frame: Frame,
+    load: Load,
+    a: &TorquesAnswer,
+    style: &Style,
+) -> Report {
+    let p = style.precision;
+    let record = torques_record(robot, a);
+    let comps = robot.task_space.components();
     let force: Vec<String> = robot
         .task_space
         .components()

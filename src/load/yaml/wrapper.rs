@@ -20,48 +20,7 @@ pub(super) fn wrap_urdf(
         source_name: source_name.to_string(),
         message,
     };
-    let (rel, want, kind) = match (&file.urdf, &file.mjcf) {
-        (Some(_), Some(_)) => {
-            return Err(model_err(
-                "a wrapper wraps one model: `urdf:` or `mjcf:`, not both".into(),
-            ))
-        }
-        (Some(u), None) => (u.clone(), Format::Urdf, "URDF"),
-        (None, m) => (m.clone().unwrap_or_default(), Format::Mjcf, "MJCF"),
-    };
-    if file.convention.is_some() || file.joints.is_some() {
-        return Err(model_err(format!(
-            "a {kind} wrapper takes no `convention` or `joints`: the {kind} file holds the chain"
-        )));
-    }
-    let Some(dir) = dir else {
-        return Err(model_err(format!("a built-in robot cannot wrap a {kind} file")));
-    };
-    let path = dir.join(rel);
-    let text = read_text(&path)?;
-    let format = Format::of(&text);
-    let shown = path.display().to_string();
-    if format != want {
-        return Err(match (&format, want) {
-            (Format::Urdf, Format::Mjcf) => Error::Parse {
-                location: shown,
-                message: "this is a URDF file: wrap it with `urdf:`, not `mjcf:`".into(),
-            },
-            (Format::Mjcf, Format::Urdf) => Error::Parse {
-                location: shown,
-                message: "this is a MuJoCo (MJCF) model: wrap it with `mjcf:`, not `urdf:`".into(),
-            },
-            _ => format.refusal(&shown),
-        });
-    }
-    let merged = ChainChoice {
-        tip: choice.tip.clone().or(file.tip.clone()),
-        root: choice.root.clone().or(file.root.clone()),
-    };
-    let mut loaded = match want {
-        Format::Mjcf => crate::load::mjcf::parse(&text, &shown, Some(&path), &merged)?,
-        _ => urdf::parse(&text, &shown, &merged)?,
-    };
+    let mut loaded = read_model(&file, source_name, dir, choice)?;
     let robot = &mut loaded.robot;
     robot.name = file.name;
     robot.description = file.description;
@@ -113,5 +72,62 @@ pub(super) fn wrap_urdf(
     // A chain in a plane with a planar task space is a planar arm: poses take phi.
     robot.planar = robot.is_planar();
     robot.validate(source_name)?;
+    Ok(loaded)
+}
+
+/// The chain of the model a wrapper names (`urdf:` or `mjcf:`, relative to `dir`), with
+/// the wrapper's tip and root unless the command line gives its own.
+fn read_model(
+    file: &RobotFile,
+    source_name: &str,
+    dir: Option<&Path>,
+    choice: &ChainChoice,
+) -> Result<Loaded> {
+    let model_err = |message: String| Error::Model {
+        source_name: source_name.to_string(),
+        message,
+    };
+    let (rel, want, kind) = match (&file.urdf, &file.mjcf) {
+        (Some(_), Some(_)) => {
+            return Err(model_err(
+                "a wrapper wraps one model: `urdf:` or `mjcf:`, not both".into(),
+            ))
+        }
+        (Some(u), None) => (u.clone(), Format::Urdf, "URDF"),
+        (None, m) => (m.clone().unwrap_or_default(), Format::Mjcf, "MJCF"),
+    };
+    if file.convention.is_some() || file.joints.is_some() {
+        return Err(model_err(format!(
+            "a {kind} wrapper takes no `convention` or `joints`: the {kind} file holds the chain"
+        )));
+    }
+    let Some(dir) = dir else {
+        return Err(model_err(format!("a built-in robot cannot wrap a {kind} file")));
+    };
+    let path = dir.join(rel);
+    let text = read_text(&path)?;
+    let format = Format::of(&text);
+    let shown = path.display().to_string();
+    if format != want {
+        return Err(match (&format, want) {
+            (Format::Urdf, Format::Mjcf) => Error::Parse {
+                location: shown,
+                message: "this is a URDF file: wrap it with `urdf:`, not `mjcf:`".into(),
+            },
+            (Format::Mjcf, Format::Urdf) => Error::Parse {
+                location: shown,
+                message: "this is a MuJoCo (MJCF) model: wrap it with `mjcf:`, not `urdf:`".into(),
+            },
+            _ => format.refusal(&shown),
+        });
+    }
+    let merged = ChainChoice {
+        tip: choice.tip.clone().or(file.tip.clone()),
+        root: choice.root.clone().or(file.root.clone()),
+    };
+    let loaded = match want {
+        Format::Mjcf => crate::load::mjcf::parse(&text, &shown, Some(&path), &merged)?,
+        _ => urdf::parse(&text, &shown, &merged)?,
+    };
     Ok(loaded)
 }
