@@ -28,6 +28,8 @@ pub struct CapacityArgs {
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires = "payload")]
     payload_com: Option<String>,
     #[command(flatten)]
+    at: super::at_point::AtArg,
+    #[command(flatten)]
     output: OutputArgs,
 }
 
@@ -35,9 +37,12 @@ pub fn run(args: &CapacityArgs) -> Result<String> {
     args.joints.no_batch("capacity")?;
     let robot = args.robot.load()?;
     let joints = args.joints.joints(&robot)?;
-    let direction = values::wrench("--direction", &robot, Some(&args.direction))?;
+    let at = args.at.apply(robot)?;
+    let robot = &at.robot;
+    let joints = at.joints(joints)?;
+    let direction = values::wrench("--direction", robot, Some(&args.direction))?;
     let payload = values::payload(args.payload.as_deref())?;
-    statics::algo::capacity::effort_limits(&robot)?;
+    statics::algo::capacity::effort_limits(robot)?;
     if direction.iter().all(|v| *v == 0.0) {
         return Err(Error::input("--direction: the direction is zero; name at least one component").into());
     }
@@ -46,10 +51,16 @@ pub fn run(args: &CapacityArgs) -> Result<String> {
         direction,
         frame: Frame::from(args.frame),
         payload,
-        payload_com: values::payload_com("--payload-com", args.payload_com.as_deref(), payload)?,
+        payload_com: at
+            .load(statics::Load {
+                payload,
+                payload_com: values::payload_com("--payload-com", args.payload_com.as_deref(), payload)?,
+                ..statics::Load::default()
+            })
+            .payload_com,
     };
     super::answer_one(
-        &robot,
+        robot,
         &query,
         &args.output.style(args.joints.ik.unit()),
         args.output.format,

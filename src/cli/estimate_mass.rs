@@ -60,6 +60,8 @@ pub struct MassArgs {
     #[arg(long)]
     rad: bool,
     #[command(flatten)]
+    at: super::at_point::AtArg,
+    #[command(flatten)]
     output: OutputArgs,
     #[command(flatten)]
     batch_out: super::batch::BatchOutArgs,
@@ -146,6 +148,7 @@ fn measurements(args: &MassArgs, robot: &Robot) -> Result<Vec<Measured>> {
 
 pub fn run(args: &MassArgs) -> Result<String> {
     let robot = args.robot.load()?;
+    args.at.refuse_batch(args.input.is_some())?;
     if let Some(input) = &args.input {
         if !args.drive.current.is_empty() || args.drive.tau_error.is_some() {
             return Err(Error::input("--current and --tau-error are not available with --input yet").into());
@@ -182,17 +185,31 @@ pub fn run(args: &MassArgs) -> Result<String> {
             &args.robot.robot,
         );
     }
+    // With --at the object's weight acts at that point: the weighing of a point mass at the
+    // moved tool point.
+    let taken = measurements(args, &robot)?;
+    let at = args.at.apply(robot)?;
+    let robot = &at.robot;
+    let taken = taken
+        .into_iter()
+        .map(|m| {
+            Ok(Measured {
+                joints: at.joints(m.joints)?,
+                tau: m.tau,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
     let query = Query::Mass {
-        measurements: measurements(args, &robot)?,
+        measurements: taken,
         fit: if args.com {
             ComFit::Estimate
         } else {
             ComFit::AtTool
         },
         inversion: inversion(args.pinv),
-        bands: args.drive.bands(&robot)?,
+        bands: args.drive.bands(robot)?,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
+    let answer = Evaluator::new(robot).answer(&query)?;
     // Only the textbook's one-measurement estimate inverts J^T: a torque-space fit needs no
     // pseudo-inverse, so it has nothing to warn of.
     if let Answer::Mass(m) = &answer {
@@ -205,6 +222,6 @@ pub fn run(args: &MassArgs) -> Result<String> {
     }
     let mut style = args.output.style(unit(args.rad));
     style.max_cond = args.conditioning.max_cond()?;
-    let report = statics::report::report(&robot, &query, &answer, &style)?;
+    let report = statics::report::report(robot, &query, &answer, &style)?;
     super::emit_strict(&report, args.output.format, args.strict)
 }

@@ -1,6 +1,7 @@
 //! Command-line definitions (clap) and dispatch. Each command lives in its own file and turns
 //! checked arguments into a library query and prints its report; no maths here.
 
+mod at_point;
 mod batch;
 mod capacity;
 mod check;

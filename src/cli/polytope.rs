@@ -43,6 +43,8 @@ pub struct PolytopeArgs {
     #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<PathBuf>,
     #[command(flatten)]
+    at: super::at_point::AtArg,
+    #[command(flatten)]
     output: OutputArgs,
 }
 
@@ -60,11 +62,14 @@ pub fn run(args: &PolytopeArgs) -> Result<String> {
         payload,
         payload_com: values::payload_com("--payload-com", args.payload_com.as_deref(), payload)?,
     };
+    let joints = args.joints.joints(&robot)?;
+    let at = args.at.apply(robot)?;
+    let robot = at.robot.clone();
     let query = Query::Polytope {
-        joints: args.joints.joints(&robot)?,
+        joints: at.joints(joints)?,
         components,
         frame: Frame::from(args.frame),
-        load,
+        load: at.load(load),
     };
     let style = args.output.style(args.joints.ik.unit());
     let answer = Evaluator::new(&robot).answer(&query)?;

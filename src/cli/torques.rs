@@ -23,6 +23,8 @@ pub struct TorquesArgs {
     #[arg(long)]
     currents: bool,
     #[command(flatten)]
+    at: super::at_point::AtArg,
+    #[command(flatten)]
     output: OutputArgs,
     #[command(flatten)]
     batch_out: super::batch::BatchOutArgs,
@@ -33,6 +35,20 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     let force = args.loading.wrench(&robot)?;
     let frame = Frame::from(args.loading.frame);
     let load = args.loading.load()?;
+    args.at.refuse_batch(args.joints.input.is_some())?;
+    if args.at.at.is_some() {
+        let joints = args.joints.joints(&robot)?;
+        let at = args.at.apply(robot)?;
+        let query = Query::Torques {
+            joints: at.joints(joints)?,
+            wrench: force,
+            frame,
+            load: at.load(load),
+            currents: args.currents,
+        };
+        let style = args.output.style(args.joints.ik.unit());
+        return super::answer_one(&at.robot, &query, &style, args.output.format, args.strict);
+    }
     if let Some(input) = &args.joints.input {
         if args.currents {
             return Err(statics::Error::input(

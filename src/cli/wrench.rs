@@ -28,6 +28,8 @@ pub struct WrenchArgs {
     #[arg(long)]
     no_gravity: bool,
     #[command(flatten)]
+    at: super::at_point::AtArg,
+    #[command(flatten)]
     output: OutputArgs,
     #[command(flatten)]
     batch_out: super::batch::BatchOutArgs,
@@ -119,6 +121,7 @@ pub fn report_solution(sol: &Solution) {
 
 pub fn run(args: &WrenchArgs) -> Result<String> {
     let robot = args.robot.load()?;
+    args.at.refuse_batch(args.joints.input.is_some())?;
     let frame = Frame::from(args.frame);
     let inversion = inversion(args.measured.pinv);
     if let Some(input) = &args.joints.input {
@@ -148,20 +151,23 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
         Some(tau) => tau,
         None => args.measured.tau(&robot)?,
     };
+    let joints = args.joints.joints(&robot)?;
+    let at = args.at.apply(robot)?;
+    let robot = &at.robot;
     let query = Query::Wrench {
-        joints: args.joints.joints(&robot)?,
+        joints: at.joints(joints)?,
         tau,
         frame,
         gravity: gravity(args.no_gravity),
         inversion,
-        bands: args.measured.drive.bands(&robot)?,
+        bands: args.measured.drive.bands(robot)?,
     };
-    let answer = Evaluator::new(&robot).answer(&query)?;
+    let answer = Evaluator::new(robot).answer(&query)?;
     if let Answer::Wrench(w) = &answer {
         report_solution(&w.solution);
     }
     let mut style = args.output.style(args.joints.ik.unit());
     style.max_cond = args.conditioning.max_cond()?;
-    let report = statics::report::report(&robot, &query, &answer, &style)?;
+    let report = statics::report::report(robot, &query, &answer, &style)?;
     super::emit_strict(&report, args.output.format, args.strict)
 }
