@@ -2,6 +2,7 @@
 //! entries. Each entry names one command and its parameters with the same names as the
 //! command's flags; the CLI turns an entry into exactly those flags.
 
+mod pieces;
 pub mod resolve;
 
 use crate::error::{Error, Result};
@@ -55,37 +56,37 @@ pub struct Entry {
     pub frame: Option<String>,
     /// A `torques` query.
     #[serde(default)]
-    pub torques: Option<Params>,
+    pub torques: Option<Box<Params>>,
     /// A `wrench` query.
     #[serde(default)]
-    pub wrench: Option<Params>,
+    pub wrench: Option<Box<Params>>,
     /// An `estimate-mass` query.
     #[serde(default, rename = "estimate-mass")]
-    pub estimate_mass: Option<Params>,
+    pub estimate_mass: Option<Box<Params>>,
     /// A `jacobian` query.
     #[serde(default)]
-    pub jacobian: Option<Params>,
+    pub jacobian: Option<Box<Params>>,
     /// An `fk` query.
     #[serde(default)]
-    pub fk: Option<Params>,
+    pub fk: Option<Box<Params>>,
     /// An `ik` query.
     #[serde(default)]
-    pub ik: Option<Params>,
+    pub ik: Option<Box<Params>>,
     /// A `sweep`, written to `output`.
     #[serde(default)]
-    pub sweep: Option<Params>,
+    pub sweep: Option<Box<Params>>,
     /// A `capacity` query.
     #[serde(default)]
-    pub capacity: Option<Params>,
+    pub capacity: Option<Box<Params>>,
     /// An `ellipsoid` query.
     #[serde(default)]
-    pub ellipsoid: Option<Params>,
+    pub ellipsoid: Option<Box<Params>>,
     /// A `stiffness` query.
     #[serde(default)]
-    pub stiffness: Option<Params>,
+    pub stiffness: Option<Box<Params>>,
     /// A `sensor` query.
     #[serde(default)]
-    pub sensor: Option<Params>,
+    pub sensor: Option<Box<Params>>,
     /// Expected result fields, and `tol` (absolute, default 1e-6).
     #[serde(default)]
     pub expect: Option<BTreeMap<String, f64>>,
@@ -260,7 +261,9 @@ impl Params {
 impl Entry {
     /// The entry's one command and its parameters; `at` names the entry in messages.
     pub fn command(&self, at: &str) -> Result<(&'static str, &Params)> {
-        let all: [(&'static str, &Option<Params>); 11] = [
+        // Boxed: an entry names one command, and eleven unboxed parameter sets would make
+        // every entry of a long spec kilobytes.
+        let all: [(&'static str, &Option<Box<Params>>); 11] = [
             ("torques", &self.torques),
             ("wrench", &self.wrench),
             ("estimate-mass", &self.estimate_mass),
@@ -275,7 +278,7 @@ impl Entry {
         ];
         let named: Vec<(&'static str, &Params)> = all
             .iter()
-            .filter_map(|(n, p)| p.as_ref().map(|p| (*n, p)))
+            .filter_map(|(n, p)| p.as_deref().map(|p| (*n, p)))
             .collect();
         let (command, params) = match named.as_slice() {
             [one] => *one,
@@ -327,7 +330,10 @@ impl Entry {
 
 /// Parses a spec; `source` names the file in messages.
 pub fn parse(text: &str, source: &str) -> Result<Spec> {
-    let spec: Spec = crate::load::yaml::deserialize(text, source)?;
+    let spec: Spec = match pieces::parse(text, source) {
+        Some(spec) => spec,
+        None => crate::load::yaml::deserialize(text, source)?,
+    };
     if spec.queries.is_empty() {
         return Err(Error::input(format!("{source}: `queries` is empty")));
     }

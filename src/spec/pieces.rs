@@ -1,0 +1,108 @@
+//! A spec read entry by entry: the YAML parser holds every event of a document in memory
+//! at once (about 130 bytes per byte of text), so a spec of many entries is cut at its
+//! `queries:` block sequence and each entry parsed on its own; what is left is parsed as a
+//! spec with no entries. Anything the cut could change the meaning of (an anchor used across
+//! entries, a flow sequence, a second `queries:`) fails to parse in pieces, and the whole
+//! text is then parsed at once, as before, so the answer and every error are the same.
+
+use super::{Entry, Spec};
+
+/// The spec in pieces, or `None` where the text does not cut cleanly (the caller parses it
+/// whole).
+pub fn parse(text: &str, source: &str) -> Option<Spec> {
+    let (head, items) = cut(text)?;
+    let mut spec: Spec = crate::load::yaml::deserialize(&head, source).ok()?;
+    if !spec.queries.is_empty() {
+        return None;
+    }
+    for item in items {
+        let mut one: Vec<Entry> = crate::load::yaml::deserialize(&item, source).ok()?;
+        if one.len() != 1 {
+            return None;
+        }
+        spec.queries.append(&mut one);
+    }
+    Some(spec)
+}
+
+/// The text without its `queries:` block (an empty list in its place), and the block's
+/// items, each dedented to a one-item sequence. `None` unless `queries:` stands alone on a
+/// line at the top level, followed by a block sequence.
+fn cut(text: &str) -> Option<(String, Vec<String>)> {
+    let lines: Vec<&str> = text.split_inclusive('\n').collect();
+    let start = lines.iter().position(|l| l.trim_end() == "queries:")?;
+    let content = |l: &str| {
+        let t = l.trim_start();
+        !(t.is_empty() || t.starts_with('#'))
+    };
+    let first = (start + 1..lines.len()).find(|&i| content(lines[i]))?;
+    let indent = lines[first].len() - lines[first].trim_start().len();
+    if !lines[first].trim_start().starts_with("- ") {
+        return None;
+    }
+    let is_item = |l: &str| {
+        l.get(..indent).is_some_and(|lead| lead.trim().is_empty())
+            && l.get(indent..).is_some_and(|r| r.starts_with("- "))
+    };
+    // The block ends at the first line back at the top level that is not an item.
+    let end = (first..lines.len())
+        .find(|&i| {
+            let l = lines[i];
+            content(l) && !l.starts_with(' ') && !(indent == 0 && l.starts_with("- "))
+        })
+        .unwrap_or(lines.len());
+    let mut items: Vec<String> = Vec::new();
+    for l in &lines[first..end] {
+        if is_item(l) {
+            items.push(String::new());
+        }
+        let current = items.last_mut()?;
+        // Every content line of the block is indented at least as its items; a blank or
+        // comment line may not be, and is kept as a blank line (the line count stays).
+        match (content(l), l.get(indent..)) {
+            (true, Some(rest)) => current.push_str(rest),
+            (true, None) => return None,
+            (false, _) => current.push('\n'),
+        }
+    }
+    let mut head: String = lines[..start].concat();
+    head.push_str("queries: []\n");
+    head.extend(lines[end..].iter().copied());
+    Some((head, items))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// In pieces and whole, the same spec; and what does not cut cleanly is left whole.
+    #[test]
+    fn pieces_give_the_whole_spec() {
+        let text = "robot: planar-3r\n# entries\nqueries:\n  - name: a\n    torques: {q: [10, 20, 30], force: {fy: -10}}\n\n  # between\n  - name: b\n    fk:\n      q: [1, 2, 3]\nframe: world\n";
+        let whole: Spec = crate::load::yaml::deserialize(text, "t").unwrap();
+        let pieces = parse(text, "t").unwrap();
+        assert_eq!(format!("{pieces:?}"), format!("{whole:?}"));
+        assert_eq!(pieces.queries.len(), 2);
+        assert_eq!(pieces.frame.as_deref(), Some("world"));
+        let commented = "robot: planar-3r\nqueries:\n  - name: a\n    fk: {q: [1, 2, 3]}\n# ab: 1\n  - name: b\n    fk: {q: [1, 2, 3]}\n";
+        let whole: Spec = crate::load::yaml::deserialize(commented, "t").unwrap();
+        assert_eq!(
+            format!("{:?}", parse(commented, "t").unwrap()),
+            format!("{whole:?}")
+        );
+        let flush =
+            "robot: planar-3r\nqueries:\n- name: a\n  fk: {q: [1, 2, 3]}\n- name: b\n  fk: {q: [3, 2, 1]}\n";
+        let whole: Spec = crate::load::yaml::deserialize(flush, "t").unwrap();
+        assert_eq!(format!("{:?}", parse(flush, "t").unwrap()), format!("{whole:?}"));
+        // Text that is not ASCII where the cut looks: no panic, the same spec.
+        let wide = "robot: planar-3r\nqueries:\n  - name: \u{e9}t\u{e9}\n    fk: {q: [1, 2, 3]}\n\u{e9}: 1\n";
+        assert!(parse(wide, "t").is_none());
+        for left_whole in [
+            "robot: planar-3r\nqueries: [{name: a, fk: {q: [1, 2, 3]}}]\n",
+            "robot: planar-3r\nqueries:\n  - &x\n    name: a\n    fk: {q: [1, 2, 3]}\n  - *x\n",
+            "robot: planar-3r\nqueries:\n  - name: a\n    fk: {q: [1, 2, 3]}\nqueries:\n  - name: b\n    fk: {q: [1, 2, 3]}\n",
+        ] {
+            assert!(parse(left_whole, "t").is_none(), "{left_whole}");
+        }
+    }
+}
