@@ -36,19 +36,6 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     let frame = Frame::from(args.loading.frame);
     let load = args.loading.load()?;
     args.at.refuse_batch(args.joints.input.is_some())?;
-    if args.at.at.is_some() {
-        let joints = args.joints.joints(&robot)?;
-        let at = args.at.apply(robot)?;
-        let query = Query::Torques {
-            joints: at.joints(joints)?,
-            wrench: force,
-            frame,
-            load: at.load(load),
-            currents: args.currents,
-        };
-        let style = args.output.style(args.joints.ik.unit());
-        return super::answer_one(&at.robot, &query, &style, args.output.format, args.strict);
-    }
     if let Some(input) = &args.joints.input {
         if args.currents {
             return Err(statics::Error::input(
@@ -67,15 +54,17 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
             (&args.batch_out, &args.robot.robot),
         );
     }
+    let joints = args.joints.joints(&robot)?;
+    let at = args.at.apply(robot)?;
     let query = Query::Torques {
-        joints: args.joints.joints(&robot)?,
+        joints: at.joints(joints)?,
         wrench: force,
         frame,
-        load,
+        load: at.load(load),
         currents: args.currents,
     };
     super::answer_one(
-        &robot,
+        &at.robot,
         &query,
         &args.output.style(args.joints.ik.unit()),
         args.output.format,
