@@ -349,23 +349,10 @@ impl TorqueKernel {
         let Rows {
             q,
             wrenches,
-            how,
+            how: (frame, load),
             tau,
-            gravity,
+            mut gravity,
         } = job;
-        self.rows_inner(s, q, wrenches, how, tau, gravity);
-    }
-
-    #[inline(always)]
-    fn rows_inner(
-        &self,
-        s: &mut KernelScratch,
-        q: &[f64],
-        wrenches: Wrenches<'_>,
-        (frame, load): (Frame, Load),
-        tau: &mut [f64],
-        mut gravity: Option<&mut [f64]>,
-    ) {
         let n = self.links.len();
         let m = self.rows.len();
         let rows = q.len().checked_div(n).unwrap_or(0);
