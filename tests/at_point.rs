@@ -209,13 +209,242 @@ fn capacity_at_a_point_and_what_is_refused() {
         "{}",
         out.stderr
     );
-    let out = run(&["torques", "--robot", "ur5", "--input", "-", "--at", &at()]);
-    assert_eq!(out.code, 1);
+}
+
+/// Runs a command that must succeed and parses its stdout as JSON rows.
+fn rows(args: &[&str]) -> Vec<serde_json::Value> {
+    match json(args) {
+        serde_json::Value::Array(v) => v,
+        other => panic!("not rows: {other}"),
+    }
+}
+
+fn pose_of(q: &str) -> String {
+    let fk = json(&["fk", "--robot", "ur5", "--q", q, "--format", "json"]);
+    ["x", "y", "z", "roll", "pitch", "yaw"]
+        .iter()
+        .map(|c| format!("{c}={}", field(&fk, c)))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+#[test]
+fn batch_rows_take_the_point_and_pose_columns_still_place_the_tool_point() {
+    let (f, m) = ([10.0, -4.0, 6.0], [0.5, -0.2, 1.0]);
+    let moved = cross(A, f);
+    let m_tool = [m[0] + moved[0], m[1] + moved[1], m[2] + moved[2]];
+    let qs = ["10,-60,45,-30,80,20", "-35,-100,70,10,-40,60"];
+    let dir = tempfile::tempdir().unwrap();
+    let by_q = dir.path().join("q.csv");
+    let mut text = String::from("q1,q2,q3,q4,q5,q6\n");
+    qs.iter().for_each(|q| text.push_str(&format!("{q}\n")));
+    std::fs::write(&by_q, text).unwrap();
+    let by_pose = dir.path().join("pose.csv");
+    let mut text = String::from("x,y,z,roll,pitch,yaw\n");
+    for q in qs {
+        let values: Vec<String> = pose_of(q)
+            .split(',')
+            .map(|p| p[p.find('=').unwrap() + 1..].to_string())
+            .collect();
+        text.push_str(&format!("{}\n", values.join(",")));
+    }
+    std::fs::write(&by_pose, text).unwrap();
+    // Each row against the same rows on the tool point with the moment moved by hand (pose
+    // rows solve to the configurations that put the tool point at the pose, either way).
+    let batch = |input: &std::path::Path, wrench: &str, at_point: bool| {
+        let at_text = at();
+        let mut v = vec![
+            "torques",
+            "--robot",
+            "ur5",
+            "--frame",
+            "tool",
+            "--payload",
+            "2",
+            "--force",
+            wrench,
+        ];
+        v.extend(["--format", "json", "--input", input.to_str().unwrap()]);
+        if at_point {
+            v.extend(["--at", at_text.as_str()]);
+        }
+        rows(&v)
+    };
+    for input in [&by_q, &by_pose] {
+        let with_at = batch(input, &wrench_text(f, m), true);
+        let by_hand = batch(input, &wrench_text(f, m_tool), false);
+        assert_eq!(with_at.len(), qs.len());
+        for (a, b) in with_at.iter().zip(&by_hand) {
+            for k in 1..=6 {
+                for name in [format!("q{k}"), format!("tau{k}"), format!("g{k}")] {
+                    assert!(
+                        (field(a, &name) - field(b, &name)).abs() < 1e-9,
+                        "{name}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+    }
+    // And the q rows against single queries.
+    let first = batch(&by_q, &wrench_text(f, m), true);
+    let single = json(&[
+        "torques",
+        "--robot",
+        "ur5",
+        "--q",
+        qs[0],
+        "--frame",
+        "tool",
+        "--payload",
+        "2",
+        "--force",
+        &wrench_text(f, m),
+        "--at",
+        &at(),
+        "--format",
+        "json",
+    ]);
+    assert!((field(&first[0], "tau2") - field(&single, "tau2")).abs() < 1e-9);
+    // Efforts read back: the wrench at the point (moment moved back by hand) and, for a 3 kg
+    // object centred at the point, its mass.
+    let tau = "12,-30,8,2,-1,0.5";
+    let measured = dir.path().join("tau.csv");
+    std::fs::write(
+        &measured,
+        format!("q1,q2,q3,q4,q5,q6,tau1,tau2,tau3,tau4,tau5,tau6\n{Q},{tau}\n"),
+    )
+    .unwrap();
+    let w = rows(&[
+        "wrench",
+        "--robot",
+        "ur5",
+        "--frame",
+        "tool",
+        "--at",
+        &at(),
+        "--format",
+        "json",
+        "--input",
+        measured.to_str().unwrap(),
+    ]);
+    let plain = json(&[
+        "wrench", "--robot", "ur5", "--q", Q, "--tau", tau, "--frame", "tool", "--format", "json",
+    ]);
+    let fw = [field(&w[0], "fx"), field(&w[0], "fy"), field(&w[0], "fz")];
+    let back = cross(A, fw);
+    for (k, name) in ["mx", "my", "mz"].iter().enumerate() {
+        assert!(
+            (field(&plain, name) - (field(&w[0], name) + back[k])).abs() < 1e-9,
+            "{name}"
+        );
+    }
+    let t = json(&[
+        "torques",
+        "--robot",
+        "ur5",
+        "--q",
+        Q,
+        "--payload",
+        "3",
+        "--payload-com",
+        &at(),
+        "--format",
+        "json",
+    ]);
+    let taus: Vec<String> = (1..=6)
+        .map(|k| field(&t, &format!("tau{k}")).to_string())
+        .collect();
+    std::fs::write(
+        &measured,
+        format!(
+            "q1,q2,q3,q4,q5,q6,tau1,tau2,tau3,tau4,tau5,tau6\n{Q},{}\n",
+            taus.join(",")
+        ),
+    )
+    .unwrap();
+    let mass = rows(&[
+        "estimate-mass",
+        "--robot",
+        "ur5",
+        "--at",
+        &at(),
+        "--format",
+        "json",
+        "--input",
+        measured.to_str().unwrap(),
+    ]);
+    assert!((field(&mass[0], "mass") - 3.0).abs() < 1e-9, "{:?}", mass);
+    // Pose columns where the task space leaves the orientation free: refused before any row.
+    let points = dir.path().join("xy.csv");
+    std::fs::write(&points, "x,y\n1.0,0.5\n1.2,0.3\n").unwrap();
+    let out = run(&[
+        "torques",
+        "--robot",
+        "vertical-2r",
+        "--at",
+        "0.1,0",
+        "--format",
+        "csv",
+        "--input",
+        points.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 1, "{}", out.stdout);
+    assert!(out.stdout.is_empty(), "{}", out.stdout);
     assert!(
-        out.stderr.contains("--at is not available with --input yet"),
+        out.stderr
+            .contains("pose columns with --at: the task space [x, y] leaves the tool's orientation free"),
         "{}",
         out.stderr
     );
+}
+
+#[test]
+fn sweeps_take_the_point_along_joints_and_poses() {
+    let (f, m) = ([10.0, -4.0, 6.0], [0.5, -0.2, 1.0]);
+    let moved = cross(A, f);
+    let m_tool = [m[0] + moved[0], m[1] + moved[1], m[2] + moved[2]];
+    let sweep = |vary: &str, place: [&str; 2], wrench: &str, at_point: bool| {
+        let at_text = at();
+        let mut v = vec![
+            "sweep", "--robot", "ur5", "--vary", vary, place[0], place[1], "--frame", "tool",
+        ];
+        v.extend(["--payload", "2", "--force", wrench, "--format", "json"]);
+        if at_point {
+            v.extend(["--at", at_text.as_str()]);
+        }
+        rows(&v)
+    };
+    let pose = pose_of(Q);
+    // The pose without x, which the sweep varies about the pose's own x.
+    let rest: Vec<&str> = pose.split(',').filter(|p| !p.starts_with("x=")).collect();
+    let rest = rest.join(",");
+    let x = pose
+        .split(',')
+        .next()
+        .unwrap()
+        .trim_start_matches("x=")
+        .parse::<f64>()
+        .unwrap();
+    let x_range = format!("x={}:{}:0.01", x - 0.02, x + 0.02);
+    for (vary, place) in [
+        ("q2=-70:-50:5", ["--q", Q]),
+        (x_range.as_str(), ["--pose", rest.as_str()]),
+    ] {
+        let with_at = sweep(vary, place, &wrench_text(f, m), true);
+        let by_hand = sweep(vary, place, &wrench_text(f, m_tool), false);
+        assert_eq!(with_at.len(), 5, "{vary}: {with_at:?}");
+        assert_eq!(with_at.len(), by_hand.len());
+        for (a, b) in with_at.iter().zip(&by_hand) {
+            for k in 1..=6 {
+                for name in [format!("q{k}"), format!("tau{k}"), format!("g{k}")] {
+                    assert!(
+                        (field(a, &name) - field(b, &name)).abs() < 1e-6,
+                        "{vary} {name}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+    }
 }
 
 fn robots_ur5() -> String {

@@ -150,6 +150,9 @@ impl Batch<'_> {
                     pose_names.join(", ")
                 )));
             }
+            if self.at.is_some() {
+                robot.check_orientation_fixed(&format!("{source}: pose columns with --at"))?;
+            }
             JointSource::Pose(pose_cols)
         } else if let Some(q) = &self.fixed {
             JointSource::Fixed(q.clone())

@@ -92,6 +92,10 @@ pub struct Batch<'a> {
     pub ik: IkOptions,
     /// Joint values (internal units) for rows without joint or pose columns.
     pub fixed: Option<Vec<f64>>,
+    /// Where the wrench acts, for a `robot` whose tool point was moved there
+    /// ([`crate::query::ContactPoint`]): pose columns still place the tool point, so their
+    /// targets are re-aimed at this point of the tool (tool axes, m). `None`: the tool point.
+    pub at: Option<[f64; 3]>,
     /// Go on past a bad row, or stop.
     pub on_error: OnRowError,
     /// The byte between values (`b','`, or `b';'` and `b'\t'` for other spreadsheets).

@@ -26,8 +26,11 @@ impl Batch<'_> {
                     .iter()
                     .map(|(i, name)| cell(record, *i, name).map(|v| (name.clone(), v)))
                     .collect::<std::result::Result<_, _>>()?;
-                let template =
+                let mut template =
                     PoseTemplate::from_pairs(robot, &pairs, None, self.unit).map_err(|e| e.to_string())?;
+                if let Some(at) = self.at {
+                    template = template.aimed_at(robot, at).map_err(|e| (self.explain)(&e))?;
+                }
                 Ok(Joints::pose(template.target(None), self.ik.clone(), self.unit))
             }
             JointSource::Fixed(q) => Ok(Joints::Values {

@@ -166,16 +166,6 @@ impl IkArgs {
 }
 
 impl JointArgs {
-    /// The command line's joint values (internal units) for every row of a batch, if --q
-    /// or --pose is given.
-    pub fn fixed(&self, robot: &Robot) -> Result<Option<Vec<f64>>> {
-        if self.q.is_none() && self.ik.pose.is_none() {
-            return Ok(None);
-        }
-        let mut eval = statics::Evaluator::new(robot);
-        Ok(Some(eval.resolve(&self.joints(robot)?)?.q))
-    }
-
     /// Refuses --input for a command without a batch mode.
     pub fn no_batch(&self, command: &str) -> Result<()> {
         if self.input.is_some() {

@@ -4,7 +4,6 @@
 use super::{warn, JointArgs, Result};
 use clap::Args;
 use statics::batch::{Batch, Job, OnRowError, Output};
-use statics::model::Robot;
 use statics::report::atomic::AtomicFile;
 use statics::report::Format;
 use statics::Error;
@@ -76,7 +75,7 @@ pub fn on_error(strict: bool) -> OnRowError {
 /// Batch mode for a command with the shared joint arguments: their --q or --pose (if any)
 /// applies to rows without joint columns, and their IK settings to pose rows.
 pub fn run_with(
-    robot: &Robot,
+    at: &super::at_point::AtPoint,
     job: Job,
     input: &str,
     joints: &JointArgs,
@@ -84,12 +83,23 @@ pub fn run_with(
     strict: bool,
     out: (&BatchOutArgs, &str),
 ) -> Result<String> {
+    let robot = &at.robot;
+    // A --pose for every row places the tool point, as pose columns do.
+    let fixed = match joints.q.is_none() && joints.ik.pose.is_none() {
+        true => None,
+        false => Some(
+            statics::Evaluator::new(robot)
+                .resolve(&at.joints(joints.joints(robot)?)?)?
+                .q,
+        ),
+    };
     let batch = Batch {
         robot,
         job,
         unit: joints.ik.unit(),
         ik: joints.ik.options(robot)?,
-        fixed: joints.fixed(robot)?,
+        fixed,
+        at: at.at(),
         on_error: on_error(strict),
         delimiter: joints.delimiter,
         explain: super::failure::explain,

@@ -148,7 +148,6 @@ fn measurements(args: &MassArgs, robot: &Robot) -> Result<Vec<Measured>> {
 
 pub fn run(args: &MassArgs) -> Result<String> {
     let robot = args.robot.load()?;
-    args.at.refuse_batch(args.input.is_some())?;
     if let Some(input) = &args.input {
         if !args.drive.current.is_empty() || args.drive.tau_error.is_some() {
             return Err(Error::input("--current and --tau-error are not available with --input yet").into());
@@ -159,13 +158,19 @@ pub fn run(args: &MassArgs) -> Result<String> {
             )
             .into());
         }
+        let tau = args.tau.first().map(|t| efforts(&robot, t)).transpose()?;
+        let at = args.at.apply(robot)?;
+        let robot = &at.robot;
         let fixed = match args.q.is_empty() && args.pose.is_empty() {
             true => None,
-            false => Some(Evaluator::new(&robot).resolve(&args.joints(&robot, 0)?)?.q),
+            false => Some(
+                Evaluator::new(robot)
+                    .resolve(&at.joints(args.joints(robot, 0)?)?)?
+                    .q,
+            ),
         };
-        let tau = args.tau.first().map(|t| efforts(&robot, t)).transpose()?;
         let batch = statics::batch::Batch {
-            robot: &robot,
+            robot,
             job: statics::batch::Job::Mass {
                 tau,
                 inversion: inversion(args.pinv),
@@ -173,6 +178,7 @@ pub fn run(args: &MassArgs) -> Result<String> {
             unit: unit(args.rad),
             ik: args.options(),
             fixed,
+            at: at.at(),
             on_error: super::batch::on_error(args.strict),
             delimiter: args.delimiter,
             explain: super::failure::explain,

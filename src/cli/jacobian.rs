@@ -29,7 +29,7 @@ pub fn run(args: &JacobianArgs) -> Result<String> {
     if let Some(input) = &args.joints.input {
         let job = statics::batch::Job::Jacobian { frame };
         return super::batch::run_with(
-            &robot,
+            &super::at_point::AtArg::default().apply(robot)?,
             job,
             input,
             &args.joints,

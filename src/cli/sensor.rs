@@ -47,7 +47,7 @@ pub fn run(args: &SensorArgs) -> Result<String> {
         }
         let job = statics::batch::Job::Sensor { frame };
         return super::batch::run_with(
-            &robot,
+            &super::at_point::AtArg::default().apply(robot)?,
             job,
             input,
             &args.joints,

@@ -31,6 +31,8 @@ pub struct SweepArgs {
     ik: IkArgs,
     #[command(flatten)]
     loading: LoadingArgs,
+    #[command(flatten)]
+    at: super::at_point::AtArg,
     /// Output format [default: from the -o file's extension (.csv, .json), else table]
     #[arg(long, value_enum)]
     format: Option<FormatArg>,
@@ -68,7 +70,7 @@ pub struct SweepArgs {
 /// cannot show them, and such a count is usually a mistyped step.
 const TERMINAL_POINTS: u64 = 100_000;
 
-fn swept(args: &SweepArgs, robot: &Robot, name: &str) -> Result<Swept> {
+fn swept(args: &SweepArgs, robot: &Robot, name: &str, at: Option<[f64; 3]>) -> Result<Swept> {
     let rad = args.ik.rad;
     let joint = name.strip_prefix('q').and_then(|k| k.parse::<usize>().ok());
     if let Some(k) = joint {
@@ -108,17 +110,22 @@ fn swept(args: &SweepArgs, robot: &Robot, name: &str) -> Result<Swept> {
     if args.q.is_some() {
         return Err(Error::input("--q is for joint sweeps; a pose sweep takes --pose (and --seed-q)").into());
     }
+    let mut template = PoseTemplate::parse(robot, args.ik.pose.as_deref(), Some(comp), args.ik.unit())?;
+    if let Some(at) = at {
+        template = template.aimed_at(robot, at)?;
+    }
     Ok(Swept::Pose {
         comp,
-        template: PoseTemplate::parse(robot, args.ik.pose.as_deref(), Some(comp), args.ik.unit())?,
+        template,
         ik: args.ik.options(robot)?,
     })
 }
 
 /// The sweep the flags describe.
-fn plan<'r>(args: &SweepArgs, robot: &'r Robot) -> Result<Sweep<'r>> {
+fn plan<'r>(args: &SweepArgs, at: &'r super::at_point::AtPoint) -> Result<Sweep<'r>> {
+    let robot = &at.robot;
     let range = SweepRange::parse(&args.vary, args.points)?;
-    let swept = swept(args, robot, &range.name)?;
+    let swept = swept(args, robot, &range.name, at.at())?;
     let capacity = match &args.capacity {
         Some(text) => {
             statics::algo::capacity::effort_limits(robot)?;
@@ -146,7 +153,7 @@ fn plan<'r>(args: &SweepArgs, robot: &'r Robot) -> Result<Sweep<'r>> {
         swept,
         wrench: args.loading.wrench(robot)?,
         frame: Frame::from(args.loading.frame),
-        load: args.loading.load()?,
+        load: at.load(args.loading.load()?),
         unit: args.ik.unit(),
         capacity,
         polytope,
@@ -168,8 +175,8 @@ pub fn run(args: &SweepArgs) -> Result<String> {
             .into());
         }
     }
-    let robot = args.robot.load()?;
-    let sweep = plan(args, &robot)?;
+    let at = args.at.apply(args.robot.load()?)?;
+    let sweep = plan(args, &at)?;
     let to_terminal = args.out_file.is_none() && std::io::IsTerminal::is_terminal(&std::io::stdout());
     if to_terminal && sweep.range.count > TERMINAL_POINTS && !args.yes {
         return Err(Error::input(format!(

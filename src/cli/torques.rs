@@ -35,7 +35,6 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     let force = args.loading.wrench(&robot)?;
     let frame = Frame::from(args.loading.frame);
     let load = args.loading.load()?;
-    args.at.refuse_batch(args.joints.input.is_some())?;
     if let Some(input) = &args.joints.input {
         if args.currents {
             return Err(statics::Error::input(
@@ -43,9 +42,11 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
             )
             .into());
         }
+        let at = args.at.apply(robot)?;
+        let load = at.load(load);
         let job = statics::batch::Job::Torques { force, frame, load };
         return super::batch::run_with(
-            &robot,
+            &at,
             job,
             input,
             &args.joints,

@@ -121,7 +121,6 @@ pub fn report_solution(sol: &Solution) {
 
 pub fn run(args: &WrenchArgs) -> Result<String> {
     let robot = args.robot.load()?;
-    args.at.refuse_batch(args.joints.input.is_some())?;
     let frame = Frame::from(args.frame);
     let inversion = inversion(args.measured.pinv);
     if let Some(input) = &args.joints.input {
@@ -138,7 +137,7 @@ pub fn run(args: &WrenchArgs) -> Result<String> {
             inversion,
         };
         return super::batch::run_with(
-            &robot,
+            &args.at.apply(robot)?,
             job,
             input,
             &args.joints,

@@ -126,6 +126,8 @@ pub struct PoseTemplate {
     planar: bool,
     /// The orientation given as a unit quaternion instead of roll, pitch and yaw.
     quaternion: Option<nalgebra::UnitQuaternion<f64>>,
+    /// A point of the tool (tool axes) whose target is asked for instead of the pose's own.
+    aim: Option<Translation3<f64>>,
 }
 
 /// The names of a pose's quaternion components, scalar first.
@@ -194,6 +196,7 @@ impl PoseTemplate {
             unit,
             planar: robot.planar,
             quaternion: None,
+            aim: None,
         };
         let pairs = t.take_quaternion(robot, pairs, swept)?;
         for (name, value) in pairs.iter().map(|(n, v)| (n.as_str(), *v)) {
@@ -300,7 +303,26 @@ impl PoseTemplate {
                 angle(v[PoseComp::Yaw.slot()]),
             )
         };
-        Isometry3::from_parts(Translation3::new(v[0], v[1], v[2]), rotation)
+        let pose = Isometry3::from_parts(Translation3::new(v[0], v[1], v[2]), rotation);
+        match self.aim {
+            Some(shift) => pose * shift,
+            None => pose,
+        }
+    }
+
+    /// The same pose of the tool point, whose targets are those of the tool's point `at`
+    /// (tool axes, m): for an arm whose tool point is moved there, the configurations that
+    /// put the tool point at the pose. Refused where `robot`'s task space leaves the tool's
+    /// orientation free.
+    pub fn aimed_at(mut self, robot: &Robot, at: [f64; 3]) -> Result<PoseTemplate> {
+        robot.check_orientation_fixed("--at with a pose")?;
+        self.aim = Some(Translation3::new(at[0], at[1], at[2]));
+        Ok(self)
+    }
+
+    /// Whether the targets are those of a point off the pose's own (see [`Self::aimed_at`]).
+    pub fn is_aimed(&self) -> bool {
+        self.aim.is_some()
     }
 }
 

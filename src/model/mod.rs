@@ -343,6 +343,40 @@ impl Robot {
             })
     }
 
+    /// True when the tool only ever turns about the base's z axis: base, placements and tool
+    /// turn about z, and so does every revolute joint (a SCARA; a planar arm).
+    pub fn turns_about_z_only(&self) -> bool {
+        let about_z = |r: &nalgebra::UnitQuaternion<f64>| r.i.abs() < 1e-12 && r.j.abs() < 1e-12;
+        about_z(&self.base.rotation)
+            && about_z(&self.tool.rotation)
+            && self.chain().iter().all(|j| {
+                about_z(&j.placement.rotation)
+                    && (j.kind == JointKind::Prismatic || (j.axis.z.abs() - 1.0).abs() < 1e-12)
+            })
+    }
+
+    /// True when a pose of the task space fixes the tool's orientation, and with it the
+    /// place of every point of the tool: the task space holds every rotation the arm can
+    /// make (rz alone for a planar arm or one that turns about z only).
+    pub fn orientation_fixed(&self) -> bool {
+        let has = |c: Component| self.task_space.index_of(c).is_some();
+        let all = has(Component::Rx) && has(Component::Ry) && has(Component::Rz);
+        all || (has(Component::Rz) && (self.planar || self.turns_about_z_only()))
+    }
+
+    /// Refuses a pose (for `what`, e.g. `--at with a pose`) where the task space leaves the
+    /// tool's orientation free: a point off the tool point would then have no one place.
+    pub fn check_orientation_fixed(&self, what: &str) -> Result<()> {
+        if self.orientation_fixed() {
+            return Ok(());
+        }
+        Err(Error::input(format!(
+            "{what}: the task space {} leaves the tool's orientation free, so a point off the tool point has \
+             no one place; give joint values (--q, or q columns)",
+            self.task_space
+        )))
+    }
+
     /// True when the arm is planar: it moves in the base's x-y plane
     /// ([`Robot::moves_in_plane`]) and its task space has only in-plane components (x, y,
     /// rz), so that its orientation is one angle phi. Every loader sets [`Robot::planar`]

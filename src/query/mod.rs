@@ -7,6 +7,7 @@
 //! numbers, which reports show unchanged.
 
 mod answer;
+pub mod contact;
 mod evaluator;
 mod tracker;
 pub mod warnings;
@@ -16,6 +17,7 @@ pub use answer::{
     Answer, CapacityAnswer, Configuration, EllipsoidAnswer, FkAnswer, IkAnswer, JacobianAnswer, MassAnswer,
     PolytopeAnswer, SensorAnswer, StiffnessAnswer, TorquesAnswer, WrenchAnswer,
 };
+pub use contact::ContactPoint;
 pub use evaluator::Evaluator;
 pub use tracker::SeedTracker;
 

@@ -93,8 +93,8 @@ impl<'r> PointEvaluator<'r> {
             }
             (Swept::Pose { comp, template, .. }, Some(goal)) => match comp.position_axis() {
                 // A position component moves the target alone: its rotation stays as built.
-                Some(k) => goal.target.translation.vector[k] = v,
-                None => goal.target = template.target(Some((*comp, v))),
+                Some(k) if !template.is_aimed() => goal.target.translation.vector[k] = v,
+                _ => goal.target = template.target(Some((*comp, v))),
             },
             (Swept::Pose { .. }, None) => return Err("no pose to solve".into()),
         }
