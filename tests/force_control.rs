@@ -70,6 +70,73 @@ fn a_tool_frame_push_is_also_shown_in_world_axes() {
     assert!(world.get("fx_world").is_none(), "{world}");
 }
 
+/// Batch rows give the same: currents and their bands, and the tool-axes push in world axes,
+/// checked by hand as above (one refusal, not one per row, for an arm without motors).
+#[test]
+fn batch_rows_carry_currents_and_world_axes() {
+    let dir = std::env::temp_dir().join(format!("statics-currents-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("q.csv");
+    std::fs::write(&input, "id,q1,q2\na,60,-90\nb,10,20\n").unwrap();
+    let file = input.to_str().unwrap();
+    let rows = json_line(&format!(
+        "torques --robot {ARM} --force fx=10,fy=-20 --currents --format json --input {file}"
+    ));
+    let single = json_line(&format!(
+        "torques --robot {ARM} --q 60,-90 --force fx=10,fy=-20 --currents --format json"
+    ));
+    let row = &rows[0];
+    for k in 1..=2 {
+        let tau = field(row, &format!("tau{k}"));
+        assert!(
+            (field(row, &format!("i{k}")) * PER_AMPERE - tau).abs() < 1e-12,
+            "{row}"
+        );
+        let f = FRICTION[k - 1];
+        assert!(
+            (field(row, &format!("i{k}_min")) - (tau - f) / PER_AMPERE).abs() < 1e-12,
+            "{row}"
+        );
+        assert!(
+            (field(row, &format!("i{k}_max")) - (tau + f) / PER_AMPERE).abs() < 1e-12,
+            "{row}"
+        );
+        for name in [format!("i{k}"), format!("i{k}_min"), format!("i{k}_max")] {
+            assert_eq!(field(row, &name), field(&single, &name), "{name}");
+        }
+    }
+    std::fs::write(&input, "q1,q2,q3\n10,20,30\n0,0,0\n").unwrap();
+    let rows = json_line(&format!(
+        "torques --robot planar-3r --force fx=10,mz=2 --frame tool --format json --input {file}"
+    ));
+    let c = 60_f64.to_radians();
+    assert!(
+        (field(&rows[0], "fx_world") - 10.0 * c.cos()).abs() < 1e-12,
+        "{}",
+        rows[0]
+    );
+    assert!(
+        (field(&rows[0], "fy_world") - 10.0 * c.sin()).abs() < 1e-12,
+        "{}",
+        rows[0]
+    );
+    assert!((field(&rows[1], "fx_world") - 10.0).abs() < 1e-12, "{}", rows[1]);
+    assert!((field(&rows[1], "mz_world") - 2.0).abs() < 1e-12, "{}", rows[1]);
+    let out = common::run_line(&format!(
+        "torques --robot planar-3r --currents --format csv --input {file}"
+    ));
+    assert_eq!(out.code, 1, "{}", out.stdout);
+    assert!(out.stdout.is_empty(), "{}", out.stdout);
+    assert_eq!(out.stderr.lines().count(), 1, "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains("--currents: joint 1 (j1) has no torque_constant"),
+        "{}",
+        out.stderr
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn a_wrench_from_currents_carries_the_friction_bands() {
     // Example B's efforts (616, 204) N m come from 77 A and 25.5 A.

@@ -343,6 +343,7 @@ fn engines_run_inside_a_one_thread_pool() {
                     force: vec![0.0, 0.0],
                     frame: Frame::World,
                     load: Load::gravity(),
+                    currents: false,
                 },
                 unit: AngleUnit::Degrees,
                 ik: IkOptions::default(),

@@ -26,6 +26,12 @@ fn per_ampere(robot: &Robot) -> Result<Vec<f64>> {
         .collect()
 }
 
+/// Refuses a robot with a joint whose motor is not described (what currents need), so a
+/// batch can say so once instead of at every row.
+pub fn check_motors(robot: &Robot) -> Result<()> {
+    per_ampere(robot).map(|_| ())
+}
+
 /// The motor currents (A) that make the joints exert `tau`: `i = tau / (N eta kt)`.
 pub fn currents(robot: &Robot, tau: &[f64]) -> Result<Vec<f64>> {
     check_tau(robot, tau)?;

@@ -141,6 +141,9 @@ impl Batch<'_> {
             .filter_map(|p| header.iter().position(|h| h == p).map(|i| (i, p.clone())))
             .collect();
         check_separator(header, source)?;
+        if let Job::Torques { currents: true, .. } = self.job {
+            crate::algo::drive::check_motors(robot).map_err(|e| Error::input(format!("--currents: {e}")))?;
+        }
         let joints = if let Some(cols) = joint_columns(header, robot, source)? {
             JointSource::Columns(cols)
         } else if !pose_cols.is_empty() {
@@ -289,7 +292,7 @@ impl Batch<'_> {
                 .chain((1..=n).map(|i| format!("tau{i}")))
         };
         match &self.job {
-            Job::Torques { .. } => (1..=n)
+            Job::Torques { frame, currents, .. } => (1..=n)
                 .map(|i| format!("q{i}"))
                 .chain((1..=n).map(|i| format!("tau{i}")))
                 .chain((1..=n).map(|i| format!("g{i}")))
@@ -297,6 +300,17 @@ impl Batch<'_> {
                     (0..n)
                         .filter(|i| robot.joints[*i].tau_max.is_some())
                         .map(|i| format!("util{}", i + 1)),
+                )
+                .chain((1..=n).filter(|_| *currents).map(|i| format!("i{i}")))
+                .chain(
+                    (1..=n)
+                        .filter(|_| *currents)
+                        .flat_map(|i| [format!("i{i}_min"), format!("i{i}_max")]),
+                )
+                .chain(
+                    wrench()
+                        .filter(|_| *frame == Frame::Tool)
+                        .map(|w| format!("{w}_world")),
                 )
                 .collect(),
             // Each row repeats its joint values and efforts, so that results join back.

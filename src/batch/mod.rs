@@ -29,7 +29,8 @@ use std::io::{Read, Write};
 /// What each row computes, with the defaults for values the rows do not give.
 #[derive(Debug, Clone)]
 pub enum Job {
-    /// Joint torques; wrench columns `fx..mz` override `force`.
+    /// Joint torques; wrench columns `fx..mz` override `force`. In tool axes, rows also
+    /// give the wrench in world axes (`fx_world..`).
     Torques {
         /// The default wrench (task components).
         force: Vec<f64>,
@@ -37,6 +38,9 @@ pub enum Job {
         frame: Frame,
         /// Gravity and payload.
         load: Load,
+        /// Also the motor currents (`i1..`) and the intervals friction leaves them
+        /// (`i1_min, i1_max, ..`); needs every joint's drive.
+        currents: bool,
     },
     /// The wrench from columns `tau1..taun` (or `tau` for every row).
     Wrench {

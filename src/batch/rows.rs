@@ -100,7 +100,12 @@ impl Batch<'_> {
     ) -> std::result::Result<Query, String> {
         let joints = self.joints(layout, record)?;
         Ok(match &self.job {
-            Job::Torques { force, frame, load } => {
+            Job::Torques {
+                force,
+                frame,
+                load,
+                currents,
+            } => {
                 let mut wrench = force.clone();
                 self.components(layout, record, &mut wrench)?;
                 Query::Torques {
@@ -108,7 +113,7 @@ impl Batch<'_> {
                     wrench,
                     frame: *frame,
                     load: *load,
-                    currents: false,
+                    currents: *currents,
                 }
             }
             Job::Wrench {
@@ -192,6 +197,9 @@ impl Batch<'_> {
                         .copied()
                         .collect();
                 v.extend(a.utilisation.iter().flatten());
+                v.extend(a.currents.iter().flatten());
+                v.extend(a.current_bands.iter().flatten().flat_map(|(lo, hi)| [*lo, *hi]));
+                v.extend(a.wrench_world.iter().flatten());
                 over = a.over_limits(self.robot).into_iter().next();
                 let n = v.len();
                 (v, n)

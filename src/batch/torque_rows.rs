@@ -31,7 +31,14 @@ impl Batch<'_> {
         record: &csv::StringRecord,
         s: &mut Scratch,
     ) -> Option<Result<Option<String>, String>> {
-        let Job::Torques { force, frame, load } = &self.job else {
+        // Currents are rare in logs: the general path answers them.
+        let Job::Torques {
+            force,
+            frame,
+            load,
+            currents: false,
+        } = &self.job
+        else {
             return None;
         };
         let robot = self.robot;
@@ -92,6 +99,11 @@ impl Batch<'_> {
             s.values.push(u);
             if u > 1.0 && over.is_none() {
                 over = Some(crate::query::over_limit(robot, i, t));
+            }
+        }
+        if *frame == crate::model::Frame::Tool {
+            if let Err(e) = eval.world_axes_into(&s.q, &s.wrench, &mut s.values) {
+                return Some(Err((self.explain)(&e)));
             }
         }
         if !s.values.iter().all(|v| v.is_finite()) {

@@ -36,15 +36,14 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     let frame = Frame::from(args.loading.frame);
     let load = args.loading.load()?;
     if let Some(input) = &args.joints.input {
-        if args.currents {
-            return Err(statics::Error::input(
-                "--currents is not available with --input yet: run the rows one by one",
-            )
-            .into());
-        }
         let at = args.at.apply(robot)?;
         let load = at.load(load);
-        let job = statics::batch::Job::Torques { force, frame, load };
+        let job = statics::batch::Job::Torques {
+            force,
+            frame,
+            load,
+            currents: args.currents,
+        };
         return super::batch::run_with(
             &at,
             job,

@@ -389,6 +389,13 @@ impl<'r> Evaluator<'r> {
     /// A task-space wrench in tool axes at `q`, turned into world axes (the components the
     /// task space lacks taken as zero, the answer's components the task space's).
     fn in_world_axes(&mut self, q: &[f64], wrench: &[f64]) -> Result<Vec<f64>> {
+        let mut out = Vec::with_capacity(wrench.len());
+        self.world_axes_into(q, wrench, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Self::in_world_axes`], appended to `out` (no allocation of its own, for batch rows).
+    pub(crate) fn world_axes_into(&mut self, q: &[f64], wrench: &[f64], out: &mut Vec<f64>) -> Result<()> {
         let turn = crate::algo::fk::forward_kinematics(self.robot, &mut self.ws, q)?.rotation;
         let comps = self.robot.task_space.components();
         let mut six = [0.0; 6];
@@ -398,7 +405,8 @@ impl<'r> Evaluator<'r> {
         let f = turn * nalgebra::Vector3::new(six[0], six[1], six[2]);
         let m = turn * nalgebra::Vector3::new(six[3], six[4], six[5]);
         let world = [f.x, f.y, f.z, m.x, m.y, m.z];
-        Ok(comps.iter().map(|c| world[c.row()]).collect())
+        out.extend(comps.iter().map(|c| world[c.row()]));
+        Ok(())
     }
 
     fn wrench_answer(
