@@ -89,6 +89,28 @@ fn a_wrong_expectation_fails_and_shows_both_values() {
     assert_eq!(err, "error: 1 of 1 entries failed: 'wrong on purpose'\n");
 }
 
+/// A spec of many failing entries names the first 20 and counts the rest (the message stays
+/// one readable line however long the spec).
+#[test]
+fn many_failures_are_named_then_counted() {
+    let mut text = String::from("robot: vertical-2r\nqueries:\n");
+    for k in 0..25 {
+        text.push_str(&format!(
+            "  - name: e{k}\n    torques: {{q: [60, -90]}}\n    expect: {{tau1: 500}}\n"
+        ));
+    }
+    let (code, _, err) = spec_error(&text);
+    assert_eq!(code, 1);
+    let named: Vec<String> = (0..20).map(|k| format!("'e{k}'")).collect();
+    assert_eq!(
+        err,
+        format!(
+            "error: 25 of 25 entries failed: {}, and 5 more\n",
+            named.join(", ")
+        )
+    );
+}
+
 #[test]
 fn bad_specs_name_the_entry_and_line() {
     let cases = [

@@ -3,14 +3,13 @@
 //! of the results.
 
 use super::spec_files::{robot, Confinement, RobotCache};
-use super::spec_outcomes::{render, Checked, Outcome};
+use super::spec_outcomes::{Checked, Outcome, OutcomeStream};
 use super::{warn, FormatArg, Result};
 use clap::Args;
 use statics::report::{number, Format, Style};
 use statics::spec::resolve::Resolved;
 use statics::spec::{self, beside, Entry, Spec};
 use statics::{Error, Evaluator};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
@@ -212,30 +211,30 @@ pub fn run(args: &RunArgs) -> Result<String> {
         confinement,
         robots: RobotCache::default(),
     };
-    let mut outcomes: Vec<Outcome> = Vec::with_capacity(entries.len());
+    // Each outcome is written as soon as it exists and then dropped: memory does not grow
+    // with the results (a sweep entry's rows go to its own file).
+    let stdout = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    let written = |e: std::io::Error| Error::write("stdout", e);
+    let mut stream = OutcomeStream::new(stdout, args.format.into()).map_err(written)?;
     for e in &entries {
-        outcomes.push(run_entry(&run, e));
+        stream.push(&run_entry(&run, e)).map_err(written)?;
         // Ctrl-C (or SIGTERM) during a sweep entry ends the whole run, printing nothing more.
         if super::sweep_output::interrupted() {
             return Err(super::Failure::Interrupted { what: None });
         }
     }
-    let rendered = render(&outcomes, args.format.into());
-    let mut stdout = std::io::stdout().lock();
-    stdout
-        .write_all(rendered.as_bytes())
-        .and_then(|()| stdout.flush())
-        .map_err(|e| Error::write("stdout", e))?;
-    let failed: Vec<&Outcome> = outcomes.iter().filter(|o| !o.passed()).collect();
-    if failed.is_empty() {
+    let tally = stream.finish().map_err(written)?;
+    if tally.failed == 0 {
         return Ok(String::new());
     }
-    let names: Vec<String> = failed.iter().map(|o| format!("'{}'", o.name)).collect();
+    let more = tally.failed - tally.first_failed.len();
+    let names = match more {
+        0 => tally.first_failed.join(", "),
+        _ => format!("{}, and {more} more", tally.first_failed.join(", ")),
+    };
     Err(Error::input(format!(
-        "{} of {} entries failed: {}",
-        failed.len(),
-        outcomes.len(),
-        names.join(", ")
+        "{} of {} entries failed: {names}",
+        tally.failed, tally.total
     ))
     .into())
 }
