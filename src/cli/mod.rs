@@ -20,6 +20,7 @@ mod run_spec;
 mod sensor;
 mod spec_files;
 mod spec_outcomes;
+mod spec_records;
 mod stiffness;
 mod svg_file;
 mod sweep;

@@ -3,7 +3,8 @@
 //! of the results.
 
 use super::spec_files::{robot, Confinement, RobotCache};
-use super::spec_outcomes::{Checked, Outcome, OutcomeStream};
+use super::spec_outcomes::OutcomeStream;
+use super::spec_records::{Checked, Outcome};
 use super::{warn, FormatArg, Result};
 use clap::Args;
 use statics::report::{number, Format, Style};

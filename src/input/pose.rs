@@ -98,13 +98,16 @@ pub fn components(robot: &Robot) -> Result<Vec<PoseComp>> {
     match rot.as_slice() {
         [] => {}
         [Component::Rz] if robot.planar => out.push(PoseComp::Phi),
+        // A heading about the vertical alone (a SCARA): the tool's yaw, whatever its roll
+        // and pitch (a quill pointing down has roll 180 deg).
+        [Component::Rz] => out.push(PoseComp::Yaw),
         [Component::Rx, Component::Ry, Component::Rz] => {
             out.extend([PoseComp::Roll, PoseComp::Pitch, PoseComp::Yaw]);
         }
         _ => {
             return Err(Error::input(format!(
                 "--pose: the task space {} of {} holds part of an orientation; a pose needs all of \
-                 rx, ry, rz or none of them (use --q instead)",
+                 rx, ry, rz, rz alone (a heading, yaw) or none of them (use --q instead)",
                 robot.task_space, robot.name
             )))
         }

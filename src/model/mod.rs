@@ -343,14 +343,16 @@ impl Robot {
             })
     }
 
-    /// True when the tool only ever turns about the base's z axis: base, placements and tool
-    /// turn about z, and so does every revolute joint (a SCARA; a planar arm).
+    /// True when every revolute joint turns about the vertical (the world's z axis) in every
+    /// configuration, so the tool's only freedom of orientation is its heading: base,
+    /// placements and tool keep z along z or turn it over (a SCARA's quill pointing down), and
+    /// revolute axes lie along their frame's z.
     pub fn turns_about_z_only(&self) -> bool {
-        let about_z = |r: &nalgebra::UnitQuaternion<f64>| r.i.abs() < 1e-12 && r.j.abs() < 1e-12;
-        about_z(&self.base.rotation)
-            && about_z(&self.tool.rotation)
+        let keeps_z = |r: &nalgebra::UnitQuaternion<f64>| ((r * Vector3::z()).z.abs() - 1.0).abs() < 1e-12;
+        keeps_z(&self.base.rotation)
+            && keeps_z(&self.tool.rotation)
             && self.chain().iter().all(|j| {
-                about_z(&j.placement.rotation)
+                keeps_z(&j.placement.rotation)
                     && (j.kind == JointKind::Prismatic || (j.axis.z.abs() - 1.0).abs() < 1e-12)
             })
     }

@@ -147,6 +147,13 @@ impl TaskSpace {
         &self.comps[..self.len]
     }
 
+    /// True when the only rotation the task space holds is rz: a heading about the vertical
+    /// (a planar arm's phi, a SCARA's yaw).
+    pub fn heading_only(&self) -> bool {
+        let has = |c: Component| self.index_of(c).is_some();
+        has(Component::Rz) && !has(Component::Rx) && !has(Component::Ry)
+    }
+
     /// Where `c` sits in the task space, if it is there.
     pub fn index_of(&self, c: Component) -> Option<usize> {
         self.components().iter().position(|&x| x == c)

@@ -11,11 +11,17 @@ use nalgebra::Isometry3;
 use std::f64::consts::PI;
 
 /// Task-space error `target - current` after forward kinematics: positions for the linear
-/// components, the rotation vector of `R_target R^T` (world axes) for the angular ones.
+/// components, the rotation vector of `R_target R^T` (world axes) for the angular ones; with
+/// rz alone among them (a heading), the difference of the tool's yaw angles, so that a
+/// tool the arm holds upside down (roll 180 deg, a SCARA's quill) still meets a yaw.
 /// Returns its norm; `e` must hold one slot per task component.
 pub(super) fn task_error(robot: &Robot, ws: &Workspace, target: &Isometry3<f64>, e: &mut [f64; 6]) -> f64 {
     let dp = target.translation.vector - ws.tool.translation.vector;
-    let dr = (target.rotation * ws.tool.rotation.inverse()).scaled_axis();
+    let mut dr = (target.rotation * ws.tool.rotation.inverse()).scaled_axis();
+    // (A planar arm turns about z alone, where both measures agree.)
+    if !robot.planar && robot.task_space.heading_only() {
+        dr.z = wrap(yaw(&target.rotation) - yaw(&ws.tool.rotation));
+    }
     let mut sum = 0.0;
     for (k, c) in robot.task_space.components().iter().enumerate() {
         let r = c.row();
@@ -23,6 +29,23 @@ pub(super) fn task_error(robot: &Robot, ws: &Workspace, target: &Isometry3<f64>,
         sum += e[k] * e[k];
     }
     sum.sqrt()
+}
+
+/// The heading of a rotation: the yaw of R = Rz(yaw) Ry(pitch) Rx(roll), from the direction of
+/// its x axis in the x-y plane.
+fn yaw(r: &nalgebra::UnitQuaternion<f64>) -> f64 {
+    let x = r * nalgebra::Vector3::x();
+    x.y.atan2(x.x)
+}
+
+/// An angle in (-pi, pi].
+fn wrap(a: f64) -> f64 {
+    let w = a.rem_euclid(2.0 * PI);
+    if w > PI {
+        w - 2.0 * PI
+    } else {
+        w
+    }
 }
 
 fn range_of(robot: &Robot, i: usize) -> (f64, f64) {
