@@ -205,3 +205,53 @@ fn specs_choose_the_chain_ends() {
     }
     assert_ne!(results[0]["result"], results[1]["result"]);
 }
+
+/// A spec's memory is a small multiple of its size, whatever its number of entries: entries
+/// are read one at a time and each outcome is written as it comes. Before, a spec held
+/// every parsed entry and every rendered outcome (about 5 kB per entry here, 45 bytes per
+/// byte of spec).
+#[test]
+fn a_long_spec_runs_in_memory_a_small_multiple_of_its_size() {
+    if !Path::new("/usr/bin/time").exists() {
+        eprintln!("no /usr/bin/time: skipped");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let peak = |entries: usize| -> (f64, f64) {
+        let mut text = String::from("robot: planar-3r\nqueries:\n");
+        for k in 0..entries {
+            text.push_str(&format!(
+                "  - name: entry {k}\n    torques: {{q: [{}, -105.0701, -46.9273], force: {{fy: -10}}}}\n    expect: {{q1: {}, tol: 0.001}}\n",
+                k % 90,
+                k % 90
+            ));
+        }
+        let path = dir.path().join(format!("s{entries}.yaml"));
+        std::fs::write(&path, &text).unwrap();
+        let out = Command::new("/usr/bin/time")
+            .args(["-f", "%M"])
+            .arg(cargo_bin("statics"))
+            .arg("run")
+            .arg(&path)
+            .stdout(std::process::Stdio::null())
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let kb: f64 = String::from_utf8(out.stderr)
+            .unwrap()
+            .trim()
+            .lines()
+            .last()
+            .unwrap()
+            .parse()
+            .unwrap();
+        (kb * 1024.0, text.len() as f64)
+    };
+    let (small, small_size) = peak(200);
+    let (large, large_size) = peak(4000);
+    let per_byte = (large - small) / (large_size - small_size);
+    assert!(
+        per_byte < 10.0,
+        "{per_byte:.1} bytes of memory per byte of spec ({small} B at {small_size} B, {large} B at {large_size} B)"
+    );
+}

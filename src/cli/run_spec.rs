@@ -183,30 +183,28 @@ fn run_entry(run: &Run, entry: &Entry) -> Outcome {
 pub fn run(args: &RunArgs) -> Result<String> {
     let source = args.spec.display().to_string();
     let text = statics::load::read_text(&args.spec)?;
-    let spec = spec::parse(&text, &source)?;
     let dir = args.spec.parent().map(Path::to_path_buf).unwrap_or_default();
-    let entries: Vec<&Entry> = spec
-        .queries
-        .iter()
-        .filter(|e| args.only.as_ref().is_none_or(|n| &e.name == n))
-        .collect();
-    if entries.is_empty() {
-        let names: Vec<&str> = spec.queries.iter().map(|e| e.name.as_str()).collect();
-        return Err(Error::input(format!(
-            "--only: no entry named '{}' in {source} (its entries: {})",
-            args.only.as_deref().unwrap_or(""),
-            statics::error::name_list(&names)
-        ))
-        .into());
+    let wanted = |name: &str| args.only.as_deref().is_none_or(|n| n == name);
+    // Entries stay text until they run, each dropped once its outcome is written: memory
+    // is a small multiple of the spec, however many entries it has.
+    let (spec, pending) = spec::read(&text, &source)?;
+    if !pending.iter().any(|p| wanted(p.name())) {
+        return Err(no_such_entry(args, &source, pending.iter().map(|p| p.name())));
     }
     if args.commands {
-        return Ok(super::spec_files::command_lines(&spec, &entries, &dir, &source)?);
+        let chosen = pending.into_iter().filter(|p| wanted(p.name()));
+        return Ok(super::spec_files::command_lines(&spec, chosen, &dir, &source)?);
     }
-    let confinement = Confinement::new(&spec, &args.spec, &dir, &args.allow_output_dir)?;
+    let lines = spec::entry_lines(&text);
+    drop(text);
+    let confinement = {
+        let robots: Vec<&str> = pending.iter().filter_map(|p| p.robot()).collect();
+        Confinement::new(&spec, &robots, &args.spec, &dir, &args.allow_output_dir)?
+    };
     let run = Run {
         spec: &spec,
         dir: &dir,
-        lines: spec::entry_lines(&text),
+        lines,
         source: &source,
         show_table: args.format == FormatArg::Table,
         confinement,
@@ -217,8 +215,13 @@ pub fn run(args: &RunArgs) -> Result<String> {
     let stdout = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
     let written = |e: std::io::Error| Error::write("stdout", e);
     let mut stream = OutcomeStream::new(stdout, args.format.into()).map_err(written)?;
-    for e in &entries {
-        stream.push(&run_entry(&run, e)).map_err(written)?;
+    for p in pending.into_iter().filter(|p| wanted(p.name())) {
+        let name = p.name().to_string();
+        let outcome = match p.entry(&source) {
+            Ok(e) => run_entry(&run, &e),
+            Err(e) => Outcome::error(name, e.to_string()),
+        };
+        stream.push(&outcome).map_err(written)?;
         // Ctrl-C (or SIGTERM) during a sweep entry ends the whole run, printing nothing more.
         if super::sweep_output::interrupted() {
             return Err(super::Failure::Interrupted { what: None });
@@ -238,4 +241,14 @@ pub fn run(args: &RunArgs) -> Result<String> {
         tally.failed, tally.total
     ))
     .into())
+}
+
+fn no_such_entry<'a>(args: &RunArgs, source: &str, names: impl Iterator<Item = &'a str>) -> super::Failure {
+    let names: Vec<&str> = names.collect();
+    Error::input(format!(
+        "--only: no entry named '{}' in {source} (its entries: {})",
+        args.only.as_deref().unwrap_or(""),
+        statics::error::name_list(&names)
+    ))
+    .into()
 }

@@ -18,6 +18,7 @@ impl Confinement {
     /// inputs.
     pub fn new(
         spec: &Spec,
+        entry_robots: &[&str],
         spec_path: &Path,
         dir: &Path,
         allowed: &[PathBuf],
@@ -34,12 +35,7 @@ impl Confinement {
         }
         // The spec itself and every robot file it names are inputs, never outputs.
         let mut inputs: Vec<PathBuf> = std::fs::canonicalize(spec_path).into_iter().collect();
-        for name in spec
-            .queries
-            .iter()
-            .filter_map(|e| e.robot.as_ref())
-            .chain(spec.robot.iter())
-        {
+        for name in entry_robots.iter().copied().chain(spec.robot.as_deref()) {
             if let Ok(p) = std::fs::canonicalize(dir.join(name)) {
                 inputs.push(p);
             }
@@ -74,9 +70,15 @@ impl Confinement {
 }
 
 /// Each entry's equivalent command line, quoted for a shell, with where it writes.
-pub fn command_lines(spec: &Spec, entries: &[&Entry], dir: &Path, source: &str) -> statics::Result<String> {
+pub fn command_lines(
+    spec: &Spec,
+    entries: impl Iterator<Item = statics::spec::Pending>,
+    dir: &Path,
+    source: &str,
+) -> statics::Result<String> {
     let mut out = String::new();
-    for e in entries {
+    for p in entries {
+        let e = &p.entry(source)?;
         let at = format!("{source}: entry '{}'", e.name);
         let (command, params) = e.command(&at)?;
         let line = statics::spec::command_line(spec, e, command, params, dir, &at)?;

@@ -22,6 +22,19 @@ pub struct Outcome {
 }
 
 impl Outcome {
+    /// An entry that could not be read.
+    pub fn error(name: String, message: String) -> Outcome {
+        Outcome {
+            name,
+            command: "?",
+            line: None,
+            result: Err(message),
+            checks: Vec::new(),
+            tol: 1e-6,
+            table: None,
+        }
+    }
+
     pub fn passed(&self) -> bool {
         self.result.is_ok() && self.checks.iter().all(|c| (c.got - c.expected).abs() <= self.tol)
     }

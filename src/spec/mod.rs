@@ -3,6 +3,7 @@
 //! command's flags; the CLI turns an entry into exactly those flags.
 
 mod pieces;
+pub use pieces::Pending;
 pub mod resolve;
 
 use crate::error::{Error, Result};
@@ -334,19 +335,41 @@ pub fn parse(text: &str, source: &str) -> Result<Spec> {
         Some(spec) => spec,
         None => crate::load::yaml::deserialize(text, source)?,
     };
-    if spec.queries.is_empty() {
+    check_names(spec.queries.iter().map(|e| e.name.as_str()), source)?;
+    Ok(spec)
+}
+
+/// Reads a spec for running its entries one at a time: the spec without its entries (its
+/// `queries` empty), and every entry, checked as [`parse`] checks it, but kept as its text
+/// where the spec cuts into entries, so that a spec of many entries holds about its own
+/// size in memory until each is taken ([`Pending::entry`]).
+pub fn read(text: &str, source: &str) -> Result<(Spec, Vec<Pending>)> {
+    let (spec, pending) = match pieces::checked(text, source) {
+        Some(read) => read,
+        None => {
+            let mut spec: Spec = crate::load::yaml::deserialize(text, source)?;
+            let entries = std::mem::take(&mut spec.queries);
+            (spec, entries.into_iter().map(Pending::parsed).collect())
+        }
+    };
+    check_names(pending.iter().map(Pending::name), source)?;
+    Ok((spec, pending))
+}
+
+/// Refuses a spec without entries, or an entry name with a control character.
+fn check_names<'a>(names: impl ExactSizeIterator<Item = &'a str>, source: &str) -> Result<()> {
+    if names.len() == 0 {
         return Err(Error::input(format!("{source}: `queries` is empty")));
     }
-    for e in &spec.queries {
-        if let Some(c) = e.name.chars().find(|c| c.is_control()) {
+    for name in names {
+        if let Some(c) = name.chars().find(|c| c.is_control()) {
             return Err(Error::input(format!(
-                "{source}: entry {:?}: the name holds a control character (U+{:04X}); names must be printable",
-                e.name,
+                "{source}: entry {name:?}: the name holds a control character (U+{:04X}); names must be printable",
                 u32::from(c)
             )));
         }
     }
-    Ok(spec)
+    Ok(())
 }
 
 /// The line (1-based) of every entry name in the spec text, the first where a name repeats:

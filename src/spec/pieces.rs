@@ -10,19 +10,81 @@ use super::{Entry, Spec};
 /// The spec in pieces, or `None` where the text does not cut cleanly (the caller parses it
 /// whole).
 pub fn parse(text: &str, source: &str) -> Option<Spec> {
+    let (mut spec, items) = checked(text, source)?;
+    for p in items {
+        spec.queries.push(p.entry(source).ok()?);
+    }
+    Some(spec)
+}
+
+/// The spec without its entries, and each entry's name and text (every one checked by
+/// parsing it, then dropped): `None` where the text does not cut cleanly.
+pub fn checked(text: &str, source: &str) -> Option<(Spec, Vec<Pending>)> {
     let (head, items) = cut(text)?;
-    let mut spec: Spec = crate::load::yaml::deserialize(&head, source).ok()?;
+    let spec: Spec = crate::load::yaml::deserialize(&head, source).ok()?;
     if !spec.queries.is_empty() {
         return None;
     }
-    for item in items {
-        let mut one: Vec<Entry> = crate::load::yaml::deserialize(&item, source).ok()?;
-        if one.len() != 1 {
-            return None;
-        }
-        spec.queries.append(&mut one);
+    let mut named = Vec::with_capacity(items.len());
+    for mut item in items {
+        let one: Vec<Entry> = crate::load::yaml::deserialize(&item, source).ok()?;
+        let [entry] = <[Entry; 1]>::try_from(one).ok()?;
+        item.shrink_to_fit();
+        named.push(Pending {
+            name: entry.name,
+            robot: entry.robot,
+            body: Body::Text(item),
+        });
     }
-    Some(spec)
+    Some((spec, named))
+}
+
+/// An entry of a spec, parsed or still text (see [`super::read`]).
+#[derive(Debug)]
+pub struct Pending {
+    name: String,
+    robot: Option<String>,
+    body: Body,
+}
+
+#[derive(Debug)]
+enum Body {
+    Parsed(Box<Entry>),
+    Text(String),
+}
+
+impl Pending {
+    pub(super) fn parsed(entry: Entry) -> Pending {
+        Pending {
+            name: entry.name.clone(),
+            robot: entry.robot.clone(),
+            body: Body::Parsed(Box::new(entry)),
+        }
+    }
+
+    /// The entry's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The entry's own robot, if it names one.
+    pub fn robot(&self) -> Option<&str> {
+        self.robot.as_deref()
+    }
+
+    /// The entry (its text was checked when the spec was read; `source` names the file
+    /// should it fail all the same).
+    pub fn entry(self, source: &str) -> crate::error::Result<Entry> {
+        match self.body {
+            Body::Parsed(e) => Ok(*e),
+            Body::Text(t) => {
+                let one: Vec<Entry> = crate::load::yaml::deserialize(&t, source)?;
+                one.into_iter().next().ok_or_else(|| {
+                    crate::error::Error::input(format!("{source}: entry '{}' vanished", self.name))
+                })
+            }
+        }
+    }
 }
 
 /// The text without its `queries:` block (an empty list in its place), and the block's
