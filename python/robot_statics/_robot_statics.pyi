@@ -85,7 +85,7 @@ class Robot:
         """Each joint's range (rad or m), (None, None) where a joint has none."""
     @property
     def pose_components(self) -> list[str]:
-        """The components of an `ik` pose, in order: x, y, z, roll, pitch, yaw (spatial) or x, y, phi."""
+        """The components of an `ik` pose, in order: x, y, z, roll, pitch, yaw (spatial), x, y, z, yaw (task space [x, y, z, rz], a SCARA) or x, y, phi (planar)."""
     def torques(
         self,
         q: ArrayLike,

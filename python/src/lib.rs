@@ -556,8 +556,9 @@ impl PyRobot {
 
     /// Every joint solution found for a tool pose, the one `torques` and the command line
     /// would use first: (k, dof). `pose` holds the robot's pose components in order (see
-    /// `pose_components`: x, y, z, roll, pitch, yaw for a spatial arm, x, y, phi for a
-    /// planar one), world axes, metres and radians; `seed` starts the numerical search and
+    /// `pose_components`: x, y, z, roll, pitch, yaw for a spatial arm, x, y, z, yaw for the
+    /// task space [x, y, z, rz] of a SCARA, x, y, phi for a planar one), world axes, metres
+    /// and radians; `seed` starts the numerical search and
     /// is the solution preferred.
     #[pyo3(signature = (pose, *, seed=None))]
     fn ik<'py>(

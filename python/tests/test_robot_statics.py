@@ -354,6 +354,22 @@ def test_ik_returns_the_command_line_solutions_chosen_first():
         planar.ik([np.nan, 0.5, 0.3])
 
 
+def test_a_scara_takes_a_heading():
+    scara = rs.Robot.load(str(ROOT / "robots/scara.yaml"))
+    assert scara.pose_components == ["x", "y", "z", "yaw"]
+    q = np.array([0.5, 0.8, 0.1, 0.3])
+    t = scara.fk(q)
+    # The quill points down, so the heading is q1 + q2 - q4, read from the tool's x axis.
+    heading = q[0] + q[1] - q[3]
+    assert np.isclose(np.arctan2(t[1, 0], t[0, 0]), heading, atol=1e-12)
+    got = scara.ik([*t[:3, 3], heading])
+    assert len(got) >= 1
+    for row in got:
+        reached = scara.fk(row)
+        assert np.allclose(reached[:3, 3], t[:3, 3], atol=1e-9)
+        assert np.isclose(np.arctan2(reached[1, 0], reached[0, 0]), heading, atol=1e-7)
+
+
 def test_limits_are_in_radians_and_metres():
     pr = rs.Robot.load(str(ROOT / "robots/planar-pr.yaml"))
     # The file gives the lift [0, 1.2] m and the arm [-170, 170] degrees.
