@@ -50,24 +50,102 @@ fn chapter6_passes_and_writes_both_figures() {
 #[test]
 fn every_entry_matches_its_command_line_twin() {
     let dir = chapter6();
-    let (code, json, err) = statics(&["run", "chapter6.yaml", "--format", "json"], dir.path());
+    assert_twins(dir.path(), "chapter6.yaml", 8);
+}
+
+/// Runs `spec` (in `dir`, of `entries` entries) and each entry's command line, which must
+/// give the same result; a sweep's file must be the one its command line writes.
+fn assert_twins(dir: &Path, spec: &str, entries: usize) {
+    let (code, json, err) = statics(&["run", spec, "--format", "json"], dir);
     assert_eq!(code, 0, "{err}");
     let results: serde_json::Value = serde_json::from_str(&json).unwrap();
-    let (_, commands, _) = statics(&["run", "chapter6.yaml", "--commands"], dir.path());
+    let (_, commands, _) = statics(&["run", spec, "--commands"], dir);
     let lines: Vec<&str> = commands.lines().collect();
+    assert_eq!(lines.len(), entries);
     assert_eq!(lines.len(), results.as_array().unwrap().len());
     for (line, entry) in lines.iter().zip(results.as_array().unwrap()) {
-        let words: Vec<&str> = line.split_whitespace().skip(1).collect();
+        let mut words: Vec<String> = line.split_whitespace().skip(1).map(String::from).collect();
         if words[0] == "sweep" {
+            let written = words.iter().position(|w| w == "-o").map(|i| words[i + 1].clone());
+            let Some(written) = written else { continue };
+            let before = std::fs::read_to_string(dir.join(&written)).unwrap();
+            let at = words.iter().position(|w| w == "-o").unwrap();
+            words.drain(at..at + 2);
+            words.extend(["--format".into(), "csv".into()]);
+            let args: Vec<&str> = words.iter().map(String::as_str).collect();
+            let (code, out, err) = statics(&args, dir);
+            assert_eq!(code, 0, "{line}: {err}");
+            assert_eq!(out, before, "{line}");
             continue;
         }
-        let mut args = words.clone();
-        args.extend(["--format", "json"]);
-        let (code, out, err) = statics(&args, dir.path());
+        words.extend(["--format".into(), "json".into()]);
+        let args: Vec<&str> = words.iter().map(String::as_str).collect();
+        let (code, out, err) = statics(&args, dir);
         assert_eq!(code, 0, "{line}: {err}");
         let direct: serde_json::Value = serde_json::from_str(&out).unwrap();
         assert_eq!(direct, entry["result"], "{line}");
     }
+}
+
+/// `at` and `payload_com` in a spec mean what `--at` and `--payload-com` mean: example A's
+/// push 5 cm beside the pin adds 10 N x 0.05 m = 0.5 N m to every joint (by hand), by joint
+/// values, by pose and along a sweep; and each entry is its command line's twin.
+#[test]
+fn contact_points_and_payload_centres_in_a_spec() {
+    let dir = tempfile::tempdir().unwrap();
+    let springs = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/ur5-springs.yaml");
+    let text = format!(
+        "robot: planar-3r
+queries:
+  - name: push beside the pin
+    torques: {{q: [61.9974, -105.0701, -46.9273], force: {{fy: -10}}, at: [0, 0.05]}}
+    expect: {{tau1: -6.5, tau2: -4.1524, tau3: -0.5, tol: 0.001}}
+  - name: the same by pose
+    torques: {{pose: {{x: 0.6, y: 0, phi: -90}}, force: {{fy: -10}}, at: [0, 0.05]}}
+    expect: {{q1: 61.9974, tau1: -6.5, tau3: -0.5, tol: 0.001}}
+  - name: along x
+    sweep: {{vary: {{x: [0.5, 0.7, 0.1]}}, pose: {{y: 0, phi: -90}}, force: {{fy: -10}}, at: [0, 0.05]}}
+    output: sweep.csv
+  - name: an object off the tool point
+    robot: ur5
+    torques: {{q: [10, -60, 45, -30, 80, 20], payload: 3, payload_com: [0.02, -0.01, 0.1]}}
+  - name: weighed where it is
+    robot: ur5
+    capacity: {{q: [10, -60, 45, -30, 80, 20], direction: {{fz: 1}}, payload: 3, payload_com: [0.02, -0.01, 0.1], at: [0, 0, 0.05]}}
+  - name: a measured wrench at a point
+    robot: ur5
+    wrench: {{q: [10, -60, 45, -30, 80, 20], tau: [12, -30, 8, 2, -1, 0.5], at: [0.02, -0.01, 0.1]}}
+  - name: compliance about a point
+    robot: {}
+    stiffness: {{q: [10, -60, 45, -30, 80, 20], at: [0, 0, 0.1]}}
+",
+        springs.display()
+    );
+    std::fs::write(dir.path().join("s.yaml"), text).unwrap();
+    let (code, out, err) = statics(&["run", "s.yaml"], dir.path());
+    assert_eq!(code, 0, "{out}\n{err}");
+    // By hand along the sweep: tau3 = -0.5 N m at every point.
+    let sweep = std::fs::read_to_string(dir.path().join("sweep.csv")).unwrap();
+    for row in sweep.lines().skip(1) {
+        let tau3: f64 = row.split(',').nth(6).unwrap().parse().unwrap();
+        assert!((tau3 + 0.5).abs() < 1e-12, "{row}");
+    }
+    assert_twins(dir.path(), "s.yaml", 7);
+    let (code, err, _) =
+        spec_error("robot: planar-3r\nqueries:\n  - name: a\n    torques: {q: [1, 2, 3], at: [1, 2, 3]}\n");
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("at: planar-3r takes 2 numbers (x,y) in m, 3 given"),
+        "{err}"
+    );
+    let (code, err, _) = spec_error(
+        "robot: ur5\nqueries:\n  - name: a\n    torques: {q: [1, 2, 3, 4, 5, 6], payload_com: [0, 0, 0.1]}\n",
+    );
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("payload_com: a centre of mass without a payload moves nothing"),
+        "{err}"
+    );
 }
 
 fn spec_error(text: &str) -> (i32, String, String) {

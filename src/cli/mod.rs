@@ -18,6 +18,7 @@ mod polytope;
 mod robots;
 mod run_spec;
 mod sensor;
+mod spec_answer;
 mod spec_files;
 mod spec_outcomes;
 mod spec_records;

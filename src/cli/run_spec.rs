@@ -2,15 +2,14 @@
 //! (or sweep) and answered once by the same evaluator as the commands, with optional checks
 //! of the results.
 
-use super::spec_files::{robot, Confinement, RobotCache};
+use super::spec_files::{Confinement, RobotCache};
 use super::spec_outcomes::OutcomeStream;
 use super::spec_records::{Checked, Outcome};
-use super::{warn, FormatArg, Result};
+use super::{FormatArg, Result};
 use clap::Args;
-use statics::report::{number, Format, Style};
 use statics::spec::resolve::Resolved;
-use statics::spec::{self, beside, Entry, Spec};
-use statics::{Error, Evaluator};
+use statics::spec::{self, Entry, Spec};
+use statics::Error;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
@@ -32,63 +31,6 @@ pub struct RunArgs {
     /// its own folder
     #[arg(long, value_name = "DIR")]
     allow_output_dir: Vec<PathBuf>,
-}
-
-/// Answers one entry: its JSON result and, for people, its table.
-fn answer(
-    spec: &Spec,
-    entry: &Entry,
-    dir: &Path,
-    at: &str,
-    command: &str,
-    r: &Resolved,
-    (confinement, robots, want_table): (&Confinement, &RobotCache, bool),
-) -> Result<(serde_json::Value, String)> {
-    let robot = robot(spec, entry, dir, at, robots)?;
-    if command == "sweep" {
-        let mut sweep = r.sweep(&robot)?;
-        if let statics::sweep::Swept::Pose { ik, .. } = &mut sweep.swept {
-            ik.cancel = Some(super::sweep_output::stop_flag());
-        }
-        let out = entry.output.as_ref().map(|o| PathBuf::from(beside(dir, o)));
-        let plot = entry.plot.as_ref().map(|p| PathBuf::from(beside(dir, p)));
-        for p in out.iter().chain(plot.iter()) {
-            confinement.check(p)?;
-        }
-        super::sweep_output::write(&sweep, out.as_deref(), plot.as_deref(), None, 4, false)?;
-        let json = serde_json::json!({
-            "output": entry.output.as_ref().map(|o| beside(dir, o)),
-            "plot": entry.plot.as_ref().map(|p| beside(dir, p)),
-        });
-        return Ok((json, String::new()));
-    }
-    let query = r.query(&robot, command)?;
-    let answer = Evaluator::new(&robot).answer(&query)?;
-    let style = Style {
-        unit: r.unit(),
-        pose_text: entry.ik.as_ref().and_then(|p| p.pose.as_ref()).map(|m| {
-            m.iter()
-                .map(|(k, v)| format!("{k}={}", number(*v)))
-                .collect::<Vec<_>>()
-                .join(",")
-        }),
-        ..Style::default()
-    };
-    let report = statics::report::report(&robot, &query, &answer, &style)?;
-    if r.strict() {
-        if let Some(first) = report.warnings.first() {
-            return Err(Error::input(format!("--strict: {first}")).into());
-        }
-    }
-    for w in &report.warnings {
-        warn(w);
-    }
-    let table = if want_table {
-        report.render(Format::Table)?
-    } else {
-        String::new()
-    };
-    Ok((report.json()?, table))
 }
 
 /// What every entry of a run shares.
@@ -135,13 +77,13 @@ fn run_entry(run: &Run, entry: &Entry) -> Outcome {
         }
     };
     out.command = command;
-    let (value, table) = match answer(
+    let (value, table) = match super::spec_answer::answer(
         spec,
         entry,
         dir,
         &at,
         command,
-        &Resolved::new(spec, entry, params),
+        Resolved::new(spec, entry, params),
         (confinement, robots, show_table && command != "sweep"),
     ) {
         Ok(v) => v,

@@ -122,6 +122,13 @@ pub struct Params {
     /// A mass held at the tool, kg.
     #[serde(default)]
     pub payload: Option<f64>,
+    /// The payload's centre of mass off the tool point, tool axes (m), as `--payload-com`.
+    #[serde(default)]
+    pub payload_com: Option<Vec<f64>>,
+    /// The point of the tool where the wrench acts (tool axes, m), as `--at`; for
+    /// `stiffness`, the matrices' reference point.
+    #[serde(default)]
+    pub at: Option<Vec<f64>>,
     /// Leave gravity out.
     #[serde(default)]
     pub no_gravity: Option<bool>,
@@ -178,6 +185,8 @@ pub fn allowed(command: &str) -> &'static [&'static str] {
             "force",
             "frame",
             "payload",
+            "payload_com",
+            "at",
             "no_gravity",
             "strict",
             "currents",
@@ -194,10 +203,21 @@ pub fn allowed(command: &str) -> &'static [&'static str] {
             "frame",
             "no_gravity",
             "pinv",
+            "at",
         ],
-        "estimate-mass" => &["q", "pose", "elbow", "rad", "tau", "current", "tau_error", "pinv"],
+        "estimate-mass" => &[
+            "q",
+            "pose",
+            "elbow",
+            "rad",
+            "tau",
+            "current",
+            "tau_error",
+            "pinv",
+            "at",
+        ],
         "jacobian" | "ellipsoid" => &["q", "pose", "elbow", "seed_q", "rad", "frame"],
-        "stiffness" => &["q", "pose", "elbow", "seed_q", "rad", "frame", "force"],
+        "stiffness" => &["q", "pose", "elbow", "seed_q", "rad", "frame", "force", "at"],
         "sensor" => &["q", "pose", "elbow", "seed_q", "rad", "frame", "reading"],
         "fk" => &["q", "pose", "elbow", "seed_q", "rad"],
         "ik" => &["pose", "elbow", "seed_q", "rad"],
@@ -212,6 +232,8 @@ pub fn allowed(command: &str) -> &'static [&'static str] {
             "force",
             "frame",
             "payload",
+            "payload_com",
+            "at",
             "no_gravity",
             "strict",
             "capacity",
@@ -225,6 +247,8 @@ pub fn allowed(command: &str) -> &'static [&'static str] {
             "direction",
             "frame",
             "payload",
+            "payload_com",
+            "at",
         ],
         _ => &[],
     }
@@ -240,6 +264,8 @@ impl Params {
             ("force", self.force.is_some()),
             ("frame", self.frame.is_some()),
             ("payload", self.payload.is_some()),
+            ("payload_com", self.payload_com.is_some()),
+            ("at", self.at.is_some()),
             ("no_gravity", self.no_gravity.is_some()),
             ("pinv", self.pinv.is_some()),
             ("elbow", self.elbow.is_some()),
@@ -467,6 +493,8 @@ pub fn command_line(
     flag("reading", p.reading.as_ref().map(pairs));
     flag("capacity", p.capacity.as_ref().map(pairs));
     flag("payload", p.payload.map(crate::output::number));
+    flag("payload-com", p.payload_com.as_deref().map(list));
+    flag("at", p.at.as_deref().map(list));
     flag("seed-q", p.seed_q.as_deref().map(list));
     let frame = p.frame.clone().or(entry.frame.clone()).or(spec.frame.clone());
     // The spec's default frame goes to the commands that take one.

@@ -12,7 +12,7 @@ use crate::input::range::SweepRange;
 use crate::input::values;
 use crate::model::AngleUnit;
 use crate::model::{Frame, Robot};
-use crate::query::{Joints, Measured, Query};
+use crate::query::{ContactPoint, Joints, Measured, Query};
 use crate::sweep::{OnFailure, Sweep, Swept};
 use std::collections::BTreeMap;
 
@@ -21,6 +21,7 @@ pub struct Resolved<'a> {
     spec: &'a Spec,
     entry: &'a Entry,
     params: &'a Params,
+    contact: Option<ContactPoint>,
 }
 
 fn pairs(m: &BTreeMap<String, f64>) -> Vec<(String, f64)> {
@@ -34,7 +35,12 @@ fn flag_on(v: Option<bool>) -> bool {
 impl<'a> Resolved<'a> {
     /// `params` of `entry` in `spec`.
     pub fn new(spec: &'a Spec, entry: &'a Entry, params: &'a Params) -> Resolved<'a> {
-        Resolved { spec, entry, params }
+        Resolved {
+            spec,
+            entry,
+            params,
+            contact: None,
+        }
     }
 
     /// The unit of joint values and angles.
@@ -95,8 +101,18 @@ impl<'a> Resolved<'a> {
         let Some(p) = &self.params.pose else {
             return Err(Error::input("give `q` or `pose`"));
         };
-        let template = PoseTemplate::from_pairs(robot, &pairs(p), None, self.unit())?;
+        let template = self.aimed(
+            PoseTemplate::from_pairs(robot, &pairs(p), None, self.unit())?,
+            robot,
+        )?;
         Ok(Joints::pose(template.target(None), self.ik(robot)?, self.unit()))
+    }
+
+    fn aimed(&self, template: PoseTemplate, robot: &Robot) -> Result<PoseTemplate> {
+        match self.contact {
+            Some(c) => template.aimed_at(robot, c.at),
+            None => Ok(template),
+        }
     }
 
     fn wrench(&self, robot: &Robot, m: &Option<BTreeMap<String, f64>>, name: &str) -> Result<Vec<f64>> {
@@ -106,6 +122,8 @@ impl<'a> Resolved<'a> {
         }
     }
 
+    /// Gravity and the payload, seen from the tool point of the robot the query is asked
+    /// of (moved to `at`, if given: the payload stays where it hangs).
     fn load(&self) -> Result<Load> {
         let payload = self.params.payload.unwrap_or(0.0);
         if !payload.is_finite() || payload < 0.0 {
@@ -113,11 +131,35 @@ impl<'a> Resolved<'a> {
                 "payload: mass {payload} kg must be a finite number >= 0"
             )));
         }
-        Ok(Load {
+        let com = self.params.payload_com.as_deref().map(super::list);
+        let load = Load {
             gravity: self.gravity(),
             payload,
-            ..Load::default()
+            payload_com: values::payload_com("payload_com", com.as_deref(), payload)?,
+        };
+        Ok(match self.contact {
+            Some(c) => c.load(load),
+            None => load,
         })
+    }
+
+    /// The point `at` of the tool where the wrench acts, where the entry gives one (not for
+    /// `stiffness`, whose `at` is its matrices' reference point): ask the query of the robot
+    /// this moves ([`ContactPoint::robot`]) through [`Resolved::at_contact`].
+    pub fn contact(&self, robot: &Robot, command: &str) -> Result<Option<ContactPoint>> {
+        match (&self.params.at, command) {
+            (Some(v), c) if c != "stiffness" => Ok(Some(ContactPoint {
+                at: values::offset("at", robot, &super::list(v))?,
+            })),
+            _ => Ok(None),
+        }
+    }
+
+    /// The same entry about the robot whose tool point `contact` moved: poses still place
+    /// the tool point, the payload stays where it hangs.
+    pub fn at_contact(mut self, contact: Option<ContactPoint>) -> Resolved<'a> {
+        self.contact = contact;
+        self
     }
 
     fn gravity(&self) -> Gravity {
@@ -224,7 +266,10 @@ impl<'a> Resolved<'a> {
                     Some(_) => Some(self.wrench(robot, &self.params.force, "force")?),
                     None => None,
                 },
-                at: None,
+                at: match &self.params.at {
+                    Some(v) => Some(values::offset("at", robot, &super::list(v))?),
+                    None => None,
+                },
             },
             "jacobian" => Query::Jacobian {
                 joints: self.joints(robot)?,
@@ -255,7 +300,7 @@ impl<'a> Resolved<'a> {
                     direction,
                     frame: self.frame()?,
                     payload: self.load()?.payload,
-                    payload_com: [0.0; 3],
+                    payload_com: self.load()?.payload_com,
                 }
             }
             other => return Err(Error::input(format!("{other} is not a query"))),
@@ -297,7 +342,7 @@ impl<'a> Resolved<'a> {
                 let p = self.params.pose.as_ref().map(pairs).unwrap_or_default();
                 Swept::Pose {
                     comp,
-                    template: PoseTemplate::from_pairs(robot, &p, Some(comp), unit)?,
+                    template: self.aimed(PoseTemplate::from_pairs(robot, &p, Some(comp), unit)?, robot)?,
                     ik: self.ik(robot)?,
                 }
             }
