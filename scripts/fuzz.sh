@@ -9,8 +9,9 @@ cd "$(dirname "$0")/.."
 secs=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(yaml_loader urdf_loader mjcf_loader values)
-mkdir -p fuzz/corpus/yaml_loader fuzz/corpus/urdf_loader fuzz/corpus/mjcf_loader fuzz/corpus/values
+[ ${#targets[@]} -gt 0 ] || targets=(yaml_loader urdf_loader mjcf_loader spec_reader values)
+mkdir -p fuzz/corpus/yaml_loader fuzz/corpus/urdf_loader fuzz/corpus/mjcf_loader fuzz/corpus/spec_reader fuzz/corpus/values
+cp examples/*.yaml fuzz/corpus/spec_reader/ 2>/dev/null || true
 cp robots/*.yaml tests/data/*.yaml tests/bad_inputs/catalogue.in/*.yaml fuzz/corpus/yaml_loader/ 2>/dev/null || true
 for f in robots/*.urdf tests/data/urdf/*.urdf; do (printf '\001'; cat "$f") > "fuzz/corpus/urdf_loader/$(basename "$f")"; done
 for f in robots/*.xml tests/data/mjcf/*.xml; do [ -f "$f" ] && (printf '\000'; cat "$f") > "fuzz/corpus/mjcf_loader/$(basename "$f")"; done
