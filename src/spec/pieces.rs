@@ -91,6 +91,18 @@ impl Pending {
 /// items, each dedented to a one-item sequence. `None` unless `queries:` stands alone on a
 /// line at the top level, followed by a block sequence.
 fn cut(text: &str) -> Option<(String, Vec<String>)> {
+    // The cut reads lines, indentation and comments with Rust's idea of white space; YAML's
+    // is narrower (a vertical tab or a no-break space is not white space, a lone CR is a
+    // line break). Text with any such character is parsed whole, which judges it.
+    let bytes = text.as_bytes();
+    let odd = text.char_indices().any(|(i, c)| match c {
+        ' ' | '\n' => false,
+        '\r' => bytes.get(i + 1) != Some(&b'\n'),
+        c => c.is_whitespace() || c.is_control(),
+    });
+    if odd {
+        return None;
+    }
     let lines: Vec<&str> = text.split_inclusive('\n').collect();
     let start = lines.iter().position(|l| l.trim_end() == "queries:")?;
     let content = |l: &str| {
@@ -156,6 +168,15 @@ mod tests {
             "robot: planar-3r\nqueries:\n- name: a\n  fk: {q: [1, 2, 3]}\n- name: b\n  fk: {q: [3, 2, 1]}\n";
         let whole: Spec = crate::load::yaml::deserialize(flush, "t").unwrap();
         assert_eq!(format!("{:?}", parse(flush, "t").unwrap()), format!("{whole:?}"));
+        // White space that YAML does not count as such, and a control character the whole
+        // parse refuses (found by fuzzing: the cut took the line for a comment): left whole.
+        for odd in ["\u{b}", "\u{a0}", "\t", "\r"] {
+            let text =
+                format!("robot: planar-3r\nqueries:\n  - name: a\n    fk: {{q: [1, 2, 3]}}\n  {odd}# x\n");
+            assert!(parse(&text, "t").is_none(), "{odd:?}");
+        }
+        let crlf = "robot: planar-3r\r\nqueries:\r\n  - name: a\r\n    fk: {q: [1, 2, 3]}\r\n";
+        assert_eq!(parse(crlf, "t").unwrap().queries.len(), 1);
         // Text that is not ASCII where the cut looks: no panic, the same spec.
         let wide = "robot: planar-3r\nqueries:\n  - name: \u{e9}t\u{e9}\n    fk: {q: [1, 2, 3]}\n\u{e9}: 1\n";
         assert!(parse(wide, "t").is_none());
