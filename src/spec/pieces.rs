@@ -88,7 +88,7 @@ impl Pending {
 }
 
 /// The text without its `queries:` block (an empty list in its place), and the block's
-/// items, each dedented to a one-item sequence. `None` unless `queries:` stands alone on a
+/// items, each as a one-item sequence. `None` unless `queries:` stands alone on a
 /// line at the top level, followed by a block sequence.
 fn cut(text: &str) -> Option<(String, Vec<String>)> {
     // The cut reads lines, indentation and comments with Rust's idea of white space; YAML's
@@ -125,19 +125,15 @@ fn cut(text: &str) -> Option<(String, Vec<String>)> {
             content(l) && !l.starts_with(' ') && !(indent == 0 && l.starts_with("- "))
         })
         .unwrap_or(lines.len());
+    // Each item keeps its lines as they are, indentation and comments included: an indented
+    // block sequence is a document of its own, and a line means there what it means in the
+    // whole text (a comment, or a line of a quoted scalar that starts with '#').
     let mut items: Vec<String> = Vec::new();
     for l in &lines[first..end] {
         if is_item(l) {
             items.push(String::new());
         }
-        let current = items.last_mut()?;
-        // Every content line of the block is indented at least as its items; a blank or
-        // comment line may not be, and is kept as a blank line (the line count stays).
-        match (content(l), l.get(indent..)) {
-            (true, Some(rest)) => current.push_str(rest),
-            (true, None) => return None,
-            (false, _) => current.push('\n'),
-        }
+        items.last_mut()?.push_str(l);
     }
     let mut head: String = lines[..start].concat();
     head.push_str("queries: []\n");
@@ -175,6 +171,14 @@ mod tests {
                 format!("robot: planar-3r\nqueries:\n  - name: a\n    fk: {{q: [1, 2, 3]}}\n  {odd}# x\n");
             assert!(parse(&text, "t").is_none(), "{odd:?}");
         }
+        // A line indented less than the items (found by fuzzing: its first characters were
+        // cut off) and a quoted name running over a line that starts with '#'.
+        let short = "robot: planar-3r\nqueries:\n  - name: a\n T\n";
+        assert!(crate::load::yaml::deserialize::<Spec>(short, "t").is_err());
+        assert!(parse(short, "t").is_none());
+        let quoted = "robot: planar-3r\nqueries:\n  - name: 'x\n    # y\n    z'\n    fk: {q: [1, 2, 3]}\n";
+        let whole: Spec = crate::load::yaml::deserialize(quoted, "t").unwrap();
+        assert_eq!(format!("{:?}", parse(quoted, "t").unwrap()), format!("{whole:?}"));
         let crlf = "robot: planar-3r\r\nqueries:\r\n  - name: a\r\n    fk: {q: [1, 2, 3]}\r\n";
         assert_eq!(parse(crlf, "t").unwrap().queries.len(), 1);
         // Text that is not ASCII where the cut looks: no panic, the same spec.
