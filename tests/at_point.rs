@@ -25,6 +25,26 @@ fn wrench_text(f: [f64; 3], m: [f64; 3]) -> String {
     )
 }
 
+/// The efforts that hold a 3 kg object centred at the point A at Q, as numbers for --tau.
+fn centred_object_efforts() -> Vec<String> {
+    let t = json(&[
+        "torques",
+        "--robot",
+        "ur5",
+        "--q",
+        Q,
+        "--payload",
+        "3",
+        "--payload-com",
+        &at(),
+        "--format",
+        "json",
+    ]);
+    (1..=6)
+        .map(|k| field(&t, &format!("tau{k}")).to_string())
+        .collect()
+}
+
 fn at() -> String {
     format!("{},{},{}", A[0], A[1], A[2])
 }
@@ -131,22 +151,7 @@ fn the_wrench_and_the_mass_at_a_point() {
         );
     }
     // An object of 3 kg whose centre is at the point weighs 3 kg there.
-    let t = json(&[
-        "torques",
-        "--robot",
-        "ur5",
-        "--q",
-        Q,
-        "--payload",
-        "3",
-        "--payload-com",
-        &at(),
-        "--format",
-        "json",
-    ]);
-    let taus: Vec<String> = (1..=6)
-        .map(|k| field(&t, &format!("tau{k}")).to_string())
-        .collect();
+    let taus = centred_object_efforts();
     let mass = json(&[
         "estimate-mass",
         "--robot",
@@ -338,22 +343,7 @@ fn batch_rows_take_the_point_and_pose_columns_still_place_the_tool_point() {
             "{name}"
         );
     }
-    let t = json(&[
-        "torques",
-        "--robot",
-        "ur5",
-        "--q",
-        Q,
-        "--payload",
-        "3",
-        "--payload-com",
-        &at(),
-        "--format",
-        "json",
-    ]);
-    let taus: Vec<String> = (1..=6)
-        .map(|k| field(&t, &format!("tau{k}")).to_string())
-        .collect();
+    let taus = centred_object_efforts();
     std::fs::write(
         &measured,
         format!(

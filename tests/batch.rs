@@ -93,32 +93,17 @@ fn a_long_torque_log_weighs_every_row() {
 /// Peak memory of a batch run does not grow with the log.
 #[test]
 fn batch_memory_is_flat() {
-    if !std::path::Path::new("/usr/bin/time").exists() {
-        eprintln!("no /usr/bin/time: skipped");
-        return;
-    }
     let dir = tempfile::tempdir().unwrap();
-    let peak = |rows: usize| -> f64 {
+    let peak = |rows: usize| -> Option<f64> {
         let path = dir.path().join(format!("log{rows}.csv"));
         std::fs::write(&path, log(rows).0).unwrap();
-        let out = Command::new("/usr/bin/time")
-            .args(["-f", "%M"])
-            .arg(cargo_bin("statics"))
-            .args(["wrench", "--robot", "vertical-2r", "--input"])
-            .arg(&path)
-            .stdout(Stdio::null())
-            .output()
-            .unwrap();
-        String::from_utf8(out.stderr)
-            .unwrap()
-            .trim()
-            .lines()
-            .last()
-            .unwrap()
-            .parse()
-            .unwrap()
+        let args = ["wrench", "--robot", "vertical-2r", "--input"].map(std::ffi::OsStr::new);
+        let (kb, _, _) = common::peak_kb(&[&args[..], &[path.as_os_str()]].concat())?;
+        Some(kb)
     };
-    let (small, large) = (peak(10_000), peak(100_000));
+    let (Some(small), Some(large)) = (peak(10_000), peak(100_000)) else {
+        return;
+    };
     assert!(
         (large - small).abs() <= 0.1 * small,
         "peak RSS {small} kB for 1e4 rows, {large} kB for 1e5"

@@ -7,6 +7,8 @@ use assert_cmd::cargo::cargo_bin;
 use std::path::Path;
 use std::process::Command;
 
+mod common;
+
 fn statics(args: &[&str], cwd: &Path) -> (i32, String, String) {
     let out = Command::new(cargo_bin("statics"))
         .args(args)
@@ -290,12 +292,8 @@ fn specs_choose_the_chain_ends() {
 /// byte of spec).
 #[test]
 fn a_long_spec_runs_in_memory_a_small_multiple_of_its_size() {
-    if !Path::new("/usr/bin/time").exists() {
-        eprintln!("no /usr/bin/time: skipped");
-        return;
-    }
     let dir = tempfile::tempdir().unwrap();
-    let peak = |entries: usize| -> (f64, f64) {
+    let peak = |entries: usize| -> Option<(f64, f64)> {
         let mut text = String::from("robot: planar-3r\nqueries:\n");
         for k in 0..entries {
             text.push_str(&format!(
@@ -306,27 +304,16 @@ fn a_long_spec_runs_in_memory_a_small_multiple_of_its_size() {
         }
         let path = dir.path().join(format!("s{entries}.yaml"));
         std::fs::write(&path, &text).unwrap();
-        let out = Command::new("/usr/bin/time")
-            .args(["-f", "%M"])
-            .arg(cargo_bin("statics"))
-            .arg("run")
-            .arg(&path)
-            .stdout(std::process::Stdio::null())
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        let kb: f64 = String::from_utf8(out.stderr)
-            .unwrap()
-            .trim()
-            .lines()
-            .last()
-            .unwrap()
-            .parse()
-            .unwrap();
-        (kb * 1024.0, text.len() as f64)
+        let (kb, ok, stderr) = common::peak_kb(&["run".as_ref(), path.as_os_str()])?;
+        assert!(ok, "{stderr}");
+        Some((kb * 1024.0, text.len() as f64))
     };
-    let (small, small_size) = peak(200);
-    let (large, large_size) = peak(4000);
+    let Some((small, small_size)) = peak(200) else {
+        return;
+    };
+    let Some((large, large_size)) = peak(4000) else {
+        return;
+    };
     let per_byte = (large - small) / (large_size - small_size);
     assert!(
         per_byte < 10.0,

@@ -332,15 +332,25 @@ impl Robot {
     /// axes perpendicular to it.
     pub fn moves_in_plane(&self) -> bool {
         let about_z = |r: &nalgebra::UnitQuaternion<f64>| r.i.abs() < 1e-12 && r.j.abs() < 1e-12;
-        about_z(&self.base.rotation)
-            && about_z(&self.tool.rotation)
-            && self.chain().iter().all(|j| {
-                about_z(&j.placement.rotation)
-                    && match j.kind {
-                        JointKind::Revolute => (j.axis.z.abs() - 1.0).abs() < 1e-12,
-                        JointKind::Prismatic => j.axis.z.abs() < 1e-12,
-                    }
-            })
+        self.frames_and_joints(about_z, |j| match j.kind {
+            JointKind::Revolute => along_z(&j.axis),
+            JointKind::Prismatic => j.axis.z.abs() < 1e-12,
+        })
+    }
+
+    /// True when `frame` holds for the base's, the tool's and every placement's rotation,
+    /// and `joint` for every joint of the chain.
+    fn frames_and_joints(
+        &self,
+        frame: impl Fn(&nalgebra::UnitQuaternion<f64>) -> bool,
+        joint: impl Fn(&Joint) -> bool,
+    ) -> bool {
+        frame(&self.base.rotation)
+            && frame(&self.tool.rotation)
+            && self
+                .chain()
+                .iter()
+                .all(|j| frame(&j.placement.rotation) && joint(j))
     }
 
     /// True when every revolute joint turns about the vertical (the world's z axis) in every
@@ -348,13 +358,8 @@ impl Robot {
     /// placements and tool keep z along z or turn it over (a SCARA's quill pointing down), and
     /// revolute axes lie along their frame's z.
     pub fn turns_about_z_only(&self) -> bool {
-        let keeps_z = |r: &nalgebra::UnitQuaternion<f64>| ((r * Vector3::z()).z.abs() - 1.0).abs() < 1e-12;
-        keeps_z(&self.base.rotation)
-            && keeps_z(&self.tool.rotation)
-            && self.chain().iter().all(|j| {
-                keeps_z(&j.placement.rotation)
-                    && (j.kind == JointKind::Prismatic || (j.axis.z.abs() - 1.0).abs() < 1e-12)
-            })
+        let keeps_z = |r: &nalgebra::UnitQuaternion<f64>| along_z(&(r * Vector3::z()));
+        self.frames_and_joints(keeps_z, |j| j.kind == JointKind::Prismatic || along_z(&j.axis))
     }
 
     /// True when a pose of the task space fixes the tool's orientation, and with it the
@@ -539,6 +544,11 @@ fn all_finite<'a>(mut it: impl Iterator<Item = &'a f64>) -> bool {
 
 fn isometry_finite(iso: &Isometry3<f64>) -> bool {
     all_finite(iso.translation.vector.iter()) && all_finite(iso.rotation.coords.iter())
+}
+
+/// True when the unit vector `v` lies along z (either way).
+fn along_z(v: &Vector3<f64>) -> bool {
+    (v.z.abs() - 1.0).abs() < 1e-12
 }
 
 /// A unit axis from a direction, refusing one too short to normalise.

@@ -36,6 +36,26 @@ pub fn run_line(cmd: &str) -> Out {
     run(&line(cmd))
 }
 
+/// The peak resident memory (kB) of the binary run with `args` under `/usr/bin/time`
+/// (stdout discarded), and whether it succeeded, with its stderr; `None` where the machine
+/// has no `/usr/bin/time`.
+pub fn peak_kb(args: &[&std::ffi::OsStr]) -> Option<(f64, bool, String)> {
+    if !std::path::Path::new("/usr/bin/time").exists() {
+        eprintln!("no /usr/bin/time: skipped");
+        return None;
+    }
+    let out = std::process::Command::new("/usr/bin/time")
+        .args(["-f", "%M"])
+        .arg(assert_cmd::cargo::cargo_bin("statics"))
+        .args(args)
+        .stdout(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    let kb = stderr.trim().lines().last().unwrap().parse().unwrap();
+    Some((kb, out.status.success(), stderr))
+}
+
 /// Runs a command that must succeed and parses its stdout as JSON.
 pub fn json(args: &[&str]) -> serde_json::Value {
     let out = run(args);

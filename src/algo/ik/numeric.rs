@@ -6,6 +6,7 @@ use super::IkWorkspace;
 use crate::algo::fk::fk_unchecked;
 use crate::algo::jacobian::tool_jacobian;
 use crate::algo::linalg::cholesky_solve;
+use crate::model::transform::wrap_angle;
 use crate::model::{Frame, JointKind, Robot, Workspace};
 use nalgebra::Isometry3;
 use std::f64::consts::PI;
@@ -20,7 +21,7 @@ pub(super) fn task_error(robot: &Robot, ws: &Workspace, target: &Isometry3<f64>,
     let mut dr = (target.rotation * ws.tool.rotation.inverse()).scaled_axis();
     // (A planar arm turns about z alone, where both measures agree.)
     if !robot.planar && robot.task_space.heading_only() {
-        dr.z = wrap(yaw(&target.rotation) - yaw(&ws.tool.rotation));
+        dr.z = wrap_angle(yaw(&target.rotation) - yaw(&ws.tool.rotation));
     }
     let mut sum = 0.0;
     for (k, c) in robot.task_space.components().iter().enumerate() {
@@ -36,16 +37,6 @@ pub(super) fn task_error(robot: &Robot, ws: &Workspace, target: &Isometry3<f64>,
 fn yaw(r: &nalgebra::UnitQuaternion<f64>) -> f64 {
     let x = r * nalgebra::Vector3::x();
     x.y.atan2(x.x)
-}
-
-/// An angle in (-pi, pi].
-fn wrap(a: f64) -> f64 {
-    let w = a.rem_euclid(2.0 * PI);
-    if w > PI {
-        w - 2.0 * PI
-    } else {
-        w
-    }
 }
 
 fn range_of(robot: &Robot, i: usize) -> (f64, f64) {
