@@ -238,3 +238,79 @@ fn the_refusals() {
     assert_eq!(out.code, 1);
     assert!(out.stderr.contains("is planar"), "{}", out.stderr);
 }
+
+/// The verdict, the onset and the transitions do not depend on `--points` (the tool once
+/// judged wedging at the sampled depths only); two-point contact begins where the reference
+/// puts it, 1.0905 mm and 5.254 deg, with a row there.
+#[test]
+fn wedging_does_not_depend_on_the_sample_grid() {
+    let case = [
+        "insertion",
+        "--peg-diameter",
+        "0.012",
+        "--hole-diameter",
+        "0.0121",
+        "--friction",
+        "0.15",
+        "--lateral-stiffness",
+        "8000",
+        "--angular-stiffness",
+        "15",
+        "--support-distance",
+        "0.02",
+        "--chamfer",
+        "0.0008",
+        "--initial-offset",
+        "0.0005",
+        "--initial-tilt",
+        "5",
+        "--depths",
+        "0:0.01",
+        "--points",
+    ];
+    let mut first: Option<serde_json::Value> = None;
+    for points in ["2", "3", "5", "6", "11", "50", "1000"] {
+        let mut args = case.to_vec();
+        args.extend([points, "--format", "json"]);
+        let v = json(&args);
+        let onset = &v["two_point_onset"];
+        let depth = onset["depth"].as_f64().unwrap();
+        assert!((depth - 1.0905e-3).abs() < 5e-8, "{points}: {depth}");
+        assert!((onset["tilt"].as_f64().unwrap() - 5.254).abs() < 5e-4);
+        assert_eq!(v["wedges"], true);
+        assert_eq!(v["wedging_depth"].as_f64(), Some(depth));
+        let rows = v["rows"].as_array().unwrap();
+        assert_eq!(rows.len(), points.parse::<usize>().unwrap() + 1);
+        let at = rows.iter().find(|r| r["depth"].as_f64() == Some(depth)).unwrap();
+        assert_eq!(at["state"], "two-point");
+        let verdict = |v: &serde_json::Value| {
+            (
+                v["transitions"].clone(),
+                v["two_point_onset"].clone(),
+                v["wedges"].clone(),
+                v["wedging_depth"].clone(),
+            )
+        };
+        match &first {
+            None => first = Some(v),
+            Some(f) => assert_eq!(verdict(f), verdict(&v), "--points {points}"),
+        }
+    }
+    let t = &first.unwrap()["transitions"][0];
+    assert_eq!(
+        (t["from"].as_str(), t["to"].as_str()),
+        (Some("one-point-mouth"), Some("two-point"))
+    );
+    // The table says it in words and the warning names the onset.
+    let mut args = case.to_vec();
+    args.push("3");
+    let out = run(&args);
+    let text = &out.stdout;
+    assert!(
+        text.contains(
+            "two-point contact begins at a depth of 0.0010905 m, tilted 5.2539 deg, above c/mu = 3.1568 deg"
+        ),
+        "{text}"
+    );
+    assert!(out.stderr.contains("the peg wedges at a depth of 0.0010905 m"));
+}

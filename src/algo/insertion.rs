@@ -199,9 +199,40 @@ fn support_forces(s: &Support, start: &Start, e: f64, theta: f64) -> (f64, f64) 
     (-s.kx * dx, s.kth * dth + s.lg * s.kx * dx)
 }
 
+/// Which contact a peg is in: the state and, for a contact, the wall it presses (+1 toward
+/// +x, -1 toward -x; for two-point contact, the wall of the mouth-edge contact is -side).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Kind {
+    /// No contact.
+    Free,
+    /// The tip corner on wall `side`.
+    Tip(f64),
+    /// The mouth edge of wall `side`.
+    Mouth(f64),
+    /// The side flush against wall `side`.
+    Flush(f64),
+    /// Tip corner on wall `-side`, tilt of sign `side`.
+    TwoPoint(f64),
+    /// At the mouth with no other contact to find: the tip on wall `side`, untilted.
+    Entry(f64),
+}
+
+impl Kind {
+    pub(crate) fn state(self) -> State {
+        match self {
+            Kind::Free => State::None,
+            Kind::Tip(_) | Kind::Entry(_) => State::OnePointTip,
+            Kind::Mouth(_) => State::OnePointMouth,
+            Kind::Flush(_) => State::Flush,
+            Kind::TwoPoint(_) => State::TwoPoint,
+        }
+    }
+}
+
 /// A contact state with its offset, tilt and normal forces.
-struct Candidate {
-    state: State,
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Candidate {
+    pub(crate) kind: Kind,
     e: f64,
     theta: f64,
     f1: f64,
@@ -225,139 +256,155 @@ fn one_point(fit: &Fit, s: &Support, start: &Start, side: f64, h: f64) -> Option
     Some((e, theta, side * fx))
 }
 
-/// The state and forces at `depth`.
-pub fn step(fit: &Fit, s: &Support, start: &Start, depth: f64) -> Step {
-    let (g, r, l) = (0.5 * (fit.hole - fit.peg), 0.5 * fit.peg, depth.max(0.0));
-    let tol = 1e-12 * (1.0 + g);
-    let fits = |e: f64, theta: f64| e.abs() <= g + tol && (e + l * theta).abs() <= g + tol;
-    let mut chosen: Option<Candidate> = None;
-    if fits(start.offset, start.tilt) {
-        chosen = Some(Candidate {
-            state: State::None,
-            e: start.offset,
-            theta: start.tilt,
-            f1: 0.0,
-            f2: 0.0,
-        });
-    }
-    for side in [1.0, -1.0] {
-        for (h, state) in [(0.0, State::OnePointTip), (l, State::OnePointMouth)] {
-            if chosen.is_some() {
-                break;
+/// The peg in contact `kind` at depth `l` (>= 0) as its equations give it, whether or not
+/// its forces and geometry allow it there (see `admits`); None where the equations have no
+/// solution.
+pub(crate) fn candidate(fit: &Fit, s: &Support, start: &Start, kind: Kind, l: f64) -> Option<Candidate> {
+    let (g, r) = (0.5 * (fit.hole - fit.peg), 0.5 * fit.peg);
+    let c = |e, theta, f1, f2| {
+        Some(Candidate {
+            kind,
+            e,
+            theta,
+            f1,
+            f2,
+        })
+    };
+    match kind {
+        Kind::Free => c(start.offset, start.tilt, 0.0, 0.0),
+        Kind::Tip(side) => {
+            let (e, theta, n) = one_point(fit, s, start, side, 0.0)?;
+            c(e, theta, 0.0, n)
+        }
+        Kind::Mouth(side) => {
+            let (e, theta, n) = one_point(fit, s, start, side, l)?;
+            c(e, theta, n, 0.0)
+        }
+        // x: Fx = side (f_tip + f_mouth); moment: M + side (f_tip mu r + f_mouth (mu r + l)) = 0.
+        Kind::Flush(side) => {
+            if l <= 0.0 {
+                return None;
             }
-            let Some((e, theta, n)) = one_point(fit, s, start, side, h) else {
-                continue;
-            };
-            // Mouth contact needs the top leaning toward that wall; tip contact the other way.
-            let leans = side * theta > 0.0;
-            let located = if state == State::OnePointMouth {
-                leans && l > 0.0
-            } else {
-                !leans || l == 0.0
-            };
-            if n >= -tol * s.kx && located && fits(e, theta) {
-                let (f1, f2) = if state == State::OnePointMouth {
-                    (n.max(0.0), 0.0)
-                } else {
-                    (0.0, n.max(0.0))
-                };
-                chosen = Some(Candidate {
-                    state,
-                    e,
-                    theta,
-                    f1,
-                    f2,
-                });
+            let (fx, m) = support_forces(s, start, side * g, 0.0);
+            let mouth = -side * (m + fit.mu * r * fx) / l;
+            c(side * g, 0.0, mouth, side * fx - mouth)
+        }
+        // x: Fx - side f1 + side f2 = 0; moment: M + side f1 (mu r + l) - side mu r f2 = 0.
+        Kind::TwoPoint(side) => {
+            if l <= 0.0 {
+                return None;
             }
+            let (e, theta) = (-side * g, 2.0 * side * g / l);
+            let (fx, m) = support_forces(s, start, e, theta);
+            let f1 = -side * (m + fit.mu * r * fx) / l;
+            c(e, theta, f1, f1 - side * fx)
+        }
+        Kind::Entry(side) => {
+            let (fx, _) = support_forces(s, start, side * g, start.tilt);
+            c(side * g, start.tilt, 0.0, side * fx)
         }
     }
-    if chosen.is_none() && l > 0.0 {
-        chosen = flush(fit, s, start, l, tol);
+}
+
+/// Whether the peg can be in candidate `c` at depth `l`: it stays within the walls, its
+/// normal forces push, and a one-point contact is at the end its tilt leans toward.
+fn admits(fit: &Fit, s: &Support, c: &Candidate, l: f64) -> bool {
+    let g = 0.5 * (fit.hole - fit.peg);
+    let tol = 1e-12 * (1.0 + g);
+    let fits = c.e.abs() <= g + tol && (c.e + l * c.theta).abs() <= g + tol;
+    let pushes = |f: f64| f >= -tol * s.kx;
+    match c.kind {
+        Kind::Free => fits,
+        Kind::Tip(side) => pushes(c.f2) && (side * c.theta <= 0.0 || l == 0.0) && fits,
+        Kind::Mouth(side) => pushes(c.f1) && side * c.theta > 0.0 && l > 0.0 && fits,
+        Kind::Flush(_) => pushes(c.f1) && pushes(c.f2),
+        Kind::TwoPoint(_) | Kind::Entry(_) => true,
     }
-    let c = match chosen {
-        Some(c) => c,
-        // At the mouth the tip is all there is to touch.
-        None if l <= 0.0 => {
+}
+
+/// The contacts tried at every depth, in the order tried: the first one admitted holds.
+pub(crate) const TRIED: [Kind; 7] = [
+    Kind::Free,
+    Kind::Tip(1.0),
+    Kind::Mouth(1.0),
+    Kind::Tip(-1.0),
+    Kind::Mouth(-1.0),
+    Kind::Flush(1.0),
+    Kind::Flush(-1.0),
+];
+
+/// The contact at depth `l`: the first of `TRIED` admitted; else at the mouth the tip, and
+/// inside two-point contact with the tilt sign whose normal forces are both non-negative
+/// (else the one nearer to it).
+pub(crate) fn contact(fit: &Fit, s: &Support, start: &Start, l: f64) -> Candidate {
+    let l = l.max(0.0);
+    let g = 0.5 * (fit.hole - fit.peg);
+    let admitted = TRIED
+        .iter()
+        .find_map(|&kind| candidate(fit, s, start, kind, l).filter(|c| admits(fit, s, c, l)));
+    if let Some(c) = admitted {
+        return c;
+    }
+    let two_point = |side| candidate(fit, s, start, Kind::TwoPoint(side), l);
+    match (two_point(1.0), two_point(-1.0)) {
+        (Some(a), Some(b)) => {
+            if a.f1.min(a.f2) >= b.f1.min(b.f2) {
+                a
+            } else {
+                b
+            }
+        }
+        _ => {
             let side = if start.offset < 0.0 { -1.0 } else { 1.0 };
-            let e = side * g;
-            let (fx, _) = support_forces(s, start, e, start.tilt);
-            Candidate {
-                state: State::OnePointTip,
-                e,
+            let entry = Candidate {
+                kind: Kind::Entry(side),
+                e: side * g,
                 theta: start.tilt,
                 f1: 0.0,
-                f2: (side * fx).max(0.0),
-            }
+                f2: 0.0,
+            };
+            candidate(fit, s, start, Kind::Entry(side), l).unwrap_or(entry)
         }
-        None => two_point(fit, s, start, l),
+    }
+}
+
+/// The state and forces at `depth`.
+pub fn step(fit: &Fit, s: &Support, start: &Start, depth: f64) -> Step {
+    finish(fit, s, start, depth, contact(fit, s, start, depth))
+}
+
+/// The row of candidate `c` at `depth`: its normal forces clamped at zero, the support's
+/// forces, the insertion force and where they fall on the jamming diagram.
+pub(crate) fn finish(fit: &Fit, s: &Support, start: &Start, depth: f64, c: Candidate) -> Step {
+    let (r, l) = (0.5 * fit.peg, depth.max(0.0));
+    let (f1, f2) = (c.f1.max(0.0), c.f2.max(0.0));
+    let (f1, f2) = match c.kind {
+        // Two-point forces are kept as solved: a negative one is what the chosen side lacks.
+        Kind::TwoPoint(_) => (c.f1, c.f2),
+        _ => (f1, f2),
     };
+    let state = c.kind.state();
     let (fx, m) = support_forces(s, start, c.e, c.theta);
-    let fz = fit.mu * (c.f1 + c.f2);
-    let (x, y) = if c.state == State::None || fz <= 0.0 {
+    let fz = fit.mu * (f1 + f2);
+    let (x, y) = if state == State::None || fz <= 0.0 {
         (f64::NAN, f64::NAN)
     } else {
         (fx / fz, m / (r * fz))
     };
     Step {
         depth,
-        state: c.state,
+        state,
         insertion_force: fz,
         lateral_force: fx,
         moment: m,
         tilt: c.theta,
         offset: c.e,
-        f1: c.f1,
-        f2: c.f2,
+        f1,
+        f2,
         x,
         y,
-        jams: c.state != State::None && (fz < 0.0 || (fz > 0.0 && fit.outside(l, x, y, c.theta))),
-        wedged: c.state == State::TwoPoint && c.theta.abs() > fit.wedging_tilt(),
-    }
-}
-
-/// The side flush against a wall (e = +-g, theta = 0), where both its tip corner and the
-/// mouth edge push: x: Fx = side (f_tip + f_mouth); moment: M + side (f_tip mu r +
-/// f_mouth (mu r + l)) = 0. The wall whose forces are both non-negative, if either.
-fn flush(fit: &Fit, s: &Support, start: &Start, l: f64, tol: f64) -> Option<Candidate> {
-    let (g, r) = (0.5 * (fit.hole - fit.peg), 0.5 * fit.peg);
-    [1.0, -1.0].into_iter().find_map(|side: f64| {
-        let (fx, m) = support_forces(s, start, side * g, 0.0);
-        let mouth = -side * (m + fit.mu * r * fx) / l;
-        let tip = side * fx - mouth;
-        (mouth >= -tol * s.kx && tip >= -tol * s.kx).then(|| Candidate {
-            state: State::Flush,
-            e: side * g,
-            theta: 0.0,
-            f1: mouth.max(0.0),
-            f2: tip.max(0.0),
-        })
-    })
-}
-
-/// Two-point contact (`l` > 0) with the tilt that closes the clearance: of the two tilt
-/// signs, the one whose normal forces are both non-negative (else the one nearer to it).
-fn two_point(fit: &Fit, s: &Support, start: &Start, l: f64) -> Candidate {
-    let (g, r) = (0.5 * (fit.hole - fit.peg), 0.5 * fit.peg);
-    let solve = |side: f64| {
-        let theta = 2.0 * side * g / l;
-        let e = -side * g;
-        let (fx, m) = support_forces(s, start, e, theta);
-        // x: Fx - side f1 + side f2 = 0; moment: M + side f1 (mu r + l) - side mu r f2 = 0.
-        let f1 = -side * (m + fit.mu * r * fx) / l;
-        let f2 = f1 - side * fx;
-        Candidate {
-            state: State::TwoPoint,
-            e,
-            theta,
-            f1,
-            f2,
-        }
-    };
-    let (a, b) = (solve(1.0), solve(-1.0));
-    if a.f1.min(a.f2) >= b.f1.min(b.f2) {
-        a
-    } else {
-        b
+        jams: state != State::None && (fz < 0.0 || (fz > 0.0 && fit.outside(l, x, y, c.theta))),
+        wedged: state == State::TwoPoint && c.theta.abs() > fit.wedging_tilt(),
     }
 }
 
@@ -391,19 +438,10 @@ pub fn support_from_compliance(c: &nalgebra::Matrix6<f64>) -> Result<Support> {
     })
 }
 
-/// The steps over `points` depths from `from` to `to`.
-pub fn insert(fit: &Fit, s: &Support, start: &Start, from: f64, to: f64, points: usize) -> Vec<Step> {
-    (0..points)
-        .map(|k| {
-            let t = if points > 1 {
-                k as f64 / (points - 1) as f64
-            } else {
-                0.0
-            };
-            step(fit, s, start, from + (to - from) * t)
-        })
-        .collect()
-}
+mod curve;
+mod poly;
+
+pub use curve::{insert, Curve, Transition};
 
 #[cfg(test)]
 mod tests;

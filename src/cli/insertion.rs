@@ -213,8 +213,8 @@ pub fn run(args: &InsertionArgs) -> Result<String> {
     }
     let q = question(args)?;
     let r = report(&q, args.output.precision());
-    if let (Some(path), Some(rows)) = (&args.plot, steps(&q)) {
-        let svg = statics::report::insertion_plot::render(&q.fit, &rows)?;
+    if let (Some(path), Some(curve)) = (&args.plot, steps(&q)) {
+        let svg = statics::report::insertion_plot::render(&q.fit, &curve.steps)?;
         super::svg_file::write(path, svg)?;
     }
     super::emit(&r, args.output.format)

@@ -3,7 +3,7 @@
 
 use super::table::{self, compact, fixed};
 use super::{json_number, Cell, Machine, Report, Rows};
-use crate::algo::insertion::{Fit, Start, Step, Support};
+use crate::algo::insertion::{Curve, Fit, Start, Step, Support};
 use serde_json::{json, Map, Value};
 
 /// Where the support's numbers came from, for the heading.
@@ -86,8 +86,8 @@ fn row_json(s: &Step) -> Value {
     })
 }
 
-/// The rows of the insertion, if one was asked for.
-pub fn steps(q: &Question) -> Option<Vec<Step>> {
+/// The insertion, if one was asked for.
+pub fn steps(q: &Question) -> Option<Curve> {
     let ((support, _), start, (from, to, points)) = (q.support.as_ref()?, q.start?, q.depths?);
     Some(crate::algo::insertion::insert(
         &q.fit, support, &start, from, to, points,
@@ -172,9 +172,13 @@ pub fn report(q: &Question, p: usize) -> Report {
             }
         );
     }
-    let rows = steps(q).unwrap_or_default();
+    let curve = steps(q);
+    if let Some(c) = &curve {
+        verdict(fit, c, q, p, &mut doc, &mut text);
+    }
+    let rows = curve.as_ref().map(|c| c.steps.clone()).unwrap_or_default();
     let machine = machine(doc, &rows, &mut text, p);
-    let warnings = warnings(fit, &rows);
+    let warnings = curve.as_ref().map(|c| warnings(fit, c)).unwrap_or_default();
     Report {
         machine,
         table: text,
@@ -182,19 +186,85 @@ pub fn report(q: &Question, p: usize) -> Report {
     }
 }
 
-/// One warning for the first row that wedges, one for the first that jams.
-fn warnings(fit: &Fit, rows: &[Step]) -> Vec<String> {
+/// The exact transitions, the two-point onset and the verdict: in the JSON, and in words.
+fn verdict(fit: &Fit, c: &Curve, q: &Question, p: usize, doc: &mut Map<String, Value>, text: &mut String) {
+    let point =
+        |depth: f64, tilt: f64| json!({"depth": json_number(depth), "tilt": json_number(tilt.to_degrees())});
+    doc.insert(
+        "transitions".into(),
+        Value::Array(
+            c.transitions
+                .iter()
+                .map(|t| {
+                    json!({"depth": json_number(t.depth), "from": t.from.name(), "to": t.to.name(),
+                           "tilt": json_number(t.tilt.to_degrees())})
+                })
+                .collect(),
+        ),
+    );
+    doc.insert(
+        "two_point_onset".into(),
+        c.two_point_onset.map_or(Value::Null, |(d, t)| point(d, t)),
+    );
+    doc.insert("wedges".into(), json!(c.wedges()));
+    doc.insert(
+        "wedging_depth".into(),
+        c.wedging_depth.map_or(Value::Null, json_number),
+    );
+    let deepest = q.depths.map_or(0.0, |(_, to, _)| to);
+    *text += &match c.two_point_onset {
+        Some((depth, tilt)) => format!(
+            "two-point contact begins at a depth of {} m, tilted {} deg, {} c/mu = {} deg: {}\n",
+            fixed(depth, p.max(4) + 3),
+            fixed(tilt.to_degrees().abs(), p),
+            if c.wedges() { "above" } else { "not above" },
+            fixed(fit.wedging_tilt().to_degrees(), p),
+            if c.wedges() {
+                "the peg wedges there"
+            } else {
+                "it does not wedge"
+            }
+        ),
+        None => format!(
+            "no two-point contact down to a depth of {} m: the peg does not wedge\n",
+            fixed(deepest, p.max(4))
+        ),
+    };
+    if !c.transitions.is_empty() {
+        let changes: Vec<String> = c
+            .transitions
+            .iter()
+            .map(|t| {
+                format!(
+                    "{} -> {} at {} m",
+                    t.from.name(),
+                    t.to.name(),
+                    fixed(t.depth, p.max(4) + 3)
+                )
+            })
+            .collect();
+        *text += &format!("contact changes: {}\n", changes.join(", "));
+    }
+}
+
+/// One warning where the peg wedges, one for the first row that jams.
+fn warnings(fit: &Fit, c: &Curve) -> Vec<String> {
     let mut warnings: Vec<String> = Vec::new();
-    if let Some(s) = rows.iter().find(|s| s.wedged) {
+    if let (Some(depth), Some((_, tilt))) = (c.wedging_depth, c.two_point_onset) {
+        let tilt = c
+            .transitions
+            .iter()
+            .find(|t| t.depth == depth)
+            .map_or(tilt, |t| t.tilt);
         warnings.push(format!(
-            "the peg wedges at a depth of {} m: two-point contact at a tilt of {} deg, above c/mu = {} deg, holds it \
-             however hard it is pushed; the rows past it assume it was freed",
-            fixed(s.depth, 4),
-            fixed(s.tilt.to_degrees().abs(), 2),
-            fixed(fit.wedging_tilt().to_degrees(), 2)
+            "the peg wedges at a depth of {} m: two-point contact begins there at a tilt of {} deg, above c/mu = {} \
+             deg, and holds it however hard it is pushed; the rows past it assume it was freed",
+            fixed(depth, 7),
+            fixed(tilt.to_degrees().abs(), 3),
+            fixed(fit.wedging_tilt().to_degrees(), 3)
         ));
     }
-    if let Some(s) = rows.iter().find(|s| s.jams) {
+    if let Some(s) = c.steps.iter().find(|s| s.jams) {
         warnings.push(format!(
             "the peg jams at a depth of {} m ({}): the support's forces fall outside the jamming diagram",
             fixed(s.depth, 4),

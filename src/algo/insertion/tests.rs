@@ -276,3 +276,169 @@ fn the_two_point_depth_is_the_exact_geometry() {
         }
     }
 }
+
+/// A state and the sign of its tilt, as a row shows it: what a change of contact changes.
+fn seen(st: &Step) -> (State, bool) {
+    (st.state, st.tilt > 0.0)
+}
+
+/// The changes of state over (0, to) found without the polynomials: `step` on a fine grid,
+/// each change narrowed by bisection on `step` itself.
+fn scanned_transitions(fit: &Fit, s: &Support, start: &Start, to: f64, n: usize) -> Vec<(f64, State, State)> {
+    let at = |l: f64| step(fit, s, start, l);
+    let mut out = Vec::new();
+    let mut prev = at(to / n as f64 * 0.5);
+    for k in 1..n {
+        let l = to * (k as f64 + 0.5) / n as f64;
+        let here = at(l);
+        if seen(&here) != seen(&prev) {
+            let (mut lo, mut hi) = (l - to / n as f64, l);
+            for _ in 0..100 {
+                let mid = 0.5 * (lo + hi);
+                if seen(&at(mid)) == seen(&prev) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            out.push((0.5 * (lo + hi), prev.state, here.state));
+        }
+        prev = here;
+    }
+    out
+}
+
+/// The case the tool once judged on its sample grid: two-point contact begins at 1.0905 mm,
+/// where the tilt is 2 delta / l, and the verdict, onset and transitions do not depend on
+/// how many depths are asked for.
+#[test]
+fn wedging_is_found_at_its_onset_whatever_the_grid() {
+    let cases = [
+        // d, D, mu, kx, kth, lg, e0, theta0 (deg), onset depth (m) to half its last digit,
+        // onset tilt (deg)
+        (
+            0.012,
+            0.0121,
+            0.15,
+            8000.0,
+            15.0,
+            0.02,
+            0.0005,
+            5.0,
+            (1.0905e-3, 5e-8),
+            5.254,
+        ),
+        (
+            0.02,
+            0.0202,
+            0.2,
+            5000.0,
+            20.0,
+            0.05,
+            0.0003,
+            4.0,
+            (2.751e-3, 5e-7),
+            4.166,
+        ),
+    ];
+    for (d, big_d, mu, kx, kth, lg, e0, th0, (depth, within), tilt) in cases {
+        let fit = Fit {
+            peg: d,
+            hole: big_d,
+            mu,
+        };
+        let s = Support { kx, kth, lg };
+        let start = Start {
+            offset: e0,
+            tilt: f64::to_radians(th0),
+        };
+        let reference = insert(&fit, &s, &start, 0.0, 0.01, 50);
+        let (l, t) = reference.two_point_onset.unwrap();
+        assert!((l - depth).abs() < within, "onset {l} vs {depth}");
+        assert!(
+            (t.to_degrees() - tilt).abs() < 5e-4,
+            "tilt {} vs {tilt}",
+            t.to_degrees()
+        );
+        // At two-point onset the tip corner touches the far wall: l theta = D - d.
+        assert!((l * t - (big_d - d)).abs() < 1e-15);
+        assert!(reference.wedges() && reference.wedging_depth == Some(l));
+        for points in [1, 2, 3, 5, 6, 11, 50, 1000] {
+            let c = insert(&fit, &s, &start, 0.0, 0.01, points);
+            assert_eq!(c.two_point_onset, reference.two_point_onset, "{points} points");
+            assert_eq!(c.wedging_depth, reference.wedging_depth, "{points} points");
+            assert_eq!(c.transitions.len(), reference.transitions.len());
+            for (a, b) in c.transitions.iter().zip(&reference.transitions) {
+                assert!(a.depth == b.depth && a.from == b.from && a.to == b.to);
+            }
+            // A row sits at the onset, in the state entered, and the rows are in depth order.
+            let row = c.steps.iter().find(|r| r.depth == l).unwrap();
+            assert_eq!(row.state, State::TwoPoint);
+            assert!(row.wedged);
+            assert!(c.steps.windows(2).all(|w| w[0].depth < w[1].depth));
+            assert_eq!(c.steps.len(), points + 1);
+        }
+    }
+}
+
+/// Random supports and starts, tilted either way: every change of state the curve reports is
+/// where bisection on `step` finds it, and none is missed. `step` admits normal forces down to
+/// -1e-12 kx N (a 1e-12 m deflection), which moves its boundaries by up to about 1e-12 l/g
+/// (the depth over the half-clearance), some 1e-10 m, from the exact roots.
+#[test]
+fn transitions_match_bisection_on_random_supports() {
+    let mut seed: u64 = 0x5eed_1982;
+    let mut uniform = |lo: f64, hi: f64| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+    };
+    let mut states = std::collections::BTreeSet::<String>::new();
+    let mut wedged = 0;
+    for case in 0..120 {
+        let d = uniform(0.005, 0.03);
+        let fit = Fit {
+            peg: d,
+            hole: d * (1.0 + uniform(0.002, 0.02)),
+            mu: uniform(0.05, 0.4),
+        };
+        let s = Support {
+            kx: uniform(1000.0, 30000.0),
+            kth: uniform(2.0, 60.0),
+            lg: uniform(-0.01, 0.08),
+        };
+        let g = 0.5 * (fit.hole - fit.peg);
+        let start = Start {
+            offset: uniform(-3.0, 3.0) * g,
+            tilt: uniform(-3.0, 3.0).to_radians(),
+        };
+        let to = 0.03;
+        let curve = insert(&fit, &s, &start, 0.0, to, 7);
+        let scanned = scanned_transitions(&fit, &s, &start, to, 20_000);
+        let exact: Vec<_> = curve
+            .transitions
+            .iter()
+            .filter(|t| t.depth > to / 20_000.0)
+            .collect();
+        assert_eq!(
+            exact.len(),
+            scanned.len(),
+            "case {case}: {exact:?} vs {scanned:?} ({fit:?} {s:?} {start:?})"
+        );
+        for (t, (l, from, into)) in exact.iter().zip(&scanned) {
+            assert!((t.depth - l).abs() < 1e-9, "case {case}: {} vs {l}", t.depth);
+            assert_eq!((t.from, t.to), (*from, *into), "case {case}");
+            states.insert(format!("{} -> {}", t.from.name(), t.to.name()));
+        }
+        let onset = scanned.iter().find(|t| t.2 == State::TwoPoint);
+        assert_eq!(curve.two_point_onset.is_some(), onset.is_some(), "case {case}");
+        if let (Some((l, tilt)), Some(o)) = (curve.two_point_onset, onset) {
+            assert!((l - o.0).abs() < 1e-9);
+            assert_eq!(curve.wedges(), tilt.abs() > fit.wedging_tilt());
+            wedged += usize::from(curve.wedges());
+        }
+    }
+    assert!(states.len() >= 4, "{states:?}");
+    assert!(wedged > 0);
+}
