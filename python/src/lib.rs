@@ -72,8 +72,10 @@ impl<'py> Numbers<'py> {
         // A contiguous float64 array needs no trip through numpy's conversion: a single call
         // spends most of its time there otherwise. It is read while the GIL is released, as
         // numpy's own functions read theirs: another thread writing to it meanwhile races.
+        // Only C order is row-major: a Fortran-ordered array is contiguous too, but its
+        // memory holds the columns one after another (pandas' `to_numpy()`, `Q.T`).
         if let Ok(array) = value.extract::<PyReadonlyArrayDyn<f64>>() {
-            if array.as_slice().is_ok() {
+            if array.is_c_contiguous() {
                 return Ok(Numbers::InPlace(array));
             }
         }
@@ -84,6 +86,17 @@ impl<'py> Numbers<'py> {
         let array: PyReadonlyArrayDyn<f64> = array.extract().map_err(|e| error(format!("{what}: {e}")))?;
         let values = array.as_slice().map_err(error)?.to_vec();
         Ok(Numbers::Converted(values, array.shape().to_vec()))
+    }
+
+    /// One configuration (a 1-D q) repeated for each of `rows` rows of a second input, as
+    /// numpy broadcasts a (dof,) array against an (N, m) one; anything else as it is.
+    fn spread(self, rows: usize) -> Numbers<'py> {
+        let shape = self.shape();
+        if shape.len() != 1 || rows <= 1 {
+            return self;
+        }
+        let values = self.values().repeat(rows);
+        Numbers::Converted(values, vec![rows, shape[0]])
     }
 
     fn values(&self) -> &[f64] {
@@ -328,7 +341,7 @@ impl PyRobot {
         };
         let w = w.values();
         let load = load_of(gravity, payload, payload_com)?;
-        let q = Numbers::read(py, q, "q")?;
+        let q = Numbers::read(py, q, "q")?.spread(w.len() / m.max(1));
         let batch = self.batch(&q)?;
         let n = self.robot.dof();
         let robot = &self.robot;
@@ -454,7 +467,7 @@ impl PyRobot {
         } else {
             Inversion::Exact
         };
-        let q = Numbers::read(py, q, "q")?;
+        let q = Numbers::read(py, q, "q")?.spread(t.len() / n.max(1));
         let batch = self.batch(&q)?;
         let robot = &self.robot;
         // Rows whose Jacobian is near-singular, and the worst one: one warning for all.
@@ -520,7 +533,7 @@ impl PyRobot {
         statics::algo::capacity::effort_limits(&self.robot).map_err(error)?;
         let m = self.robot.task_space.len();
         let d = self.per_row(py, direction, "direction", m)?;
-        let q = Numbers::read(py, q, "q")?;
+        let q = Numbers::read(py, q, "q")?.spread(d.len() / m.max(1));
         let batch = self.batch(&q)?;
         let robot = &self.robot;
         let (values, failures) = py.detach(|| {
