@@ -105,6 +105,31 @@ fn kernels(c: &mut Criterion) {
     c.bench_function("puma560/ik_warm_start", |b| {
         b.iter(|| ik::solve(&puma, &mut ws, &mut iws, black_box(&target), &opts, &mut q).unwrap())
     });
+    // Every solution of one pose by decomposition (limits not applied), and through the
+    // library's solve_all (each solution checked by forward kinematics, limits applied).
+    for name in ["ur5", "puma560"] {
+        let robot = builtin::load(name).unwrap();
+        let mut ws = Workspace::new(&robot);
+        let target = *forward_kinematics(&robot, &mut ws, &[0.2, -0.7, 1.2, 0.3, 0.5, -0.4]).unwrap();
+        let solver = ik::analytic::Analytic::from_robot(&robot).unwrap();
+        let mut out = ik::analytic::Solutions::default();
+        c.bench_function(&format!("{name}/ik_all_solutions"), |b| {
+            b.iter(|| solver.solve(black_box(&target), &mut out))
+        });
+        let mut iws = IkWorkspace::new(&robot);
+        c.bench_function(&format!("{name}/ik_solve_all_checked"), |b| {
+            b.iter(|| {
+                ik::solve_all(
+                    &robot,
+                    &mut ws,
+                    &mut iws,
+                    black_box(&target),
+                    &IkOptions::default(),
+                )
+                .unwrap()
+            })
+        });
+    }
 }
 
 /// The force polytope (fx, fy, fz) of the 7-joint arm with the Panda's published effort

@@ -564,7 +564,7 @@ fn pose_and_q_are_exclusive_and_one_is_needed() {
         1,
     );
     assert!(
-        e.contains("no joint values within the limits of puma560 reach the pose"),
+        e.contains("no joint values of puma560 reach the pose (solved in closed form): it is out of reach"),
         "{e}"
     );
 }

@@ -296,7 +296,7 @@ fn batch_engine_answers_rows() {
 #[test]
 fn a_cancelled_search_says_so() {
     static RAISED: AtomicBool = AtomicBool::new(true);
-    let robot = statics::builtin::load("puma560").unwrap();
+    let robot = statics::builtin::load("stanford").unwrap();
     let mut ws = Workspace::new(&robot);
     let mut iws = IkWorkspace::new(&robot);
     let target = nalgebra::Isometry3::translation(5.0, 0.0, 0.0);

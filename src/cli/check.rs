@@ -218,7 +218,7 @@ fn summary(robot: &Robot, p: usize) -> String {
     }
     let g = robot.gravity;
     format!(
-        "{}: ok\n{}{}convention: {}, {} joint{}, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\n\n{t}\n{}",
+        "{}: ok\n{}{}convention: {}, {} joint{}, task space {}\ngravity: [{}, {}, {}] m/s^2, total link mass {} kg\ninverse kinematics: {}\n\n{t}\n{}",
         robot.name,
         robot.description.as_ref().map_or(String::new(), |d| format!("{d}\n")),
         robot.chain_ends.as_ref().map_or(String::new(), |c| format!(
@@ -233,6 +233,7 @@ fn summary(robot: &Robot, p: usize) -> String {
         g.y,
         g.z,
         table::fixed(robot.total_mass(), p),
+        statics::algo::ik::IkWorkspace::new(robot).method(),
         coupling::text(robot, p)
     )
 }

@@ -134,6 +134,9 @@ pub struct IkAnswer {
     pub solutions: Vec<IkSolution>,
     /// True when solved in closed form.
     pub closed_form: bool,
+    /// True when the pose is singular for the closed form (an angle is free): each
+    /// solution stands for a family.
+    pub singular: bool,
     /// True when the arm has more joints than task components: `solutions` are then
     /// representatives of a continuum.
     pub redundant: bool,

@@ -120,7 +120,7 @@ impl<'r> Evaluator<'r> {
         // (A sweep of a closed-form planar arm that gravity does not load takes its own
         // path, crate::sweep::closed_form, and does not come here.)
         if let Some(goal) = goal {
-            if self.iws.closed_form() {
+            if self.iws.branch_fixed() {
                 ik::solve_unchecked(self.robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik, q)?;
             } else {
                 self.solve_pose(goal, q)?;
@@ -213,6 +213,7 @@ impl<'r> Evaluator<'r> {
     fn ik(&mut self, goal: &PoseGoal) -> Result<IkAnswer> {
         let robot = self.robot;
         let mut solutions = ik::solve_all(robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik)?;
+        let singular = self.iws.analytic_class().is_some() && self.iws.singular;
         // The solution the other commands would use for this pose goes first.
         let mut q = vec![0.0; robot.dof()];
         let chosen = self
@@ -226,6 +227,7 @@ impl<'r> Evaluator<'r> {
         Ok(IkAnswer {
             solutions,
             closed_form: self.iws.closed_form(),
+            singular,
             redundant: crate::algo::ik::choice::redundant(robot),
             chosen_first: chosen.is_some(),
         })

@@ -76,8 +76,8 @@ impl SeedTracker {
         opts: &IkOptions,
         q: &mut [f64],
     ) -> Result<()> {
-        if iws.closed_form() {
-            // Nothing to carry: the closed form needs no seed.
+        if iws.branch_fixed() {
+            // Nothing to carry: the planar closed form's branch is chosen, not found.
             return ik::solve(robot, ws, iws, target, opts, q);
         }
         if self.opts.as_ref().is_some_and(|o| !same_settings(o, opts)) {

@@ -87,7 +87,13 @@ pub(crate) fn ik(robot: &Robot, a: &IkAnswer, style: &Style) -> Report {
             csv: Rows { names: columns, rows },
         },
         table: text,
-        warnings: Vec::new(),
+        warnings: if a.singular {
+            vec!["the pose is singular (the wrist's axes aligned, or the wrist centre on the first axis): a joint \
+                  angle is free there, and each solution listed stands for a family, with the free angle at 0"
+                .to_string()]
+        } else {
+            Vec::new()
+        },
     }
 }
 

@@ -1,12 +1,17 @@
 //! Inverse kinematics: joint values that put the tool at a target pose, compared on the
 //! robot's task-space components only. Closed form for planar 2R and 3R arms (both elbow
-//! branches); damped least squares (Levenberg-Marquardt) with joint limits and deterministic
-//! restarts for every other robot. A failure is reported, never a wrong q.
+//! branches) and for 6R arms that decompose into subproblems (a spherical wrist, or three
+//! parallel axes: every solution, see `analytic`); damped least squares
+//! (Levenberg-Marquardt) with joint limits and deterministic restarts for every other robot.
+//! A failure is reported, never a wrong q.
 
+pub mod analytic;
 pub mod choice;
 mod numeric;
 pub mod planar;
+mod subproblem;
 
+use self::analytic::{Analytic, Solutions};
 use self::numeric::{descend, start, task_error};
 use self::planar::PlanarArm;
 use crate::algo::fk::fk_unchecked;
@@ -108,6 +113,14 @@ pub struct IkWorkspace {
     planar: Option<PlanarArm>,
     /// What the last target's orientation fixed for the planar solver.
     tool_pose: Option<planar::ToolPose>,
+    /// The 6R decomposition, where the arm has one.
+    analytic: Option<Analytic>,
+    /// The decomposition's last solutions.
+    found: Solutions,
+    /// Those of them that reach the pose within the limits.
+    kept: Vec<[f64; 6]>,
+    /// True when the last pose solved by decomposition was singular (a free angle).
+    pub singular: bool,
 }
 
 impl IkWorkspace {
@@ -121,13 +134,98 @@ impl IkWorkspace {
             jac: DMatrix::zeros(robot.task_space.len(), n),
             planar: PlanarArm::from_robot(robot),
             tool_pose: None,
+            analytic: Analytic::from_robot(robot),
+            found: Solutions::default(),
+            kept: Vec::with_capacity(8),
+            singular: false,
         }
     }
 
     /// True when this robot is solved in closed form.
     pub fn closed_form(&self) -> bool {
+        self.planar.is_some() || self.analytic.is_some()
+    }
+
+    /// True when the closed form's branch is the caller's choice (the planar elbow), so a
+    /// path of poses has nothing to carry from one solve to the next; a 6R decomposition
+    /// picks the solution nearest the last one and does.
+    pub fn branch_fixed(&self) -> bool {
         self.planar.is_some()
     }
+
+    /// How this robot's poses are solved, in words (`statics check` shows it).
+    pub fn method(&self) -> String {
+        if self.planar.is_some() {
+            "closed form (a planar arm: both elbow branches)".into()
+        } else if let Some(a) = &self.analytic {
+            format!(
+                "every solution in closed form, by subproblems ({})",
+                a.class.describe()
+            )
+        } else {
+            "numerical search from many starts (the chain fits no closed form this tool has)".into()
+        }
+    }
+
+    /// The decomposition a 6R arm is solved by, if any.
+    pub fn analytic_class(&self) -> Option<analytic::Class> {
+        self.analytic.as_ref().map(|a| a.class)
+    }
+}
+
+/// Brings each angle of `q` within its joint's limits by whole turns where that is possible;
+/// false when some joint cannot be.
+fn fit_limits(robot: &Robot, q: &mut [f64]) -> bool {
+    use std::f64::consts::TAU;
+    robot.joints.iter().zip(q.iter_mut()).all(|(j, v)| {
+        let Some((lo, hi)) = j.limits else {
+            return true;
+        };
+        let inside = |x: f64| x >= lo - 1e-12 && x <= hi + 1e-12;
+        if inside(*v) {
+            return true;
+        }
+        let turns = ((lo - *v) / TAU).ceil();
+        let moved = *v + turns * TAU;
+        if inside(moved) {
+            *v = moved;
+            true
+        } else {
+            false
+        }
+    })
+}
+
+/// The decomposition's solutions of `target` within the limits, each reaching it to the
+/// tolerance (polished by the numerical solver where rounding left more), into `iws.kept`.
+/// False when the robot has no decomposition. Allocation-free once warm.
+fn analytic_solutions(
+    robot: &Robot,
+    ws: &mut Workspace,
+    iws: &mut IkWorkspace,
+    target: &Isometry3<f64>,
+    opts: &IkOptions,
+) -> bool {
+    let Some(a) = &iws.analytic else {
+        return false;
+    };
+    a.solve(target, &mut iws.found);
+    iws.singular = iws.found.singular;
+    iws.kept.clear();
+    for k in 0..iws.found.q.len() {
+        let q = iws.found.q[k];
+        let (pe, oe) = residual(robot, ws, target, &q);
+        iws.q.copy_from_slice(&q);
+        if pe.hypot(oe) > opts.tolerance && descend(robot, ws, iws, target, opts) > opts.tolerance {
+            continue;
+        }
+        let mut q = [0.0; 6];
+        q.copy_from_slice(&iws.q);
+        if fit_limits(robot, &mut q) && !iws.kept.iter().any(|f| choice::same(robot, f, &q)) {
+            iws.kept.push(q);
+        }
+    }
+    true
 }
 
 /// Position and orientation error norms of `q` for the target.
@@ -227,6 +325,22 @@ pub(crate) fn solve_unchecked(
         arm.solve_frames(target, opts.elbow, q, &mut iws.tool_pose)?;
         return branch_outside_limits(robot, q, opts.elbow).map_or(Ok(()), Err);
     }
+    if analytic_solutions(robot, ws, iws, target, opts) {
+        let reference = choice::reference(robot, opts.seed.as_deref(), &[0.0; 6]);
+        let nearest = iws.kept.iter().min_by(|a, b| {
+            choice::distance(robot, &a[..], reference).total_cmp(&choice::distance(robot, &b[..], reference))
+        });
+        return match nearest {
+            Some(best) => {
+                q.copy_from_slice(best);
+                Ok(())
+            }
+            None if iws.found.q.is_empty() => Err(out_of_reach(robot)),
+            None => Err(Error::NoSolution(
+                "every solution lies outside the joint limits".to_string(),
+            )),
+        };
+    }
     if let (Some(seed), Strategy::Continue) = (&opts.seed, opts.strategy) {
         iws.q.copy_from_slice(seed);
         if descend(robot, ws, iws, target, opts) <= opts.tolerance {
@@ -274,6 +388,14 @@ fn check_lengths(robot: &Robot, opts: &IkOptions, q: &[f64]) -> Result<()> {
     Ok(())
 }
 
+/// No solution of the decomposition: the pose is out of reach whatever the limits.
+fn out_of_reach(robot: &Robot) -> Error {
+    Error::NoSolution(format!(
+        "no joint values of {} reach the pose (solved in closed form): it is out of reach",
+        robot.name
+    ))
+}
+
 fn no_solution(robot: &Robot, best_err: f64, opts: &IkOptions) -> Error {
     Error::NoSolution(format!(
         "no joint values within the limits of {} reach the pose (smallest task-space error \
@@ -314,6 +436,11 @@ pub fn solve_all(
                     first_err.get_or_insert(e);
                 }
             }
+        }
+    } else if analytic_solutions(robot, ws, iws, target, opts) {
+        found.extend(iws.kept.iter().map(|q| q.to_vec()));
+        if found.is_empty() && iws.found.q.is_empty() {
+            first_err = Some(out_of_reach(robot));
         }
     } else {
         let mut best_err = f64::INFINITY;
@@ -365,5 +492,6 @@ pub fn solve_numerically(
 ) -> Result<()> {
     let mut iws = IkWorkspace::new(robot);
     iws.planar = None;
+    iws.analytic = None;
     solve(robot, ws, &mut iws, target, opts, q)
 }
