@@ -4,7 +4,12 @@
 use super::schema::*;
 use crate::error::{Error, Result};
 use crate::model::transform::{placement, rot_x, rot_z, trans_x, trans_z};
-use crate::model::{unit_axis, Component, Joint, JointKind, Robot, TaskSpace};
+use crate::model::{unit_axis, AngleUnit, Component, Joint, JointKind, Robot, TaskSpace};
+
+/// An angle written in `unit`, in radians.
+pub(super) fn angle(unit: AngleUnit, v: f64) -> f64 {
+    unit.joint_to_internal(JointKind::Revolute, v)
+}
 use nalgebra::{Isometry3, Vector3};
 
 /// Puts the sensor `file` on `robot`, `flange` being the flange in the last joint's moving
@@ -13,6 +18,7 @@ pub(super) fn attach_sensor(
     robot: &mut Robot,
     file: &SensorFile,
     flange: Isometry3<f64>,
+    unit: AngleUnit,
 ) -> std::result::Result<(), String> {
     let (mass, com) = file.load.as_ref().map_or((0.0, [0.0; 3]), |l| (l.mass, l.com));
     let mut numbers = file.xyz.iter().chain(&file.rpy).chain(&com).chain([&mass]);
@@ -28,7 +34,7 @@ pub(super) fn attach_sensor(
             bias.len()
         ));
     }
-    let placement = flange * placement(file.xyz, file.rpy.map(f64::to_radians));
+    let placement = flange * placement(file.xyz, file.rpy.map(|v| angle(unit, v)));
     let com = Vector3::from(com);
     if let Some(last) = robot.chain_mut().last_mut() {
         let c = placement.transform_point(&nalgebra::Point3::from(com)).coords;
@@ -53,6 +59,7 @@ pub(super) fn attach_rcc(
     robot: &mut Robot,
     file: &RccFile,
     flange: Isometry3<f64>,
+    unit: AngleUnit,
 ) -> std::result::Result<(), String> {
     if robot.planar {
         return Err(format!(
@@ -93,24 +100,25 @@ pub(super) fn attach_rcc(
         }
     }
     robot.rcc = Some(crate::model::Rcc {
-        plate: flange * placement(file.xyz, file.rpy.map(f64::to_radians)),
+        plate: flange * placement(file.xyz, file.rpy.map(|v| angle(unit, v))),
         centre: file.centre,
         diagonal,
     });
     Ok(())
 }
 
-/// The file's `base` and `tool` placements (degrees in the file), each checked finite.
+/// The file's `base` and `tool` placements (rpy in the file's angle unit), each checked finite.
 pub(super) fn base_and_tool(
     base: &Option<PlacementFile>,
     tool: &Option<PlacementFile>,
+    unit: AngleUnit,
 ) -> std::result::Result<[Option<Isometry3<f64>>; 2], String> {
     let checked = |key: &str, p: &Option<PlacementFile>| match p {
         Some(p) if !p.xyz.iter().chain(&p.rpy).all(|v| v.is_finite()) => Err(format!(
             "{key}: xyz {:?} and rpy {:?} must be finite",
             p.xyz, p.rpy
         )),
-        Some(p) => Ok(Some(placement(p.xyz, p.rpy.map(f64::to_radians)))),
+        Some(p) => Ok(Some(placement(p.xyz, p.rpy.map(|v| angle(unit, v))))),
         None => Ok(None),
     };
     Ok([checked("base", base)?, checked("tool", tool)?])
@@ -137,6 +145,7 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
             "missing `joints`, the list of the robot's joints".into(),
         ));
     };
+    let unit = file.unit();
     let mut joints = Vec::with_capacity(joint_files.len());
     // The fixed transform after the previous joint's motion, carried into the next placement.
     let mut pending = Isometry3::identity();
@@ -149,11 +158,10 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         };
         check_keys(convention, jf).map_err(|m| model_err(format!("{at}: {m}")))?;
         check_finite(jf).map_err(|m| model_err(format!("{at}: {m}")))?;
-        let (before, axis, after) = motion_parts(convention, kind, jf);
-        let limits = jf.limits.map(|[lo, hi]| match kind {
-            JointKind::Revolute => (lo.to_radians(), hi.to_radians()),
-            JointKind::Prismatic => (lo, hi),
-        });
+        let (before, axis, after) = motion_parts(convention, kind, jf, unit);
+        let limits = jf
+            .limits
+            .map(|[lo, hi]| (unit.joint_to_internal(kind, lo), unit.joint_to_internal(kind, hi)));
         let com_link = nalgebra::Point3::from(Vector3::from(jf.com));
         let axis = unit_axis(axis).ok_or_else(|| model_err(format!("{at}: zero-length axis")))?;
         let drive = jf.drive(&at).map_err(model_err)?;
@@ -171,7 +179,7 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         });
         pending = after;
     }
-    let [base, tool] = base_and_tool(&file.base, &file.tool).map_err(model_err)?;
+    let [base, tool] = base_and_tool(&file.base, &file.tool, unit).map_err(model_err)?;
     let base = base.unwrap_or_else(Isometry3::identity);
     // The flange: the last link's frame (DH frame n), before any tool offset.
     let flange = pending;
@@ -202,19 +210,23 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         home: None,
     };
     robot.planar = robot.is_planar();
-    robot.home = home(&robot, file.home.as_deref()).map_err(model_err)?;
+    robot.home = home(&robot, file.home.as_deref(), unit).map_err(model_err)?;
     if let Some(sensor) = &file.sensor {
-        attach_sensor(&mut robot, sensor, flange).map_err(model_err)?;
+        attach_sensor(&mut robot, sensor, flange, unit).map_err(model_err)?;
     }
     if let Some(rcc) = &file.rcc {
-        attach_rcc(&mut robot, rcc, flange).map_err(model_err)?;
+        attach_rcc(&mut robot, rcc, flange, unit).map_err(model_err)?;
     }
     Ok(robot)
 }
 
-/// `home` (degrees for revolute joints, metres otherwise) in internal units, checked: one
-/// finite value per joint, within the limits.
-pub(super) fn home(robot: &Robot, values: Option<&[f64]>) -> std::result::Result<Option<Vec<f64>>, String> {
+/// `home` (the file's angle unit for revolute joints, metres otherwise) in internal units,
+/// checked: one finite value per joint, within the limits.
+pub(super) fn home(
+    robot: &Robot,
+    values: Option<&[f64]>,
+    unit: AngleUnit,
+) -> std::result::Result<Option<Vec<f64>>, String> {
     let Some(values) = values else { return Ok(None) };
     if values.len() != robot.dof() || !values.iter().all(|v| v.is_finite()) {
         return Err(format!(
@@ -223,7 +235,7 @@ pub(super) fn home(robot: &Robot, values: Option<&[f64]>) -> std::result::Result
             values.len()
         ));
     }
-    let q = crate::model::AngleUnit::Degrees.to_internal(robot, values);
+    let q = unit.to_internal(robot, values);
     if let Some((i, _, _)) = robot.outside_limits(&q).first() {
         return Err(format!(
             "home: joint {} ({}) is outside its limits",
@@ -235,19 +247,20 @@ pub(super) fn home(robot: &Robot, values: Option<&[f64]>) -> std::result::Result
 }
 
 /// A joint's fixed part before its motion, its motion axis, and its fixed part after it,
-/// in the file's convention (angles in the file are degrees).
+/// in the file's convention, its angles written in `unit`.
 pub(super) fn motion_parts(
     convention: Convention,
     kind: JointKind,
     jf: &JointFile,
+    unit: AngleUnit,
 ) -> (Isometry3<f64>, Vector3<f64>, Isometry3<f64>) {
     let a = jf.a.unwrap_or(0.0);
-    let alpha = jf.alpha.unwrap_or(0.0).to_radians();
+    let alpha = angle(unit, jf.alpha.unwrap_or(0.0));
     let d = jf.d.unwrap_or(0.0);
-    let theta = jf.theta.unwrap_or(0.0).to_radians();
+    let theta = angle(unit, jf.theta.unwrap_or(0.0));
     let offset = jf.offset.unwrap_or(0.0);
     let (offset_rot, offset_len) = match kind {
-        JointKind::Revolute => (offset.to_radians(), 0.0),
+        JointKind::Revolute => (angle(unit, offset), 0.0),
         JointKind::Prismatic => (0.0, offset),
     };
     // (fixed part before the motion, motion axis, fixed part after it)

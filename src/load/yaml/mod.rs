@@ -1,7 +1,8 @@
 //! The YAML robot description: a serde mirror of the file (the only module that touches
 //! serde_yaml) and its validating conversion into the kinematic model.
 //!
-//! Conventions, with q the joint variable (angles in degrees in the file):
+//! Conventions, with q the joint variable (angles in degrees in the file, unless it says
+//! `angles: radians`):
 //! - `dh` (standard, Spong/Corke): link frame i = Rz(theta) Tz(d) Tx(a) Rx(alpha) after frame i-1;
 //!   revolute theta = q + offset, prismatic d = q + offset.
 //! - `mdh` (modified, Craig): Rx(alpha) Tx(a) Rz(theta) Tz(d), same joint variables.
@@ -119,7 +120,9 @@ fn mistaken_links(file: &RobotFile, source_name: &str) -> Vec<String> {
 /// Angles of a DH or MDH table that look like radians (within 1e-3 of pi/2, pi, 3 pi/2
 /// or 2 pi): the file's angles are degrees, so 1.5708 is a twist of 1.57 degrees.
 fn radian_looking_angles(file: &RobotFile, source_name: &str) -> Vec<String> {
-    if !matches!(file.convention, Some(Convention::Dh | Convention::Mdh)) {
+    if !matches!(file.convention, Some(Convention::Dh | Convention::Mdh))
+        || file.unit() == crate::model::AngleUnit::Radians
+    {
         return Vec::new();
     }
     let mut out = Vec::new();
@@ -242,5 +245,36 @@ mod tests {
             let t2 = *crate::algo::fk::forward_kinematics(&r2, &mut w2, &q).unwrap();
             assert!((t1.translation.vector - t2.translation.vector).norm() < 1e-12);
         }
+    }
+
+    /// `angles: radians` reads every angle of the file (DH angles, limits, home, base and
+    /// tool rpy) as radians: the same arm as its degree twin, with no radian-looking warning.
+    #[test]
+    fn radians_when_the_file_says_so() {
+        let deg = "name: a\nconvention: dh\nbase: {rpy: [0, 0, 30]}\nhome: [45, -90]\njoints:\n  - {type: revolute, a: 0.3, alpha: 90, d: 0.2, offset: 90, limits: [-170, 170]}\n  - {type: revolute, a: 0.25, alpha: 0}\n";
+        let h = std::f64::consts::FRAC_PI_2;
+        let rad = format!(
+            "name: a\nconvention: dh\nangles: radians\nbase: {{rpy: [0, 0, {}]}}\nhome: [{}, {}]\njoints:\n  - {{type: revolute, a: 0.3, alpha: {h}, d: 0.2, offset: {h}, limits: [{}, {}]}}\n  - {{type: revolute, a: 0.25, alpha: 0}}\n",
+            h / 3.0,
+            h / 2.0,
+            -h,
+            -170f64.to_radians(),
+            170f64.to_radians()
+        );
+        let loaded = parse_file(&rad, "rad", None, &ChainChoice::default()).unwrap();
+        assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
+        let (r1, r2) = (parse(deg, "deg").unwrap(), loaded.robot);
+        assert_eq!(r1.joints[0].limits, r2.joints[0].limits);
+        let (h1, h2) = (r1.home.clone().unwrap(), r2.home.clone().unwrap());
+        assert!(h1.iter().zip(&h2).all(|(a, b)| (a - b).abs() < 1e-15));
+        let mut w1 = crate::model::Workspace::new(&r1);
+        let mut w2 = crate::model::Workspace::new(&r2);
+        for q in [[0.0, 0.0], [0.7, -1.2]] {
+            let t1 = *crate::algo::fk::forward_kinematics(&r1, &mut w1, &q).unwrap();
+            let t2 = *crate::algo::fk::forward_kinematics(&r2, &mut w2, &q).unwrap();
+            assert!((t1.to_homogeneous() - t2.to_homogeneous()).norm() < 1e-12);
+        }
+        let bad = parse("name: a\nconvention: dh\nangles: gradians\njoints: []\n", "t.yaml").unwrap_err();
+        assert!(bad.to_string().contains("angles"), "{bad}");
     }
 }

@@ -11,6 +11,9 @@ pub(super) struct RobotFile {
     pub(super) description: Option<String>,
     #[serde(default)]
     pub(super) convention: Option<Convention>,
+    /// The unit of every angle in the file: degrees unless it says radians.
+    #[serde(default)]
+    pub(super) angles: Option<AnglesFile>,
     /// A URDF file (relative to this file) that holds the chain instead of `joints`.
     #[serde(default)]
     pub(super) urdf: Option<String>,
@@ -127,6 +130,24 @@ impl JointProperties {
         match d.problem() {
             Some(p) => Err(format!("{at}: {p}")),
             None => Ok(d),
+        }
+    }
+}
+
+/// `angles: degrees` (the default) or `angles: radians`.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub(super) enum AnglesFile {
+    Degrees,
+    Radians,
+}
+
+impl RobotFile {
+    /// The unit the file's angles are written in.
+    pub(super) fn unit(&self) -> crate::model::AngleUnit {
+        match self.angles {
+            Some(AnglesFile::Radians) => crate::model::AngleUnit::Radians,
+            _ => crate::model::AngleUnit::Degrees,
         }
     }
 }

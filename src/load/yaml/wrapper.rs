@@ -20,6 +20,7 @@ pub(super) fn wrap_urdf(
         source_name: source_name.to_string(),
         message,
     };
+    let unit = file.unit();
     let mut loaded = read_model(&file, source_name, dir, choice)?;
     let robot = &mut loaded.robot;
     robot.name = file.name;
@@ -30,14 +31,14 @@ pub(super) fn wrap_urdf(
     if let Some(names) = &file.task_space {
         robot.task_space = parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?;
     }
-    robot.home = home(robot, file.home.as_deref()).map_err(model_err)?;
+    robot.home = home(robot, file.home.as_deref(), unit).map_err(model_err)?;
     if let Some(sensor) = &file.sensor {
         // The flange of a URDF chain is the last movable joint's child link frame; of an
         // MJCF chain, the last joint's frame in its body.
-        attach_sensor(robot, sensor, Isometry3::identity()).map_err(model_err)?;
+        attach_sensor(robot, sensor, Isometry3::identity(), unit).map_err(model_err)?;
     }
     if let Some(rcc) = &file.rcc {
-        attach_rcc(robot, rcc, Isometry3::identity()).map_err(model_err)?;
+        attach_rcc(robot, rcc, Isometry3::identity(), unit).map_err(model_err)?;
     }
     for (name, p) in file.joint_properties.iter().flatten() {
         let Some(joint) = robot.joints.iter_mut().find(|j| &j.name == name) else {
@@ -56,13 +57,13 @@ pub(super) fn wrap_urdf(
             joint.tau_min = p.tau_min;
         }
         if let Some([lo, hi]) = p.limits {
-            joint.limits = Some(match joint.kind {
-                crate::model::JointKind::Revolute => (lo.to_radians(), hi.to_radians()),
-                crate::model::JointKind::Prismatic => (lo, hi),
-            });
+            joint.limits = Some((
+                unit.joint_to_internal(joint.kind, lo),
+                unit.joint_to_internal(joint.kind, hi),
+            ));
         }
     }
-    let [base, tool] = base_and_tool(&file.base, &file.tool).map_err(model_err)?;
+    let [base, tool] = base_and_tool(&file.base, &file.tool, unit).map_err(model_err)?;
     if let Some(b) = base {
         robot.base = b;
     }
