@@ -1,6 +1,6 @@
 //! The tool's compliance (joint springs and a compliant device in series) as Python objects.
 
-use super::{array, error};
+use super::{array, error, repr};
 use pyo3::prelude::*;
 use rayon::prelude::*;
 use statics::algo::stiffness::{compliance_at, Compliance as Answer};
@@ -27,10 +27,46 @@ pub struct PyCompliance {
 
 #[pymethods]
 impl PyCompliance {
-    fn __repr__(&self) -> String {
+    /// Rebuilds an answer from its fields (what pickling calls).
+    #[new]
+    fn new(
+        matrix: Py<PyAny>,
+        stiffness: Option<Py<PyAny>>,
+        centre_of_compliance: Option<Py<PyAny>>,
+        no_centre: Option<String>,
+        coupling_at_centre: Option<Py<PyAny>>,
+        device: bool,
+    ) -> PyCompliance {
+        PyCompliance {
+            matrix,
+            stiffness,
+            centre_of_compliance,
+            no_centre,
+            coupling_at_centre,
+            device,
+        }
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let c = slf.get();
+        let copy = |v: &Option<Py<PyAny>>| v.as_ref().map(|v| v.clone_ref(py));
+        let args = (
+            c.matrix.clone_ref(py),
+            copy(&c.stiffness),
+            copy(&c.centre_of_compliance),
+            c.no_centre.clone(),
+            copy(&c.coupling_at_centre),
+            c.device,
+        );
+        Ok((slf.get_type().into_any(), args.into_pyobject(py)?.into_any()))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
         format!(
-            "Compliance(device={}, no_centre={:?})",
-            self.device, self.no_centre
+            "Compliance(device={}, no_centre={})",
+            repr(py, self.device),
+            repr(py, &self.no_centre)
         )
     }
 }

@@ -4,6 +4,7 @@
 
 mod batch;
 mod compliance;
+mod design;
 mod polytope;
 mod pose;
 
@@ -12,6 +13,7 @@ use numpy::{PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods}
 use pyo3::create_exception;
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use statics::algo::gravity::gravity_torques_of;
 use statics::algo::jacobian::tool_jacobian;
 use statics::algo::packed::TorqueKernel;
@@ -19,14 +21,16 @@ use statics::algo::weighing::{weigh, Measurement};
 use statics::load::ChainChoice;
 use statics::{ComFit, Frame, Gravity, Inversion, Load, Robot, Workspace};
 
+// Named as the package users import them from, so that pickle finds them there: an error
+// raised in a worker process reaches its caller as itself.
 create_exception!(
-    _robot_statics,
+    robot_statics,
     StaticsError,
     PyValueError,
     "A question statics cannot answer: the library's message, as the command line's `error:` line."
 );
 create_exception!(
-    _robot_statics,
+    robot_statics,
     StaticsWarning,
     PyUserWarning,
     "Something an answer rests on that the caller should know: the library's warning."
@@ -145,15 +149,52 @@ struct PyRobot {
     robot: Robot,
     /// The batched kernel behind `torques` and `gravity_torques`, unless joints are coupled.
     kernel: Option<TorqueKernel>,
+    /// What it was made from, and `with_`'s changes: how another process builds it again.
+    origin: design::Origin,
+    change: design::Change,
 }
 
-impl From<Robot> for PyRobot {
-    fn from(robot: Robot) -> PyRobot {
+impl PyRobot {
+    fn new(robot: Robot, origin: design::Origin, change: design::Change) -> PyRobot {
         PyRobot {
             kernel: TorqueKernel::new(&robot),
             robot,
+            origin,
+            change,
         }
     }
+
+    /// The robot `origin` makes, its loader's warnings given as Python warnings.
+    fn made(py: Python<'_>, origin: design::Origin, loaded: statics::Result<statics::load::Loaded>) -> PyResult<PyRobot> {
+        let loaded = loaded.map_err(error)?;
+        for w in &loaded.warnings {
+            warn(py, w)?;
+        }
+        Ok(PyRobot::new(loaded.robot, origin, design::Change::default()))
+    }
+}
+
+/// The version a pickled robot records: another version may read descriptions differently.
+const PICKLE_VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// Builds a pickled robot again (what `Robot.__reduce__` names).
+#[pyfunction]
+fn _restore_robot(py: Python<'_>, version: &str, origin: &Bound<'_, PyAny>, change: &Bound<'_, PyDict>) -> PyResult<PyRobot> {
+    if version != PICKLE_VERSION {
+        return Err(error(format!(
+            "this Robot was pickled by robot_statics {version}, and this is {PICKLE_VERSION}: use the same version on both sides (pip install robot-statics=={version})"
+        )));
+    }
+    let origin = design::Origin::from_python(origin)?;
+    let loaded = origin.load().map_err(error)?;
+    let change = design::Change::default().with(&loaded.robot, change)?;
+    let _ = py;
+    let robot = if change.is_empty() {
+        loaded.robot
+    } else {
+        change.build(&origin)?.robot
+    };
+    Ok(PyRobot::new(robot, origin, change))
 }
 
 /// A weighing's result: the same numbers as `statics estimate-mass`.
@@ -228,7 +269,7 @@ impl PyRobot {
                 ))
             }
         };
-        Ok(PyRobot::from(robot))
+        Ok(PyRobot::new(robot, design::Origin::Builtin(name.to_string()), design::Change::default()))
     }
 
     /// A robot from a file (YAML, URDF or MJCF, told from its content), or a built-in name;
@@ -236,11 +277,142 @@ impl PyRobot {
     #[staticmethod]
     #[pyo3(signature = (path, tip=None, root=None))]
     fn load(py: Python<'_>, path: &str, tip: Option<String>, root: Option<String>) -> PyResult<PyRobot> {
-        let loaded = statics::load::resolve(path, &ChainChoice { tip, root }).map_err(error)?;
-        for w in &loaded.warnings {
-            warn(py, w)?;
+        let choice = ChainChoice { tip, root };
+        let loaded = statics::load::resolve(path, &choice).map_err(error)?;
+        // The text is what travels: a worker rebuilds the robot without the file.
+        let looks_like_path = path.contains(['/', '\\']) || std::path::Path::new(path).extension().is_some();
+        let origin = if !looks_like_path && statics::builtin::source(path).is_some() {
+            design::Origin::Builtin(path.to_string())
+        } else {
+            design::Origin::File {
+                text: statics::load::read_text(std::path::Path::new(path)).map_err(error)?,
+                path: path.to_string(),
+                tip: choice.tip,
+                root: choice.root,
+            }
+        };
+        PyRobot::made(py, origin, Ok(loaded))
+    }
+
+    /// A robot from a YAML description's text (a DH or planar table, or a wrapper around a
+    /// URDF or MJCF file, placed relative to `base_dir`): the robot a file of that text makes,
+    /// with the same checks and messages.
+    #[staticmethod]
+    #[pyo3(signature = (text, base_dir=None, *, tip=None, root=None))]
+    fn from_yaml(
+        py: Python<'_>,
+        text: String,
+        base_dir: Option<std::path::PathBuf>,
+        tip: Option<String>,
+        root: Option<String>,
+    ) -> PyResult<PyRobot> {
+        let origin = design::Origin::Yaml {
+            text,
+            source: "Robot.from_yaml".into(),
+            dir: base_dir.map(|d| d.to_string_lossy().into_owned()),
+            tip,
+            root,
+        };
+        let loaded = origin.load();
+        PyRobot::made(py, origin, loaded)
+    }
+
+    /// A robot from its joint table, built in code: `rows` holds one mapping per joint with
+    /// the YAML description's keys (`type`, `a`, `alpha`, `d`, `theta`, `offset`, `mass`,
+    /// `com`, `limits`, `tau_max`, ...), and the keywords are its other keys (`gravity`,
+    /// `task_space`, `base`, `tool`, `home`, `sensor`, `rcc`, `description`), all in this
+    /// module's units: radians and metres. The robot a YAML file of the same table makes,
+    /// with the same checks and messages.
+    #[staticmethod]
+    #[pyo3(signature = (rows, convention="dh", *, name="robot", **rest))]
+    fn from_dh(
+        py: Python<'_>,
+        rows: &Bound<'_, PyAny>,
+        convention: &str,
+        name: &str,
+        rest: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyRobot> {
+        const KEYS: [&str; 8] = ["description", "gravity", "base", "tool", "task_space", "home", "sensor", "rcc"];
+        let mut doc = serde_yaml::Mapping::new();
+        doc.insert("name".into(), name.into());
+        if let Some(rest) = rest {
+            if let Some(d) = rest.get_item("description")? {
+                doc.insert("description".into(), design::to_yaml(&d, "description")?);
+            }
         }
-        Ok(PyRobot::from(loaded.robot))
+        doc.insert("convention".into(), convention.into());
+        doc.insert("angles".into(), "radians".into());
+        for (k, _) in rest.into_iter().flatten() {
+            let k: String = k.extract()?;
+            if !KEYS.contains(&k.as_str()) {
+                return Err(error(format!(
+                    "from_dh: '{k}' is not a key of a robot description (it takes {}; each joint's keys go in its row)",
+                    KEYS.join(", ")
+                )));
+            }
+        }
+        for key in &KEYS[1..] {
+            if let Some(v) = rest.map(|r| r.get_item(key)).transpose()?.flatten().filter(|v| !v.is_none()) {
+                doc.insert((*key).into(), design::to_yaml(&v, key)?);
+            }
+        }
+        doc.insert("joints".into(), design::to_yaml(rows, "rows")?);
+        let text = serde_yaml::to_string(&serde_yaml::Value::Mapping(doc)).map_err(error)?;
+        let origin = design::Origin::Yaml {
+            text,
+            source: "Robot.from_dh".into(),
+            dir: None,
+            tip: None,
+            root: None,
+        };
+        let loaded = origin.load();
+        PyRobot::made(py, origin, loaded)
+    }
+
+    /// A changed copy of this robot, for design studies: `gravity` (m/s^2), `base` (the
+    /// world pose of the base) and `tool` (a further offset beyond the tool point as it was
+    /// described), each a 4x4 transform or {xyz, rpy} (m, rad); `payload` (kg) fixed at the
+    /// tool point (`payload_com` off it, tool axes), carried by the last link; per joint
+    /// `tau_max`, `tau_min`, `limits` (pairs, rad or m), `stiffness`, and for an arm described
+    /// by a DH or planar table its link lengths `a` and `d` (m): one value per joint (None for
+    /// none), or a mapping from joint names or 1-based numbers to values. Every change is
+    /// checked as the loader checks a file; changes add up over successive calls.
+    #[pyo3(signature = (**changes))]
+    fn with_(&self, py: Python<'_>, changes: Option<&Bound<'_, PyDict>>) -> PyResult<PyRobot> {
+        let empty = PyDict::new(py);
+        let change = self.change.with(&self.robot, changes.unwrap_or(&empty))?;
+        let loaded = change.build(&self.origin)?;
+        Ok(PyRobot::new(loaded.robot, self.origin.clone(), change))
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String, Bound<'py, PyAny>, Bound<'py, PyDict>))> {
+        let py = slf.py();
+        let this = slf.get();
+        let restore = py.import("robot_statics._robot_statics")?.getattr("_restore_robot")?;
+        let origin = this.origin.to_python(py)?.get_item(0)?;
+        Ok((restore, (PICKLE_VERSION.to_string(), origin, this.change.to_python(py)?)))
+    }
+
+    /// Robots never change: a copy is the robot itself.
+    fn __copy__(slf: Bound<'_, Self>) -> Bound<'_, Self> {
+        slf
+    }
+
+    fn __deepcopy__<'py>(slf: Bound<'py, Self>, _memo: &Bound<'py, PyAny>) -> Bound<'py, Self> {
+        slf
+    }
+
+    /// Gravity, m/s^2 in world axes.
+    #[getter]
+    fn gravity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.robot.gravity.as_slice().to_vec())
+    }
+
+    /// The base's pose in the world, a 4x4 homogeneous transform.
+    #[getter]
+    fn base<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let m = self.robot.base.to_homogeneous();
+        array(py, (0..16).map(|k| m[(k / 4, k % 4)]).collect(), &[4, 4])
     }
 
     /// The robot's name.
@@ -308,12 +480,12 @@ impl PyRobot {
             .collect()
     }
 
-    fn __repr__(&self) -> String {
+    fn __repr__(&self, py: Python<'_>) -> String {
         format!(
-            "Robot('{}', dof={}, components={:?})",
-            self.robot.name,
+            "Robot({}, dof={}, components={})",
+            repr(py, &self.robot.name),
             self.robot.dof(),
-            self.components()
+            repr(py, self.components())
         )
     }
 
@@ -749,11 +921,55 @@ impl PyRobot {
 
 #[pymethods]
 impl MassEstimate {
-    fn __repr__(&self) -> String {
+    /// Rebuilds an estimate from its fields (what pickling calls).
+    #[new]
+    fn new(
+        mass: f64,
+        mass_std_error: Option<f64>,
+        residual_std_error: Option<f64>,
+        com: Option<Vec<f64>>,
+        wrenches: Py<PyAny>,
+    ) -> MassEstimate {
+        MassEstimate {
+            mass,
+            mass_std_error,
+            residual_std_error,
+            com,
+            wrenches,
+        }
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let m = slf.get();
+        let args = (
+            m.mass,
+            m.mass_std_error,
+            m.residual_std_error,
+            m.com.clone(),
+            m.wrenches.clone_ref(py),
+        );
+        Ok((slf.get_type().into_any(), args.into_pyobject(py)?.into_any()))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
         format!(
-            "MassEstimate(mass={}, mass_std_error={:?})",
-            self.mass, self.mass_std_error
+            "MassEstimate(mass={}, mass_std_error={})",
+            repr(py, self.mass),
+            repr(py, self.mass_std_error)
         )
+    }
+}
+
+/// Python's repr of a value, for reprs that read as Python (None, True, 'text').
+fn repr<'py, T>(py: Python<'py>, value: T) -> String
+where
+    T: IntoPyObject<'py>,
+{
+    use pyo3::BoundObject;
+    match value.into_pyobject(py) {
+        Ok(v) => v.into_any().into_bound().repr().map_or_else(|_| "?".into(), |r| r.to_string()),
+        Err(_) => "?".into(),
     }
 }
 
@@ -794,5 +1010,6 @@ fn _robot_statics(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<polytope::Face>()?;
     m.add_class::<compliance::PyCompliance>()?;
     m.add_function(wrap_pyfunction!(builtin_names, m)?)?;
+    m.add_function(wrap_pyfunction!(_restore_robot, m)?)?;
     Ok(())
 }

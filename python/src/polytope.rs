@@ -1,6 +1,6 @@
 //! The force polytope as Python objects: vertices as an array, faces with their joint.
 
-use super::{array, error, warn};
+use super::{array, error, repr, warn};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use rayon::prelude::*;
@@ -14,7 +14,7 @@ pub struct Face {
     /// The joint, 1-based.
     joint: usize,
     /// "upper" or "lower".
-    bound: &'static str,
+    bound: String,
     /// Outward unit normal, (k,).
     normal: Py<PyArray1<f64>>,
     /// normal . F = offset on the face (N or N m).
@@ -25,10 +25,31 @@ pub struct Face {
 
 #[pymethods]
 impl Face {
-    fn __repr__(&self) -> String {
+    /// Rebuilds a face from its fields (what pickling calls).
+    #[new]
+    fn new(joint: usize, bound: String, normal: Py<PyArray1<f64>>, offset: f64, vertices: Vec<usize>) -> Face {
+        Face {
+            joint,
+            bound,
+            normal,
+            offset,
+            vertices,
+        }
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let f = slf.get();
+        let args = (f.joint, f.bound.clone(), f.normal.clone_ref(py), f.offset, f.vertices.clone());
+        Ok((slf.get_type().into_any(), args.into_pyobject(py)?.into_any()))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
         format!(
-            "Face(joint={}, bound='{}', offset={})",
-            self.joint, self.bound, self.offset
+            "Face(joint={}, bound={}, offset={})",
+            self.joint,
+            repr(py, &self.bound),
+            repr(py, self.offset)
         )
     }
 }
@@ -37,7 +58,7 @@ impl Face {
 #[pyclass(frozen, name = "ForcePolytope", module = "robot_statics", get_all)]
 pub struct ForcePolytope {
     /// The components, e.g. ["fx", "fy", "fz"].
-    components: Vec<&'static str>,
+    components: Vec<String>,
     /// Vertices, (V, k); counter-clockwise for 2 components.
     vertices: Py<PyAny>,
     /// The faces, by joint.
@@ -53,6 +74,41 @@ pub struct ForcePolytope {
 
 #[pymethods]
 impl ForcePolytope {
+    /// Rebuilds a polytope from its fields (what pickling calls).
+    #[new]
+    fn new(
+        components: Vec<String>,
+        vertices: Py<PyAny>,
+        faces: Vec<Py<Face>>,
+        inscribed_radius: Option<f64>,
+        area: Option<f64>,
+        volume: Option<f64>,
+    ) -> ForcePolytope {
+        ForcePolytope {
+            components,
+            vertices,
+            faces,
+            inscribed_radius,
+            area,
+            volume,
+        }
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let p = slf.get();
+        let faces: Vec<Py<Face>> = p.faces.iter().map(|f| f.clone_ref(py)).collect();
+        let args = (
+            p.components.clone(),
+            p.vertices.clone_ref(py),
+            faces,
+            p.inscribed_radius,
+            p.area,
+            p.volume,
+        );
+        Ok((slf.get_type().into_any(), args.into_pyobject(py)?.into_any()))
+    }
+
     fn __repr__(&self, py: Python<'_>) -> String {
         let count = self
             .vertices
@@ -60,10 +116,10 @@ impl ForcePolytope {
             .len()
             .map_or_else(|_| "?".into(), |n| n.to_string());
         format!(
-            "ForcePolytope(components={:?}, vertices={count}, faces={}, inscribed_radius={:?})",
-            self.components,
+            "ForcePolytope(components={}, vertices={count}, faces={}, inscribed_radius={})",
+            repr(py, &self.components),
             self.faces.len(),
-            self.inscribed_radius
+            repr(py, self.inscribed_radius)
         )
     }
 }
@@ -100,7 +156,8 @@ fn one(py: Python<'_>, p: Polytope, comps: &[Component]) -> PyResult<ForcePolyto
                     bound: match f.bound {
                         Side::Upper => "upper",
                         Side::Lower => "lower",
-                    },
+                    }
+                    .to_string(),
                     normal: PyArray1::from_vec(py, f.normal).unbind(),
                     offset: f.offset,
                     vertices: f.vertices,
@@ -109,7 +166,7 @@ fn one(py: Python<'_>, p: Polytope, comps: &[Component]) -> PyResult<ForcePolyto
         })
         .collect::<PyResult<Vec<_>>>()?;
     Ok(ForcePolytope {
-        components: comps.iter().map(|c| c.wrench_name()).collect(),
+        components: comps.iter().map(|c| c.wrench_name().to_string()).collect(),
         vertices: array(py, flat, &[p.vertices.len(), k])?.unbind(),
         faces,
         inscribed_radius: p.inscribed_radius,

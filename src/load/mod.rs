@@ -43,10 +43,16 @@ pub fn resolve(spec: &str, choice: &ChainChoice) -> Result<Loaded> {
         }
     }
     let text = read_text(path)?;
-    match Format::of(&text) {
-        Format::Urdf => urdf::parse(&text, spec, choice),
-        Format::Mjcf => mjcf::parse(&text, spec, Some(path), choice),
-        Format::Yaml => yaml::parse_file(&text, spec, path.parent(), choice),
+    parse_text(&text, spec, Some(path), choice)
+}
+
+/// A description's text, in the format its content shows, as if read from `path` (which
+/// places the files it names, relative to it; none are read unless the text names some).
+pub fn parse_text(text: &str, spec: &str, path: Option<&Path>, choice: &ChainChoice) -> Result<Loaded> {
+    match Format::of(text) {
+        Format::Urdf => urdf::parse(text, spec, choice),
+        Format::Mjcf => mjcf::parse(text, spec, path, choice),
+        Format::Yaml => yaml::parse_file(text, spec, path.and_then(Path::parent), choice),
         other => Err(other.refusal(spec)),
     }
 }
