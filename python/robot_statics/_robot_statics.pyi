@@ -1,6 +1,6 @@
 """Type stubs of the compiled module (see robot_statics/__init__.py for the conventions)."""
 
-from typing import Any, Literal, Optional, Sequence, Union, overload
+from typing import Any, Literal, Mapping, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -8,6 +8,7 @@ import numpy.typing as npt
 ArrayLike = Union[npt.ArrayLike, Sequence[float], Sequence[Sequence[float]]]
 Frame = Literal["world", "tool"]
 Errors = Literal["raise", "nan"]
+PerJoint = Union[Sequence[Optional[float]], Mapping[Union[str, int], Optional[float]]]
 
 __version__: str
 
@@ -67,6 +68,49 @@ class Robot:
     @staticmethod
     def load(path: str, tip: Optional[str] = None, root: Optional[str] = None) -> Robot:
         """A robot from a YAML, URDF or MJCF file (told from its content) or a built-in name."""
+    @staticmethod
+    def from_yaml(
+        text: str, base_dir: Optional[str] = None, *, tip: Optional[str] = None, root: Optional[str] = None
+    ) -> Robot:
+        """A robot from a YAML description's text, checked as a file is."""
+    @staticmethod
+    def from_dh(
+        rows: Sequence[Mapping[str, Any]],
+        convention: Literal["dh", "mdh", "planar"] = "dh",
+        *,
+        name: str = "robot",
+        description: Optional[str] = None,
+        gravity: Optional[Sequence[float]] = None,
+        base: Optional[Mapping[str, Sequence[float]]] = None,
+        tool: Optional[Mapping[str, Sequence[float]]] = None,
+        task_space: Optional[Sequence[str]] = None,
+        home: Optional[Sequence[float]] = None,
+        sensor: Optional[Mapping[str, Any]] = None,
+        rcc: Optional[Mapping[str, Any]] = None,
+    ) -> Robot:
+        """A robot from its joint table (the YAML keys, radians and metres)."""
+    def with_(
+        self,
+        *,
+        gravity: Optional[Sequence[float]] = None,
+        base: Optional[Union[ArrayLike, Mapping[str, Sequence[float]]]] = None,
+        tool: Optional[Union[ArrayLike, Mapping[str, Sequence[float]]]] = None,
+        payload: Optional[float] = None,
+        payload_com: Optional[Sequence[float]] = None,
+        tau_max: Optional[PerJoint] = None,
+        tau_min: Optional[PerJoint] = None,
+        limits: Optional[Union[Sequence[Optional[tuple[float, float]]], Mapping[Union[str, int], Optional[tuple[float, float]]]]] = None,
+        stiffness: Optional[PerJoint] = None,
+        a: Optional[PerJoint] = None,
+        d: Optional[PerJoint] = None,
+    ) -> Robot:
+        """A changed copy: gravity, base, tool, payload, per-joint limits and stiffness, DH link lengths."""
+    @property
+    def gravity(self) -> npt.NDArray[np.float64]:
+        """Gravity, m/s^2 in world axes."""
+    @property
+    def base(self) -> npt.NDArray[np.float64]:
+        """The base's world pose, 4x4."""
     @property
     def name(self) -> str: ...
     @property

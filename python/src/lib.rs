@@ -78,14 +78,17 @@ impl<'py> Numbers<'py> {
         // numpy's own functions read theirs: another thread writing to it meanwhile races.
         // Only C order is row-major: a Fortran-ordered array is contiguous too, but its
         // memory holds the columns one after another (pandas' `to_numpy()`, `Q.T`).
+        // Nor is every array aligned: one unpickled from a buffer (a Dask worker's input) may
+        // start at any byte, and a slice of f64 must start on a multiple of 8.
         if let Ok(array) = value.extract::<PyReadonlyArrayDyn<f64>>() {
-            if array.is_c_contiguous() {
+            let aligned = (array.data() as usize).is_multiple_of(std::mem::align_of::<f64>());
+            if array.is_c_contiguous() && aligned {
                 return Ok(Numbers::InPlace(array));
             }
         }
         let np = py.import("numpy")?;
         let array = np
-            .call_method1("ascontiguousarray", (value, "float64"))
+            .call_method1("require", (value, "float64", "CA"))
             .map_err(|e| error(format!("{what}: not an array of numbers ({e})")))?;
         let array: PyReadonlyArrayDyn<f64> = array.extract().map_err(|e| error(format!("{what}: {e}")))?;
         let values = array.as_slice().map_err(error)?.to_vec();

@@ -15,6 +15,16 @@ except ImportError:  # pragma: no cover - CI installs pandas
     pd = None
 
 
+def unaligned(a):
+    """`a`'s values, C-contiguous, starting one byte off an 8-byte boundary (what an array
+    unpickled from a network buffer in a Dask worker can be)."""
+    buffer = bytearray(a.nbytes + 1)
+    out = np.frombuffer(buffer, dtype=np.float64, count=a.size, offset=1).reshape(a.shape)
+    out[...] = a
+    assert out.flags["C_CONTIGUOUS"] and not out.flags["ALIGNED"]
+    return out
+
+
 def layouts(a):
     """(name, array) pairs holding the values of the 2-D array `a` in different memory."""
     a = np.ascontiguousarray(a, dtype=np.float64)
@@ -25,6 +35,7 @@ def layouts(a):
         ("negative strides", np.ascontiguousarray(a[::-1, ::-1])[::-1, ::-1]),
         ("strided", np.repeat(np.repeat(a, 2, axis=0), 3, axis=1)[::2, ::3]),
         ("list", a.tolist()),
+        ("unaligned", unaligned(a)),
     ]
     if pd is not None:
         out.append(("pandas to_numpy", pd.DataFrame(a).to_numpy()))
@@ -42,6 +53,7 @@ def vector_layouts(v):
         ("negative strides", v[::-1].copy()[::-1]),
         ("strided", np.repeat(v, 2)[::2]),
         ("list", v.tolist()),
+        ("unaligned", unaligned(v)),
     ]
 
 
