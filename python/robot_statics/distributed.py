@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 try:
+    import dask
     import dask.array as da
 except ImportError as e:  # pragma: no cover - the message is the point
     raise ImportError(
@@ -380,8 +381,10 @@ def design_study(
     """Every design's measures at every configuration, fanned over a Dask cluster.
 
     ``designs``: robots by name (a mapping), or robots (named by ``Robot.name``).
-    ``configurations``: (N, dof) radians and metres for every design, or a function
-    design -> (N, dof) array for designs of different joints. ``measures``: names from
+    ``configurations``: (N, dof) radians and metres for every design (a numpy array, sent
+    with each task, or a dask array, whose blocks are made in the workers: the way for
+    studies too large to send), or a function design -> such an array for designs of
+    different joints. ``measures``: names from
     :data:`MEASURES`, or a mapping of names to functions (robot, q) -> (n,) values (they run
     in the workers: module-level functions pickle). ``client``: a ``dask.distributed.Client``;
     None uses the current client if there is one, else runs here, in this process.
@@ -407,6 +410,17 @@ def design_study(
     tasks = []  # (design, offset, rows, future or result)
     for name, arm in named.items():
         q = configurations(arm) if callable(configurations) else configurations
+        if isinstance(q, da.Array):
+            # Made where it is used: each block is computed in the worker that evaluates it
+            # (and again, from its recipe, if that worker dies).
+            q = _configurations(arm, q).rechunk({0: chunk_size})
+            blocks = q.to_delayed().ravel()
+            offsets = np.concatenate([[0], np.cumsum(q.chunks[0])[:-1]]).astype(int)
+            for offset, rows, block in zip(offsets, q.chunks[0], blocks):
+                task = dask.delayed(evaluate_chunk, pure=False)(name, arm, block, int(offset), chosen, errors)
+                result = task.compute(scheduler="sync") if client is None else client.compute(task)
+                tasks.append((name, int(offset), int(rows), result))
+            continue
         q = np.ascontiguousarray(np.asarray(q, dtype=np.float64))
         if q.ndim != 2 or q.shape[1] != arm.dof:
             raise StaticsError(
@@ -434,12 +448,16 @@ def design_study(
         results = [t[3] for t in tasks]
 
     frames = []
+    names = list(named)
     for (name, offset, rows, _), values in zip(tasks, results):
-        frame = {"design": np.repeat(np.array([name], dtype=object), rows), "row": np.arange(offset, offset + rows)}
+        # A categorical column: one small code a row, not a string object a row.
+        design = pd.Categorical.from_codes(np.full(rows, names.index(name), dtype=np.int32), categories=names)
+        frame = {"design": design, "row": np.arange(offset, offset + rows)}
         frame.update(values)
         frames.append(pd.DataFrame(frame))
     columns = ["design", "row", *chosen]
     table = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=columns)
+    table = table[columns]
     if summary:
         table = _summary(table, list(chosen), quantiles, list(named))
     if output is not None:
@@ -455,7 +473,7 @@ def _summary(table: Any, measures: list[str], quantiles: Sequence[float], order:
 
     stats = {}
     for m in measures:
-        grouped = table.groupby("design", sort=False)[m]
+        grouped = table.groupby("design", sort=False, observed=True)[m]
         stats[(m, "min")] = grouped.min()
         stats[(m, "max")] = grouped.max()
         for p in quantiles:

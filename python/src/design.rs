@@ -43,9 +43,9 @@ impl Origin {
     fn yaml_text(&self) -> Option<(&str, &str)> {
         match self {
             Origin::Builtin(name) => statics::builtin::source(name).map(|t| (t, name.as_str())),
-            Origin::File { text, path, .. } => {
-                (statics::load::Format::of(text) == statics::load::Format::Yaml).then_some((text.as_str(), path.as_str()))
-            }
+            Origin::File { text, path, .. } => (statics::load::Format::of(text)
+                == statics::load::Format::Yaml)
+                .then_some((text.as_str(), path.as_str())),
             Origin::Yaml { text, source, .. } => Some((text.as_str(), source.as_str())),
         }
     }
@@ -54,13 +54,23 @@ impl Origin {
     fn load_text(&self, edited: Option<&str>) -> statics::Result<Loaded> {
         match self {
             Origin::Builtin(name) => match edited {
-                Some(text) => statics::load::yaml::parse_file(text, &format!("builtin:{name}"), None, &ChainChoice::default()),
+                Some(text) => statics::load::yaml::parse_file(
+                    text,
+                    &format!("builtin:{name}"),
+                    None,
+                    &ChainChoice::default(),
+                ),
                 None => statics::builtin::load(name).map(|robot| Loaded {
                     robot,
                     warnings: Vec::new(),
                 }),
             },
-            Origin::File { text, path, tip, root } => {
+            Origin::File {
+                text,
+                path,
+                tip,
+                root,
+            } => {
                 let choice = ChainChoice {
                     tip: tip.clone(),
                     root: root.clone(),
@@ -88,8 +98,15 @@ impl Origin {
     /// Plain Python values for pickling.
     pub fn to_python<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         match self {
-            Origin::Builtin(name) => PyTuple::new(py, [("builtin", name.as_str()).into_pyobject(py)?.into_any()]),
-            Origin::File { text, path, tip, root } => {
+            Origin::Builtin(name) => {
+                PyTuple::new(py, [("builtin", name.as_str()).into_pyobject(py)?.into_any()])
+            }
+            Origin::File {
+                text,
+                path,
+                tip,
+                root,
+            } => {
                 let items = ("file", text, path, tip, root).into_pyobject(py)?;
                 PyTuple::new(py, [items.into_any()])
             }
@@ -199,7 +216,9 @@ impl Change {
                 .extract()
                 .map_err(|_| error("gravity: three numbers (m/s^2, world axes)"))?;
             if !g.iter().all(|v| v.is_finite()) {
-                return Err(error(format!("gravity: {g:?} must be finite (m/s^2, world axes)")));
+                return Err(error(format!(
+                    "gravity: {g:?} must be finite (m/s^2, world axes)"
+                )));
             }
             out.gravity = Some(g);
         }
@@ -240,12 +259,20 @@ impl Change {
                 return Ok(None);
             }
             let unit = robot.joints[j].kind.effort_unit();
-            let x: f64 = v
-                .extract()
-                .map_err(|_| error(format!("{key}: joint {} ({}): a number in {unit}, or None", j + 1, robot.joints[j].name)))?;
+            let x: f64 = v.extract().map_err(|_| {
+                error(format!(
+                    "{key}: joint {} ({}): a number in {unit}, or None",
+                    j + 1,
+                    robot.joints[j].name
+                ))
+            })?;
             Ok(Some(x))
         };
-        for (key, slot) in [("tau_max", &mut out.tau_max), ("tau_min", &mut out.tau_min), ("stiffness", &mut out.stiffness)] {
+        for (key, slot) in [
+            ("tau_max", &mut out.tau_max),
+            ("tau_min", &mut out.tau_min),
+            ("stiffness", &mut out.stiffness),
+        ] {
             if let Some(v) = get(key)? {
                 for (j, value) in per_joint(robot, key, &v)? {
                     slot.insert(j, effort(key, &value, j)?);
@@ -273,7 +300,11 @@ impl Change {
             if let Some(v) = get(key)? {
                 for (j, value) in per_joint(robot, key, &v)? {
                     let x: f64 = value.extract().map_err(|_| {
-                        error(format!("{key}: joint {} ({}): a length in m", j + 1, robot.joints[j].name))
+                        error(format!(
+                            "{key}: joint {} ({}): a length in m",
+                            j + 1,
+                            robot.joints[j].name
+                        ))
                     })?;
                     slot.insert(j, x);
                 }
@@ -289,7 +320,11 @@ impl Change {
         let robot = &mut loaded.robot;
         let name = robot.name.clone();
         let at = |key: &str, j: usize, robot: &Robot, message: String| {
-            error(format!("{name}: {key}: joint {} ({}): {message}", j + 1, robot.joints[j].name))
+            error(format!(
+                "{name}: {key}: joint {} ({}): {message}",
+                j + 1,
+                robot.joints[j].name
+            ))
         };
         if let Some(g) = self.gravity {
             robot.gravity = Vector3::from(g);
@@ -357,7 +392,10 @@ impl Change {
         for (key, values) in [("a", &self.a), ("d", &self.d)] {
             for (&j, &v) in values {
                 let Some(entry) = joints.get_mut(j).and_then(|e| e.as_mapping_mut()) else {
-                    return Err(error(format!("{key}: joint {} is not in {source}'s table", j + 1)));
+                    return Err(error(format!(
+                        "{key}: joint {} is not in {source}'s table",
+                        j + 1
+                    )));
                 };
                 entry.insert(key.into(), v.into());
             }
@@ -392,7 +430,11 @@ impl Change {
             }
             Ok(out)
         }
-        for (key, map) in [("tau_max", &self.tau_max), ("tau_min", &self.tau_min), ("stiffness", &self.stiffness)] {
+        for (key, map) in [
+            ("tau_max", &self.tau_max),
+            ("tau_min", &self.tau_min),
+            ("stiffness", &self.stiffness),
+        ] {
             if !map.is_empty() {
                 d.set_item(key, joints(py, map)?)?;
             }
@@ -411,7 +453,11 @@ impl Change {
 
 /// A per-joint argument: a sequence of one value per joint, or a mapping from joint names or
 /// 1-based joint numbers to values (those joints only). Returns (0-based index, value).
-fn per_joint<'py>(robot: &Robot, key: &str, value: &Bound<'py, PyAny>) -> PyResult<Vec<(usize, Bound<'py, PyAny>)>> {
+fn per_joint<'py>(
+    robot: &Robot,
+    key: &str,
+    value: &Bound<'py, PyAny>,
+) -> PyResult<Vec<(usize, Bound<'py, PyAny>)>> {
     let n = robot.dof();
     if let Ok(map) = value.cast::<PyDict>() {
         let mut out = Vec::new();
@@ -419,14 +465,23 @@ fn per_joint<'py>(robot: &Robot, key: &str, value: &Bound<'py, PyAny>) -> PyResu
             let j = if let Ok(name) = k.extract::<String>() {
                 robot.joints.iter().position(|j| j.name == name).ok_or_else(|| {
                     let names: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
-                    error(format!("{key}: {} has no joint '{name}' (its joints: {})", robot.name, names.join(", ")))
+                    error(format!(
+                        "{key}: {} has no joint '{name}' (its joints: {})",
+                        robot.name,
+                        names.join(", ")
+                    ))
                 })?
             } else {
                 let i: i64 = k.extract().map_err(|_| {
-                    error(format!("{key}: a mapping's keys are joint names or numbers 1..{n}"))
+                    error(format!(
+                        "{key}: a mapping's keys are joint names or numbers 1..{n}"
+                    ))
                 })?;
                 if !(1..=n as i64).contains(&i) {
-                    return Err(error(format!("{key}: joint {i} is not one of {}'s joints 1..{n}", robot.name)));
+                    return Err(error(format!(
+                        "{key}: joint {i} is not one of {}'s joints 1..{n}",
+                        robot.name
+                    )));
                 }
                 (i - 1) as usize
             };
@@ -465,13 +520,17 @@ fn placement(key: &str, value: &Bound<'_, PyAny>) -> PyResult<Isometry3<f64>> {
         }
         let three = |name: &str| -> PyResult<[f64; 3]> {
             match map.get_item(name)? {
-                Some(v) => v.extract().map_err(|_| error(format!("{key}.{name}: three numbers"))),
+                Some(v) => v
+                    .extract()
+                    .map_err(|_| error(format!("{key}.{name}: three numbers"))),
                 None => Ok([0.0; 3]),
             }
         };
         let (xyz, rpy) = (three("xyz")?, three("rpy")?);
         if !xyz.iter().chain(&rpy).all(|v| v.is_finite()) {
-            return Err(error(format!("{key}: xyz {xyz:?} and rpy {rpy:?} must be finite")));
+            return Err(error(format!(
+                "{key}: xyz {xyz:?} and rpy {rpy:?} must be finite"
+            )));
         }
         return Ok(Isometry3::from_parts(
             Translation3::new(xyz[0], xyz[1], xyz[2]),
@@ -483,13 +542,20 @@ fn placement(key: &str, value: &Bound<'_, PyAny>) -> PyResult<Isometry3<f64>> {
     } else {
         value.extract()
     }
-    .map_err(|_| error(format!("{key}: a 4x4 homogeneous transform, or a mapping {{xyz, rpy}} (m, rad)")))?;
+    .map_err(|_| {
+        error(format!(
+            "{key}: a 4x4 homogeneous transform, or a mapping {{xyz, rpy}} (m, rad)"
+        ))
+    })?;
     if rows.len() != 4 || rows.iter().any(|r| r.len() != 4) || !rows.iter().flatten().all(|v| v.is_finite()) {
-        return Err(error(format!("{key}: a 4x4 homogeneous transform of finite numbers")));
+        return Err(error(format!(
+            "{key}: a 4x4 homogeneous transform of finite numbers"
+        )));
     }
     let m = Matrix4::from_fn(|r, c| rows[r][c]);
     let r: Matrix3<f64> = m.fixed_view::<3, 3>(0, 0).into_owned();
-    let rigid = (r.transpose() * r - Matrix3::identity()).abs().max() < 1e-9 && (r.determinant() - 1.0).abs() < 1e-9;
+    let rigid =
+        (r.transpose() * r - Matrix3::identity()).abs().max() < 1e-9 && (r.determinant() - 1.0).abs() < 1e-9;
     let last = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)]] == [0.0, 0.0, 0.0, 1.0];
     if !rigid || !last {
         return Err(error(format!(
@@ -536,10 +602,20 @@ pub fn to_yaml(value: &Bound<'_, PyAny>, at: &str) -> PyResult<serde_yaml::Value
         return to_yaml(&value.call_method0("tolist")?, at);
     }
     if let Ok(list) = value.cast::<PyList>() {
-        return list.iter().enumerate().map(|(i, v)| to_yaml(&v, &format!("{at}[{i}]"))).collect::<PyResult<Vec<_>>>().map(Value::Sequence);
+        return list
+            .iter()
+            .enumerate()
+            .map(|(i, v)| to_yaml(&v, &format!("{at}[{i}]")))
+            .collect::<PyResult<Vec<_>>>()
+            .map(Value::Sequence);
     }
     if let Ok(t) = value.cast::<PyTuple>() {
-        return t.iter().enumerate().map(|(i, v)| to_yaml(&v, &format!("{at}[{i}]"))).collect::<PyResult<Vec<_>>>().map(Value::Sequence);
+        return t
+            .iter()
+            .enumerate()
+            .map(|(i, v)| to_yaml(&v, &format!("{at}[{i}]")))
+            .collect::<PyResult<Vec<_>>>()
+            .map(Value::Sequence);
     }
     if let Ok(x) = value.extract::<f64>() {
         return Ok(Value::Number(x.into()));

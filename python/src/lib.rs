@@ -168,7 +168,11 @@ impl PyRobot {
     }
 
     /// The robot `origin` makes, its loader's warnings given as Python warnings.
-    fn made(py: Python<'_>, origin: design::Origin, loaded: statics::Result<statics::load::Loaded>) -> PyResult<PyRobot> {
+    fn made(
+        py: Python<'_>,
+        origin: design::Origin,
+        loaded: statics::Result<statics::load::Loaded>,
+    ) -> PyResult<PyRobot> {
         let loaded = loaded.map_err(error)?;
         for w in &loaded.warnings {
             warn(py, w)?;
@@ -177,12 +181,15 @@ impl PyRobot {
     }
 }
 
+/// What `Robot.__reduce__` gives pickle: the function that rebuilds it and its arguments.
+type Reduced<'py> = (Bound<'py, PyAny>, (String, Bound<'py, PyAny>, Bound<'py, PyDict>));
+
 /// The version a pickled robot records: another version may read descriptions differently.
 const PICKLE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// Builds a pickled robot again (what `Robot.__reduce__` names).
 #[pyfunction]
-fn _restore_robot(py: Python<'_>, version: &str, origin: &Bound<'_, PyAny>, change: &Bound<'_, PyDict>) -> PyResult<PyRobot> {
+fn _restore_robot(version: &str, origin: &Bound<'_, PyAny>, change: &Bound<'_, PyDict>) -> PyResult<PyRobot> {
     if version != PICKLE_VERSION {
         return Err(error(format!(
             "this Robot was pickled by robot_statics {version}, and this is {PICKLE_VERSION}: use the same version on both sides (pip install robot-statics=={version})"
@@ -191,7 +198,6 @@ fn _restore_robot(py: Python<'_>, version: &str, origin: &Bound<'_, PyAny>, chan
     let origin = design::Origin::from_python(origin)?;
     let loaded = origin.load().map_err(error)?;
     let change = design::Change::default().with(&loaded.robot, change)?;
-    let _ = py;
     let robot = if change.is_empty() {
         loaded.robot
     } else {
@@ -272,7 +278,11 @@ impl PyRobot {
                 ))
             }
         };
-        Ok(PyRobot::new(robot, design::Origin::Builtin(name.to_string()), design::Change::default()))
+        Ok(PyRobot::new(
+            robot,
+            design::Origin::Builtin(name.to_string()),
+            design::Change::default(),
+        ))
     }
 
     /// A robot from a file (YAML, URDF or MJCF, told from its content), or a built-in name;
@@ -327,15 +337,48 @@ impl PyRobot {
     /// module's units: radians and metres. The robot a YAML file of the same table makes,
     /// with the same checks and messages.
     #[staticmethod]
-    #[pyo3(signature = (rows, convention="dh", *, name="robot", **rest))]
+    #[pyo3(signature = (rows, convention="dh", *, name="robot", description=None, gravity=None, base=None, tool=None, task_space=None, home=None, sensor=None, rcc=None))]
+    #[allow(clippy::too_many_arguments)]
     fn from_dh(
         py: Python<'_>,
         rows: &Bound<'_, PyAny>,
         convention: &str,
         name: &str,
-        rest: Option<&Bound<'_, PyDict>>,
+        description: Option<&Bound<'_, PyAny>>,
+        gravity: Option<&Bound<'_, PyAny>>,
+        base: Option<&Bound<'_, PyAny>>,
+        tool: Option<&Bound<'_, PyAny>>,
+        task_space: Option<&Bound<'_, PyAny>>,
+        home: Option<&Bound<'_, PyAny>>,
+        sensor: Option<&Bound<'_, PyAny>>,
+        rcc: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyRobot> {
-        const KEYS: [&str; 8] = ["description", "gravity", "base", "tool", "task_space", "home", "sensor", "rcc"];
+        let rest = PyDict::new(py);
+        for (key, value) in [
+            ("description", description),
+            ("gravity", gravity),
+            ("base", base),
+            ("tool", tool),
+            ("task_space", task_space),
+            ("home", home),
+            ("sensor", sensor),
+            ("rcc", rcc),
+        ] {
+            if let Some(v) = value {
+                rest.set_item(key, v)?;
+            }
+        }
+        let rest = Some(&rest);
+        const KEYS: [&str; 8] = [
+            "description",
+            "gravity",
+            "base",
+            "tool",
+            "task_space",
+            "home",
+            "sensor",
+            "rcc",
+        ];
         let mut doc = serde_yaml::Mapping::new();
         doc.insert("name".into(), name.into());
         if let Some(rest) = rest {
@@ -355,7 +398,12 @@ impl PyRobot {
             }
         }
         for key in &KEYS[1..] {
-            if let Some(v) = rest.map(|r| r.get_item(key)).transpose()?.flatten().filter(|v| !v.is_none()) {
+            if let Some(v) = rest
+                .map(|r| r.get_item(key))
+                .transpose()?
+                .flatten()
+                .filter(|v| !v.is_none())
+            {
                 doc.insert((*key).into(), design::to_yaml(&v, key)?);
             }
         }
@@ -380,20 +428,58 @@ impl PyRobot {
     /// by a DH or planar table its link lengths `a` and `d` (m): one value per joint (None for
     /// none), or a mapping from joint names or 1-based numbers to values. Every change is
     /// checked as the loader checks a file; changes add up over successive calls.
-    #[pyo3(signature = (**changes))]
-    fn with_(&self, py: Python<'_>, changes: Option<&Bound<'_, PyDict>>) -> PyResult<PyRobot> {
-        let empty = PyDict::new(py);
-        let change = self.change.with(&self.robot, changes.unwrap_or(&empty))?;
+    #[pyo3(signature = (*, gravity=None, base=None, tool=None, payload=None, payload_com=None, tau_max=None, tau_min=None, limits=None, stiffness=None, a=None, d=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn with_(
+        &self,
+        py: Python<'_>,
+        gravity: Option<&Bound<'_, PyAny>>,
+        base: Option<&Bound<'_, PyAny>>,
+        tool: Option<&Bound<'_, PyAny>>,
+        payload: Option<&Bound<'_, PyAny>>,
+        payload_com: Option<&Bound<'_, PyAny>>,
+        tau_max: Option<&Bound<'_, PyAny>>,
+        tau_min: Option<&Bound<'_, PyAny>>,
+        limits: Option<&Bound<'_, PyAny>>,
+        stiffness: Option<&Bound<'_, PyAny>>,
+        a: Option<&Bound<'_, PyAny>>,
+        d: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyRobot> {
+        let changes = PyDict::new(py);
+        let given = [
+            gravity,
+            base,
+            tool,
+            payload,
+            payload_com,
+            tau_max,
+            tau_min,
+            limits,
+            stiffness,
+            a,
+            d,
+        ];
+        for (key, value) in design::KEYS.iter().zip(given) {
+            if let Some(v) = value {
+                changes.set_item(key, v)?;
+            }
+        }
+        let change = self.change.with(&self.robot, &changes)?;
         let loaded = change.build(&self.origin)?;
         Ok(PyRobot::new(loaded.robot, self.origin.clone(), change))
     }
 
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String, Bound<'py, PyAny>, Bound<'py, PyDict>))> {
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
         let py = slf.py();
         let this = slf.get();
-        let restore = py.import("robot_statics._robot_statics")?.getattr("_restore_robot")?;
+        let restore = py
+            .import("robot_statics._robot_statics")?
+            .getattr("_restore_robot")?;
         let origin = this.origin.to_python(py)?.get_item(0)?;
-        Ok((restore, (PICKLE_VERSION.to_string(), origin, this.change.to_python(py)?)))
+        Ok((
+            restore,
+            (PICKLE_VERSION.to_string(), origin, this.change.to_python(py)?),
+        ))
     }
 
     /// Robots never change: a copy is the robot itself.
@@ -971,7 +1057,11 @@ where
 {
     use pyo3::BoundObject;
     match value.into_pyobject(py) {
-        Ok(v) => v.into_any().into_bound().repr().map_or_else(|_| "?".into(), |r| r.to_string()),
+        Ok(v) => v
+            .into_any()
+            .into_bound()
+            .repr()
+            .map_or_else(|_| "?".into(), |r| r.to_string()),
         Err(_) => "?".into(),
     }
 }

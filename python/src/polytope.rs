@@ -27,7 +27,13 @@ pub struct Face {
 impl Face {
     /// Rebuilds a face from its fields (what pickling calls).
     #[new]
-    fn new(joint: usize, bound: String, normal: Py<PyArray1<f64>>, offset: f64, vertices: Vec<usize>) -> Face {
+    fn new(
+        joint: usize,
+        bound: String,
+        normal: Py<PyArray1<f64>>,
+        offset: f64,
+        vertices: Vec<usize>,
+    ) -> Face {
         Face {
             joint,
             bound,
@@ -40,7 +46,13 @@ impl Face {
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let py = slf.py();
         let f = slf.get();
-        let args = (f.joint, f.bound.clone(), f.normal.clone_ref(py), f.offset, f.vertices.clone());
+        let args = (
+            f.joint,
+            f.bound.clone(),
+            f.normal.clone_ref(py),
+            f.offset,
+            f.vertices.clone(),
+        );
         Ok((slf.get_type().into_any(), args.into_pyobject(py)?.into_any()))
     }
 

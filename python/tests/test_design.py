@@ -53,7 +53,7 @@ def test_from_dh_refuses_what_a_file_refuses_in_the_same_words():
         rs.Robot.from_dh([dict(type="revolute", a=1.0, theta=0.2)])
     with pytest.raises(rs.StaticsError, match="unknown field `lenght`"):
         rs.Robot.from_dh([dict(type="revolute", lenght=1.0)])
-    with pytest.raises(rs.StaticsError, match="'colour' is not a key"):
+    with pytest.raises(TypeError, match="colour"):
         rs.Robot.from_dh([dict(type="revolute", a=1.0)], colour="red")
     with pytest.raises(rs.StaticsError, match="not finite|finite"):
         rs.Robot.from_dh([dict(type="revolute", a=float("nan"))])
@@ -116,10 +116,11 @@ def test_per_joint_limits_and_stiffness():
         (dict(limits={4: (0, 1)}), "joint 4 is not one of"),
         (dict(payload=-1), "not a mass"),
         (dict(payload_com=[0, 0, 1]), "without a payload"),
-        (dict(wheels=4), "'wheels' is not something with_ changes"),
     ]:
         with pytest.raises(rs.StaticsError, match=words):
             arm.with_(**bad)
+    with pytest.raises(TypeError, match="wheels"):
+        arm.with_(wheels=4)
 
 
 def test_link_lengths_of_a_table_arm():

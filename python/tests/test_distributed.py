@@ -145,3 +145,29 @@ def test_a_study_writes_parquet(client, tmp_path):
     path = rsd.design_study({"stock": a}, q, ["payload_capacity"], client, output=str(tmp_path / "s.parquet"))
     back = pd.read_parquet(path)
     assert len(back) == 100 and list(back.columns) == ["design", "row", "payload_capacity"]
+
+
+def test_the_design_study_example_runs(tmp_path):
+    import subprocess
+    import sys
+
+    script = pathlib.Path(__file__).resolve().parents[2] / "examples/design_study.py"
+    out = subprocess.run(
+        [sys.executable, str(script), "--points", "3", "--workers", "2", "--top", "2"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert out.returncode == 0, out.stderr
+    assert "27 designs x 27 configurations" in out.stdout
+    assert out.stdout.count("payload min") == 2
+
+
+def test_configurations_made_in_the_workers(client):
+    a = arm()
+    q = da.random.default_rng(7).uniform(-0.7, 0.7, size=(5000, 6), chunks=(1000, 6))
+    table = rsd.design_study({"stock": a}, q, ["payload_capacity"], client, chunk_size=700)
+    here = q.compute()
+    up, _ = a.capacity(here, [0, 0, 1, 0, 0, 0])
+    assert np.array_equal(table.row.to_numpy(), np.arange(5000))
+    assert np.array_equal(table.payload_capacity.to_numpy(), up / 9.81, equal_nan=True)

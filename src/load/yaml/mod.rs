@@ -274,7 +274,11 @@ mod tests {
             let t2 = *crate::algo::fk::forward_kinematics(&r2, &mut w2, &q).unwrap();
             assert!((t1.to_homogeneous() - t2.to_homogeneous()).norm() < 1e-12);
         }
-        let bad = parse("name: a\nconvention: dh\nangles: gradians\njoints: []\n", "t.yaml").unwrap_err();
+        let bad = parse(
+            "name: a\nconvention: dh\nangles: gradians\njoints: []\n",
+            "t.yaml",
+        )
+        .unwrap_err();
         assert!(bad.to_string().contains("angles"), "{bad}");
     }
 }
