@@ -16,6 +16,7 @@ pub mod polytope;
 pub mod sensor;
 pub mod stats;
 pub mod stiffness;
+pub mod tool_load;
 pub mod torques;
 pub mod transport;
 pub mod weighing;

@@ -23,7 +23,7 @@ mod torque_rows;
 
 pub use capped::MAX_LINE_BYTES;
 use capped::{record_line, Capped};
-pub use readers::{measurements_from_csv, readings_from_csv, Readings};
+pub use readers::{configurations_from_csv, measurements_from_csv, readings_from_csv, Readings};
 use std::io::{Read, Write};
 
 /// What each row computes, with the defaults for values the rows do not give.

@@ -114,3 +114,20 @@ pub fn readings_from_csv(robot: &Robot, text: &str, shown: &str, unit: AngleUnit
     let readings = rows.iter().map(|r| r[n..].to_vec()).collect();
     Ok((qs, readings))
 }
+
+/// Configurations from CSV text: columns q1..qn (or the joint names) in `unit`, one row per
+/// configuration, other columns ignored. Returns them in internal units.
+pub fn configurations_from_csv(
+    robot: &Robot,
+    text: &str,
+    shown: &str,
+    unit: AngleUnit,
+) -> Result<Vec<Vec<f64>>> {
+    let n = robot.dof();
+    let names: Vec<String> = (1..=n).map(|i| format!("q{i}")).collect();
+    let needs = format!("q1..q{n} (or the joint names)");
+    Ok(numeric_rows(text, shown, robot, &names, &needs)?
+        .into_iter()
+        .map(|row| unit.to_internal(robot, &row))
+        .collect())
+}

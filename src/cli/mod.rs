@@ -26,6 +26,7 @@ mod stiffness;
 mod svg_file;
 mod sweep;
 mod sweep_output;
+mod tool_load;
 mod torques;
 mod wrench;
 
@@ -100,6 +101,12 @@ enum Command {
     /// Peg-in-hole insertion (Whitney): clearance, wedging, the jamming diagram, and the
     /// contact states and forces of an insertion with a compliant support
     Insertion(insertion::InsertionArgs),
+    /// Will a tool load overload a joint anywhere it is used? Each joint's worst static
+    /// utilisation of its effort range over a pose set, and the governing joint
+    LoadCheck(tool_load::LoadCheckArgs),
+    /// The payload the arm holds against the offset of its centre of gravity (a maker's
+    /// load diagram, for any arm), with the joint that limits each point
+    LoadDiagram(tool_load::LoadDiagramArgs),
     /// Contact wrench the tool exerts, from a wrist force/torque sensor's reading (bias and
     /// end-effector weight removed)
     Sensor(sensor::SensorArgs),
@@ -186,6 +193,8 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Polytope(a) => polytope::run(&a),
         Command::Stiffness(a) => stiffness::run(&a),
         Command::Insertion(a) => insertion::run(&a),
+        Command::LoadCheck(a) => tool_load::check(&a),
+        Command::LoadDiagram(a) => tool_load::diagram(&a),
         Command::Sensor(a) => sensor::run(&a),
         Command::SensorCalibrate(a) => sensor::calibrate(&a),
         Command::Jacobian(a) => jacobian::run(&a),

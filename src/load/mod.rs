@@ -5,6 +5,7 @@ pub mod builtin;
 mod coupling;
 pub mod mjcf;
 pub mod tip_names;
+pub mod tool_load;
 pub mod urdf;
 pub mod xml;
 pub mod yaml;

@@ -10,11 +10,13 @@ pub mod answers;
 pub mod calibration;
 pub mod insertion;
 pub mod insertion_plot;
+pub mod load_diagram_plot;
 pub mod polytope;
 pub mod polytope_plot;
 mod solutions;
 mod stiffness;
 pub mod text;
+pub mod tool_load;
 mod weighing;
 
 // The output primitives live a layer down, where the engines can stream through them; they
