@@ -14,7 +14,10 @@ mod ik;
 mod insertion;
 mod jacobian;
 mod joint_text;
+mod load_check;
+mod load_diagram;
 mod polytope;
+mod pose_set;
 mod robots;
 mod run_spec;
 mod sensor;
@@ -26,7 +29,6 @@ mod stiffness;
 mod svg_file;
 mod sweep;
 mod sweep_output;
-mod tool_load;
 mod torques;
 mod wrench;
 
@@ -103,10 +105,10 @@ enum Command {
     Insertion(insertion::InsertionArgs),
     /// Will a tool load overload a joint anywhere it is used? Each joint's worst static
     /// utilisation of its effort range over a pose set, and the governing joint
-    LoadCheck(tool_load::LoadCheckArgs),
+    LoadCheck(load_check::LoadCheckArgs),
     /// The payload the arm holds against the offset of its centre of gravity (a maker's
     /// load diagram, for any arm), with the joint that limits each point
-    LoadDiagram(tool_load::LoadDiagramArgs),
+    LoadDiagram(load_diagram::LoadDiagramArgs),
     /// Contact wrench the tool exerts, from a wrist force/torque sensor's reading (bias and
     /// end-effector weight removed)
     Sensor(sensor::SensorArgs),
@@ -193,8 +195,8 @@ pub fn run(cli: Cli) -> Result<String> {
         Command::Polytope(a) => polytope::run(&a),
         Command::Stiffness(a) => stiffness::run(&a),
         Command::Insertion(a) => insertion::run(&a),
-        Command::LoadCheck(a) => tool_load::check(&a),
-        Command::LoadDiagram(a) => tool_load::diagram(&a),
+        Command::LoadCheck(a) => load_check::run(&a),
+        Command::LoadDiagram(a) => load_diagram::run(&a),
         Command::Sensor(a) => sensor::run(&a),
         Command::SensorCalibrate(a) => sensor::calibrate(&a),
         Command::Jacobian(a) => jacobian::run(&a),

@@ -9,8 +9,8 @@
 //! `com` is each body's centre of mass in tool axes (m) from the tool point, or from `at`
 //! (where the body is mounted, tool axes) when given.
 
-use crate::algo::tool_load::Body;
 use crate::error::{Error, Result};
+use crate::model::body::Body;
 use serde::Deserialize;
 use std::path::Path;
 

@@ -4,6 +4,7 @@
 //!
 //! Internal units are SI and radians throughout; degrees live only in loaders and the CLI.
 
+pub mod body;
 pub mod coupling;
 pub mod drive;
 pub mod rcc;

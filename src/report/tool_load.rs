@@ -152,6 +152,34 @@ pub fn check_report(
                 .join(", ")
         ));
     }
+    Report {
+        machine: check_machine(
+            robot,
+            bodies,
+            load,
+            margin,
+            source,
+            worst,
+            governing.as_ref(),
+            style,
+        ),
+        table: text,
+        warnings,
+    }
+}
+
+/// A load check's CSV rows and JSON document.
+#[allow(clippy::too_many_arguments)]
+fn check_machine(
+    robot: &Robot,
+    bodies: &[Body],
+    load: (f64, [f64; 3]),
+    margin: f64,
+    source: &PoseSource,
+    worst: &[Worst],
+    governing: Option<&Worst>,
+    style: &Style,
+) -> Machine {
     let mut names = vec![
         "joint".to_string(),
         "name".into(),
@@ -197,23 +225,16 @@ pub fn check_report(
     );
     doc.insert("margin".into(), json!(margin));
     doc.insert("poses".into(), source.json());
-    doc.insert(
-        "governing_joint".into(),
-        json!(governing.as_ref().map(|g| g.joint + 1)),
-    );
+    doc.insert("governing_joint".into(), json!(governing.map(|g| g.joint + 1)));
     doc.insert(
         "exceeded".into(),
         json!(worst.iter().any(|w| w.utilisation > 1.0)),
     );
     doc.insert("joints".into(), Value::Array(joints));
     doc.insert("static".into(), json!(true));
-    Report {
-        machine: Machine::Document {
-            json: Value::Object(doc),
-            csv: Rows { names, rows },
-        },
-        table: text,
-        warnings,
+    Machine::Document {
+        json: Value::Object(doc),
+        csv: Rows { names, rows },
     }
 }
 
@@ -292,6 +313,25 @@ pub fn diagram_report(
             j.name
         ));
     }
+    Report {
+        machine: diagram_machine(robot, fixed_load, margin, source, radial, axial, cells, style),
+        table: text,
+        warnings,
+    }
+}
+
+/// A load diagram's CSV rows and JSON document.
+#[allow(clippy::too_many_arguments)]
+fn diagram_machine(
+    robot: &Robot,
+    fixed_load: (f64, [f64; 3]),
+    margin: f64,
+    source: &PoseSource,
+    radial: &[f64],
+    axial: &[f64],
+    cells: &[DiagramCell],
+    style: &Style,
+) -> Machine {
     let mut names = vec![
         "radial".to_string(),
         "axial".into(),
@@ -335,12 +375,8 @@ pub fn diagram_report(
     doc.insert("axial".into(), json!(axial));
     doc.insert("static".into(), json!(true));
     doc.insert("rows".into(), Value::Array(json_rows));
-    Report {
-        machine: Machine::Document {
-            json: Value::Object(doc),
-            csv: Rows { names, rows },
-        },
-        table: text,
-        warnings,
+    Machine::Document {
+        json: Value::Object(doc),
+        csv: Rows { names, rows },
     }
 }

@@ -1,160 +1,15 @@
-//! `statics load-check` and `statics load-diagram`: what a tool load asks of the joints,
-//! over a set of poses.
+//! `statics load-diagram`: the largest payload against the offset of its centre of gravity,
+//! over a set of poses, with the joint that limits each cell.
 
+use super::pose_set::{limited, margin, PoseSetArgs};
 use super::{OutputArgs, Result, RobotArg};
 use clap::Args;
 use rayon::prelude::*;
 use statics::algo::tool_load::{self, Body, PoseLoads};
-use statics::model::{AngleUnit, Robot, Workspace};
-use statics::report::tool_load::{check_report, diagram_report, DiagramCell, PoseSource};
+use statics::model::Workspace;
+use statics::report::tool_load::{diagram_report, DiagramCell};
 use statics::Error;
 use std::path::PathBuf;
-
-/// The poses a check or a diagram covers.
-#[derive(Debug, Args)]
-pub struct PoseSetArgs {
-    /// A CSV of configurations (columns q1..qn or the joint names; degrees unless --rad,
-    /// metres for prismatic joints), one row per pose
-    #[arg(long, value_name = "FILE.csv", conflicts_with = "over_range")]
-    poses: Option<PathBuf>,
-    /// The worst case over the joints' limits, from N sampled configurations (the corners
-    /// of the limits among them) [the default, with 10000]
-    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "10000")]
-    over_range: Option<usize>,
-    /// The --poses file's angles in radians
-    #[arg(long)]
-    rad: bool,
-}
-
-impl PoseSetArgs {
-    fn unit(&self) -> AngleUnit {
-        if self.rad {
-            AngleUnit::Radians
-        } else {
-            AngleUnit::Degrees
-        }
-    }
-
-    fn poses(&self, robot: &Robot) -> Result<(Vec<Vec<f64>>, PoseSource)> {
-        if let Some(path) = &self.poses {
-            let shown = path.display().to_string();
-            let text = statics::load::read_text(path)?;
-            let q = statics::batch::configurations_from_csv(robot, &text, &shown, self.unit())?;
-            return Ok((q, PoseSource::File(shown)));
-        }
-        let n = self.over_range.unwrap_or(10_000);
-        if n == 0 {
-            return Err(Error::input("--over-range: 0 configurations; give at least 1").into());
-        }
-        Ok((tool_load::over_range(robot, n)?, PoseSource::OverRange(n)))
-    }
-}
-
-/// `--load FILE` and `--margin`.
-fn margin(v: f64) -> Result<f64> {
-    if v.is_finite() && v >= 1.0 {
-        Ok(v)
-    } else {
-        Err(Error::input(format!(
-            "--margin: {v} must be a finite factor >= 1 (the load counted that many times)"
-        ))
-        .into())
-    }
-}
-
-fn limited(robot: &Robot) -> Result<()> {
-    if robot.chain().iter().all(|j| j.effort_range().is_none()) {
-        return Err(Error::input(format!(
-            "{} has no joint with an effort limit (tau_max): a load can only be checked against limits",
-            robot.name
-        ))
-        .into());
-    }
-    Ok(())
-}
-
-#[derive(Debug, Args)]
-pub struct LoadCheckArgs {
-    #[command(flatten)]
-    robot: RobotArg,
-    /// The tool load: a YAML file of `bodies:`, each with name, mass (kg), com (tool axes,
-    /// m) and optionally `at` (where it is mounted, tool axes, m)
-    #[arg(long, value_name = "FILE.yaml")]
-    load: PathBuf,
-    #[command(flatten)]
-    poses: PoseSetArgs,
-    /// Count the load F times (>= 1): an allowance for accelerations, which this static
-    /// check leaves out
-    #[arg(long, value_name = "F", default_value_t = 1.0)]
-    margin: f64,
-    /// Exit 1 when a joint exceeds its effort range
-    #[arg(long)]
-    strict: bool,
-    #[command(flatten)]
-    output: OutputArgs,
-}
-
-pub fn check(args: &LoadCheckArgs) -> Result<String> {
-    let robot = args.robot.load()?;
-    limited(&robot)?;
-    let margin = margin(args.margin)?;
-    let bodies = statics::load::tool_load::read(&args.load)?;
-    let load = tool_load::combined(&bodies);
-    let (poses, source) = args.poses.poses(&robot)?;
-    let worst = worst_of(&robot, &poses, load, margin)?;
-    let worst = if matches!(source, PoseSource::OverRange(_)) {
-        worst
-            .par_iter()
-            .map(|w| tool_load::refine(&robot, w, load, margin))
-            .collect::<statics::Result<Vec<_>>>()?
-    } else {
-        worst
-    };
-    let style = args.output.style(args.poses.unit());
-    let report = check_report(
-        &robot,
-        &bodies,
-        load,
-        margin,
-        &source,
-        poses.len(),
-        &worst,
-        &style,
-    );
-    let exceeded = worst.iter().any(|w| w.utilisation > 1.0);
-    let out = super::emit(&report, args.output.format)?;
-    if args.strict && exceeded {
-        print!("{out}");
-        return Err(
-            Error::input("--strict: a joint exceeds its effort range with this load (see above)").into(),
-        );
-    }
-    Ok(out)
-}
-
-/// Each limited joint's worst over the poses, in parallel over blocks of poses.
-fn worst_of(
-    robot: &Robot,
-    poses: &[Vec<f64>],
-    load: (f64, [f64; 3]),
-    margin: f64,
-) -> Result<Vec<tool_load::Worst>> {
-    let blocks: Vec<Vec<Option<tool_load::Worst>>> = poses
-        .par_chunks(512)
-        .map(|block| tool_load::check(robot, block, load, margin))
-        .collect::<statics::Result<_>>()?;
-    let mut worst: Vec<Option<tool_load::Worst>> = vec![None; robot.dof()];
-    for block in blocks {
-        for (j, w) in block.into_iter().enumerate() {
-            if let Some(w) = w {
-                if worst[j].as_ref().is_none_or(|b| w.utilisation > b.utilisation) {
-                    worst[j] = Some(w);
-                }
-            }
-        }
-    }
-    Ok(worst.into_iter().flatten().collect())
-}
 
 #[derive(Debug, Args)]
 pub struct LoadDiagramArgs {
@@ -259,7 +114,7 @@ fn offsets(flag: &str, text: &str, points: usize) -> Result<Vec<f64>> {
     Ok(values)
 }
 
-pub fn diagram(args: &LoadDiagramArgs) -> Result<String> {
+pub fn run(args: &LoadDiagramArgs) -> Result<String> {
     if let Some(path) = &args.plot {
         super::svg_file::check(path)?;
     }
