@@ -2,12 +2,11 @@
 
 mod cli;
 
-use clap::Parser;
 use std::io::Write;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let cli = match cli::Cli::try_parse() {
+    let cli = match cli::parse() {
         Ok(cli) => cli,
         // Help and version exit 0; usage errors exit 2 with clap's own "error: ..." message.
         Err(e) => e.exit(),

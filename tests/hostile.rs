@@ -536,15 +536,15 @@ fn a_long_spec_runs_in_linear_time() {
 }
 
 /// Ctrl-C stops a sweep within 100 ms even where one point costs far more: every point of
-/// this sweep is out of reach, so each runs the whole numerical search (65 starts, most of
-/// a second in a debug build) before it fails.
+/// this sweep is out of reach of the Stanford arm, whose chain has no closed-form IK here, so
+/// each runs the whole numerical search (65 starts, most of a second in a debug build) first.
 #[test]
 fn an_interrupt_stops_a_slow_sweep_promptly() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("slow.csv");
     let child = statics()
         .args([
-            "sweep", "--robot", "puma560", "--vary", "x=5:6", "--points", "100000",
+            "sweep", "--robot", "stanford", "--vary", "x=5:6", "--points", "100000",
         ])
         .args(["--pose", "y=0.2,z=0.3,roll=0,pitch=90,yaw=0", "-o"])
         .arg(&path)

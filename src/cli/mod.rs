@@ -42,6 +42,8 @@ pub use output_args::{gravity, FormatArg, FrameArg, LoadingArgs, OutputArgs};
 mod args;
 pub mod failure;
 mod output_args;
+mod parse;
+pub use parse::parse;
 
 /// The exit codes, word for word the same in `--help`, the manual page and the README (a
 /// test keeps them so).
@@ -229,5 +231,6 @@ mod tests {
     #[test]
     fn command_line_definitions_are_consistent() {
         <super::Cli as clap::CommandFactory>::command().debug_assert();
+        super::parse::command().debug_assert();
     }
 }
