@@ -857,8 +857,10 @@ fn weighing_without_an_inverse_fits_in_torque_space_quietly() {
 
 /// Where G is zero whatever q is, the header says so instead of "with gravity": no link
 /// has mass, or gravity is perpendicular to the plane a planar arm moves in; the second,
-/// with masses on the links (a vertical arm that forgot its gravity), also warns and says
-/// how to set it. An arm whose plane holds gravity keeps "with gravity".
+/// with masses on the links and no `gravity` in the file (a vertical arm that forgot its
+/// gravity), also warns and says how to set it. A file that states gravity along z means a
+/// horizontal arm: no warning, and a payload query passes `--strict`. An arm whose plane holds
+/// gravity keeps "with gravity".
 #[test]
 fn a_zero_g_says_why() {
     let dir = tempfile::tempdir().unwrap();
@@ -866,15 +868,12 @@ fn a_zero_g_says_why() {
         let path = dir.path().join(format!("{name}.yaml"));
         std::fs::write(
             &path,
-            format!("name: {name}\nconvention: planar\ngravity: {gravity}\njoints:\n  - {{name: a, type: revolute, a: 0.8, mass: {mass}, com: [-0.4, 0, 0]}}\n  - {{name: b, type: revolute, a: 0.8, mass: {mass}, com: [-0.4, 0, 0]}}\n"),
+            format!("name: {name}\nconvention: planar\n{gravity}\njoints:\n  - {{name: a, type: revolute, a: 0.8, mass: {mass}, com: [-0.4, 0, 0]}}\n  - {{name: b, type: revolute, a: 0.8, mass: {mass}, com: [-0.4, 0, 0]}}\n"),
         )
         .unwrap();
         path.to_str().unwrap().to_string()
     };
-    let forgot = run_line(&format!(
-        "torques --robot {} --q 10,20",
-        arm("forgot", "[0, 0, -9.81]", 5.0)
-    ));
+    let forgot = run_line(&format!("torques --robot {} --q 10,20", arm("forgot", "", 5.0)));
     assert_eq!(forgot.code, 0, "{}", forgot.stderr);
     assert!(
         forgot
@@ -891,9 +890,15 @@ fn a_zero_g_says_why() {
         "{}",
         forgot.stderr
     );
+    assert!(!forgot.stderr.contains("--no-gravity"), "{}", forgot.stderr);
+    let meant = run_line(&format!(
+        "torques --robot {} --q 10,20 --payload 2 --strict",
+        arm("meant", "gravity: [0, 0, -9.81]", 5.0)
+    ));
+    assert_eq!((meant.code, meant.stderr.as_str()), (0, ""), "{}", meant.stdout);
     let massless = run_line(&format!(
         "torques --robot {} --q 10,20",
-        arm("massless", "[0, -9.81, 0]", 0.0)
+        arm("massless", "gravity: [0, -9.81, 0]", 0.0)
     ));
     assert!(
         massless
@@ -908,7 +913,7 @@ fn a_zero_g_says_why() {
     assert_eq!(massless.stderr, "");
     let vertical = run_line(&format!(
         "torques --robot {} --q 10,20",
-        arm("vertical", "[0, -9.81, 0]", 5.0)
+        arm("vertical", "gravity: [0, -9.81, 0]", 5.0)
     ));
     assert!(
         vertical.stdout.lines().next().unwrap().ends_with("with gravity"),
@@ -919,7 +924,7 @@ fn a_zero_g_says_why() {
     let (c1, c12) = (10f64.to_radians().cos(), 30f64.to_radians().cos());
     let v = json_line(&format!(
         "torques --robot {} --q 10,20 --format json",
-        arm("vertical", "[0, -9.81, 0]", 5.0)
+        arm("vertical", "gravity: [0, -9.81, 0]", 5.0)
     ));
     assert!(
         (v["g1"].as_f64().unwrap() - (7.5 * 9.81 * 0.8 * c1 + 2.5 * 9.81 * 0.8 * c12)).abs() < 1e-9,
@@ -1003,4 +1008,114 @@ fn check_warns_of_link_mistakes() {
             .collect();
         assert_eq!(com, [0.4, 0.0, 0.0], "{v}");
     }
+}
+
+/// Gravity with an upward component (+z for a spatial arm, +y for a planar one) is a sign
+/// slip more often than not: it warns once, naming the way to hang an arm from a ceiling.
+/// Gravity pointing down, and a ceiling mount written as a base rotation, say nothing.
+#[test]
+fn gravity_that_points_up_is_questioned() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = |name: &str, head: &str| {
+        let path = dir.path().join(format!("{name}.yaml"));
+        let joints = if head.contains("planar") {
+            "  - {name: a, type: revolute, a: 0.5, mass: 1, com: [-0.25, 0, 0]}\n"
+        } else {
+            "  - {name: a, type: revolute, a: 0.5, alpha: 90, d: 0.2, mass: 1, com: [-0.25, 0, 0]}\n"
+        };
+        std::fs::write(&path, format!("name: {name}\n{head}\njoints:\n{joints}")).unwrap();
+        run_line(&format!("torques --robot {} --q 30", path.display()))
+    };
+    let up = arm("up", "convention: dh\ngravity: [0, 0, 9.81]");
+    assert_eq!(up.code, 0, "{}", up.stderr);
+    assert!(
+        up.stderr
+            .contains("gravity [0, 0, 9.81] m/s^2 points up (a positive z component)")
+            && up.stderr.contains("`base:` rotation"),
+        "{}",
+        up.stderr
+    );
+    let planar = arm("planar-up", "convention: planar\ngravity: [0, 9.81, 0]");
+    assert!(
+        planar.stderr.contains("positive y component"),
+        "{}",
+        planar.stderr
+    );
+    for (name, head) in [
+        ("down", "convention: dh\ngravity: [0, 0, -9.81]"),
+        ("planar-down", "convention: planar\ngravity: [0, -9.81, 0]"),
+        (
+            "ceiling",
+            "convention: dh\ngravity: [0, 0, -9.81]\nbase: {xyz: [0, 0, 2], rpy: [180, 0, 0]}",
+        ),
+    ] {
+        let quiet = arm(name, head);
+        assert_eq!((quiet.code, quiet.stderr.as_str()), (0, ""), "{name}");
+    }
+}
+
+/// A DH or MDH arm whose joints all turn about parallel z axes, written without `task_space`,
+/// acts in its plane's components (at most one per joint, forces first), as a planar-convention
+/// arm does: no refusal over a default the user never wrote.
+#[test]
+fn a_planar_dh_arm_takes_its_task_space_from_its_geometry() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = |convention: &str, n: usize| {
+        let path = dir.path().join(format!("{convention}{n}.yaml"));
+        let joint = "  - {type: revolute, a: 0.5, alpha: 0, d: 0, mass: 1, com: [-0.25, 0, 0]}\n";
+        std::fs::write(
+            &path,
+            format!(
+                "name: flat\nconvention: {convention}\ngravity: [0, -9.81, 0]\njoints:\n{}",
+                joint.repeat(n)
+            ),
+        )
+        .unwrap();
+        path.display().to_string()
+    };
+    for (convention, n, space) in [("dh", 2, "[x, y]"), ("dh", 3, "[x, y, rz]"), ("mdh", 2, "[x, y]")] {
+        let check = run_line(&format!("check --robot {}", arm(convention, n)));
+        assert_eq!(check.code, 0, "{}", check.stderr);
+        assert!(
+            check.stdout.contains(&format!("task space {space}")),
+            "{}",
+            check.stdout
+        );
+    }
+    // tau = J^T F + G by hand for links of 0.5 m, 1 kg at mid-link, q = (30, 40) deg, F = -10 N in y.
+    let v = json_line(&format!(
+        "torques --robot {} --q 30,40 --force fy=-10 --format json",
+        arm("dh", 2)
+    ));
+    let (c1, c12) = (30f64.to_radians().cos(), 70f64.to_radians().cos());
+    let g1 = 9.81 * (0.25 * c1 + 0.5 * c1 + 0.25 * c12);
+    let tau1 = -10.0 * (0.5 * c1 + 0.5 * c12) + g1;
+    let tau2 = -10.0 * 0.5 * c12 + 9.81 * 0.25 * c12;
+    assert!((v["tau1"].as_f64().unwrap() - tau1).abs() < 1e-12, "{v}");
+    assert!((v["tau2"].as_f64().unwrap() - tau2).abs() < 1e-12, "{v}");
+}
+
+/// A URDF wrapper without `name:` takes the model's own name; a chain of joints still needs one.
+#[test]
+fn a_wrapper_without_a_name_takes_the_models() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy("robots/vertical-2r.urdf", dir.path().join("arm.urdf")).unwrap();
+    let wrapper = dir.path().join("wrap.yaml");
+    std::fs::write(
+        &wrapper,
+        "urdf: arm.urdf\ngravity: [0, -9.81, 0]\ntask_space: [x, y]\n",
+    )
+    .unwrap();
+    let out = run_line(&format!("check --robot {}", wrapper.display()));
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(out.stdout.starts_with("vertical-2r: ok"), "{}", out.stdout);
+    let chain = dir.path().join("chain.yaml");
+    std::fs::write(
+        &chain,
+        "convention: planar\njoints:\n  - {type: revolute, a: 1}\n",
+    )
+    .unwrap();
+    let out = run_line(&format!("check --robot {}", chain.display()));
+    assert_eq!(out.code, 1);
+    assert!(out.stderr.contains("missing field `name`"), "{}", out.stderr);
 }

@@ -314,3 +314,117 @@ fn wedging_does_not_depend_on_the_sample_grid() {
     );
     assert!(out.stderr.contains("the peg wedges at a depth of 0.0010905 m"));
 }
+
+/// `--strict` makes every verdict against the insertion an exit 1 (and draws nothing): a
+/// wedge found over `--depths`, a jam at a `--depth` check, a chamfer the peg misses. A peg
+/// that misses the chamfer is said on stderr and gets no rows: it never entered.
+#[test]
+fn strict_refuses_wedging_jamming_and_a_missed_chamfer() {
+    let dir = tempfile::tempdir().unwrap();
+    let line = |args: &str| {
+        let argv: Vec<&str> = args.split_whitespace().collect();
+        run(&argv)
+    };
+    let wedging =
+        "insertion --peg-diameter 0.012 --hole-diameter 0.0121 --friction 0.15 --lateral-stiffness 8000 \
+                   --angular-stiffness 15 --support-distance 0.02 --chamfer 0.0008 --initial-offset 0.0005 \
+                   --initial-tilt 5 --depths 0:0.01 --points 6";
+    let loose = run(&wedging.split_whitespace().collect::<Vec<_>>());
+    assert_eq!(loose.code, 0, "{}", loose.stderr);
+    assert!(
+        loose.stderr.contains("the peg wedges at a depth of 0.0010905 m"),
+        "{}",
+        loose.stderr
+    );
+    let plot = dir.path().join("w.svg");
+    let strict = line(&format!("{wedging} --strict --plot {}", plot.display()));
+    assert_eq!(strict.code, 1);
+    assert!(
+        strict.stderr.starts_with("error: --strict: the peg wedges"),
+        "{}",
+        strict.stderr
+    );
+    assert!(!plot.exists(), "a refused insertion draws nothing");
+
+    let check = "insertion --peg-diameter 0.02 --hole-diameter 0.0202 --friction 0.2 --depth 0.01 \
+                 --lateral-force 2 --insertion-force 10 --strict --moment";
+    assert_eq!(line(&format!("{check} -0.01")).code, 0);
+    let jams = line(&format!("{check} -0.8"));
+    assert_eq!(jams.code, 1);
+    assert!(
+        jams.stderr.contains("the peg jams at a depth of 0.01 m"),
+        "{}",
+        jams.stderr
+    );
+
+    // 3 mm off the axis: beyond a 0.8 mm chamfer and half the 0.1 mm clearance.
+    let miss =
+        "insertion --peg-diameter 0.012 --hole-diameter 0.0121 --friction 0.15 --lateral-stiffness 8000 \
+                --angular-stiffness 15 --support-distance 0.02 --chamfer 0.0008 --initial-offset 0.003 \
+                --depths 0:0.01 --format json";
+    let out = line(miss);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stderr.contains("warning: the peg misses the chamfer"),
+        "{}",
+        out.stderr
+    );
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    assert_eq!(
+        (&v["enters"], &v["rows"]),
+        (&serde_json::json!(false), &serde_json::json!([]))
+    );
+    assert!(v.get("wedges").is_none() && v.get("transitions").is_none(), "{v}");
+    assert_eq!(line(&format!("{miss} --strict")).code, 1);
+    let inside = line(&miss.replace("0.003", "0.0005"));
+    let v: serde_json::Value = serde_json::from_str(&inside.stdout).unwrap();
+    assert_eq!(v["enters"], true);
+    assert!(!v["rows"].as_array().unwrap().is_empty());
+}
+
+/// Diameters over 1 m look like millimetres, a clearance over half the hole like mixed units:
+/// each warns, as a 500 m link does in a robot file.
+#[test]
+fn lengths_that_look_like_millimetres_warn() {
+    let mm = run(&[
+        "insertion",
+        "--peg-diameter",
+        "12",
+        "--hole-diameter",
+        "12.1",
+        "--friction",
+        "0.15",
+    ]);
+    assert_eq!(mm.code, 0);
+    assert!(
+        mm.stderr
+            .contains("--peg-diameter 12 m is over 1 m: lengths are metres; is it millimetres (0.012 m)?")
+            && mm.stderr.contains("--hole-diameter 12.1 m"),
+        "{}",
+        mm.stderr
+    );
+    let loose = run(&[
+        "insertion",
+        "--peg-diameter",
+        "0.004",
+        "--hole-diameter",
+        "0.0121",
+        "--friction",
+        "0.15",
+    ]);
+    assert!(
+        loose.stderr.contains("clearance D - d = 0.0081 m is over half"),
+        "{}",
+        loose.stderr
+    );
+    let fine = run(&[
+        "insertion",
+        "--peg-diameter",
+        "0.012",
+        "--hole-diameter",
+        "0.0121",
+        "--friction",
+        "0.15",
+    ]);
+    assert_eq!(fine.stderr, "");
+}

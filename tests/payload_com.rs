@@ -185,3 +185,51 @@ fn an_offset_payload_is_a_payload_at_a_moved_tool() {
     let out = run(&["torques", "--robot", "ur5", "--q", q, "--payload-com", "0,0,0.1"]);
     assert_eq!(out.code, 2, "--payload-com needs --payload: {}", out.stderr);
 }
+
+/// A planar arm takes the centre as `x,y`, as `--at` does: on the vertical 2R (links of 0.8 m),
+/// 2 kg centred 0.1 m beyond the tool point along the last link weighs as if link 2 were
+/// 0.9 m long: the payload adds m g (0.8 c1 + 0.9 c12) and m g 0.9 c12. A spatial arm still
+/// wants three numbers, and the message says how many each arm takes.
+#[test]
+fn a_planar_arm_takes_the_centre_as_x_y() {
+    let g = |extra: &[&str]| -> Vec<f64> {
+        let mut args = vec![
+            "torques",
+            "--robot",
+            "vertical-2r",
+            "--q",
+            "10,20",
+            "--format",
+            "csv",
+        ];
+        args.extend_from_slice(extra);
+        g_columns(&stdout(&args)).remove(0)
+    };
+    let bare = g(&[]);
+    let two = g(&["--payload", "2", "--payload-com", "0.1,0"]);
+    let three = g(&["--payload", "2", "--payload-com", "0.1,0,0"]);
+    let (c1, c12) = (10f64.to_radians().cos(), 30f64.to_radians().cos());
+    let w = 2.0 * 9.81;
+    let want = [bare[0] + w * (0.8 * c1 + 0.9 * c12), bare[1] + w * 0.9 * c12];
+    close(std::slice::from_ref(&two), &[want.to_vec()]);
+    close(&[two], &[three]);
+    let spatial = run(&[
+        "torques",
+        "--robot",
+        "ur5",
+        "--q",
+        "0,0,0,0,0,0",
+        "--payload",
+        "2",
+        "--payload-com",
+        "0.1,0",
+    ]);
+    assert_eq!(spatial.code, 1);
+    assert!(
+        spatial
+            .stderr
+            .contains("ur5 takes x,y,z in m (tool axes), 2 numbers given"),
+        "{}",
+        spatial.stderr
+    );
+}

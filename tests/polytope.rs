@@ -150,6 +150,15 @@ fn the_origin_outside_warns_and_strict_refuses() {
     let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
     assert!(v["inscribed_radius"].is_null());
     assert_eq!(v["gravity_overloads"], serde_json::json!([1]));
+    // Turned over (link 1 along -x), gravity asks -14.7 N m: past the lower limit, -10.
+    let under = run(&["polytope", "--robot", arm, "--q", "180,90", "--format", "json"]);
+    assert!(
+        under
+            .stderr
+            .contains("gravity alone takes joint 1 (a) past its tau_min -10 N m"),
+        "{}",
+        under.stderr
+    );
     let plot = dir.path().join("p.svg");
     std::fs::write(&plot, "before").unwrap();
     let out = run(&[

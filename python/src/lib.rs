@@ -253,8 +253,11 @@ impl PyRobot {
             _ => Err(error(format!(
                 "{what}: {} has {width} per row ({}), the array's shape is {shape:?}",
                 self.robot.name,
-                if what == "wrench" {
-                    self.robot.task_space.wrench_names()
+                if matches!(what, "wrench" | "direction") {
+                    format!(
+                        "one per wrench component: {}",
+                        self.robot.task_space.wrench_names()
+                    )
                 } else {
                     "one per joint".into()
                 }

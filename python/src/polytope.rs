@@ -197,7 +197,7 @@ pub fn to_python<'py>(
     comps: &[Component],
 ) -> PyResult<Bound<'py, PyAny>> {
     let mut out = Vec::with_capacity(results.len());
-    let mut outside: Option<(usize, usize)> = None;
+    let mut outside: Option<(usize, String)> = None;
     for (row, r) in results.into_iter().enumerate() {
         let p = r.map_err(|e| {
             if single {
@@ -207,17 +207,14 @@ pub fn to_python<'py>(
             }
         })?;
         if p.inscribed_radius.is_none() {
-            let joint = p.overloaded.first().copied().unwrap_or(0);
-            outside = Some(outside.map_or((row, joint), |o| o));
+            let which = statics::algo::polytope::describe_overloads(&p.overloaded, robot);
+            outside = Some(outside.map_or((row, which), |o| o));
         }
         out.push(one(py, p, comps)?);
     }
-    if let Some((row, joint)) = outside {
-        let j = &robot.joints[joint];
+    if let Some((row, which)) = outside {
         let text = format!(
-            "gravity alone takes joint {} ({}) past its tau_max{}: the polytope leaves out the origin, so it has no inscribed radius",
-            joint + 1,
-            j.name,
+            "gravity alone takes {which}{}: the polytope leaves out the origin, so it has no inscribed radius",
             if single { String::new() } else { format!(" in row {row}") }
         );
         warn(py, &text)?;

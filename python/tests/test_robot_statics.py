@@ -192,7 +192,10 @@ def test_bad_input_raises_statics_error_with_the_library_words():
     assert "did you mean 'planar-3r'?" in error_of(rs.Robot.builtin, "Planar3R")
     assert "no such file" in error_of(rs.Robot.load, "/nonexistent/arm.urdf")
     assert "(3,) or (N, 3)" in error_of(arm.torques, [1, 2])
-    assert "3 per row" in error_of(arm.torques, [0, 0, 0], [1, 2])
+    assert "3 per row (one per wrench component: fx, fy, mz)" in error_of(arm.torques, [0, 0, 0], [1, 2])
+    limited = rs.Robot.load(str(ROOT / "robots/planar-3r-limits.yaml"))
+    wrong = error_of(limited.capacity, [0, 0, 0], [1, 0])
+    assert "one per wrench component: fx, fy, mz" in wrong and "one per joint" not in wrong
     assert "neither 'world' nor 'tool'" in error_of(arm.torques, [0, 0, 0], frame="base")
     assert "neither 'raise' nor 'nan'" in error_of(arm.torques, [0, 0, 0], errors="skip")
     assert "not a mass" in error_of(arm.torques, [0, 0, 0], payload=-1)

@@ -134,6 +134,29 @@ impl Fit {
         Ok(())
     }
 
+    /// Numbers that fit but look mistaken: a diameter over 1 m (millimetres written as
+    /// metres), or a clearance over half the hole (no press or slip fit is so loose).
+    pub fn doubts(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for (name, v) in [("--peg-diameter", self.peg), ("--hole-diameter", self.hole)] {
+            if v > 1.0 {
+                out.push(format!(
+                    "{name} {v} m is over 1 m: lengths are metres; is it millimetres ({} m)?",
+                    crate::output::tidy(v / 1000.0)
+                ));
+            }
+        }
+        let clearance = self.hole - self.peg;
+        if clearance > 0.5 * self.hole {
+            out.push(format!(
+                "the clearance D - d = {} m is over half the hole's diameter {} m: is one of the diameters in other units?",
+                crate::output::tidy(clearance),
+                crate::output::tidy(self.hole)
+            ));
+        }
+        out
+    }
+
     /// c = (D - d) / D.
     pub fn clearance_ratio(&self) -> f64 {
         (self.hole - self.peg) / self.hole

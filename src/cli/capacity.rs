@@ -54,7 +54,12 @@ pub fn run(args: &CapacityArgs) -> Result<String> {
         payload_com: at
             .load(statics::Load {
                 payload,
-                payload_com: values::payload_com("--payload-com", args.payload_com.as_deref(), payload)?,
+                payload_com: values::payload_com(
+                    "--payload-com",
+                    robot,
+                    args.payload_com.as_deref(),
+                    payload,
+                )?,
                 ..statics::Load::default()
             })
             .payload_com,

@@ -80,6 +80,10 @@ pub struct InsertionArgs {
     /// diagram (SVG, or PNG for a .png name); replaced only when drawn whole
     #[arg(long, value_name = "FILE.svg|FILE.png", requires = "depths")]
     plot: Option<PathBuf>,
+    /// Exit 1 (and draw nothing) when the peg wedges, jams, misses the chamfer, or the
+    /// numbers look mistaken: every warning is an error
+    #[arg(long)]
+    strict: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -213,6 +217,9 @@ pub fn run(args: &InsertionArgs) -> Result<String> {
     }
     let q = question(args)?;
     let r = report(&q, args.output.precision());
+    if let (true, Some(first)) = (args.strict, r.warnings.first()) {
+        return Err(Error::input(format!("--strict: {first}")).into());
+    }
     if let (Some(path), Some(curve)) = (&args.plot, steps(&q)) {
         let svg = statics::report::insertion_plot::render(&q.fit, &curve.steps)?;
         super::svg_file::write(path, svg)?;

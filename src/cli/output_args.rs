@@ -81,12 +81,12 @@ impl LoadingArgs {
     }
 
     /// Gravity and payload.
-    pub fn load(&self) -> Result<Load> {
+    pub fn load(&self, robot: &statics::Robot) -> Result<Load> {
         let payload = values::payload(self.payload.as_deref())?;
         Ok(Load {
             gravity: gravity(self.no_gravity),
             payload,
-            payload_com: values::payload_com("--payload-com", self.payload_com.as_deref(), payload)?,
+            payload_com: values::payload_com("--payload-com", robot, self.payload_com.as_deref(), payload)?,
         })
     }
 }

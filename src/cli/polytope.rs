@@ -60,7 +60,7 @@ pub fn run(args: &PolytopeArgs) -> Result<String> {
     let load = Load {
         gravity: super::gravity(args.no_gravity),
         payload,
-        payload_com: values::payload_com("--payload-com", args.payload_com.as_deref(), payload)?,
+        payload_com: values::payload_com("--payload-com", &robot, args.payload_com.as_deref(), payload)?,
     };
     let joints = args.joints.joints(&robot)?;
     let at = args.at.apply(robot)?;

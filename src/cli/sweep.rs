@@ -153,7 +153,7 @@ fn plan<'r>(args: &SweepArgs, at: &'r super::at_point::AtPoint) -> Result<Sweep<
         swept,
         wrench: args.loading.wrench(robot)?,
         frame: Frame::from(args.loading.frame),
-        load: at.load(args.loading.load()?),
+        load: at.load(args.loading.load(robot)?),
         unit: args.ik.unit(),
         capacity,
         polytope,

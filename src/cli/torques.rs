@@ -34,7 +34,7 @@ pub fn run(args: &TorquesArgs) -> Result<String> {
     let robot = args.robot.load()?;
     let force = args.loading.wrench(&robot)?;
     let frame = Frame::from(args.loading.frame);
-    let load = args.loading.load()?;
+    let load = args.loading.load(&robot)?;
     if let Some(input) = &args.joints.input {
         let at = args.at.apply(robot)?;
         let load = at.load(load);

@@ -354,9 +354,10 @@ pub fn polytope_components(
     Ok(chosen)
 }
 
-/// A payload's centre of mass `x,y,z` off the tool point (tool axes, m) from `flag`; only
+/// A payload's centre of mass `x,y,z` off the tool point (tool axes, m; `x,y` for a planar arm,
+/// as `--at` takes) from `flag`; only
 /// with a payload, where it means something.
-pub fn payload_com(flag: &str, text: Option<&str>, payload: f64) -> Result<[f64; 3]> {
+pub fn payload_com(flag: &str, robot: &Robot, text: Option<&str>, payload: f64) -> Result<[f64; 3]> {
     let Some(text) = text else { return Ok([0.0; 3]) };
     if payload == 0.0 {
         return Err(Error::input(format!(
@@ -366,8 +367,11 @@ pub fn payload_com(flag: &str, text: Option<&str>, payload: f64) -> Result<[f64;
     let v = numbers(flag, text)?;
     match v[..] {
         [x, y, z] => Ok([x, y, z]),
+        [x, y] if robot.planar => Ok([x, y, 0.0]),
         _ => Err(Error::input(format!(
-            "{flag}: x,y,z in m (tool axes), {} numbers given",
+            "{flag}: {} takes {} in m (tool axes), {} numbers given",
+            robot.name,
+            if robot.planar { "x,y (or x,y,z)" } else { "x,y,z" },
             v.len()
         ))),
     }

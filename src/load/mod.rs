@@ -50,12 +50,31 @@ pub fn resolve(spec: &str, choice: &ChainChoice) -> Result<Loaded> {
 /// A description's text, in the format its content shows, as if read from `path` (which
 /// places the files it names, relative to it; none are read unless the text names some).
 pub fn parse_text(text: &str, spec: &str, path: Option<&Path>, choice: &ChainChoice) -> Result<Loaded> {
-    match Format::of(text) {
+    let mut loaded = match Format::of(text) {
         Format::Urdf => urdf::parse(text, spec, choice),
         Format::Mjcf => mjcf::parse(text, spec, path, choice),
         Format::Yaml => yaml::parse_file(text, spec, path.and_then(Path::parent), choice),
         other => Err(other.refusal(spec)),
-    }
+    }?;
+    loaded.warnings.extend(upward_gravity(&loaded.robot, spec));
+    Ok(loaded)
+}
+
+/// Gravity with a component up the world's vertical (+z, or +y for a planar arm, whose
+/// plane is x-y): almost always a sign slip, since a mount that hangs the arm upside down
+/// is a `base:` rotation with gravity left pointing down.
+fn upward_gravity(robot: &crate::model::Robot, spec: &str) -> Option<String> {
+    let g = robot.gravity;
+    let (axis, up) = if robot.planar { ("y", g.y) } else { ("z", g.z) };
+    (up > 0.0).then(|| {
+        format!(
+            "{spec}: gravity [{}, {}, {}] m/s^2 points up (a positive {axis} component): is the sign right? \
+             gravity is the acceleration of a falling body, and a ceiling or wall mount is a `base:` rotation",
+            crate::output::tidy(g.x),
+            crate::output::tidy(g.y),
+            crate::output::tidy(g.z)
+        )
+    })
 }
 
 /// What a description file holds, told from its content.

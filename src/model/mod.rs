@@ -105,6 +105,9 @@ pub struct Robot {
     pub tool: Isometry3<f64>,
     /// Gravitational acceleration in world axes, m/s^2.
     pub gravity: Vector3<f64>,
+    /// True when the description left `gravity` to the default instead of stating it: the
+    /// one case where a horizontal-plane arm may be a vertical arm whose gravity was forgotten.
+    pub gravity_default: bool,
     /// The tool-point components the arm acts in (the rows of J that count).
     pub task_space: TaskSpace,
     /// True for arms that move in the x-y plane: their orientation is reported as one angle phi.

@@ -253,12 +253,13 @@ fn torques(
     r.warnings = a.over_limits(robot);
     if load.gravity == Gravity::On
         && blind == Some(GravityBlind::OutOfPlane)
+        && robot.gravity_default
         && (robot.total_mass() > 0.0 || load.payload > 0.0)
     {
         let g = robot.gravity;
         r.warnings.push(format!(
-            "G is zero: gravity [{}, {}, {}] m/s^2 is perpendicular to the plane {} moves in, although it carries mass; \
-             for an arm in a vertical plane, give the robot file `gravity: [0, -9.81, 0]` (or --no-gravity to mean it)",
+            "G is zero: the default gravity [{}, {}, {}] m/s^2 (the robot file states none) is perpendicular to the plane {} moves in, although it carries mass; \
+             for an arm in a vertical plane, write `gravity: [0, -9.81, 0]` in the robot file; for a horizontal arm, `gravity: [0, 0, -9.81]` says it is meant",
             g.x, g.y, g.z, robot.name
         ));
     }

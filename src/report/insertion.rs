@@ -86,8 +86,17 @@ fn row_json(s: &Step) -> Value {
     })
 }
 
-/// The insertion, if one was asked for.
+/// True when a chamfer was given and the unloaded peg's tip lands beside it, on the face
+/// around the hole: it never enters, so there is no insertion to compute.
+pub fn misses_chamfer(q: &Question) -> bool {
+    matches!((q.chamfer, q.start), (Some(w), Some(s)) if !q.fit.chamfer_catches(s.offset, w))
+}
+
+/// The insertion, if one was asked for and the peg enters.
 pub fn steps(q: &Question) -> Option<Curve> {
+    if misses_chamfer(q) {
+        return None;
+    }
     let ((support, _), start, (from, to, points)) = (q.support.as_ref()?, q.start?, q.depths?);
     Some(crate::algo::insertion::insert(
         &q.fit, support, &start, from, to, points,
@@ -98,6 +107,7 @@ pub fn steps(q: &Question) -> Option<Curve> {
 pub fn report(q: &Question, p: usize) -> Report {
     let fit = &q.fit;
     let mut doc = Map::new();
+    let mut warnings = fit.doubts();
     let mut text = format!(
         "Peg {} m in a hole {} m, friction {}: clearance ratio c = {}; entry possible below a tilt of {} deg; \
          two-point contact can wedge above c/mu = {} deg\n",
@@ -140,7 +150,7 @@ pub fn report(q: &Question, p: usize) -> Report {
         };
     }
     if let Some(l) = q.depth {
-        diagram(q, l, p, &mut doc, &mut text);
+        warnings.extend(diagram(q, l, p, &mut doc, &mut text));
     }
     if let Some((s, from)) = &q.support {
         let source = match from {
@@ -159,10 +169,38 @@ pub fn report(q: &Question, p: usize) -> Report {
             fixed(s.lg, p)
         );
     }
+    chamfer(q, p, &mut doc, &mut text, &mut warnings);
+    let curve = steps(q);
+    if let Some(c) = &curve {
+        doc.insert("enters".into(), json!(true));
+        verdict(fit, c, q, p, &mut doc, &mut text);
+    }
+    let rows = curve.as_ref().map(|c| c.steps.clone()).unwrap_or_default();
+    let machine = machine(doc, &rows, &mut text, p);
+    if let Some(c) = &curve {
+        warnings.extend(curve_warnings(fit, c));
+    }
+    Report {
+        machine,
+        table: text,
+        warnings,
+    }
+}
+
+/// Whether the chamfer catches the peg; where it does not, a warning, and an insertion that
+/// was asked for is not computed.
+fn chamfer(
+    q: &Question,
+    p: usize,
+    doc: &mut Map<String, Value>,
+    text: &mut String,
+    warnings: &mut Vec<String>,
+) {
+    let fit = &q.fit;
     if let (Some(w), Some(start)) = (q.chamfer, q.start) {
         let catches = fit.chamfer_catches(start.offset, w);
         doc.insert("chamfer_catches".into(), json!(catches));
-        text += &format!(
+        *text += &format!(
             "chamfer {} m: {}\n",
             fixed(w, p.max(4)),
             if catches {
@@ -172,17 +210,20 @@ pub fn report(q: &Question, p: usize) -> Report {
             }
         );
     }
-    let curve = steps(q);
-    if let Some(c) = &curve {
-        verdict(fit, c, q, p, &mut doc, &mut text);
-    }
-    let rows = curve.as_ref().map(|c| c.steps.clone()).unwrap_or_default();
-    let machine = machine(doc, &rows, &mut text, p);
-    let warnings = curve.as_ref().map(|c| warnings(fit, c)).unwrap_or_default();
-    Report {
-        machine,
-        table: text,
-        warnings,
+    if let (Some(w), Some(start), true) = (q.chamfer, q.start, misses_chamfer(q)) {
+        warnings.push(format!(
+            "the peg misses the chamfer: its tip starts {} m off the hole's axis, beyond the chamfer's {} m and half \
+             the clearance, {} m, so it lands on the face beside the hole and does not enter{}",
+            crate::output::tidy(start.offset.abs()),
+            crate::output::tidy(w),
+            crate::output::tidy(0.5 * (fit.hole - fit.peg)),
+            if q.depths.is_some() { "; no insertion is computed" } else { "" }
+        ));
+        if q.depths.is_some() {
+            doc.insert("enters".into(), json!(false));
+            doc.insert("rows".into(), json!([]));
+            *text += "no insertion: the peg does not enter\n";
+        }
     }
 }
 
@@ -248,7 +289,7 @@ fn verdict(fit: &Fit, c: &Curve, q: &Question, p: usize, doc: &mut Map<String, V
 }
 
 /// One warning where the peg wedges, one for the first row that jams.
-fn warnings(fit: &Fit, c: &Curve) -> Vec<String> {
+fn curve_warnings(fit: &Fit, c: &Curve) -> Vec<String> {
     let mut warnings: Vec<String> = Vec::new();
     if let (Some(depth), Some((_, tilt))) = (c.wedging_depth, c.two_point_onset) {
         let tilt = c
@@ -311,8 +352,15 @@ fn machine(mut doc: Map<String, Value>, rows: &[Step], text: &mut String, p: usi
     }
 }
 
-/// The jamming diagram at depth `l` and, with the applied forces, where they fall.
-fn diagram(q: &Question, l: f64, p: usize, doc: &mut Map<String, Value>, text: &mut String) {
+/// The jamming diagram at depth `l` and, with the applied forces, where they fall; a warning
+/// where they jam the peg.
+fn diagram(
+    q: &Question,
+    l: f64,
+    p: usize,
+    doc: &mut Map<String, Value>,
+    text: &mut String,
+) -> Option<String> {
     let fit = &q.fit;
     let corners = fit.jamming_diagram(l);
     doc.insert("lambda".into(), json_number(fit.lambda(l)));
@@ -349,7 +397,16 @@ fn diagram(q: &Question, l: f64, p: usize, doc: &mut Map<String, Value>, text: &
                 "inside the diagram, the peg slides in"
             }
         );
+        if jams {
+            return Some(format!(
+                "the peg jams at a depth of {} m: the applied forces (X = {}, Y = {}) fall outside the jamming diagram",
+                crate::output::tidy(l),
+                fixed(x, 4),
+                fixed(y, 4)
+            ));
+        }
     }
+    None
 }
 
 /// The rows for people.

@@ -4,7 +4,7 @@
 use super::table::{self, compact, fixed};
 use super::text::tuple;
 use super::{json_number, Cell, Machine, Report, Rows};
-use crate::algo::polytope::{Bound, Polytope};
+use crate::algo::polytope::{describe_overloads, Bound, Polytope};
 use crate::algo::torques::{Gravity, Load};
 use crate::model::{Component, Frame, Robot};
 use crate::query::PolytopeAnswer;
@@ -65,7 +65,7 @@ pub fn polytope_json(p: &Polytope, frame: Frame) -> Value {
     if let Some(map) = doc.as_object_mut() {
         map.insert(
             "gravity_overloads".into(),
-            json!(p.overloaded.iter().map(|i| i + 1).collect::<Vec<_>>()),
+            json!(p.overloaded.iter().map(|o| o.joint + 1).collect::<Vec<_>>()),
         );
     }
     doc
@@ -169,15 +169,10 @@ pub(crate) fn polytope(robot: &Robot, frame: Frame, load: Load, a: &PolytopeAnsw
     );
     let mut warnings = Vec::new();
     if p.inscribed_radius.is_none() {
-        let which: Vec<String> = p
-            .overloaded
-            .iter()
-            .map(|&i| format!("{} ({})", i + 1, robot.joints[i].name))
-            .collect();
         warnings.push(format!(
-            "gravity alone takes joint {} past its tau_max here: the polytope leaves out the origin (the arm \
+            "gravity alone takes {} here: the polytope leaves out the origin (the arm \
              cannot hold itself without pushing), so it has no inscribed radius",
-            which.join(", ")
+            describe_overloads(&p.overloaded, robot)
         ));
     }
     Report {

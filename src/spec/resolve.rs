@@ -124,7 +124,7 @@ impl<'a> Resolved<'a> {
 
     /// Gravity and the payload, seen from the tool point of the robot the query is asked
     /// of (moved to `at`, if given: the payload stays where it hangs).
-    fn load(&self) -> Result<Load> {
+    fn load(&self, robot: &Robot) -> Result<Load> {
         let payload = self.params.payload.unwrap_or(0.0);
         if !payload.is_finite() || payload < 0.0 {
             return Err(Error::input(format!(
@@ -135,7 +135,7 @@ impl<'a> Resolved<'a> {
         let load = Load {
             gravity: self.gravity(),
             payload,
-            payload_com: values::payload_com("payload_com", com.as_deref(), payload)?,
+            payload_com: values::payload_com("payload_com", robot, com.as_deref(), payload)?,
         };
         Ok(match self.contact {
             Some(c) => c.load(load),
@@ -225,7 +225,7 @@ impl<'a> Resolved<'a> {
                 joints: self.joints(robot)?,
                 wrench: self.wrench(robot, &self.params.force, "force")?,
                 frame: self.frame()?,
-                load: self.load()?,
+                load: self.load(robot)?,
                 currents: flag_on(self.params.currents),
             },
             "wrench" => {
@@ -299,8 +299,8 @@ impl<'a> Resolved<'a> {
                     joints: self.joints(robot)?,
                     direction,
                     frame: self.frame()?,
-                    payload: self.load()?.payload,
-                    payload_com: self.load()?.payload_com,
+                    payload: self.load(robot)?.payload,
+                    payload_com: self.load(robot)?.payload_com,
                 }
             }
             other => return Err(Error::input(format!("{other} is not a query"))),
@@ -360,7 +360,7 @@ impl<'a> Resolved<'a> {
             swept,
             wrench: self.wrench(robot, &self.params.force, "force")?,
             frame: self.frame()?,
-            load: self.load()?,
+            load: self.load(robot)?,
             unit,
             capacity,
             polytope: None,

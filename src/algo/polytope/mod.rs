@@ -71,7 +71,42 @@ pub struct Polytope {
     /// joint within the unit ball of its limits).
     pub ellipsoid: Option<LimitEllipsoid>,
     /// The joints whose gravity torque alone exceeds their limit.
-    pub overloaded: Vec<usize>,
+    pub overloaded: Vec<Overload>,
+}
+
+/// A joint that gravity alone takes past one of its effort limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Overload {
+    /// The joint, 0-based.
+    pub joint: usize,
+    /// True when gravity passes `tau_max`, false when it passes `tau_min`.
+    pub upper: bool,
+    /// The limit passed (N m or N).
+    pub limit: f64,
+}
+
+impl Overload {
+    /// "joint 2 (elbow) past its tau_min -5 N m".
+    pub fn describe(&self, robot: &Robot) -> String {
+        let j = &robot.joints[self.joint];
+        format!(
+            "joint {} ({}) past its {} {} {}",
+            self.joint + 1,
+            j.name,
+            if self.upper { "tau_max" } else { "tau_min" },
+            crate::output::tidy(self.limit),
+            j.kind.effort_unit()
+        )
+    }
+}
+
+/// Every overload in words, joined with "and".
+pub fn describe_overloads(overloads: &[Overload], robot: &Robot) -> String {
+    overloads
+        .iter()
+        .map(|o| o.describe(robot))
+        .collect::<Vec<_>>()
+        .join(" and ")
 }
 
 /// The force polytope of `components` at `q` (in `frame` axes), under `load`.
@@ -117,26 +152,30 @@ pub fn force_polytope(
     }
     let g = ws.gravity.as_slice();
     let (slabs, joint_of) = slabs(robot, &js, g, &limits, &names)?;
-    let overloaded: Vec<usize> = (0..n)
-        .filter(|&i| g[i] < limits[i].0 || g[i] > limits[i].1)
+    let overloaded: Vec<Overload> = (0..n)
+        .filter_map(|i| {
+            let (lo, hi) = limits[i];
+            let upper = g[i] > hi;
+            (g[i] < lo || upper).then_some(Overload {
+                joint: i,
+                upper,
+                limit: if upper { hi } else { lo },
+            })
+        })
         .collect();
     let size = slabs
         .iter()
         .fold(0.0_f64, |m, s| m.max(s.lo.abs()).max(s.hi.abs()));
     let Some(h) = hull(&slabs, dim, ON_PLANE_RTOL * size.max(f64::MIN_POSITIVE)) else {
-        let which: Vec<String> = overloaded
-            .iter()
-            .map(|&i| format!("{} ({})", i + 1, robot.joints[i].name))
-            .collect();
         return Err(Error::NoSolution(format!(
             "the polytope is empty: no wrench of ({}) keeps every joint within its limits here{}",
             names(),
-            if which.is_empty() {
+            if overloaded.is_empty() {
                 String::new()
             } else {
                 format!(
-                    " (gravity alone takes joint {} past its tau_max)",
-                    which.join(", ")
+                    " (gravity alone takes {})",
+                    describe_overloads(&overloaded, robot)
                 )
             }
         )));

@@ -327,6 +327,12 @@ fn the_origin_outside_has_no_inscribed_radius() {
     let q = [0.0, std::f64::consts::FRAC_PI_2];
     let p = force_polytope(&robot, &mut ws, &q, &[X, Y], Frame::World, Load::gravity()).unwrap();
     assert!(p.inscribed_radius.is_none());
-    assert_eq!(p.overloaded, vec![0]);
+    assert_eq!(
+        p.overloaded
+            .iter()
+            .map(|o| (o.joint, o.upper, o.limit))
+            .collect::<Vec<_>>(),
+        vec![(0, true, 10.0)]
+    );
     assert!(p.measure > 0.0);
 }

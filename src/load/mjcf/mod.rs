@@ -400,6 +400,8 @@ fn build(
         base,
         tool,
         gravity,
+        // MuJoCo's default gravity is part of the format, as meant as a stated one.
+        gravity_default: false,
         task_space: TaskSpace::full(),
         planar: false,
         home: None,

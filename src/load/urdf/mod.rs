@@ -297,7 +297,9 @@ pub fn parse(text: &str, source: &str, choice: &ChainChoice) -> Result<Loaded> {
         joints,
         base: Isometry3::identity(),
         tool,
+        // URDF's world is z-up (REP 103): its default gravity is a statement, not an omission.
         gravity: Vector3::new(0.0, 0.0, -9.81),
+        gravity_default: false,
         task_space: TaskSpace::full(),
         planar: false,
         home: None,

@@ -124,7 +124,23 @@ pub(super) fn base_and_tool(
     Ok([checked("base", base)?, checked("tool", tool)?])
 }
 
-pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
+impl Convention {
+    fn name(self) -> &'static str {
+        match self {
+            Convention::Dh => "dh",
+            Convention::Mdh => "mdh",
+            Convention::Planar => "planar",
+        }
+    }
+}
+
+pub(super) fn build(mut file: RobotFile, source_name: &str) -> Result<Robot> {
+    let name = file.name.take().ok_or_else(|| Error::Parse {
+        location: format!("{source_name}:1:1"),
+        message: "missing field `name`: a chain of joints needs a `name` (a `urdf:` or `mjcf:` wrapper may leave it \
+                  out to take its model's)"
+            .into(),
+    })?;
     let model_err = |message: String| Error::Model {
         source_name: source_name.to_string(),
         message,
@@ -186,21 +202,17 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
     let tool = pending * tool.unwrap_or_else(Isometry3::identity);
     let task_space = match &file.task_space {
         Some(names) => parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?,
-        None => default_task_space(convention == Convention::Planar, joints.len()),
+        None => TaskSpace::full(),
     };
     let mut robot = Robot {
-        name: file.name,
-        convention: match convention {
-            Convention::Dh => "dh",
-            Convention::Mdh => "mdh",
-            Convention::Planar => "planar",
-        }
-        .to_string(),
+        name,
+        convention: convention.name().to_string(),
         description: file.description,
         joints,
         base,
         tool,
         gravity: Vector3::from(file.gravity.unwrap_or([0.0, 0.0, -9.81])),
+        gravity_default: file.gravity.is_none(),
         task_space,
         planar: false,
         chain_ends: None,
@@ -209,6 +221,9 @@ pub(super) fn build(file: RobotFile, source_name: &str) -> Result<Robot> {
         coupling: None,
         home: None,
     };
+    if file.task_space.is_none() {
+        robot.task_space = default_task_space(&robot, convention == Convention::Planar);
+    }
     robot.planar = robot.is_planar();
     robot.home = home(&robot, file.home.as_deref(), unit).map_err(model_err)?;
     if let Some(sensor) = &file.sensor {
@@ -381,11 +396,12 @@ pub(super) fn parse_task_space(names: &[String]) -> std::result::Result<TaskSpac
     TaskSpace::new(&comps).ok_or_else(|| "must list at least one component, each at most once".to_string())
 }
 
-/// Planar arms with three or more joints control x, y and the tool angle; with fewer, only
-/// the position; spatial arms control all six components.
-pub(super) fn default_task_space(planar: bool, joints: usize) -> TaskSpace {
-    if planar {
-        TaskSpace::planar(joints)
+/// Without a `task_space`, a planar-convention arm, and one of any convention whose joints all
+/// move in the x-y plane, acts in the plane's components, at most one per joint: x, y and the
+/// tool angle with three or more joints, the position with fewer; other arms act in all six.
+pub(super) fn default_task_space(robot: &Robot, planar_convention: bool) -> TaskSpace {
+    if planar_convention || robot.moves_in_plane() {
+        TaskSpace::planar(robot.dof())
     } else {
         TaskSpace::full()
     }

@@ -48,16 +48,14 @@ pub fn deserialize<T: serde::de::DeserializeOwned>(text: &str, source_name: &str
 /// `choice` (from the command line) overrides the wrapper's `tip` and `root`.
 pub fn parse_file(text: &str, source_name: &str, dir: Option<&Path>, choice: &ChainChoice) -> Result<Loaded> {
     check_nesting(text, source_name)?;
-    let file: RobotFile = serde_yaml::from_str(text).map_err(|e| {
-        // A file of nothing but comments and blanks reads as null: say that, not "missing field".
-        if is_blank(text) {
-            return Error::Parse {
-                location: source_name.to_string(),
-                message: "the file is empty: a robot needs at least `name`, `convention` and `joints`".into(),
-            };
-        }
-        parse_error(&e, text, source_name)
-    })?;
+    // A file of nothing but comments and blanks reads as null: say that, not "missing field".
+    if is_blank(text) {
+        return Err(Error::Parse {
+            location: source_name.to_string(),
+            message: "the file is empty: a robot needs at least `name`, `convention` and `joints`".into(),
+        });
+    }
+    let file: RobotFile = serde_yaml::from_str(text).map_err(|e| parse_error(&e, text, source_name))?;
     let model_err = |message: String| Error::Model {
         source_name: source_name.to_string(),
         message,

@@ -6,7 +6,9 @@ use serde::Deserialize;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RobotFile {
-    pub(super) name: String,
+    /// Required of a chain of joints; a wrapper without one takes its model's name.
+    #[serde(default)]
+    pub(super) name: Option<String>,
     #[serde(default)]
     pub(super) description: Option<String>,
     #[serde(default)]

@@ -23,10 +23,13 @@ pub(super) fn wrap_urdf(
     let unit = file.unit();
     let mut loaded = read_model(&file, source_name, dir, choice)?;
     let robot = &mut loaded.robot;
-    robot.name = file.name;
+    if let Some(name) = file.name {
+        robot.name = name;
+    }
     robot.description = file.description;
     if let Some(g) = file.gravity {
         robot.gravity = Vector3::from(g);
+        robot.gravity_default = false;
     }
     if let Some(names) = &file.task_space {
         robot.task_space = parse_task_space(names).map_err(|m| model_err(format!("task_space: {m}")))?;
