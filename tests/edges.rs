@@ -1119,3 +1119,106 @@ fn a_wrapper_without_a_name_takes_the_models() {
     assert_eq!(out.code, 1);
     assert!(out.stderr.contains("missing field `name`"), "{}", out.stderr);
 }
+
+/// Joint efforts of the vertical 2R (links of 0.8 m, 100 and 50 kg at mid-link) holding
+/// `m` kg centred `off` (tool axes) from the tool point, by hand: each joint holds the
+/// moment of every weight beyond it about its own axis (the horizontal lever times the weight).
+fn vertical_2r_efforts(q: [f64; 2], m: f64, off: [f64; 2]) -> [f64; 2] {
+    let g = 9.81;
+    let (a1, a12) = (q[0].to_radians(), (q[0] + q[1]).to_radians());
+    let elbow_x = 0.8 * a1.cos();
+    let tool_x = elbow_x + 0.8 * a12.cos();
+    let object_x = tool_x + off[0] * a12.cos() - off[1] * a12.sin();
+    let link2_x = elbow_x + 0.4 * a12.cos();
+    [
+        g * (100.0 * 0.4 * a1.cos() + 50.0 * link2_x + m * object_x),
+        g * (50.0 * (link2_x - elbow_x) + m * (object_x - elbow_x)),
+    ]
+}
+
+fn weighing_args(robot: &str, poses: &[[f64; 2]], m: f64, off: [f64; 2]) -> Vec<String> {
+    let mut args = vec!["estimate-mass".to_string(), "--robot".into(), robot.into()];
+    for q in poses {
+        let t = vertical_2r_efforts(*q, m, off);
+        args.extend([
+            "--q".into(),
+            format!("{},{}", q[0], q[1]),
+            "--tau".into(),
+            format!("{},{}", t[0], t[1]),
+        ]);
+    }
+    args
+}
+
+/// The centre of mass is fitted in joint efforts, so the arm's own geometry decides what is
+/// observable, not the components its task space reports: the vertical 2R with the task space
+/// [x, y] finds 2 kg at (0.05, 0.02) m, as the same arm with [x, y, rz] does; the measured
+/// forces lean off vertical (the weight's moment seen as a force), which is no contact.
+#[test]
+fn the_centre_of_mass_is_observed_through_the_joints_not_the_task_space() {
+    let dir = tempfile::tempdir().unwrap();
+    let with_rz = dir.path().join("v2r-rz.yaml");
+    let text = std::fs::read_to_string("robots/vertical-2r.yaml").unwrap();
+    std::fs::write(&with_rz, format!("{text}task_space: [x, y, rz]\n")).unwrap();
+    let poses = [[30.0, 40.0], [-20.0, 70.0], [60.0, -30.0]];
+    for robot in ["vertical-2r", with_rz.to_str().unwrap()] {
+        let mut args = weighing_args(robot, &poses, 2.0, [0.05, 0.02]);
+        args.extend(["--com".into(), "--format".into(), "json".into()]);
+        let out = run(&args.iter().map(String::as_str).collect::<Vec<_>>());
+        assert_eq!((out.code, out.stderr.as_str()), (0, ""), "{robot}");
+        let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+        let f = |k: &str| v[k].as_f64().unwrap();
+        assert!((f("mass") - 2.0).abs() < 1e-9, "{robot}: {v}");
+        assert!(
+            (f("com_x") - 0.05).abs() < 1e-9 && (f("com_y") - 0.02).abs() < 1e-9,
+            "{robot}: {v}"
+        );
+        assert!(
+            v["com_z"].is_null(),
+            "no joint of a planar arm feels an offset along z"
+        );
+    }
+}
+
+/// Where the fit is in joint efforts and J^T has no inverse (two joints, three task
+/// components), each measurement shows the fitted object's wrench, vertical by construction,
+/// and is judged on the efforts it leaves unexplained, not on a minimum-norm wrench's lean.
+/// A measurement with a push on top of the weight is still caught.
+#[test]
+fn a_fit_in_joint_efforts_is_judged_on_its_efforts() {
+    let dir = tempfile::tempdir().unwrap();
+    let with_rz = dir.path().join("v2r-rz.yaml");
+    let text = std::fs::read_to_string("robots/vertical-2r.yaml").unwrap();
+    std::fs::write(&with_rz, format!("{text}task_space: [x, y, rz]\n")).unwrap();
+    let robot = with_rz.to_str().unwrap();
+    let mut one = weighing_args(robot, &[[30.0, 40.0]], 5.0, [0.0, 0.0]);
+    one.extend(["--format".into(), "json".into()]);
+    let out = run(&one.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!((out.code, out.stderr.as_str()), (0, ""));
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    assert!((v["mass"].as_f64().unwrap() - 5.0).abs() < 1e-9, "{v}");
+    let c = |k: &str| v[k].as_f64().unwrap();
+    assert!(c("fx").abs() < 1e-9 && c("mz").abs() < 1e-9, "{v}");
+    assert!((c("fy") - 5.0 * 9.81).abs() < 1e-9, "{v}");
+
+    let poses = [[30.0, 40.0], [-20.0, 70.0], [60.0, -30.0]];
+    let mut args = weighing_args(robot, &poses, 2.0, [0.05, 0.02]);
+    args.push("--com".into());
+    assert_eq!(
+        run(&args.iter().map(String::as_str).collect::<Vec<_>>()).stderr,
+        ""
+    );
+    // Measurement 2 pushed: 40 N m more on the shoulder than the object explains.
+    let t = vertical_2r_efforts(poses[1], 2.0, [0.05, 0.02]);
+    let tau2 = args
+        .iter()
+        .position(|a| *a == format!("{},{}", t[0], t[1]))
+        .unwrap();
+    args[tau2] = format!("{},{}", t[0] + 40.0, t[1]);
+    let out = run(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(
+        out.stderr.contains("measurement 2: the fitted object leaves"),
+        "{}",
+        out.stderr
+    );
+}

@@ -8,6 +8,10 @@ use crate::model::Robot;
 /// Forces pointing further than this from straight up suggest contact or a model error.
 const SUSPICIOUS_ANGLE_DEG: f64 = 10.0;
 
+/// A measurement whose efforts the fitted object leaves more than this fraction of
+/// unexplained is suspect (about the share a 10 degree lean of the force leaves).
+const SUSPICIOUS_MISFIT: f64 = 0.15;
+
 /// The default `max_cond`: the built-in arms' ordinary poses are far below it.
 pub const MAX_COND: f64 = 1000.0;
 
@@ -83,6 +87,20 @@ pub fn weighing_warnings(w: &crate::algo::weighing::Weighing) -> Vec<String> {
         ));
     }
     for (k, m) in w.measurements.iter().enumerate() {
+        // A fit in joint efforts is judged on how well the fitted object explains each
+        // measurement's efforts: a wrench seen through the task space alone may lean off
+        // vertical only because the task space leaves out the moments the joints feel.
+        if let Some(miss) = m.effort_misfit {
+            if miss > SUSPICIOUS_MISFIT {
+                out.push(format!(
+                    "measurement {}: the fitted object leaves {:.1} % of its joint efforts unexplained: contact \
+                     with something, or a robot model that does not match the arm",
+                    k + 1,
+                    100.0 * miss
+                ));
+            }
+            continue;
+        }
         if let Some(a) = m
             .angle_off_gravity
             .map(f64::to_degrees)

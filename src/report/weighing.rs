@@ -203,7 +203,10 @@ fn table(robot: &Robot, a: &MassAnswer, p: usize) -> String {
         let note = if unseen.is_empty() {
             String::new()
         } else {
-            format!(" ({} not observable from this task space)", unseen.join(", "))
+            format!(
+                " ({} not observable: no joint feels a moment from it)",
+                unseen.join(", ")
+            )
         };
         format!(
             "\ncentre of mass from the tool point (tool axes): [{}] m{note}",

@@ -34,6 +34,15 @@ pub struct PerMeasurement {
     pub wrench: Solution,
     /// Angle between its force and the upward direction -g (rad); `None` for a zero force.
     pub angle_off_gravity: Option<f64>,
+    /// True where `wrench` is the fitted object's (a torque-space fit of a measurement whose
+    /// J^T has no inverse), false where it is what the efforts say.
+    pub fitted: bool,
+    /// How far the fitted object's efforts miss this measurement's, as a fraction of its
+    /// efforts (|J^T A x - (tau - G)| / |tau - G|), where that, not the force's angle, judges
+    /// the measurement: a torque-space fit whose wrench is the fitted one, or one with a
+    /// centre of mass (whose moments a task space without them shows as a leaning force).
+    /// `None` where the angle judges.
+    pub effort_misfit: Option<f64>,
 }
 
 /// Where the fit was made.
@@ -123,16 +132,18 @@ fn see(
         Err(Error::NotInvertible { .. }) => (from_efforts(ws, Inversion::PseudoInverse)?, false),
         other => (other?, true),
     };
-    // ws holds this measurement's tool pose, task Jacobian and G(q) after the call.
+    // ws holds this measurement's tool pose, Jacobians and G(q) after the call. The joints
+    // feel the object's whole wrench through the arm's whole geometry, whatever components
+    // the task space reports: the fit in joint efforts uses all six rows.
     let per_unit = per_unit_wrench(robot, gx, ws);
     let n = robot.dof();
     Ok(Seen {
-        jt_a: ws.task_jacobian.transpose() * &per_unit,
+        jt_a: ws.jacobian.transpose() * per_unit_all(robot, gx, ws),
         per_unit,
         effort: DVector::from_iterator(n, (0..n).map(|i| m.tau[i] - ws.gravity[i])),
         wrench,
         invertible,
-        jacobian_norm: ws.task_jacobian.norm(),
+        jacobian_norm: ws.jacobian.norm(),
     })
 }
 
@@ -236,10 +247,7 @@ pub fn weigh(
         .chain(com_columns.iter().copied().filter(|_| with_com))
         .collect();
     if with_com && columns.len() == 1 {
-        return Err(Error::NoSolution(format!(
-            "the object's centre of mass is not observable by {}: its task space {} feels no moment of the weight",
-            robot.name, robot.task_space
-        )));
+        return Err(unobservable_com(robot, space));
     }
     let fitted_a = a.select_columns(&columns);
     let (x, cov_scale) = least_squares(robot, &fitted_a, &b, measurements.len())?;
@@ -247,23 +255,49 @@ pub fn weigh(
         (false, true, false) => offset_evidence(robot, &a, &b, &fitted_a, &x, &com_columns),
         _ => None,
     };
-    // In torque space from one measurement, the wrench the fit says the object exerts is
-    // shown, not the pseudo-inverse's guess.
-    let fitted_wrench = space == FitSpace::Torque && !several;
+    // In torque space, where J^T has no inverse (and always from one measurement), the
+    // wrench the fit says the object exerts is shown, not the pseudo-inverse's guess.
     let per = seen
         .iter()
-        .map(|s| PerMeasurement {
-            angle_off_gravity: angle_off_gravity(&g, comps, s.wrench.x.as_slice()),
-            wrench: match fitted_wrench {
-                true => s.fitted(&columns, &x),
-                false => s.wrench.clone(),
-            },
+        .map(|s| {
+            let fitted = space == FitSpace::Torque && (!several || !s.invertible);
+            let wrench = if fitted {
+                s.fitted(&columns, &x)
+            } else {
+                s.wrench.clone()
+            };
+            let effort_misfit = (space == FitSpace::Torque && (fitted || with_com)).then(|| {
+                let miss = (s.jt_a.select_columns(&columns) * &x - &s.effort).norm();
+                miss / s.effort.norm().max(f64::MIN_POSITIVE)
+            });
+            PerMeasurement {
+                angle_off_gravity: angle_off_gravity(&g, comps, wrench.x.as_slice()),
+                wrench,
+                fitted,
+                effort_misfit,
+            }
         })
         .collect();
     let mut w = fitted(&fitted_a, &b, &x, cov_scale, with_com.then_some(&columns), per);
     w.space = space;
     w.offset = offset;
     Ok(w)
+}
+
+/// Why no centre of mass can be fitted: no column of the fit but the mass is seen.
+fn unobservable_com(robot: &Robot, space: FitSpace) -> Error {
+    Error::NoSolution(match space {
+        FitSpace::Torque => format!(
+            "the object's centre of mass is not observable by {}: no joint feels a moment of the weight \
+         at these poses (each offset of the centre moves no effort)",
+            robot.name
+        ),
+        FitSpace::Wrench => format!(
+        "the object's centre of mass is not observable by {} from one measurement: its task space {} holds \
+         no moment of the weight; weigh at several poses to fit in joint efforts",
+        robot.name, robot.task_space
+    ),
+    })
 }
 
 /// The F-test of a centre of mass off the tool point against the point-mass fit `x0` of
@@ -354,6 +388,19 @@ fn per_unit_wrench(robot: &Robot, gx: &Matrix3<f64>, ws: &Workspace) -> DMatrix<
         }
     }
     per_unit
+}
+
+/// [`per_unit_wrench`] over all six wrench components (rows fx fy fz mx my mz).
+fn per_unit_all(robot: &Robot, gx: &Matrix3<f64>, ws: &Workspace) -> DMatrix<f64> {
+    let moment_map = gx * ws.tool.rotation.to_rotation_matrix().matrix();
+    let mut a = DMatrix::<f64>::zeros(6, 4);
+    for r in 0..3 {
+        a[(r, 0)] = -robot.gravity[r];
+        for col in 0..3 {
+            a[(3 + r, 1 + col)] = moment_map[(r, col)];
+        }
+    }
+    a
 }
 
 /// Refuses measurements of the wrong length, none at all, and a gravity the task space
