@@ -1,5 +1,6 @@
 """Type stubs of the compiled module (see robot_statics/__init__.py for the conventions)."""
 
+import os
 from typing import Any, Literal, Mapping, Optional, Sequence, Union, overload
 
 import numpy as np
@@ -66,7 +67,9 @@ class Robot:
     def builtin(name: str) -> Robot:
         """A built-in robot by name (see builtin_names())."""
     @staticmethod
-    def load(path: str, tip: Optional[str] = None, root: Optional[str] = None) -> Robot:
+    def load(
+        path: Union[str, "os.PathLike[str]"], tip: Optional[str] = None, root: Optional[str] = None
+    ) -> Robot:
         """A robot from a YAML, URDF or MJCF file (told from its content) or a built-in name."""
     @staticmethod
     def from_yaml(

@@ -55,7 +55,38 @@ fn message(e: &statics::Error) -> String {
 
 fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
     let text = std::ffi::CString::new(message.replace('\0', " ")).map_err(error)?;
-    PyErr::warn(py, &py.get_type::<StaticsWarning>(), &text, 2)
+    PyErr::warn(py, &py.get_type::<StaticsWarning>(), &text, user_stacklevel(py))
+}
+
+/// The stack level of the first frame outside this package (its Python modules call the
+/// extension too), so that a warning carries the user's own file and line and
+/// `warnings.filterwarnings(module=...)` can target it. Level 1 is the extension's caller.
+fn user_stacklevel(py: Python<'_>) -> i32 {
+    let walk = || -> PyResult<i32> {
+        let package = py
+            .import("robot_statics")?
+            .getattr("__path__")?
+            .get_item(0)?
+            .str()?
+            .to_string()
+            + std::path::MAIN_SEPARATOR_STR;
+        let mut frame = py.import("sys")?.call_method1("_getframe", (0,))?;
+        let mut level = 1;
+        while !frame.is_none() && level < 50 {
+            let file = frame
+                .getattr("f_code")?
+                .getattr("co_filename")?
+                .str()?
+                .to_string();
+            if !file.starts_with(&package) {
+                break;
+            }
+            level += 1;
+            frame = frame.getattr("f_back")?;
+        }
+        Ok(level)
+    };
+    walk().unwrap_or(1)
 }
 
 /// An array-like of numbers as a contiguous float64 array: its values and shape.
@@ -292,7 +323,27 @@ impl PyRobot {
     /// `tip` and `root` choose the chain of a URDF or MJCF model.
     #[staticmethod]
     #[pyo3(signature = (path, tip=None, root=None))]
-    fn load(py: Python<'_>, path: &str, tip: Option<String>, root: Option<String>) -> PyResult<PyRobot> {
+    fn load(
+        py: Python<'_>,
+        path: &Bound<'_, PyAny>,
+        tip: Option<String>,
+        root: Option<String>,
+    ) -> PyResult<PyRobot> {
+        // A str, or any os.PathLike (pathlib.Path) naming a file in text.
+        let path: String = py
+            .import("os")?
+            .call_method1("fspath", (path,))
+            .and_then(|p| p.extract())
+            .map_err(|_| {
+                let kind = path
+                    .get_type()
+                    .name()
+                    .map_or_else(|_| "?".into(), |n| n.to_string());
+                error(format!(
+                    "path: a {kind} is neither a str nor an os.PathLike of one"
+                ))
+            })?;
+        let path = path.as_str();
         let choice = ChainChoice { tip, root };
         let loaded = statics::load::resolve(path, &choice).map_err(error)?;
         // The text is what travels: a worker rebuilds the robot without the file.

@@ -566,3 +566,29 @@ def test_asymmetric_limits(tmp_path):
     assert c == pytest.approx(0.5, rel=1e-12) and j == 1
     p = arm.force_polytope([0.0, np.pi / 2], gravity=False)
     assert p.area == pytest.approx(3.0, rel=1e-12)
+
+
+def test_warnings_carry_the_callers_file_and_line():
+    import inspect
+
+    arm = rs.Robot.builtin("vertical-2r")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        line = inspect.currentframe().f_lineno + 1
+        arm.wrench([[0.0, 0.0]], [10, 5], errors="nan")
+    assert len(caught) == 1, caught
+    assert (caught[0].filename, caught[0].lineno) == (__file__, line)
+    # So a filter on this module's name silences it, and one on another module does not.
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        warnings.filterwarnings("ignore", category=rs.StaticsWarning, module=__name__)
+        arm.wrench([[0.0, 0.0]], [10, 5], errors="nan")
+    assert caught == []
+
+
+def test_load_takes_a_path_object():
+    by_path = rs.Robot.load(ROOT / "robots" / "vertical-2r.yaml")
+    by_text = rs.Robot.load(str(ROOT / "robots" / "vertical-2r.yaml"))
+    q = [0.3, 0.4]
+    assert np.array_equal(by_path.gravity_torques(q), by_text.gravity_torques(q))
+    assert "neither a str nor an os.PathLike" in error_of(rs.Robot.load, 42)
