@@ -255,3 +255,53 @@ fn a_force_only_stiffness_mixes_no_units() {
     ]);
     assert!(mixed.stdout.contains("mixes N/m and N m/rad"), "{}", mixed.stdout);
 }
+
+/// The CSV carries the compliance matrix entry by entry and the centre of compliance under
+/// named columns, the same numbers as the JSON's arrays, for a spatial and a planar arm.
+#[test]
+fn csv_carries_the_compliance_matrix_and_the_centre() {
+    for (robot, q) in [
+        ("robots/ur5-springs.yaml", "0,-90,90,-90,-90,0"),
+        ("robots/planar-3r-springs.yaml", "10,20,30"),
+    ] {
+        let ask = |format: &str| {
+            let out = common::run(&["stiffness", "--robot", robot, "--q", q, "--format", format]);
+            assert_eq!(out.code, 0, "{}", out.stderr);
+            out.stdout
+        };
+        let v: serde_json::Value = serde_json::from_str(&ask("json")).unwrap();
+        let csv = ask("csv");
+        let mut lines = csv.lines();
+        let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let cells: Vec<f64> = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(|c| c.parse().unwrap())
+            .collect();
+        let cell = |name: &str| {
+            cells[head
+                .iter()
+                .position(|h| *h == name)
+                .unwrap_or_else(|| panic!("{name}: {head:?}"))]
+        };
+        let rows: Vec<&str> = v["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r.as_str().unwrap())
+            .collect();
+        for (r, row) in rows.iter().enumerate() {
+            for (k, col) in rows.iter().enumerate() {
+                assert_eq!(
+                    cell(&format!("c_{row}_{col}")),
+                    v["compliance"][r][k].as_f64().unwrap()
+                );
+            }
+        }
+        let centre = v["centre_of_compliance"].as_array().unwrap();
+        for (i, axis) in ["x", "y", "z"].iter().take(centre.len()).enumerate() {
+            assert_eq!(cell(&format!("centre_{axis}")), centre[i].as_f64().unwrap());
+        }
+    }
+}

@@ -173,6 +173,29 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
             doc.insert(name.clone(), json_number(*v));
         }
     }
+    // CSV also carries what the JSON holds as arrays: the compliance matrix entry by entry
+    // (`c_<row>_<column>`) and the centre of compliance (empty where there is none).
+    for (r, row) in comps.iter().enumerate() {
+        for (k, col) in comps.iter().enumerate() {
+            names.push(format!("c_{row}_{col}"));
+            cells.push(Cell::Number(c.compliance[(r, k)]));
+        }
+    }
+    let axes: &[&str] = if robot.planar {
+        &["x", "y"]
+    } else {
+        &["x", "y", "z"]
+    };
+    for (i, axis) in axes.iter().enumerate() {
+        names.push(format!("centre_{axis}"));
+        cells.push(
+            c.centre
+                .as_ref()
+                .ok()
+                .and_then(|r| r.get(i))
+                .map_or(Cell::Empty, |v| Cell::Number(*v)),
+        );
+    }
     Report {
         machine: Machine::Document {
             json: Value::Object(doc),
