@@ -173,8 +173,29 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
             doc.insert(name.clone(), json_number(*v));
         }
     }
-    // CSV also carries what the JSON holds as arrays: the compliance matrix entry by entry
-    // (`c_<row>_<column>`) and the centre of compliance (empty where there is none).
+    matrix_columns(robot, &comps, c, &mut names, &mut cells);
+    Report {
+        machine: Machine::Document {
+            json: Value::Object(doc),
+            csv: Rows {
+                names,
+                rows: vec![cells],
+            },
+        },
+        table: text,
+        warnings: Vec::new(),
+    }
+}
+
+/// CSV also carries what the JSON holds as arrays: the compliance matrix entry by entry
+/// (`c_<row>_<column>`) and the centre of compliance (empty where there is none).
+fn matrix_columns(
+    robot: &Robot,
+    comps: &[&str],
+    c: &crate::algo::stiffness::Compliance,
+    names: &mut Vec<String>,
+    cells: &mut Vec<Cell>,
+) {
     for (r, row) in comps.iter().enumerate() {
         for (k, col) in comps.iter().enumerate() {
             names.push(format!("c_{row}_{col}"));
@@ -195,17 +216,6 @@ pub(crate) fn report(robot: &Robot, frame: Frame, a: &StiffnessAnswer, style: &S
                 .and_then(|r| r.get(i))
                 .map_or(Cell::Empty, |v| Cell::Number(*v)),
         );
-    }
-    Report {
-        machine: Machine::Document {
-            json: Value::Object(doc),
-            csv: Rows {
-                names,
-                rows: vec![cells],
-            },
-        },
-        table: text,
-        warnings: Vec::new(),
     }
 }
 
