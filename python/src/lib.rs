@@ -7,6 +7,7 @@ mod compliance;
 mod design;
 mod polytope;
 mod pose;
+mod yaml_value;
 
 use batch::{Batch, OnError};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
@@ -437,7 +438,7 @@ impl PyRobot {
         doc.insert("name".into(), name.into());
         if let Some(rest) = rest {
             if let Some(d) = rest.get_item("description")? {
-                doc.insert("description".into(), design::to_yaml(&d, "description")?);
+                doc.insert("description".into(), yaml_value::to_yaml(&d, "description")?);
             }
         }
         doc.insert("convention".into(), convention.into());
@@ -458,10 +459,10 @@ impl PyRobot {
                 .flatten()
                 .filter(|v| !v.is_none())
             {
-                doc.insert((*key).into(), design::to_yaml(&v, key)?);
+                doc.insert((*key).into(), yaml_value::to_yaml(&v, key)?);
             }
         }
-        doc.insert("joints".into(), design::to_yaml(rows, "rows")?);
+        doc.insert("joints".into(), yaml_value::to_yaml(rows, "rows")?);
         let text = serde_yaml::to_string(&serde_yaml::Value::Mapping(doc)).map_err(error)?;
         let origin = design::Origin::Yaml {
             text,
