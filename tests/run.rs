@@ -320,3 +320,184 @@ fn a_long_spec_runs_in_memory_a_small_multiple_of_its_size() {
         "{per_byte:.1} bytes of memory per byte of spec ({small} B at {small_size} B, {large} B at {large_size} B)"
     );
 }
+
+/// Example B's vertical 2R arm with joint limits, and three rigid joints ending in a
+/// compliant wrist device whose centre of compliance sits 0.05 m behind the tool point
+/// along the tool's z (by construction of the device).
+fn polytope_insertion_and_centre(dir: &Path, expect_centre: &str, expect_wedges: &str) {
+    std::fs::write(
+        dir.join("arm.yaml"),
+        "name: vertical-2r-limits\nconvention: planar\ngravity: [0, -9.81, 0]\njoints:\n  \
+         - {name: shoulder, type: revolute, a: 0.8, mass: 100, com: [-0.4, 0, 0], tau_max: 1500}\n  \
+         - {name: elbow, type: revolute, a: 0.8, mass: 50, com: [-0.4, 0, 0], tau_max: 600}\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("rcc.yaml"),
+        "name: rcc-alone\nconvention: dh\njoints:\n  - {type: revolute, d: 0.3, alpha: 90}\n  \
+         - {type: revolute, a: 0.4}\n  - {type: revolute, a: 0.3}\ntask_space: [x, y, z, rx, ry, rz]\n\
+         tool: {xyz: [0, 0, 0.2]}\n\
+         rcc: {xyz: [0, 0, 0.05], centre: 0.1, lateral: 2000, axial: 50000, cocking: 40, torsional: 90}\n",
+    )
+    .unwrap();
+    // At q = (30, 60) deg link 2 is vertical: its weight loads the shoulder only, and the
+    // elbow's limit of 600 N m over its 0.8 m lever bounds fx to +-750 N. The shoulder's
+    // gravity torque G1 leaves (1500 - G1) N m over the lever |J1| for a force in every
+    // direction; the force that holds the arm's weight alone is (0, -G1 / (0.8 cos 30)).
+    let (c30, s30) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let g1 = 9.81 * (100.0 * 0.4 * c30 + 50.0 * 0.8 * c30);
+    let lever = 0.8 * ((s30 + 1.0).powi(2) + c30.powi(2)).sqrt();
+    let radius = (1500.0 - g1) / lever;
+    let centre_y = -g1 / (0.8 * c30);
+    std::fs::write(
+        dir.join("s.yaml"),
+        format!(
+            "robot: arm.yaml\nqueries:\n  \
+             - name: polytope\n    polytope: {{q: [30, 60]}}\n    \
+               expect: {{inscribed_radius: {radius}, limit_ellipsoid.centre: [0, {centre_y}], tol: 1e-9}}\n  \
+             - name: peg\n    insertion: {{peg_diameter: 0.012, hole_diameter: 0.0121, friction: 0.15, \
+               lateral_stiffness: 8000, angular_stiffness: 15, support_distance: 0.02, chamfer: 0.0008, \
+               initial_offset: 0.0005, initial_tilt: 5, depths: [0, 0.01], points: 3}}\n    \
+               expect: {{wedges: {expect_wedges}, two_point_onset.depth: 0.0010905, two_point_onset.tilt: 5.254, tol: 1e-4}}\n  \
+             - name: centre\n    robot: rcc.yaml\n    stiffness: {{q: [0.3, 0.5, -0.8], rad: true, frame: tool}}\n    \
+               expect: {{centre_of_compliance: {expect_centre}, device: true, tol: 1e-12}}\n"
+        ),
+    )
+    .unwrap();
+}
+
+/// The cells after the field's name in its row of a checks table, single-spaced.
+fn check_row(out: &str, field: &str) -> String {
+    let line = out
+        .lines()
+        .find(|l| l.starts_with(&format!("| {field} ")))
+        .unwrap_or_else(|| panic!("no check of {field}: {out}"));
+    let cells: Vec<&str> = line
+        .split('|')
+        .map(str::trim)
+        .filter(|c| !c.is_empty())
+        .skip(1)
+        .collect();
+    format!("{} |", cells.join(" | "))
+}
+
+/// Polytopes, insertions and vector checks in a spec: the expected numbers by hand (the
+/// polytope), from the insertion model's exact onset (1.0905 mm at 5.254 deg, above
+/// c/mu = 3.157 deg: it wedges) and from the device's construction (the centre); each entry
+/// gives what its command line gives.
+#[test]
+fn polytope_insertion_and_vector_checks_in_a_spec() {
+    let dir = tempfile::tempdir().unwrap();
+    polytope_insertion_and_centre(dir.path(), "[0, 0, -0.05]", "true");
+    let (code, out, err) = statics(&["run", "s.yaml"], dir.path());
+    assert_eq!(code, 0, "{out}\n{err}");
+    assert!(
+        out.ends_with("3 of 3 entries ran and passed their checks\n"),
+        "{out}"
+    );
+    let centre = check_row(&out, "centre_of_compliance");
+    assert!(
+        centre.starts_with("[0.0, 0.0, -0.05] |") && centre.ends_with("| pass |"),
+        "{out}"
+    );
+    assert!(
+        check_row(&out, "wedges").ends_with("true | true | - | pass |"),
+        "{out}"
+    );
+    assert_twins(dir.path(), "s.yaml", 3);
+}
+
+/// A vector that is off in one element and a wrong verdict fail, with both values shown in
+/// every format; a list of the wrong length is refused, naming the field.
+#[test]
+fn vector_and_verdict_checks_fail_with_both_values() {
+    let dir = tempfile::tempdir().unwrap();
+    polytope_insertion_and_centre(dir.path(), "[0, 0, 0.05]", "false");
+    let (code, out, err) = statics(&["run", "s.yaml"], dir.path());
+    assert_eq!(code, 1, "{out}");
+    assert_eq!(check_row(&out, "wedges"), "false | true | - | FAIL |", "{out}");
+    let centre = check_row(&out, "centre_of_compliance");
+    assert!(
+        centre.starts_with("[0.0, 0.0, 0.05] |") && centre.ends_with("| -0.1000 | FAIL |"),
+        "{out}"
+    );
+    assert!(
+        err.ends_with("error: 2 of 3 entries failed: 'peg', 'centre'\n"),
+        "{err}"
+    );
+    assert!(
+        out.ends_with("3 of 3 entries ran; 1 of the 3 with checks passed them\n"),
+        "{out}"
+    );
+    let (_, json, _) = statics(&["run", "s.yaml", "--format", "json"], dir.path());
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let centre = &v[2]["check"]["fields"][0];
+    assert_eq!(centre["field"], "centre_of_compliance");
+    assert_eq!(centre["expected"], serde_json::json!([0.0, 0.0, 0.05]));
+    let d: Vec<f64> = centre["difference"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert!(
+        d[0].abs() < 1e-12 && d[1].abs() < 1e-12 && (d[2] + 0.1).abs() < 1e-12,
+        "{d:?}"
+    );
+    let (_, csv, _) = statics(&["run", "s.yaml", "--format", "csv"], dir.path());
+    assert!(csv.contains("peg,insertion,two_point_onset.depth,"), "{csv}");
+    assert!(csv.contains("peg,insertion,wedges,true,false,,false\n"), "{csv}");
+    polytope_insertion_and_centre(dir.path(), "[0, -0.05]", "true");
+    let (code, out, _) = statics(&["run", "s.yaml", "--only", "centre"], dir.path());
+    assert_eq!(code, 1);
+    assert!(
+        out.contains("`expect` gives `centre_of_compliance` a list of 2 numbers, but the result's `centre_of_compliance` is a list of 3 numbers"),
+        "{out}"
+    );
+}
+
+/// The new commands' parameters are checked as the others are: a missing one is named in
+/// the spec's words, one a command does not take is refused with the list it takes.
+#[test]
+fn insertion_and_calibration_entries_name_what_is_missing() {
+    let (code, out, _) =
+        spec_error("queries:\n  - name: peg\n    insertion: {peg_diameter: 0.012, friction: 0.1, tilt: 2}\n");
+    assert_eq!(code, 1);
+    assert!(
+        out.contains("entry 'peg': insertion needs `hole_diameter`\n"),
+        "{out}"
+    );
+    assert!(
+        !out.contains("Usage") && !out.contains("--hole-diameter"),
+        "{out}"
+    );
+    let (code, out, _) = spec_error(
+        "robot: vertical-2r\nqueries:\n  - name: p\n    polytope: {q: [30, 60], peg_diameter: 0.01}\n",
+    );
+    assert_eq!(code, 1);
+    assert!(
+        out.contains("polytope takes no `peg_diameter` (it takes: q, pose,"),
+        "{out}"
+    );
+    let (code, out, _) = spec_error(
+        "robot: puma560\nqueries:\n  - name: c\n    sensor-calibrate: {measurements: missing.csv}\n",
+    );
+    assert_eq!(code, 1);
+    assert!(out.contains("entry 'c'") && out.contains("missing.csv"), "{out}");
+    let (code, out, _) = spec_error(
+        "queries:\n  - name: d\n    insertion: {peg_diameter: 0.012, hole_diameter: 0.0121, friction: 0.1, depths: [0.01]}\n",
+    );
+    assert_eq!(code, 1);
+    assert!(
+        out.contains("s.yaml:2: entry 'd': depths: give [from, to] in m"),
+        "{out}"
+    );
+    let (code, out, _) = spec_error(
+        "queries:\n  - name: d\n    insertion: {peg_diameter: 0.012, hole_diameter: 0.0121, friction: 0.1, depths: [0, 0.01]}\n",
+    );
+    assert_eq!(code, 1);
+    assert!(
+        out.contains("entry 'd': `depths`: an insertion needs `initial_offset` and a support"),
+        "{out}"
+    );
+}

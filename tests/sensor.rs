@@ -161,6 +161,44 @@ fn the_end_effector_counts_in_gravity() {
     }
 }
 
+/// A `sensor-calibrate` entry of a spec reads its CSV beside the spec, checks the mass and
+/// the centre of mass and bias the readings were made from, and gives what its
+/// command line gives.
+#[test]
+fn a_calibration_in_a_spec_checks_the_load_it_was_made_from() {
+    let dir = tempfile::tempdir().unwrap();
+    let (with, at) = arms(dir.path());
+    let poses = [
+        "0,0,-90,0,0,0",
+        "10,20,-90,20,30,40",
+        "-40,60,-120,90,-45,10",
+        "90,45,-150,10,-60,-90",
+    ];
+    std::fs::write(dir.path().join("free-air.csv"), free_air(&with, &at, &poses)).unwrap();
+    let spec = dir.path().join("s.yaml");
+    std::fs::write(
+        &spec,
+        format!(
+            "robot: with-sensor.yaml\nqueries:\n  - name: cal\n    sensor-calibrate: {{measurements: free-air.csv}}\n    \
+             expect: {{mass: {MASS}, com_x: {}, com_z: {}, bias_fy: {}, tol: 1e-9}}\n",
+            COM[0], COM[2], BIAS[1]
+        ),
+    )
+    .unwrap();
+    let v = json(&["run", spec.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(v[0]["check"]["pass"], true, "{v}");
+    let direct = json(&[
+        "sensor-calibrate",
+        "--robot",
+        with.to_str().unwrap(),
+        "--measurements",
+        dir.path().join("free-air.csv").to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v[0]["result"], direct);
+}
+
 #[test]
 fn calibration_recovers_bias_mass_and_centre_of_mass() {
     let dir = tempfile::tempdir().unwrap();

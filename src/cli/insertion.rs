@@ -226,3 +226,8 @@ pub fn run(args: &InsertionArgs) -> Result<String> {
     }
     super::emit(&r, args.output.format)
 }
+
+/// The report of an insertion question, without its plot (for `statics run`).
+pub fn report_of(args: &InsertionArgs) -> Result<statics::report::Report> {
+    Ok(report(&question(args)?, args.output.precision()))
+}

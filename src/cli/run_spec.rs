@@ -93,23 +93,18 @@ fn run_entry(run: &Run, entry: &Entry) -> Outcome {
         }
     };
     if let Some(expect) = &entry.expect {
-        out.tol = expect.get("tol").copied().unwrap_or(1e-6);
+        if let Some(spec::Expected::Number(tol)) = expect.get("tol") {
+            out.tol = *tol;
+        }
         for (field, want) in expect.iter().filter(|(k, _)| k.as_str() != "tol") {
-            match value.get(field).and_then(serde_json::Value::as_f64) {
-                Some(got) => out.checks.push(Checked {
+            match spec::expect::found(&value, field, want, command) {
+                Ok(got) => out.checks.push(Checked {
                     field: field.clone(),
-                    expected: *want,
+                    expected: want.clone(),
                     got,
                 }),
-                None => {
-                    let fields: Vec<&str> = value
-                        .as_object()
-                        .map(|o| o.keys().map(String::as_str).collect())
-                        .unwrap_or_default();
-                    out.result = Err(format!(
-                        "{at}: `expect` names `{field}`, which {command} does not produce here (it gives: {})",
-                        fields.join(", ")
-                    ));
+                Err(e) => {
+                    out.result = Err(format!("{at}: {e}"));
                     return out;
                 }
             }

@@ -158,6 +158,12 @@ fn write_back(
 }
 
 pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
+    let report = calibration(args)?;
+    super::emit(&report, args.output.format)
+}
+
+/// The calibration's report, written back to the robot file where `-o` asks.
+pub fn calibration(args: &CalibrateArgs) -> Result<statics::report::Report> {
     let robot = args.robot.load()?;
     let text = statics::load::read_text(&args.measurements)?;
     let shown = args.measurements.display().to_string();
@@ -168,12 +174,11 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<String> {
     if let Some(out) = &args.write {
         write_back(args, &robot, &c, out)?;
     }
-    let report = statics::report::calibration::report(
+    Ok(statics::report::calibration::report(
         &robot,
         &c,
         qs.len(),
         args.write.is_some(),
         args.output.precision(),
-    );
-    super::emit(&report, args.output.format)
+    ))
 }

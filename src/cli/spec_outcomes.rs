@@ -135,13 +135,12 @@ fn table(o: &Outcome) -> String {
             if !o.checks.is_empty() {
                 let mut t = table::new(&["check", "expected", "got", "difference", "result"], 1);
                 for c in &o.checks {
-                    let d = c.got - c.expected;
                     t.add_row(vec![
                         c.field.clone(),
-                        number(c.expected),
-                        number(c.got),
-                        compact(d),
-                        if d.abs() <= o.tol {
+                        c.expected.text(),
+                        c.got.text(),
+                        c.largest_difference().map_or("-".into(), compact),
+                        if c.passes(o.tol) {
                             "pass".into()
                         } else {
                             "FAIL".into()
@@ -160,11 +159,15 @@ fn table(o: &Outcome) -> String {
 /// entry without checks ran, it did not pass anything.
 fn summary(t: &Tally) -> String {
     let (total, ran, checked, passed) = (t.total, t.ran, t.checked, t.passed);
-    if checked == ran {
+    if checked == 0 {
+        return format!("{ran} of {total} entries ran; none has checks\n");
+    }
+    if checked == ran && passed == checked {
         return format!("{passed} of {total} entries ran and passed their checks\n");
     }
-    format!(
-        "{ran} of {total} entries ran; {passed} of the {checked} with checks passed them, {} had no checks\n",
-        ran - checked
-    )
+    let unchecked = match ran - checked {
+        0 => String::new(),
+        n => format!(", {n} had no checks"),
+    };
+    format!("{ran} of {total} entries ran; {passed} of the {checked} with checks passed them{unchecked}\n")
 }

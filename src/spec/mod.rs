@@ -2,7 +2,11 @@
 //! entries. Each entry names one command and its parameters with the same names as the
 //! command's flags; the CLI turns an entry into exactly those flags.
 
+pub mod expect;
+mod params;
 mod pieces;
+pub use expect::Expected;
+pub use params::{allowed, Params};
 pub use pieces::Pending;
 pub mod resolve;
 
@@ -88,9 +92,19 @@ pub struct Entry {
     /// A `sensor` query.
     #[serde(default)]
     pub sensor: Option<Box<Params>>,
-    /// Expected result fields, and `tol` (absolute, default 1e-6).
+    /// A `polytope` query.
     #[serde(default)]
-    pub expect: Option<BTreeMap<String, f64>>,
+    pub polytope: Option<Box<Params>>,
+    /// An `insertion` question.
+    #[serde(default)]
+    pub insertion: Option<Box<Params>>,
+    /// A `sensor-calibrate` fit.
+    #[serde(default, rename = "sensor-calibrate")]
+    pub sensor_calibrate: Option<Box<Params>>,
+    /// Expected result fields (a number, a list of numbers or true/false; `a.b` reaches
+    /// into an object), and `tol` (absolute, default 1e-6).
+    #[serde(default)]
+    pub expect: Option<BTreeMap<String, Expected>>,
     /// Sweep rows go here (relative to the spec).
     #[serde(default)]
     pub output: Option<String>,
@@ -99,198 +113,30 @@ pub struct Entry {
     pub plot: Option<String>,
 }
 
-/// The parameters of any command, named as its flags (`seed_q` for `--seed-q`); which of
-/// them a command takes is checked by [`Entry::command`].
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Params {
-    /// Joint values (degrees unless `rad`; metres for prismatic joints).
-    #[serde(default)]
-    pub q: Option<Vec<f64>>,
-    /// A tool pose by component (`x`, `phi`, `roll`, ...).
-    #[serde(default)]
-    pub pose: Option<BTreeMap<String, f64>>,
-    /// Measured joint efforts.
-    #[serde(default)]
-    pub tau: Option<Vec<f64>>,
-    /// The wrench the tool exerts, by component (`fx`, `mz`, ...).
-    #[serde(default)]
-    pub force: Option<BTreeMap<String, f64>>,
-    /// `world` or `tool`.
-    #[serde(default)]
-    pub frame: Option<String>,
-    /// A mass held at the tool, kg.
-    #[serde(default)]
-    pub payload: Option<f64>,
-    /// The payload's centre of mass off the tool point, tool axes (m), as `--payload-com`.
-    #[serde(default)]
-    pub payload_com: Option<Vec<f64>>,
-    /// The point of the tool where the wrench acts (tool axes, m), as `--at`; for
-    /// `stiffness`, the matrices' reference point.
-    #[serde(default)]
-    pub at: Option<Vec<f64>>,
-    /// Leave gravity out.
-    #[serde(default)]
-    pub no_gravity: Option<bool>,
-    /// Use the pseudo-inverse where J^T is not square or is singular.
-    #[serde(default)]
-    pub pinv: Option<bool>,
-    /// `up` or `down`, for poses of planar arms.
-    #[serde(default)]
-    pub elbow: Option<String>,
-    /// Where the numerical inverse kinematics starts.
-    #[serde(default)]
-    pub seed_q: Option<Vec<f64>>,
-    /// Angles in radians.
-    #[serde(default)]
-    pub rad: Option<bool>,
-    /// Effort limits (and, in sweeps, unsolvable points) are errors.
-    #[serde(default)]
-    pub strict: Option<bool>,
-    /// The direction of a capacity query, by wrench component.
-    #[serde(default)]
-    pub direction: Option<BTreeMap<String, f64>>,
-    /// Sweep: one name with [start, stop, step] (or [start, stop] with `points`).
-    #[serde(default)]
-    pub vary: Option<BTreeMap<String, Vec<f64>>>,
-    /// Evenly spaced sweep points, instead of a step.
-    #[serde(default)]
-    pub points: Option<u64>,
-    /// Adds the capacity along this direction to a sweep's rows.
-    #[serde(default)]
-    pub capacity: Option<BTreeMap<String, f64>>,
-    /// Also give the motor currents of the torques.
-    #[serde(default)]
-    pub currents: Option<bool>,
-    /// Measured motor currents (A), instead of `tau`.
-    #[serde(default)]
-    pub current: Option<Vec<f64>>,
-    /// Measurement error of each effort (N m or N).
-    #[serde(default)]
-    pub tau_error: Option<Vec<f64>>,
-    /// A force/torque sensor's reading, by wrench component (sensor axes).
-    #[serde(default)]
-    pub reading: Option<BTreeMap<String, f64>>,
-}
-
-/// The parameters each command takes (its flags, `seed_q` for `--seed-q`).
-pub fn allowed(command: &str) -> &'static [&'static str] {
-    match command {
-        "torques" => &[
-            "q",
-            "pose",
-            "elbow",
-            "seed_q",
-            "rad",
-            "force",
-            "frame",
-            "payload",
-            "payload_com",
-            "at",
-            "no_gravity",
-            "strict",
-            "currents",
-        ],
-        "wrench" => &[
-            "q",
-            "pose",
-            "elbow",
-            "seed_q",
-            "rad",
-            "tau",
-            "current",
-            "tau_error",
-            "frame",
-            "no_gravity",
-            "pinv",
-            "at",
-        ],
-        "estimate-mass" => &[
-            "q",
-            "pose",
-            "elbow",
-            "rad",
-            "tau",
-            "current",
-            "tau_error",
-            "pinv",
-            "at",
-        ],
-        "jacobian" | "ellipsoid" => &["q", "pose", "elbow", "seed_q", "rad", "frame"],
-        "stiffness" => &["q", "pose", "elbow", "seed_q", "rad", "frame", "force", "at"],
-        "sensor" => &["q", "pose", "elbow", "seed_q", "rad", "frame", "reading"],
-        "fk" => &["q", "pose", "elbow", "seed_q", "rad"],
-        "ik" => &["pose", "elbow", "seed_q", "rad"],
-        "sweep" => &[
-            "vary",
-            "points",
-            "q",
-            "pose",
-            "elbow",
-            "seed_q",
-            "rad",
-            "force",
-            "frame",
-            "payload",
-            "payload_com",
-            "at",
-            "no_gravity",
-            "strict",
-            "capacity",
-        ],
-        "capacity" => &[
-            "q",
-            "pose",
-            "elbow",
-            "seed_q",
-            "rad",
-            "direction",
-            "frame",
-            "payload",
-            "payload_com",
-            "at",
-        ],
-        _ => &[],
-    }
-}
-
-impl Params {
-    /// The names of the parameters that are set.
-    pub fn given(&self) -> Vec<&'static str> {
-        let set = [
-            ("q", self.q.is_some()),
-            ("pose", self.pose.is_some()),
-            ("tau", self.tau.is_some()),
-            ("force", self.force.is_some()),
-            ("frame", self.frame.is_some()),
-            ("payload", self.payload.is_some()),
-            ("payload_com", self.payload_com.is_some()),
-            ("at", self.at.is_some()),
-            ("no_gravity", self.no_gravity.is_some()),
-            ("pinv", self.pinv.is_some()),
-            ("elbow", self.elbow.is_some()),
-            ("seed_q", self.seed_q.is_some()),
-            ("rad", self.rad.is_some()),
-            ("strict", self.strict.is_some()),
-            ("direction", self.direction.is_some()),
-            ("vary", self.vary.is_some()),
-            ("points", self.points.is_some()),
-            ("capacity", self.capacity.is_some()),
-            ("currents", self.currents.is_some()),
-            ("current", self.current.is_some()),
-            ("tau_error", self.tau_error.is_some()),
-            ("reading", self.reading.is_some()),
-        ];
-        set.into_iter().filter(|(_, on)| *on).map(|(n, _)| n).collect()
-    }
-}
+/// The commands an entry can name.
+pub const COMMANDS: [&str; 14] = [
+    "torques",
+    "wrench",
+    "estimate-mass",
+    "jacobian",
+    "fk",
+    "ik",
+    "sweep",
+    "capacity",
+    "ellipsoid",
+    "stiffness",
+    "sensor",
+    "polytope",
+    "insertion",
+    "sensor-calibrate",
+];
 
 impl Entry {
     /// The entry's one command and its parameters; `at` names the entry in messages.
     pub fn command(&self, at: &str) -> Result<(&'static str, &Params)> {
-        // Boxed: an entry names one command, and eleven unboxed parameter sets would make
+        // Boxed: an entry names one command, and fourteen unboxed parameter sets would make
         // every entry of a long spec kilobytes.
-        let all: [(&'static str, &Option<Box<Params>>); 11] = [
+        let all: [(&'static str, &Option<Box<Params>>); 14] = [
             ("torques", &self.torques),
             ("wrench", &self.wrench),
             ("estimate-mass", &self.estimate_mass),
@@ -302,6 +148,9 @@ impl Entry {
             ("ellipsoid", &self.ellipsoid),
             ("stiffness", &self.stiffness),
             ("sensor", &self.sensor),
+            ("polytope", &self.polytope),
+            ("insertion", &self.insertion),
+            ("sensor-calibrate", &self.sensor_calibrate),
         ];
         let named: Vec<(&'static str, &Params)> = all
             .iter()
@@ -311,12 +160,17 @@ impl Entry {
             [one] => *one,
             [] => {
                 return Err(Error::input(format!(
-                    "{at}: names no command (one of torques, wrench, estimate-mass, jacobian, fk, ik, sweep, capacity, ellipsoid, stiffness, sensor)"
+                    "{at}: names no command (one of {})",
+                    COMMANDS.join(", ")
                 )))
             }
             many => {
                 let names: Vec<&str> = many.iter().map(|(n, _)| *n).collect();
-                return Err(Error::input(format!("{at}: names {} commands ({}); an entry runs one", many.len(), names.join(", "))));
+                return Err(Error::input(format!(
+                    "{at}: names {} commands ({}); an entry runs one",
+                    many.len(),
+                    names.join(", ")
+                )));
             }
         };
         let ok = allowed(command);
@@ -348,8 +202,15 @@ impl Entry {
         }
         if self.expect.is_some() && matches!(command, "sweep" | "ik" | "jacobian" | "ellipsoid") {
             return Err(Error::input(format!(
-                "{at}: {command} gives no single flat result to check: `expect` works with torques, wrench, estimate-mass, fk and capacity"
+                "{at}: {command} gives no single result to check: `expect` works with the other commands"
             )));
+        }
+        if let Some(tol) = self.expect.as_ref().and_then(|e| e.get("tol")) {
+            if !matches!(tol, Expected::Number(t) if t.is_finite() && *t >= 0.0) {
+                return Err(Error::input(format!(
+                    "{at}: expect: `tol` must be a number >= 0 (the largest difference that passes)"
+                )));
+            }
         }
         Ok((command, params))
     }
@@ -445,6 +306,61 @@ pub fn chain_choice(spec: &Spec, entry: &Entry) -> crate::load::ChainChoice {
     }
 }
 
+/// `--robot` (beside the spec unless built in), `--tip` and `--root` of an entry.
+fn robot_flags(spec: &Spec, entry: &Entry, dir: &Path, at: &str) -> Result<Vec<String>> {
+    let robot = entry.robot.as_ref().or(spec.robot.as_ref()).ok_or_else(|| {
+        Error::input(format!(
+            "{at}: no robot: give `robot:` at the top of the spec or in the entry"
+        ))
+    })?;
+    let robot = if crate::load::builtin::source(robot).is_some() {
+        robot.clone()
+    } else {
+        beside(dir, robot)
+    };
+    let mut a = vec!["--robot".to_string(), robot];
+    let choice = chain_choice(spec, entry);
+    for (name, v) in [("--tip", choice.tip), ("--root", choice.root)] {
+        if let Some(v) = v {
+            a.extend([name.to_string(), v]);
+        }
+    }
+    Ok(a)
+}
+
+/// An insertion's flags and their values, where given.
+fn insertion_flags(p: &Params, at: &str) -> Result<Vec<(&'static str, Option<String>)>> {
+    let mut flags: Vec<(&'static str, Option<String>)> = [
+        ("peg-diameter", p.peg_diameter),
+        ("hole-diameter", p.hole_diameter),
+        ("friction", p.friction),
+        ("tilt", p.tilt),
+        ("depth", p.depth),
+        ("lateral-force", p.lateral_force),
+        ("insertion-force", p.insertion_force),
+        ("moment", p.moment),
+        ("initial-offset", p.initial_offset),
+        ("initial-tilt", p.initial_tilt),
+        ("lateral-stiffness", p.lateral_stiffness),
+        ("angular-stiffness", p.angular_stiffness),
+        ("support-distance", p.support_distance),
+        ("chamfer", p.chamfer),
+    ]
+    .into_iter()
+    .map(|(name, v)| (name, v.map(crate::output::number)))
+    .collect();
+    if let Some(d) = &p.depths {
+        let [from, to] = d[..] else {
+            return Err(Error::input(format!(
+                "{at}: depths: give [from, to] in m, e.g. depths: [0, 0.02]"
+            )));
+        };
+        let depths = format!("{}:{}", crate::output::number(from), crate::output::number(to));
+        flags.push(("depths", Some(depths)));
+    }
+    Ok(flags)
+}
+
 /// The command line an entry stands for (without the program name and --format), for
 /// `statics run --commands`.
 pub fn command_line(
@@ -456,26 +372,17 @@ pub fn command_line(
     at: &str,
 ) -> Result<Vec<String>> {
     let mut a: Vec<String> = vec![command.to_string()];
-    let robot = entry.robot.as_ref().or(spec.robot.as_ref()).ok_or_else(|| {
-        Error::input(format!(
-            "{at}: no robot: give `robot:` at the top of the spec or in the entry"
-        ))
-    })?;
-    let robot = if crate::load::builtin::source(robot).is_some() {
-        robot.clone()
-    } else {
-        beside(dir, robot)
-    };
-    a.extend(["--robot".into(), robot]);
+    // An insertion takes its support from a robot only when it gives the joint values.
+    let needs_robot = command != "insertion" || p.q.is_some();
+    if needs_robot {
+        a.extend(robot_flags(spec, entry, dir, at)?);
+    }
     let mut flag = |name: &str, value: Option<String>| {
         if let Some(v) = value {
             a.push(format!("--{name}"));
             a.push(v);
         }
     };
-    let choice = chain_choice(spec, entry);
-    flag("tip", choice.tip);
-    flag("root", choice.root);
     if let Some(vary) = &p.vary {
         if let Some((name, r)) = vary.iter().next() {
             let parts: Vec<String> = r.iter().map(|x| crate::output::number(*x)).collect();
@@ -496,13 +403,20 @@ pub fn command_line(
     flag("payload-com", p.payload_com.as_deref().map(list));
     flag("at", p.at.as_deref().map(list));
     flag("seed-q", p.seed_q.as_deref().map(list));
+    flag("components", p.components.as_ref().map(|c| c.join(",")));
+    flag("measurements", p.measurements.as_ref().map(|m| beside(dir, m)));
+    for (name, v) in insertion_flags(p, at)? {
+        flag(name, v);
+    }
     let frame = p.frame.clone().or(entry.frame.clone()).or(spec.frame.clone());
     // The spec's default frame goes to the commands that take one.
     if allowed(command).contains(&"frame") {
         flag("frame", frame);
     }
-    // Every command here takes --elbow; it only matters for poses.
-    flag("elbow", p.elbow.clone().or(spec.elbow.clone()));
+    // The spec's default elbow goes to the commands that take poses.
+    if allowed(command).contains(&"elbow") {
+        flag("elbow", p.elbow.clone().or(spec.elbow.clone()));
+    }
     for (name, on) in [
         ("no-gravity", p.no_gravity),
         ("pinv", p.pinv),

@@ -303,6 +303,16 @@ impl<'a> Resolved<'a> {
                     payload_com: self.load(robot)?.payload_com,
                 }
             }
+            "polytope" => {
+                crate::algo::capacity::effort_limits_for(robot, "the force polytope needs")?;
+                let names = self.params.components.as_ref().map(|c| c.join(","));
+                Query::Polytope {
+                    joints: self.joints(robot)?,
+                    components: values::polytope_components("components", robot, names.as_deref())?,
+                    frame: self.frame()?,
+                    load: self.load(robot)?,
+                }
+            }
             other => return Err(Error::input(format!("{other} is not a query"))),
         })
     }
