@@ -211,26 +211,13 @@ impl<'r> Evaluator<'r> {
 
     /// Every solution of a pose, the one the other commands would use first.
     fn ik(&mut self, goal: &PoseGoal) -> Result<IkAnswer> {
-        let robot = self.robot;
-        let mut solutions = ik::solve_all(robot, &mut self.ws, &mut self.iws, &goal.target, &goal.ik)?;
-        let singular = self.iws.analytic_class().is_some() && self.iws.singular;
-        // The solution the other commands would use for this pose goes first.
-        let mut q = vec![0.0; robot.dof()];
-        let chosen = self
-            .solve_pose(goal, &mut q)
-            .ok()
-            .and_then(|()| nearest_solution(robot, &solutions, &q));
-        if let Some(k) = chosen {
-            let s = solutions.remove(k);
-            solutions.insert(0, s);
-        }
-        Ok(IkAnswer {
-            solutions,
-            closed_form: self.iws.closed_form(),
-            singular,
-            redundant: crate::algo::ik::choice::redundant(robot),
-            chosen_first: chosen.is_some(),
-        })
+        super::ik_answer::every_solution(
+            self.robot,
+            &mut self.ws,
+            &mut self.iws,
+            goal,
+            self.tracker.as_mut(),
+        )
     }
 
     /// The force polytope at `q` (internal units, checked by the caller), for sweeps.
@@ -567,31 +554,4 @@ impl<'r> Evaluator<'r> {
             phi,
         })
     }
-}
-
-/// The index of the solution that is `q` (revolute joints compared modulo a turn, within
-/// 1e-6 rad or m), if one is.
-fn nearest_solution(robot: &Robot, solutions: &[ik::IkSolution], q: &[f64]) -> Option<usize> {
-    let turn = std::f64::consts::TAU;
-    let distance = |s: &ik::IkSolution| {
-        robot
-            .joints
-            .iter()
-            .zip(s.q.iter().zip(q))
-            .map(|(j, (a, b))| match j.kind {
-                crate::model::JointKind::Revolute => {
-                    let d = (a - b).rem_euclid(turn);
-                    d.min(turn - d)
-                }
-                crate::model::JointKind::Prismatic => (a - b).abs(),
-            })
-            .fold(0.0, f64::max)
-    };
-    solutions
-        .iter()
-        .enumerate()
-        .map(|(k, s)| (k, distance(s)))
-        .filter(|(_, d)| *d < 1e-6)
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(k, _)| k)
 }

@@ -9,6 +9,7 @@
 mod answer;
 pub mod contact;
 mod evaluator;
+pub mod ik_answer;
 mod tracker;
 pub mod warnings;
 

@@ -119,6 +119,8 @@ pub struct IkWorkspace {
     found: Solutions,
     /// Those of them that reach the pose within the limits.
     kept: Vec<[f64; 6]>,
+    /// Their position and orientation errors.
+    kept_error: Vec<(f64, f64)>,
     /// True when the last pose solved by decomposition was singular (a free angle).
     pub singular: bool,
 }
@@ -137,6 +139,7 @@ impl IkWorkspace {
             analytic: Analytic::from_robot(robot),
             found: Solutions::default(),
             kept: Vec::with_capacity(8),
+            kept_error: Vec::with_capacity(8),
             singular: false,
         }
     }
@@ -212,17 +215,23 @@ fn analytic_solutions(
     a.solve(target, &mut iws.found);
     iws.singular = iws.found.singular;
     iws.kept.clear();
+    iws.kept_error.clear();
     for k in 0..iws.found.q.len() {
         let q = iws.found.q[k];
-        let (pe, oe) = residual(robot, ws, target, &q);
+        let mut error = residual(robot, ws, target, &q);
         iws.q.copy_from_slice(&q);
-        if pe.hypot(oe) > opts.tolerance && descend(robot, ws, iws, target, opts) > opts.tolerance {
-            continue;
+        if error.0.hypot(error.1) > opts.tolerance {
+            if descend(robot, ws, iws, target, opts) > opts.tolerance {
+                continue;
+            }
+            let polished = iws.q.clone();
+            error = residual(robot, ws, target, &polished);
         }
         let mut q = [0.0; 6];
         q.copy_from_slice(&iws.q);
         if fit_limits(robot, &mut q) && !iws.kept.iter().any(|f| choice::same(robot, f, &q)) {
             iws.kept.push(q);
+            iws.kept_error.push(error);
         }
     }
     true
@@ -438,8 +447,10 @@ pub fn solve_all(
             }
         }
     } else if analytic_solutions(robot, ws, iws, target, opts) {
-        found.extend(iws.kept.iter().map(|q| q.to_vec()));
-        if found.is_empty() && iws.found.q.is_empty() {
+        if !iws.kept.is_empty() {
+            return Ok(analytic_set(robot, iws, &reference));
+        }
+        if iws.found.q.is_empty() {
             first_err = Some(out_of_reach(robot));
         }
     } else {
@@ -480,6 +491,28 @@ pub fn solve_all(
             })
             .collect(),
     )
+}
+
+/// The decomposition's kept solutions, nearest the reference first (as
+/// [`choice::representatives`] orders them: a 6R arm is not redundant), with the errors
+/// measured when they were kept (a turn added to fit the limits changes no pose).
+fn analytic_set(robot: &Robot, iws: &IkWorkspace, reference: &[f64]) -> Vec<IkSolution> {
+    let mut order: Vec<usize> = (0..iws.kept.len()).collect();
+    order.sort_by(|&a, &b| {
+        choice::distance(robot, &iws.kept[a], reference).total_cmp(&choice::distance(
+            robot,
+            &iws.kept[b],
+            reference,
+        ))
+    });
+    order
+        .into_iter()
+        .map(|k| IkSolution {
+            q: iws.kept[k].to_vec(),
+            position_error: iws.kept_error[k].0,
+            orientation_error: iws.kept_error[k].1,
+        })
+        .collect()
 }
 
 /// Runs the numerical solver even where a closed form exists: for cross-checks.
