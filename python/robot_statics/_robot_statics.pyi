@@ -197,9 +197,28 @@ class Robot:
         payload_com: Optional[Sequence[float]] = None,
         errors: Errors = "raise",
     ) -> tuple[Any, Any]: ...
-    def ik(self, pose: ArrayLike, *, seed: Optional[ArrayLike] = None) -> npt.NDArray[np.float64]:
-        """Every solution found for a tool pose (pose_components order, m and rad, world axes),
-        the one torques and the CLI would use first: (k, dof)."""
+    @overload
+    def ik(
+        self,
+        pose: ArrayLike,
+        *,
+        seed: Optional[ArrayLike] = None,
+        all: Literal[False] = False,
+        errors: Errors = "raise",
+    ) -> npt.NDArray[np.float64]:
+        """One pose (pose_components order, m and rad, world axes): every solution found, the
+        one torques and the CLI would use first, (k, dof). Poses (N, m): a path, each pose's
+        chosen solution continuing from the one before as a pose sweep does, (N, dof)."""
+    @overload
+    def ik(
+        self,
+        pose: ArrayLike,
+        *,
+        seed: Optional[ArrayLike] = None,
+        all: Literal[True],
+        errors: Errors = "raise",
+    ) -> Union[npt.NDArray[np.float64], list[npt.NDArray[np.float64]]]:
+        """Poses (N, m): every solution of each pose, a list of N (k, dof) arrays."""
     def force_polytope(
         self,
         q: ArrayLike,

@@ -162,6 +162,47 @@ fn array<'py>(py: Python<'py>, values: Vec<f64>, shape: &[usize]) -> PyResult<Bo
     Ok(PyArray1::from_vec(py, values).reshape(shape.to_vec())?.into_any())
 }
 
+/// Poses of a batch without a solution: an error naming the first, or a warning counting
+/// them (`they` says what became of their rows).
+fn unsolved(
+    py: Python<'_>,
+    failed: &[(usize, String)],
+    rows: usize,
+    on_error: OnError,
+    they: &str,
+) -> PyResult<()> {
+    let Some((k, first)) = failed.first() else {
+        return Ok(());
+    };
+    if on_error == OnError::Raise {
+        return Err(error(format!("row {k}: {first}")));
+    }
+    let shown: Vec<String> = failed.iter().take(5).map(|(k, _)| k.to_string()).collect();
+    let more = if failed.len() > 5 { ", ..." } else { "" };
+    warn(
+        py,
+        &format!(
+            "{} of {rows} poses {they} (rows {}{more}); the first: {first}",
+            failed.len(),
+            shown.join(", ")
+        ),
+    )
+}
+
+/// A pose's solutions, row after row: (k, dof).
+fn solutions_array<'py>(
+    py: Python<'py>,
+    answer: &statics::query::IkAnswer,
+    n: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let flat: Vec<f64> = answer
+        .solutions
+        .iter()
+        .flat_map(|s| s.q.iter().copied())
+        .collect();
+    array(py, flat, &[answer.solutions.len(), n])
+}
+
 fn frame_of(frame: &str) -> PyResult<Frame> {
     match frame {
         "world" => Ok(Frame::World),
@@ -187,11 +228,14 @@ struct PyRobot {
     /// What it was made from, and `with_`'s changes: how another process builds it again.
     origin: design::Origin,
     change: design::Change,
+    /// The IK solver's scratch space, kept between calls.
+    ik: pose::IkScratch,
 }
 
 impl PyRobot {
     fn new(robot: Robot, origin: design::Origin, change: design::Change) -> PyRobot {
         PyRobot {
+            ik: pose::IkScratch::default(),
             kernel: TorqueKernel::new(&robot),
             robot,
             origin,
@@ -257,6 +301,20 @@ struct MassEstimate {
 impl PyRobot {
     fn batch<'a>(&'a self, q: &'a Numbers<'_>) -> PyResult<Batch<'a>> {
         Batch::new(&self.robot, q.values(), &q.shape())
+    }
+
+    /// A redundant arm's solutions are samples of a continuum: say so.
+    fn warn_redundant(&self, py: Python<'_>, found: usize) -> PyResult<()> {
+        if !statics::algo::ik::choice::redundant(&self.robot) {
+            return Ok(());
+        }
+        warn(
+            py,
+            &format!(
+                "{} has more joints than task components: these {found} solutions are samples of a continuum",
+                self.robot.name
+            ),
+        )
     }
 
     /// One row per configuration, or one for all, of a per-row input of `width` numbers.
@@ -883,20 +941,29 @@ impl PyRobot {
         Ok((magnitude.call_method0("copy")?, joint))
     }
 
-    /// Every joint solution found for a tool pose, the one `torques` and the command line
-    /// would use first: (k, dof). `pose` holds the robot's pose components in order (see
+    /// Joint solutions of tool poses. `pose` holds the robot's pose components in order (see
     /// `pose_components`: x, y, z, roll, pitch, yaw for a spatial arm, x, y, z, yaw for the
     /// task space [x, y, z, rz] of a SCARA, x, y, phi for a planar one), world axes, metres
-    /// and radians; `seed` starts the numerical search and
-    /// is the solution preferred.
-    #[pyo3(signature = (pose, *, seed=None))]
+    /// and radians.
+    ///
+    /// One pose (m,): every solution found, the one `torques` and the command line would
+    /// use first, (k, dof). Poses (N, m): a path, each pose's chosen solution continuing
+    /// from the one before as a pose sweep does, (N, dof), a row of NaN where a pose has no
+    /// solution with `errors="nan"`; with `all=True`, every solution of each pose instead, a
+    /// list of N (k, dof) arrays. `seed` starts the numerical search and is the solution
+    /// preferred (for a path, at its first pose).
+    #[pyo3(signature = (pose, *, seed=None, all=false, errors="raise"))]
     fn ik<'py>(
         &self,
         py: Python<'py>,
         pose: &Bound<'py, PyAny>,
         seed: Option<&Bound<'py, PyAny>>,
+        all: bool,
+        errors: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (values, _) = numbers(py, pose, "pose")?;
+        let on_error = OnError::parse(errors)?;
+        let poses = Numbers::read(py, pose, "pose")?;
+        let shape = poses.shape();
         let seed = match seed {
             Some(s) => {
                 let (v, _) = numbers(py, s, "seed")?;
@@ -907,25 +974,49 @@ impl PyRobot {
         };
         let robot = &self.robot;
         let n = robot.dof();
-        let answer = py
-            .detach(|| pose::solve_all(robot, &values, seed))
-            .map_err(|e| error(message(&e)))?;
-        if answer.redundant {
-            warn(
-                py,
-                &format!(
-                    "{} has more joints than task components: these {} solutions are samples of a continuum",
-                    robot.name,
-                    answer.solutions.len()
-                ),
-            )?;
+        if shape.len() == 1 {
+            let values = poses.values();
+            let answer = py
+                .detach(|| pose::solve_all(robot, &self.ik, values, seed))
+                .map_err(|e| error(message(&e)))?;
+            self.warn_redundant(py, answer.solutions.len())?;
+            return solutions_array(py, &answer, n);
         }
-        let flat: Vec<f64> = answer
-            .solutions
-            .iter()
-            .flat_map(|s| s.q.iter().copied())
-            .collect();
-        array(py, flat, &[answer.solutions.len(), n])
+        let [rows, m] = shape[..] else {
+            return Err(error(format!(
+                "pose: give one pose (m,) or poses (N, m), not an array of shape {shape:?}"
+            )));
+        };
+        let values = poses.values();
+        if all {
+            let answers = py
+                .detach(|| pose::solve_each(robot, &self.ik, values, m))
+                .map_err(|e| error(message(&e)))?;
+            let mut list = Vec::with_capacity(rows);
+            let mut failed = Vec::new();
+            let mut most = 0;
+            for (k, answer) in answers.into_iter().enumerate() {
+                match answer {
+                    Ok(a) => {
+                        most = most.max(a.solutions.len());
+                        list.push(solutions_array(py, &a, n)?);
+                    }
+                    Err(e) => {
+                        failed.push((k, message(&e)));
+                        list.push(array(py, Vec::new(), &[0, n])?);
+                    }
+                }
+            }
+            unsolved(py, &failed, rows, on_error, "have no solution and are empty")?;
+            self.warn_redundant(py, most)?;
+            return Ok(pyo3::types::PyList::new(py, list)?.into_any());
+        }
+        let (flat, failed) = py
+            .detach(|| pose::along(robot, &self.ik, values, m, seed))
+            .map_err(|e| error(message(&e)))?;
+        let failed: Vec<(usize, String)> = failed.into_iter().map(|(k, e)| (k, message(&e))).collect();
+        unsolved(py, &failed, rows, on_error, "have no solution and are NaN")?;
+        array(py, flat, &[rows, n])
     }
 
     /// The force polytope at q: every wrench of `components` (2 or 3 of the task

@@ -357,6 +357,75 @@ def test_ik_returns_the_command_line_solutions_chosen_first():
         planar.ik([np.nan, 0.5, 0.3])
 
 
+def pose_vector(t):
+    """x, y, z, roll, pitch, yaw of 4x4 transforms (R = Rz(yaw) Ry(pitch) Rx(roll)), by hand."""
+    r = t[..., :3, :3]
+    yaw = np.arctan2(r[..., 1, 0], r[..., 0, 0])
+    pitch = np.arctan2(-r[..., 2, 0], np.hypot(r[..., 0, 0], r[..., 1, 0]))
+    roll = np.arctan2(r[..., 2, 1], r[..., 2, 2])
+    return np.concatenate([t[..., :3, 3], np.stack([roll, pitch, yaw], -1)], -1)
+
+
+def joint_distance(a, b):
+    d = np.mod(np.asarray(a) - np.asarray(b) + np.pi, 2 * np.pi) - np.pi
+    return np.sqrt((d * d).sum(-1))
+
+
+@pytest.mark.parametrize("name", ["ur5", "puma560", "stanford"])
+def test_a_batch_of_poses_is_a_path_and_all_gives_every_solution(name):
+    arm = rs.Robot.builtin(name)
+    rng = np.random.default_rng(7)
+    lo, hi = np.array(arm.limits).T
+    lo, hi = np.maximum(lo, -np.pi), np.minimum(hi, np.pi)
+    # A smooth path of poses, made from a smooth path of joint values.
+    s = np.linspace(0, 1, 40 if name != "stanford" else 8)[:, None]
+    q0, q1 = rng.uniform(lo, hi, 6), rng.uniform(lo, hi, 6)
+    q = (1 - s) * q0 + s * (0.8 * q1 + 0.2 * q0)
+    poses = pose_vector(arm.fk(q))
+    path = arm.ik(poses, seed=q[0])
+    assert path.shape == (len(poses), 6)
+    # Each row reaches its pose (by forward kinematics) ...
+    assert np.allclose(pose_vector(arm.fk(path))[:, :3], poses[:, :3], atol=1e-9)
+    # ... and is the solution a pose-by-pose loop picks when each call is seeded with the
+    # answer before: the nearest of that pose's solutions.
+    # Starting at q[0], the path stays on q's own branch (the Stanford arm's, found by a
+    # search that starts from the answer before, to its tolerance).
+    assert np.allclose(path, q, atol=1e-7 if name != "stanford" else 1e-5)
+    if name == "stanford":
+        return
+    previous = q[0]
+    for row, p in zip(path, poses):
+        every = arm.ik(p)
+        want = every[np.argmin(joint_distance(every, previous))]
+        assert np.allclose(row, want, atol=1e-9)
+        previous = row
+    every = arm.ik(poses[:10], all=True)
+    assert isinstance(every, list) and len(every) == 10
+    for got, p in zip(every, poses[:10]):
+        assert np.array_equal(got, arm.ik(p))
+
+
+def test_a_batch_of_poses_names_the_pose_it_cannot_reach():
+    arm = rs.Robot.builtin("ur5")
+    poses = pose_vector(arm.fk(np.array([[0.1, -1.0, 1.2, 0.3, 0.5, -0.4]] * 3)))
+    poses[1, :3] = [5.0, 0.0, 0.0]
+    with pytest.raises(rs.StaticsError, match="row 1: .*reach"):
+        arm.ik(poses)
+    with pytest.warns(rs.StaticsWarning, match="1 of 3 poses have no solution and are NaN"):
+        path = arm.ik(poses, errors="nan")
+    assert np.isnan(path[1]).all() and not np.isnan(path[[0, 2]]).any()
+    assert np.array_equal(path[0], path[2])
+    with pytest.warns(rs.StaticsWarning):
+        pass_nan = arm.ik(poses, all=True, errors="nan")
+    assert pass_nan[1].shape == (0, 6)
+    with pytest.raises(rs.StaticsError, match="row 1"):
+        arm.ik(poses, all=True)
+    with pytest.raises(rs.StaticsError, match="one pose"):
+        arm.ik(np.zeros((2, 3, 6)))
+    with pytest.raises(rs.StaticsError, match="takes 6 numbers"):
+        arm.ik(np.zeros((2, 5)))
+
+
 def test_a_scara_takes_a_heading():
     scara = rs.Robot.load(str(ROOT / "robots/scara.yaml"))
     assert scara.pose_components == ["x", "y", "z", "yaw"]
@@ -471,10 +540,14 @@ def test_the_stub_signatures_are_the_module_signatures():
             checked += 1
         if isinstance(node, ast.ClassDef) and node.name == "Robot":
             for fn in node.body:
-                if isinstance(fn, ast.FunctionDef) and not any(
-                    isinstance(d, ast.Name) and d.id == "property" for d in fn.decorator_list
-                ):
-                    assert stub_params(fn) == real_params(getattr(rs.Robot, fn.name)), fn.name
+                names = [d.id for d in getattr(fn, "decorator_list", []) if isinstance(d, ast.Name)]
+                if isinstance(fn, ast.FunctionDef) and "property" not in names:
+                    got, want = stub_params(fn), real_params(getattr(rs.Robot, fn.name))
+                    if "overload" in names:
+                        # An overload narrows a parameter's type (all: Literal[True]), and may
+                        # make it required to do so: names and kinds must still agree.
+                        got, want = [p[:2] for p in got], [p[:2] for p in want]
+                    assert got == want, fn.name
                     checked += 1
     assert checked >= 12
 

@@ -71,6 +71,18 @@ pub fn wrap_angle(a: f64) -> f64 {
     if a > -PI && a <= PI {
         return a;
     }
+    // Within a turn more, one turn added or taken away is exact (Sterbenz) and is the
+    // remainder's own result, without the division: IK compares many such differences.
+    let turn = 2.0 * PI;
+    if a > PI && a < 2.0 * turn {
+        let r = a - turn;
+        if r <= PI {
+            return r;
+        }
+    }
+    if a > -turn && a <= -PI {
+        return a + turn;
+    }
     let w = a.rem_euclid(2.0 * PI);
     if w > PI {
         w - 2.0 * PI
@@ -83,6 +95,41 @@ pub fn wrap_angle(a: f64) -> f64 {
 mod tests {
     use super::*;
     use std::f64::consts::FRAC_PI_2;
+
+    /// The short cuts give the remainder's bits: angles over five turns, near the ends of
+    /// each range and at random.
+    #[test]
+    fn wrapping_gives_the_remainders_bits() {
+        let by_remainder = |a: f64| {
+            let w = a.rem_euclid(2.0 * PI);
+            if w > PI {
+                w - 2.0 * PI
+            } else {
+                w
+            }
+        };
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut angles: Vec<f64> = Vec::new();
+        for k in -5..=5 {
+            let edge = k as f64 * PI;
+            for d in [-1e-12, -f64::EPSILON, 0.0, f64::EPSILON, 1e-12] {
+                angles.push(edge + d);
+                angles.push(f64::from_bits((edge + d).to_bits().wrapping_add(1)));
+            }
+        }
+        for _ in 0..200_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            angles.push(((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 10.0 * PI);
+        }
+        for a in angles {
+            if a > -PI && a <= PI {
+                continue;
+            }
+            assert_eq!(wrap_angle(a).to_bits(), by_remainder(a).to_bits(), "{a:e}");
+        }
+    }
 
     #[test]
     fn angles_wrap_into_half_open_interval() {
