@@ -318,3 +318,91 @@ fn combined_centre_of_mass_by_hand() {
     ];
     assert_eq!(tool_load::combined(&bodies), (4.0, [0.75, 0.5, -1.0]));
 }
+
+/// `--load FILE` wherever `--payload` is taken: the reference's gripper (1.2 kg at (0, 0,
+/// 0.06)) and part (0.8 kg at (0.02, 0, 0.15)) make 2.0 kg at (0.008, 0, 0.096) by hand,
+/// and every command (and a spec entry) gives what that single payload gives, bit for bit.
+#[test]
+fn a_load_file_is_the_payload_it_adds_up_to_everywhere() {
+    let dir = tempfile::tempdir().unwrap();
+    let load = write(
+        &dir,
+        "tool.yaml",
+        "bodies:\n  - {name: gripper, mass: 1.2, com: [0, 0, 0.06]}\n  - {name: part, mass: 0.8, com: [0.02, 0, 0.15]}\n",
+    );
+    let (mass, com) = (
+        1.2 + 0.8,
+        [0.8 * 0.02 / 2.0, 0.0, (1.2 * 0.06 + 0.8 * 0.15) / 2.0],
+    );
+    let payload = [
+        "--payload".to_string(),
+        mass.to_string(),
+        "--payload-com".into(),
+        format!("{},{},{}", com[0], com[1], com[2]),
+    ];
+    let q = ["--robot", "ur5", "--q", "10,-60,80,-100,-90,20"];
+    let commands: [&[&str]; 4] = [
+        &["torques"],
+        &["capacity", "--direction", "fz=-1"],
+        &["polytope"],
+        &[
+            "sweep",
+            "--vary",
+            "q2=-90:0",
+            "--points",
+            "5",
+            "--q",
+            "10,-60,80,-100,-90,20",
+        ],
+    ];
+    for cmd in commands {
+        let base: Vec<&str> = if cmd[0] == "sweep" {
+            let mut v = cmd.to_vec();
+            v.extend(["--robot", "ur5"]);
+            v
+        } else {
+            cmd.iter().copied().chain(q).collect()
+        };
+        let with_file = common::run(&[&base[..], &["--load", &load, "--format", "json"]].concat());
+        assert_eq!(with_file.code, 0, "{cmd:?}: {}", with_file.stderr);
+        assert!(
+            with_file.stderr.contains("2 kg centred at (0.008, 0, 0.096) m from the tool point, tool axes (2 bodies combined: gripper, part)"),
+            "{}",
+            with_file.stderr
+        );
+        let payload: Vec<&str> = payload.iter().map(String::as_str).collect();
+        let given = common::run(&[&base[..], &payload[..], &["--format", "json"]].concat());
+        assert_eq!(given.code, 0, "{cmd:?}: {}", given.stderr);
+        assert_eq!(with_file.stdout, given.stdout, "{cmd:?}");
+    }
+    let both = common::run(&[
+        "torques",
+        "--robot",
+        "ur5",
+        "--q",
+        "0,0,0,0,0,0",
+        "--load",
+        &load,
+        "--payload",
+        "1",
+    ]);
+    assert_eq!(both.code, 2, "{}", both.stderr);
+    // A spec's `load:` is read beside the spec, and means the same.
+    std::fs::write(
+        dir.path().join("s.yaml"),
+        format!(
+            "robot: ur5\nqueries:\n  - name: file\n    torques: {{q: [10, -60, 80, -100, -90, 20], load: tool.yaml}}\n  \
+             - name: payload\n    torques: {{q: [10, -60, 80, -100, -90, 20], payload: {mass}, payload_com: [{}, {}, {}]}}\n",
+            com[0], com[1], com[2]
+        ),
+    )
+    .unwrap();
+    let v = common::json(&[
+        "run",
+        dir.path().join("s.yaml").to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v[0]["result"], v[1]["result"], "{v}");
+    assert!(v[0]["result"]["tau2"].as_f64().is_some());
+}

@@ -27,6 +27,9 @@ pub struct CapacityArgs {
     /// The payload's centre of mass off the tool point, tool axes, m (with --payload)
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires = "payload")]
     payload_com: Option<String>,
+    /// The tool load from a file of `bodies:` (see `statics load-check`), instead of --payload
+    #[arg(long, value_name = "FILE.yaml", conflicts_with = "payload")]
+    load: Option<std::path::PathBuf>,
     #[command(flatten)]
     at: super::at_point::AtArg,
     #[command(flatten)]
@@ -41,7 +44,12 @@ pub fn run(args: &CapacityArgs) -> Result<String> {
     let robot = &at.robot;
     let joints = at.joints(joints)?;
     let direction = values::wrench("--direction", robot, Some(&args.direction))?;
-    let payload = values::payload(args.payload.as_deref())?;
+    let (payload, payload_com) = super::output_args::payload_of(
+        robot,
+        args.payload.as_deref(),
+        args.payload_com.as_deref(),
+        args.load.as_deref(),
+    )?;
     statics::algo::capacity::effort_limits(robot)?;
     if direction.iter().all(|v| *v == 0.0) {
         return Err(Error::input("--direction: the direction is zero; name at least one component").into());
@@ -54,12 +62,7 @@ pub fn run(args: &CapacityArgs) -> Result<String> {
         payload_com: at
             .load(statics::Load {
                 payload,
-                payload_com: values::payload_com(
-                    "--payload-com",
-                    robot,
-                    args.payload_com.as_deref(),
-                    payload,
-                )?,
+                payload_com,
                 ..statics::Load::default()
             })
             .payload_com,

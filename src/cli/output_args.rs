@@ -69,9 +69,45 @@ pub struct LoadingArgs {
     /// the tool point)
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires = "payload")]
     pub payload_com: Option<String>,
+    /// The tool load from a file of `bodies:` (name, mass, com, optional mount offset `at`),
+    /// combined into one mass and centre of mass, instead of --payload
+    #[arg(long, value_name = "FILE.yaml", conflicts_with_all = ["payload", "no_gravity"])]
+    pub load: Option<std::path::PathBuf>,
     /// Leave out gravity: tau = J^T F only
     #[arg(long)]
     pub no_gravity: bool,
+}
+
+/// The payload and its centre of mass: `--payload` and `--payload-com`, or the bodies of
+/// `--load FILE` combined (told on stderr, with how many bodies made it).
+pub fn payload_of(
+    robot: &Robot,
+    payload: Option<&str>,
+    payload_com: Option<&str>,
+    file: Option<&std::path::Path>,
+) -> Result<(f64, [f64; 3])> {
+    let Some(file) = file else {
+        let mass = values::payload(payload)?;
+        return Ok((
+            mass,
+            values::payload_com("--payload-com", robot, payload_com, mass)?,
+        ));
+    };
+    let bodies = statics::load::tool_load::read(file)?;
+    let (mass, com) = statics::algo::tool_load::combined(&bodies);
+    let names: Vec<&str> = bodies.iter().map(|b| b.name.as_str()).collect();
+    let made = match bodies.len() {
+        1 => format!("one body, {}", names[0]),
+        n => format!("{n} bodies combined: {}", names.join(", ")),
+    };
+    let shown: Vec<String> = com.iter().map(|v| statics::output::tidy(*v)).collect();
+    eprintln!(
+        "note: --load {}: {} kg centred at ({}) m from the tool point, tool axes ({made})",
+        file.display(),
+        statics::output::tidy(mass),
+        shown.join(", ")
+    );
+    Ok((mass, com))
 }
 
 impl LoadingArgs {
@@ -82,11 +118,16 @@ impl LoadingArgs {
 
     /// Gravity and payload.
     pub fn load(&self, robot: &statics::Robot) -> Result<Load> {
-        let payload = values::payload(self.payload.as_deref())?;
+        let (payload, payload_com) = payload_of(
+            robot,
+            self.payload.as_deref(),
+            self.payload_com.as_deref(),
+            self.load.as_deref(),
+        )?;
         Ok(Load {
             gravity: gravity(self.no_gravity),
             payload,
-            payload_com: values::payload_com("--payload-com", robot, self.payload_com.as_deref(), payload)?,
+            payload_com,
         })
     }
 }

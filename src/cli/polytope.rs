@@ -32,6 +32,9 @@ pub struct PolytopeArgs {
     /// The payload's centre of mass off the tool point, tool axes, m (with --payload)
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires = "payload")]
     payload_com: Option<String>,
+    /// The tool load from a file of `bodies:` (see `statics load-check`), instead of --payload
+    #[arg(long, value_name = "FILE.yaml", conflicts_with_all = ["payload", "no_gravity"])]
+    load: Option<PathBuf>,
     /// Leave out gravity: the limits bound J^T F alone
     #[arg(long)]
     no_gravity: bool,
@@ -56,11 +59,16 @@ pub fn run(args: &PolytopeArgs) -> Result<String> {
     let robot = args.robot.load()?;
     let components = values::polytope_components("--components", &robot, args.components.as_deref())?;
     statics::algo::capacity::effort_limits_for(&robot, "the force polytope needs")?;
-    let payload = values::payload(args.payload.as_deref())?;
+    let (payload, payload_com) = super::output_args::payload_of(
+        &robot,
+        args.payload.as_deref(),
+        args.payload_com.as_deref(),
+        args.load.as_deref(),
+    )?;
     let load = Load {
         gravity: super::gravity(args.no_gravity),
         payload,
-        payload_com: values::payload_com("--payload-com", &robot, args.payload_com.as_deref(), payload)?,
+        payload_com,
     };
     let joints = args.joints.joints(&robot)?;
     let at = args.at.apply(robot)?;

@@ -83,7 +83,7 @@ fn run_entry(run: &Run, entry: &Entry) -> Outcome {
         dir,
         &at,
         command,
-        Resolved::new(spec, entry, params),
+        Resolved::new(spec, entry, params).beside(dir),
         (confinement, robots, show_table && command != "sweep"),
     ) {
         Ok(v) => v,

@@ -405,6 +405,7 @@ pub fn command_line(
     flag("seed-q", p.seed_q.as_deref().map(list));
     flag("components", p.components.as_ref().map(|c| c.join(",")));
     flag("measurements", p.measurements.as_ref().map(|m| beside(dir, m)));
+    flag("load", p.load.as_ref().map(|m| beside(dir, m)));
     for (name, v) in insertion_flags(p, at)? {
         flag(name, v);
     }

@@ -5,7 +5,7 @@ use serde::Deserialize;
 use std::collections::BTreeMap;
 
 /// The parameters of any command, named as its flags (`seed_q` for `--seed-q`); which of
-/// them a command takes is checked by [`Entry::command`].
+/// them a command takes is checked by [`super::Entry::command`].
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Params {
@@ -76,6 +76,9 @@ pub struct Params {
     /// A force/torque sensor's reading, by wrench component (sensor axes).
     #[serde(default)]
     pub reading: Option<BTreeMap<String, f64>>,
+    /// A tool load file of `bodies:` (relative to the spec), instead of `payload`.
+    #[serde(default)]
+    pub load: Option<String>,
     /// A polytope's 2 or 3 wrench components (`[fx, fy]`), as `--components`.
     #[serde(default)]
     pub components: Option<Vec<String>>,
@@ -159,6 +162,7 @@ const TORQUES: &[&str] = &[
     "frame",
     "payload",
     "payload_com",
+    "load",
     "at",
     "no_gravity",
     "strict",
@@ -206,6 +210,7 @@ const SWEEP: &[&str] = &[
     "frame",
     "payload",
     "payload_com",
+    "load",
     "at",
     "no_gravity",
     "strict",
@@ -221,6 +226,7 @@ const CAPACITY: &[&str] = &[
     "frame",
     "payload",
     "payload_com",
+    "load",
     "at",
 ];
 const POLYTOPE: &[&str] = &[
@@ -233,6 +239,7 @@ const POLYTOPE: &[&str] = &[
     "frame",
     "payload",
     "payload_com",
+    "load",
     "at",
     "no_gravity",
     "strict",
@@ -287,6 +294,7 @@ impl Params {
             ("tau_error", self.tau_error.is_some()),
             ("reading", self.reading.is_some()),
             ("components", self.components.is_some()),
+            ("load", self.load.is_some()),
             ("peg_diameter", self.peg_diameter.is_some()),
             ("hole_diameter", self.hole_diameter.is_some()),
             ("friction", self.friction.is_some()),

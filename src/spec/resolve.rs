@@ -22,6 +22,8 @@ pub struct Resolved<'a> {
     entry: &'a Entry,
     params: &'a Params,
     contact: Option<ContactPoint>,
+    /// The spec's folder, where its relative paths start.
+    dir: std::path::PathBuf,
 }
 
 fn pairs(m: &BTreeMap<String, f64>) -> Vec<(String, f64)> {
@@ -40,7 +42,14 @@ impl<'a> Resolved<'a> {
             entry,
             params,
             contact: None,
+            dir: std::path::PathBuf::new(),
         }
+    }
+
+    /// The same entry, its relative paths (`load`) read from `dir`.
+    pub fn beside(mut self, dir: &std::path::Path) -> Resolved<'a> {
+        self.dir = dir.to_path_buf();
+        self
     }
 
     /// The unit of joint values and angles.
@@ -125,6 +134,30 @@ impl<'a> Resolved<'a> {
     /// Gravity and the payload, seen from the tool point of the robot the query is asked
     /// of (moved to `at`, if given: the payload stays where it hangs).
     fn load(&self, robot: &Robot) -> Result<Load> {
+        let load = match &self.params.load {
+            Some(file) => {
+                if self.params.payload.is_some() || self.params.payload_com.is_some() {
+                    return Err(Error::input(
+                        "load: a load file replaces `payload` and `payload_com`; give one or the other",
+                    ));
+                }
+                let bodies = crate::load::tool_load::read(&self.dir.join(file))?;
+                let (payload, payload_com) = crate::algo::tool_load::combined(&bodies);
+                Load {
+                    gravity: self.gravity(),
+                    payload,
+                    payload_com,
+                }
+            }
+            None => self.given_payload(robot)?,
+        };
+        Ok(match self.contact {
+            Some(c) => c.load(load),
+            None => load,
+        })
+    }
+
+    fn given_payload(&self, robot: &Robot) -> Result<Load> {
         let payload = self.params.payload.unwrap_or(0.0);
         if !payload.is_finite() || payload < 0.0 {
             return Err(Error::input(format!(
@@ -132,14 +165,10 @@ impl<'a> Resolved<'a> {
             )));
         }
         let com = self.params.payload_com.as_deref().map(super::list);
-        let load = Load {
+        Ok(Load {
             gravity: self.gravity(),
             payload,
             payload_com: values::payload_com("payload_com", robot, com.as_deref(), payload)?,
-        };
-        Ok(match self.contact {
-            Some(c) => c.load(load),
-            None => load,
         })
     }
 
