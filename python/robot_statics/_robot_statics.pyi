@@ -9,6 +9,8 @@ import numpy.typing as npt
 ArrayLike = Union[npt.ArrayLike, Sequence[float], Sequence[Sequence[float]]]
 Frame = Literal["world", "tool"]
 Errors = Literal["raise", "nan"]
+# A tool load: a load file's path, or its bodies (name, mass, com, optional at).
+Load = Union[str, "os.PathLike[str]", Sequence[Mapping[str, Any]]]
 PerJoint = Union[Sequence[Optional[float]], Mapping[Union[str, int], Optional[float]]]
 
 __version__: str
@@ -142,6 +144,7 @@ class Robot:
         gravity: bool = True,
         payload: float = 0.0,
         payload_com: Optional[Sequence[float]] = None,
+        load: Optional[Load] = None,
         errors: Errors = "raise",
     ) -> npt.NDArray[np.float64]:
         """tau = J(q)^T F + G(q), N m or N: (dof,) or (N, dof)."""
@@ -151,6 +154,7 @@ class Robot:
         *,
         payload: float = 0.0,
         payload_com: Optional[Sequence[float]] = None,
+        load: Optional[Load] = None,
         errors: Errors = "raise",
     ) -> npt.NDArray[np.float64]:
         """G(q), N m or N: (dof,) or (N, dof)."""
@@ -184,6 +188,7 @@ class Robot:
         frame: Frame = "world",
         payload: float = 0.0,
         payload_com: Optional[Sequence[float]] = None,
+        load: Optional[Load] = None,
         errors: Errors = "raise",
     ) -> tuple[float, int]: ...
     @overload
@@ -195,6 +200,7 @@ class Robot:
         frame: Frame = "world",
         payload: float = 0.0,
         payload_com: Optional[Sequence[float]] = None,
+        load: Optional[Load] = None,
         errors: Errors = "raise",
     ) -> tuple[Any, Any]: ...
     @overload
@@ -228,6 +234,7 @@ class Robot:
         gravity: bool = True,
         payload: float = 0.0,
         payload_com: Optional[Sequence[float]] = None,
+        load: Optional[Load] = None,
     ) -> Any:
         """The force polytope at q (a ForcePolytope), or a list of them for q of shape (N, dof)."""
     def compliance(

@@ -693,7 +693,7 @@ impl PyRobot {
 
     /// Joint efforts tau = J(q)^T F + G(q) (N m, N): q (dof,) or (N, dof) radians and metres;
     /// wrench (m,) or (N, m) in `frame` axes ("world" or "tool"), zero when None.
-    #[pyo3(signature = (q, wrench=None, *, frame="world", gravity=true, payload=0.0, payload_com=None, errors="raise"))]
+    #[pyo3(signature = (q, wrench=None, *, frame="world", gravity=true, payload=0.0, payload_com=None, load=None, errors="raise"))]
     #[allow(clippy::too_many_arguments)]
     fn torques<'py>(
         &self,
@@ -704,6 +704,7 @@ impl PyRobot {
         gravity: bool,
         payload: f64,
         payload_com: Option<[f64; 3]>,
+        load: Option<&Bound<'_, PyAny>>,
         errors: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let frame = frame_of(frame)?;
@@ -714,7 +715,7 @@ impl PyRobot {
             None => Numbers::Converted(vec![0.0; m], vec![m]),
         };
         let w = w.values();
-        let load = load_of(gravity, payload, payload_com)?;
+        let load = load_of(gravity, payload, payload_com, load)?;
         let q = Numbers::read(py, q, "q")?.spread(w.len() / m.max(1));
         let batch = self.batch(&q)?;
         let n = self.robot.dof();
@@ -735,17 +736,18 @@ impl PyRobot {
     /// Gravity torques G(q) (N m, N), with a point payload (kg) at the tool point: the
     /// efforts that hold the arm still. The same numbers as `torques(q)`, without the
     /// Jacobian.
-    #[pyo3(signature = (q, *, payload=0.0, payload_com=None, errors="raise"))]
+    #[pyo3(signature = (q, *, payload=0.0, payload_com=None, load=None, errors="raise"))]
     fn gravity_torques<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         payload: f64,
         payload_com: Option<[f64; 3]>,
+        load: Option<&Bound<'_, PyAny>>,
         errors: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let on_error = OnError::parse(errors)?;
-        let load = load_of(true, payload, payload_com)?;
+        let load = load_of(true, payload, payload_com, load)?;
         let q = Numbers::read(py, q, "q")?;
         let batch = self.batch(&q)?;
         let n = self.robot.dof();
@@ -835,7 +837,7 @@ impl PyRobot {
         let n = self.robot.dof();
         let m = self.robot.task_space.len();
         let t = self.per_row(py, tau, "tau", n)?;
-        let load = load_of(gravity, 0.0, None)?;
+        let load = load_of(gravity, 0.0, None, None)?;
         let inversion = if pinv {
             Inversion::PseudoInverse
         } else {
@@ -889,7 +891,7 @@ impl PyRobot {
     /// capacity a multiple of it) with every joint within its limits, gravity and `payload`
     /// (kg) held: `(capacity, limiting_joint)`, the joint 1-based. Batched over q (and
     /// direction): two arrays, the joint 0 in a NaN row.
-    #[pyo3(signature = (q, direction, *, frame="world", payload=0.0, payload_com=None, errors="raise"))]
+    #[pyo3(signature = (q, direction, *, frame="world", payload=0.0, payload_com=None, load=None, errors="raise"))]
     #[allow(clippy::too_many_arguments)]
     fn capacity<'py>(
         &self,
@@ -899,11 +901,12 @@ impl PyRobot {
         frame: &str,
         payload: f64,
         payload_com: Option<[f64; 3]>,
+        load: Option<&Bound<'_, PyAny>>,
         errors: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let frame = frame_of(frame)?;
         let on_error = OnError::parse(errors)?;
-        let load = load_of(true, payload, payload_com)?;
+        let load = load_of(true, payload, payload_com, load)?;
         statics::algo::capacity::effort_limits(&self.robot).map_err(error)?;
         let m = self.robot.task_space.len();
         let d = self.per_row(py, direction, "direction", m)?;
@@ -1023,7 +1026,7 @@ impl PyRobot {
     /// components, the others zero; default the force components) the tool can exert with
     /// each joint within its tau_max, gravity and `payload` held. q of shape (N, dof) gives
     /// a list, computed in parallel.
-    #[pyo3(signature = (q, components=None, *, frame="world", gravity=true, payload=0.0, payload_com=None))]
+    #[pyo3(signature = (q, components=None, *, frame="world", gravity=true, payload=0.0, payload_com=None, load=None))]
     #[allow(clippy::too_many_arguments)]
     fn force_polytope<'py>(
         &self,
@@ -1034,9 +1037,10 @@ impl PyRobot {
         gravity: bool,
         payload: f64,
         payload_com: Option<[f64; 3]>,
+        load: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let frame = frame_of(frame)?;
-        let load = load_of(gravity, payload, payload_com)?;
+        let load = load_of(gravity, payload, payload_com, load)?;
         let text = components.map(|c| c.join(","));
         let comps = statics::input::values::polytope_components("components", &self.robot, text.as_deref())
             .map_err(error)?;
@@ -1212,7 +1216,44 @@ where
     }
 }
 
-fn load_of(gravity: bool, payload: f64, payload_com: Option<[f64; 3]>) -> PyResult<Load> {
+/// The payload of `load`: a tool load file's path (str or os.PathLike) or its `bodies` as
+/// a list of dicts (name, mass, com, optional at), combined into one mass and centre, read
+/// by the command line's own reader.
+fn tool_load(load: &Bound<'_, PyAny>) -> PyResult<(f64, [f64; 3])> {
+    let py = load.py();
+    let bodies =
+        if load.is_instance_of::<pyo3::types::PyList>() || load.is_instance_of::<pyo3::types::PyTuple>() {
+            let doc = serde_yaml::Mapping::from_iter([("bodies".into(), yaml_value::to_yaml(load, "load")?)]);
+            let text = serde_yaml::to_string(&doc).map_err(|e| error(format!("load: {e}")))?;
+            statics::load::tool_load::parse(&text, "load").map_err(error)?
+        } else {
+            let path: String = py
+                .import("os")?
+                .call_method1("fspath", (load,))
+                .and_then(|p| p.extract())
+                .map_err(|_| {
+                    error("load: give a load file's path or a list of bodies (dicts of name, mass, com, at)")
+                })?;
+            statics::load::tool_load::read(std::path::Path::new(&path)).map_err(error)?
+        };
+    Ok(statics::algo::tool_load::combined(&bodies))
+}
+
+fn load_of(
+    gravity: bool,
+    payload: f64,
+    payload_com: Option<[f64; 3]>,
+    load: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Load> {
+    if let Some(load) = load {
+        if payload != 0.0 || payload_com.is_some() {
+            return Err(error(
+                "load: a tool load replaces payload and payload_com; give one or the other",
+            ));
+        }
+        let (payload, com) = tool_load(load)?;
+        return load_of(gravity, payload, (payload > 0.0).then_some(com), None);
+    }
     if !payload.is_finite() || payload < 0.0 {
         return Err(error(format!(
             "payload: {payload} kg is not a mass (finite and >= 0)"

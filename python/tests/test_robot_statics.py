@@ -665,3 +665,29 @@ def test_load_takes_a_path_object():
     q = [0.3, 0.4]
     assert np.array_equal(by_path.gravity_torques(q), by_text.gravity_torques(q))
     assert "neither a str nor an os.PathLike" in error_of(rs.Robot.load, 42)
+
+
+def test_a_tool_load_is_the_payload_it_adds_up_to(tmp_path):
+    # A 1.2 kg gripper at (0, 0, 0.06) and a 0.8 kg part at (0.02, 0, 0.15): 2.0 kg at
+    # (0.008, 0, 0.096), by hand.
+    bodies = [
+        {"name": "gripper", "mass": 1.2, "com": [0, 0, 0.06]},
+        {"name": "part", "mass": 0.8, "com": [0.02, 0, 0.15]},
+    ]
+    path = tmp_path / "tool.yaml"
+    path.write_text("bodies:\n  - {name: gripper, mass: 1.2, com: [0, 0, 0.06]}\n"
+                    "  - {name: part, mass: 0.8, com: [0.02, 0, 0.15]}\n")
+    arm = rs.Robot.builtin("ur5")
+    q = np.radians([[10, -60, 80, -100, -90, 20], [0, -90, 90, 0, 90, 0]])
+    single = dict(payload=2.0, payload_com=[0.008, 0.0, 0.096])
+    for load in (bodies, path, str(path)):
+        assert np.array_equal(arm.torques(q, load=load), arm.torques(q, **single))
+        assert np.array_equal(arm.gravity_torques(q, load=load), arm.gravity_torques(q, **single))
+        got, want = arm.capacity(q, [0, 0, -1, 0, 0, 0], load=load), arm.capacity(q, [0, 0, -1, 0, 0, 0], **single)
+        assert np.array_equal(got[0], want[0])
+    with pytest.raises(rs.StaticsError, match="replaces payload"):
+        arm.torques(q, payload=1.0, load=bodies)
+    with pytest.raises(rs.StaticsError, match="mass"):
+        arm.torques(q, load=[{"name": "x", "mass": -1, "com": [0, 0, 0]}])
+    with pytest.raises(rs.StaticsError, match="cannot read"):
+        arm.torques(q, load=tmp_path / "missing.yaml")
