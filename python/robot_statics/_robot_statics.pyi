@@ -203,6 +203,9 @@ class Robot:
         load: Optional[Load] = None,
         errors: Errors = "raise",
     ) -> tuple[Any, Any]: ...
+    def pose(self, q: ArrayLike, *, errors: Errors = "raise") -> npt.NDArray[np.float64]:
+        """The tool pose as the numbers ik takes (pose_components order, m and rad, world
+        axes): (m,) or (N, m), so that ik(pose(q)) holds q."""
     @overload
     def ik(
         self,

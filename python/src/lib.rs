@@ -818,6 +818,27 @@ impl PyRobot {
         batch.finish(py, values, failures, on_error, &[4, 4])
     }
 
+    /// The tool pose as the numbers `ik` takes (`pose_components` order: x, y, z, roll,
+    /// pitch, yaw for a spatial arm; m and rad, world axes): (m,) or (N, m), so that
+    /// `ik(pose(q))` holds q.
+    #[pyo3(signature = (q, *, errors="raise"))]
+    fn pose<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>, errors: &str) -> PyResult<Bound<'py, PyAny>> {
+        let on_error = OnError::parse(errors)?;
+        let q = Numbers::read(py, q, "q")?;
+        let batch = self.batch(&q)?;
+        let robot = &self.robot;
+        let comps = statics::input::pose::components(robot).map_err(error)?;
+        let m = comps.len();
+        let (values, failures) = py.detach(|| {
+            batch.run(m, &[], 0, |ws, _, q, _, out| {
+                let tool = statics::forward_kinematics(robot, ws, q)?;
+                statics::input::pose::values_of(robot, &comps, tool, out);
+                Ok(())
+            })
+        });
+        batch.finish(py, values, failures, on_error, &[m])
+    }
+
     /// The wrench the tool exerts, F = J^-T (tau - G(q)), in `frame` axes: (m,) or (N, m).
     /// Needs a square, well-conditioned J unless `pinv` (least squares or minimum norm).
     #[pyo3(signature = (q, tau, *, frame="world", gravity=true, pinv=false, errors="raise"))]

@@ -691,3 +691,22 @@ def test_a_tool_load_is_the_payload_it_adds_up_to(tmp_path):
         arm.torques(q, load=[{"name": "x", "mass": -1, "com": [0, 0, 0]}])
     with pytest.raises(rs.StaticsError, match="cannot read"):
         arm.torques(q, load=tmp_path / "missing.yaml")
+
+
+@pytest.mark.parametrize("name", ["ur5", "puma560", "planar-3r", "vertical-2r", "scara"])
+def test_pose_gives_what_ik_takes(name):
+    arm = rs.Robot.load(str(ROOT / "robots/scara.yaml")) if name == "scara" else rs.Robot.builtin(name)
+    lo, hi = np.array([(-np.pi, np.pi) if l[0] is None else l for l in arm.limits]).T
+    rng = np.random.default_rng(3)
+    q = lo + (hi - lo) * (0.1 + 0.8 * rng.random((6, arm.dof)))
+    p = arm.pose(q)
+    assert p.shape == (6, len(arm.pose_components))
+    assert np.array_equal(arm.pose(q[0]), p[0])
+    # The position part is the forward kinematics' translation, by definition.
+    t = arm.fk(q)
+    for k, c in enumerate(arm.pose_components):
+        if c in "xyz":
+            assert np.array_equal(p[:, k], t[:, "xyz".index(c), 3])
+    for qk, pk in zip(q, p):
+        every = arm.ik(pk)
+        assert min(joint_distance(every, qk)) < 1e-6, (qk, every)

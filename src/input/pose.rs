@@ -329,6 +329,27 @@ impl PoseTemplate {
     }
 }
 
+/// The pose components of a tool pose, in [`components`] order: what `--pose` (and the
+/// Python `ik`) take to reach it. An angle is in radians: roll, pitch and yaw of the
+/// rotation (yaw alone for a heading), a planar arm's phi relative to its base.
+pub fn values_of(robot: &Robot, comps: &[PoseComp], tool: &Isometry3<f64>, out: &mut [f64]) {
+    let rpy = crate::model::transform::rpy_from_rotation(&tool.rotation);
+    for (c, v) in comps.iter().zip(out.iter_mut()) {
+        *v = match c {
+            PoseComp::X => tool.translation.x,
+            PoseComp::Y => tool.translation.y,
+            PoseComp::Z => tool.translation.z,
+            PoseComp::Roll => rpy[0],
+            PoseComp::Pitch => rpy[1],
+            PoseComp::Yaw => rpy[2],
+            PoseComp::Phi => {
+                let rel = (robot.base.rotation.inverse() * tool.rotation).to_rotation_matrix();
+                rel[(1, 0)].atan2(rel[(0, 0)])
+            }
+        };
+    }
+}
+
 /// The pose component names a robot takes, for messages.
 pub fn component_names(robot: &Robot) -> Result<String> {
     Ok(names(&components(robot)?))
