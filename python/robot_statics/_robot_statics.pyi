@@ -117,6 +117,22 @@ class Robot:
     def base(self) -> npt.NDArray[np.float64]:
         """The base's world pose, 4x4."""
     @property
+    def tool(self) -> npt.NDArray[np.float64]:
+        """The tool point's pose in the last joint's own frame (on its axis), 4x4: for a DH
+        arm, the last link's a, d, alpha and the file's tool together."""
+    @property
+    def tip(self) -> Optional[str]:
+        """The link or body ending a URDF or MJCF chain (None for DH and planar files)."""
+    @property
+    def root(self) -> Optional[str]:
+        """The link or body a URDF or MJCF chain starts from."""
+    @property
+    def links(self) -> list[dict[str, Any]]:
+        """Each joint's link: name, mass (kg), com (m, joint frame), as statics check prints."""
+    @property
+    def stiffness(self) -> npt.NDArray[np.float64]:
+        """Each joint's stiffness (N m/rad or N/m), NaN where none is given."""
+    @property
     def name(self) -> str: ...
     @property
     def dof(self) -> int: ...

@@ -617,6 +617,56 @@ impl PyRobot {
         array(py, (0..16).map(|k| m[(k / 4, k % 4)]).collect(), &[4, 4])
     }
 
+    /// The tool point's pose in the last joint's own frame (the one that turns with it, on
+    /// its axis), a 4x4 homogeneous transform: for a DH arm, the last link's a, d and alpha
+    /// and the file's `tool` together.
+    #[getter]
+    fn tool<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let m = self.robot.tool.to_homogeneous();
+        array(py, (0..16).map(|k| m[(k / 4, k % 4)]).collect(), &[4, 4])
+    }
+
+    /// The link or body ending the chain of a URDF or MJCF model (None for a DH or planar
+    /// description).
+    #[getter]
+    fn tip(&self) -> Option<String> {
+        self.robot.chain_ends.as_ref().map(|c| c.tip.clone())
+    }
+
+    /// The link or body the chain starts from (None for a DH or planar description).
+    #[getter]
+    fn root(&self) -> Option<String> {
+        self.robot.chain_ends.as_ref().map(|c| c.root.clone())
+    }
+
+    /// Each joint's link as `statics check` prints it: a dict of `name` (the joint's),
+    /// `mass` (kg) and `com` (m, in the joint's frame), base to tool.
+    #[getter]
+    fn links<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        self.robot
+            .joints
+            .iter()
+            .map(|j| {
+                let d = PyDict::new(py);
+                d.set_item("name", &j.name)?;
+                d.set_item("mass", j.mass)?;
+                d.set_item("com", (j.com.x, j.com.y, j.com.z))?;
+                Ok(d)
+            })
+            .collect()
+    }
+
+    /// Each joint's stiffness (N m/rad or N/m), NaN where the description gives none.
+    #[getter]
+    fn stiffness<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let k = self
+            .robot
+            .joints
+            .iter()
+            .map(|j| j.drive.stiffness.unwrap_or(f64::NAN));
+        PyArray1::from_vec(py, k.collect())
+    }
+
     /// The robot's name.
     #[getter]
     fn name(&self) -> &str {

@@ -710,3 +710,28 @@ def test_pose_gives_what_ik_takes(name):
     for qk, pk in zip(q, p):
         every = arm.ik(pk)
         assert min(joint_distance(every, qk)) < 1e-6, (qk, every)
+
+
+@pytest.mark.parametrize("path", ["ur5", "tests/data/urdf/arm.urdf"])
+def test_the_model_is_what_statics_check_prints(path):
+    arm = rs.Robot.builtin(path) if path == "ur5" else rs.Robot.load(str(ROOT / path))
+    want = cli_json("check", "--robot", path if path == "ur5" else str(ROOT / path))
+    assert arm.tip == want["tip"] and arm.root == want["root"]
+    assert [l["name"] for l in arm.links] == [j["name"] for j in want["joints"]]
+    for link, joint in zip(arm.links, want["joints"]):
+        assert link["mass"] == joint["mass"]
+        assert np.allclose(link["com"], joint["com"], atol=1e-15)
+
+
+def test_tool_and_stiffness_are_what_the_file_says():
+    arm = rs.Robot.from_yaml(
+        "name: t\nconvention: dh\njoints:\n  - {type: revolute, a: 0.4, stiffness: 100}\n"
+        "  - {type: revolute, a: 0.3}\ntask_space: [x, y]\ntool: {xyz: [0.1, 0, 0.2]}\n"
+    )
+    # From the last joint's own frame (on its axis): the last link's a = 0.3 m along x, then
+    # the file's tool offset.
+    want = np.eye(4)
+    want[:3, 3] = [0.3 + 0.1, 0, 0.2]
+    assert np.allclose(arm.tool, want, atol=1e-15)
+    assert arm.stiffness[0] == 100 and np.isnan(arm.stiffness[1])
+    assert arm.tip is None
