@@ -323,3 +323,48 @@ fn check_names_the_method_each_robot_gets() {
     assert!(method("planar-3r").contains("planar arm"));
     assert!(method("stanford").contains("numerical search"));
 }
+
+/// The chosen solution (what `torques --pose`, sweeps and batch rows use) is the nearest to
+/// the reference of all the solutions that pass, whether found by checking every one or by
+/// checking the nearest first: the same bits on random poses, limits applied, with and
+/// without a seed, brute force by distance over the full set.
+#[test]
+fn the_chosen_solution_is_the_nearest_of_every_solution() {
+    let mut rng = Rng(0x5eed_1234_abcd_0042);
+    for spec in ["puma560", "ur5", "robots/kr6-like.yaml"] {
+        let robot = robot(spec);
+        let mut ws = Workspace::new(&robot);
+        let mut iws = IkWorkspace::new(&robot);
+        for k in 0..300 {
+            let q0: Vec<f64> = (0..6)
+                .map(|_| (rng.next() - 0.5) * 2.0 * std::f64::consts::PI)
+                .collect();
+            let target = *forward_kinematics(&robot, &mut ws, &q0).unwrap();
+            let seed: Option<Vec<f64>> =
+                (k % 2 == 1).then(|| (0..6).map(|_| (rng.next() - 0.5) * 6.0).collect());
+            let opts = IkOptions {
+                seed: seed.clone(),
+                ..IkOptions::default()
+            };
+            let every = ik::solve_all(&robot, &mut ws, &mut iws, &target, &opts);
+            let mut q = vec![0.0; 6];
+            let one = ik::solve(&robot, &mut ws, &mut iws, &target, &opts, &mut q);
+            match every {
+                Ok(every) => {
+                    one.unwrap();
+                    let zeros = [0.0; 6];
+                    let reference = seed.as_deref().unwrap_or(&zeros);
+                    let best = every
+                        .iter()
+                        .min_by(|a, b| {
+                            choice::distance(&robot, &a.q, reference)
+                                .total_cmp(&choice::distance(&robot, &b.q, reference))
+                        })
+                        .unwrap();
+                    assert_eq!(q, best.q, "{spec} pose {k}");
+                }
+                Err(_) => assert!(one.is_err(), "{spec} pose {k}"),
+            }
+        }
+    }
+}

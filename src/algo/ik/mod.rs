@@ -217,24 +217,85 @@ fn analytic_solutions(
     iws.kept.clear();
     iws.kept_error.clear();
     for k in 0..iws.found.q.len() {
-        let q = iws.found.q[k];
-        let mut error = residual(robot, ws, target, &q);
-        iws.q.copy_from_slice(&q);
-        if error.0.hypot(error.1) > opts.tolerance {
-            if descend(robot, ws, iws, target, opts) > opts.tolerance {
-                continue;
-            }
-            let polished = iws.q.clone();
-            error = residual(robot, ws, target, &polished);
-        }
-        let mut q = [0.0; 6];
-        q.copy_from_slice(&iws.q);
-        if fit_limits(robot, &mut q) && !iws.kept.iter().any(|f| choice::same(robot, f, &q)) {
+        let Some((q, error)) = checked(robot, ws, iws, target, opts, k) else {
+            continue;
+        };
+        if !iws.kept.iter().any(|f| choice::same(robot, f, &q)) {
             iws.kept.push(q);
             iws.kept_error.push(error);
         }
     }
     true
+}
+
+/// The decomposition's solution `k` if it reaches `target` to the tolerance (polished by
+/// the numerical solver where rounding left more) within the limits (a turn added where
+/// that fits them), with its position and orientation errors.
+fn checked(
+    robot: &Robot,
+    ws: &mut Workspace,
+    iws: &mut IkWorkspace,
+    target: &Isometry3<f64>,
+    opts: &IkOptions,
+    k: usize,
+) -> Option<([f64; 6], (f64, f64))> {
+    let q = iws.found.q[k];
+    let mut error = residual(robot, ws, target, &q);
+    iws.q.copy_from_slice(&q);
+    // A NaN error is no pass.
+    let passes = |e: f64| e <= opts.tolerance;
+    if !passes(error.0.hypot(error.1)) {
+        if !passes(descend(robot, ws, iws, target, opts)) {
+            return None;
+        }
+        let polished = iws.q.clone();
+        error = residual(robot, ws, target, &polished);
+    }
+    let mut q = [0.0; 6];
+    q.copy_from_slice(&iws.q);
+    fit_limits(robot, &mut q).then_some((q, error))
+}
+
+/// The decomposition's solution of `target` nearest the reference, into `q`: candidates are
+/// checked nearest first and the first that passes is the answer, the same as the nearest
+/// of all that pass ([`analytic_solutions`]) without checking the others (a turn added to
+/// fit the limits changes no distance). `None` when the robot has no decomposition.
+fn nearest_decomposed(
+    robot: &Robot,
+    ws: &mut Workspace,
+    iws: &mut IkWorkspace,
+    target: &Isometry3<f64>,
+    opts: &IkOptions,
+    q: &mut [f64],
+) -> Option<Result<()>> {
+    let a = iws.analytic.as_ref()?;
+    a.solve(target, &mut iws.found);
+    iws.singular = iws.found.singular;
+    let n = iws.found.q.len();
+    let mut dist = [f64::NAN; 16];
+    if n > dist.len() {
+        return None;
+    }
+    let reference = choice::reference(robot, opts.seed.as_deref(), &[0.0; 6]);
+    for (d, found) in dist.iter_mut().zip(&iws.found.q) {
+        *d = choice::distance(robot, found, reference);
+    }
+    // Nearest first; of equals, the solver's first (as the nearest of all would be).
+    while let Some(k) = (0..n)
+        .filter(|&k| !dist[k].is_nan())
+        .reduce(|b, k| if dist[k] < dist[b] { k } else { b })
+    {
+        dist[k] = f64::NAN;
+        if let Some((best, _)) = checked(robot, ws, iws, target, opts, k) {
+            q.copy_from_slice(&best);
+            return Some(Ok(()));
+        }
+    }
+    Some(Err(if n == 0 {
+        out_of_reach(robot)
+    } else {
+        Error::NoSolution("every solution lies outside the joint limits".to_string())
+    }))
 }
 
 /// Position and orientation error norms of `q` for the target.
@@ -334,7 +395,11 @@ pub(crate) fn solve_unchecked(
         arm.solve_frames(target, opts.elbow, q, &mut iws.tool_pose)?;
         return branch_outside_limits(robot, q, opts.elbow).map_or(Ok(()), Err);
     }
+    if let Some(solved) = nearest_decomposed(robot, ws, iws, target, opts, q) {
+        return solved;
+    }
     if analytic_solutions(robot, ws, iws, target, opts) {
+        // More candidates than the short list holds (never seen): all checked, the nearest.
         let reference = choice::reference(robot, opts.seed.as_deref(), &[0.0; 6]);
         let nearest = iws.kept.iter().min_by(|a, b| {
             choice::distance(robot, &a[..], reference).total_cmp(&choice::distance(robot, &b[..], reference))
