@@ -51,14 +51,7 @@ fn query(
     r: Resolved,
     robots: &RobotCache,
 ) -> Result<Report> {
-    let robot = robot(spec, entry, dir, at, robots)?;
-    // With `at`, the question about the arm whose tool point is moved there.
-    let contact = r.contact(&robot, command)?;
-    let robot = match contact {
-        Some(c) => c.robot(&robot),
-        None => robot,
-    };
-    let r = r.at_contact(contact);
+    let (robot, r) = moved(spec, entry, dir, at, robots, r, command)?;
     let query = r.query(&robot, command)?;
     let answer = Evaluator::new(&robot).answer(&query)?;
     let style = Style {
@@ -74,6 +67,25 @@ fn query(
     Ok(statics::report::report(&robot, &query, &answer, &style)?)
 }
 
+/// The entry's robot and parameters; with `at`, the arm whose tool point is moved there.
+fn moved<'a>(
+    spec: &Spec,
+    entry: &Entry,
+    dir: &Path,
+    at: &str,
+    robots: &RobotCache,
+    r: Resolved<'a>,
+    command: &str,
+) -> Result<(statics::Robot, Resolved<'a>)> {
+    let robot = robot(spec, entry, dir, at, robots)?;
+    let contact = r.contact(&robot, command)?;
+    let robot = match contact {
+        Some(c) => c.robot(&robot),
+        None => robot,
+    };
+    Ok((robot, r.at_contact(contact)))
+}
+
 /// A sweep entry: its rows and plot written to the files it names.
 fn sweep(
     spec: &Spec,
@@ -83,13 +95,7 @@ fn sweep(
     (confinement, robots): (&Confinement, &RobotCache),
     at: &str,
 ) -> Result<(serde_json::Value, String)> {
-    let robot = robot(spec, entry, dir, at, robots)?;
-    let contact = r.contact(&robot, "sweep")?;
-    let robot = match contact {
-        Some(c) => c.robot(&robot),
-        None => robot,
-    };
-    let r = r.at_contact(contact);
+    let (robot, r) = moved(spec, entry, dir, at, robots, r, "sweep")?;
     let mut sweep = r.sweep(&robot)?;
     if let statics::sweep::Swept::Pose { ik, .. } = &mut sweep.swept {
         ik.cancel = Some(super::sweep_output::stop_flag());
